@@ -1,0 +1,19 @@
+add_library(foid_core
+  continuous_model.cc
+  discrete_oe_model.cc
+  fractional_plant.cc
+  invalid_argument.cc
+  oe_identification.cc
+  ora.cc
+  polynomial.cc
+  sampled_simulation.cc
+  state_space.cc
+  test_input.cc
+  white_noise.cc
+  zero_order_hold.cc
+)
+target_include_directories(foid_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(foid_core
+  PUBLIC Eigen3::Eigen
+  PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
+          SUNDIALS::sunlinsoldense)

@@ -1,0 +1,1 @@
+#include "core/oe_identification.h"

@@ -1,0 +1,1 @@
+#include "core/sampled_simulation.h"

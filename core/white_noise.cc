@@ -1,0 +1,1 @@
+#include "core/white_noise.h"
