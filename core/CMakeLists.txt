@@ -4,6 +4,8 @@ add_library(foid_core
   fractional_plant.cc
   invalid_argument.cc
   oe_identification.cc
+  oe_levenberg_marquardt.cc
+  oe_predictor.cc
   ora.cc
   polynomial.cc
   sampled_simulation.cc

@@ -113,37 +113,57 @@ ContinuousModel ApproximateFractionalPlant(const FractionalTransferFunction& pla
            term.coefficient / lead_coefficient);
   }
 
+  // Structure (why: fewest states without expanding polynomials): one chain of
+  // integrators on w, tapped at every depth the leading fractional part needs, and at the
+  // first depth of each other group; that group applies R_γ·R_{γ_L}⁻¹ there (R_{γ_L}⁻¹ is
+  // shared by the groups that start at the same depth) followed by its own tapped chain.
   OpenLoopBuilder loop;
-  const Signal w = loop.LoopInput();
-  // R_{γ_L}⁻¹ w, shared by every group whose fractional part differs from the leading one.
-  Signal inverse_leading = w;
-  bool inverse_leading_built = lead.fractional_part == 0.0;
+  std::vector<Signal> shared_chain{loop.LoopInput()};
+  auto shared_tap = [&](int depth) {
+    while (static_cast<int>(shared_chain.size()) <= depth)
+      shared_chain.push_back(loop.Append(IntegratorChain(1), shared_chain.back()));
+    return shared_chain[depth];
+  };
+  std::map<int, Signal> inverse_leading;  // R_{γ_L}⁻¹ applied at a shared depth
+  auto inverse_leading_at = [&](int depth) {
+    if (lead.fractional_part == 0.0) return shared_tap(depth);
+    auto found = inverse_leading.find(depth);
+    if (found != inverse_leading.end()) return found->second;
+    const Signal tap = shared_tap(depth);
+    const Signal out =
+        loop.Append(Inverse(FractionalPowerApproximation(lead.fractional_part, options)), tap);
+    inverse_leading.emplace(depth, out);
+    return out;
+  };
   Signal feedback{Eigen::RowVectorXd::Zero(0), 0.0};
   Signal output{Eigen::RowVectorXd::Zero(0), 0.0};
+  auto accumulate_taps = [&](const OperatorGroup& group, int depth, const Signal& tap) {
+    if (depth < static_cast<int>(group.feedback_taps.size()))
+      loop.Accumulate(feedback, tap, group.feedback_taps[depth]);
+    if (depth < static_cast<int>(group.output_taps.size()))
+      loop.Accumulate(output, tap, group.output_taps[depth]);
+  };
 
   for (const auto& [fractional_part, group] : groups) {
-    Signal chain_input = w;
-    if (fractional_part != lead.fractional_part) {
-      if (!inverse_leading_built) {
-        inverse_leading =
-            loop.Append(Inverse(FractionalPowerApproximation(lead.fractional_part, options)), w);
-        inverse_leading_built = true;
+    const int last = static_cast<int>(std::max(group.feedback_taps.size(),
+                                               group.output_taps.size())) - 1;
+    auto has_tap = [&](int m) {
+      return (m < static_cast<int>(group.feedback_taps.size()) && group.feedback_taps[m] != 0.0) ||
+             (m < static_cast<int>(group.output_taps.size()) && group.output_taps[m] != 0.0);
+    };
+    int first = 0;
+    while (first < last && !has_tap(first)) ++first;
+    if (fractional_part == lead.fractional_part) {
+      for (int m = first; m <= last; ++m) {
+        if (has_tap(m)) accumulate_taps(group, m, shared_tap(m));
       }
-      chain_input = inverse_leading;
-      if (fractional_part > 0.0) {
-        chain_input =
-            loop.Append(FractionalPowerApproximation(fractional_part, options), inverse_leading);
-      }
+      continue;
     }
-    const int depth = static_cast<int>(std::max(group.feedback_taps.size(),
-                                                group.output_taps.size())) - 1;
-    Signal tap = chain_input;
-    for (int m = 0; m <= depth; ++m) {
-      if (m > 0) tap = loop.Append(IntegratorChain(1), tap);
-      if (m < static_cast<int>(group.feedback_taps.size()))
-        loop.Accumulate(feedback, tap, group.feedback_taps[m]);
-      if (m < static_cast<int>(group.output_taps.size()))
-        loop.Accumulate(output, tap, group.output_taps[m]);
+    Signal tap = inverse_leading_at(first);
+    if (fractional_part > 0.0) tap = loop.Append(FractionalPowerApproximation(fractional_part, options), tap);
+    for (int m = first; m <= last; ++m) {
+      if (m > first) tap = loop.Append(IntegratorChain(1), tap);
+      accumulate_taps(group, m, tap);
     }
   }
   feedback = loop.Padded(feedback);

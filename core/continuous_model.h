@@ -28,7 +28,10 @@ struct ContinuousModel {
 /// same fractional part γ share one operator R_γ/R_{γ_L} followed by one tapped chain of
 /// integrators, and numerator terms reuse the denominator's taps, so the realization is
 /// minimal for the usual plants (k/(T s^α + 1), integer-order polynomials, commensurate
-/// orders) without ever expanding a polynomial. The loop 1 + D is closed in state space.
+/// orders with at most one tap depth per fractional part) without ever expanding a
+/// polynomial; otherwise a redundant mode per extra depth (a structural pole-zero
+/// cancellation: exact in theory, so the response is right but the OE model is larger).
+/// The loop 1 + D is closed in state space.
 ContinuousModel ApproximateFractionalPlant(const FractionalTransferFunction& plant,
                                            const OraOptions& options);
 

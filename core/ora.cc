@@ -87,11 +87,13 @@ StateSpace FractionalPowerApproximation(double fractional_power, const OraOption
                                                 filter.pole_corners_rad_s[i]));
   }
   if (options.method == OraMethod::kRefinedOustaloup) {
-    const double refined_gain =
-        std::pow(options.refined_d * options.band_high_rad_s / options.refined_b,
-                 fractional_power);
-    cascade = Series(Scaled(cascade, refined_gain / filter.gain),
-                     XueCorrectionFactor(fractional_power, options));
+    // Xue's published gain (d ω_h / b)^γ leaves a constant (d/b)^γ error across the band
+    // (0.82 dB at γ = 0.9 with b = 10, d = 9, measured); normalizing the gain so that the
+    // filter is exact at the band's geometric centre removes it.
+    cascade = Series(cascade, XueCorrectionFactor(fractional_power, options));
+    const double centre_rad_s = std::sqrt(options.band_low_rad_s * options.band_high_rad_s);
+    cascade = Scaled(cascade, std::pow(centre_rad_s, fractional_power) /
+                                  std::abs(cascade.FrequencyResponse(centre_rad_s)));
   }
   return cascade;
 }

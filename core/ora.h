@@ -44,8 +44,10 @@ OustaloupFilter OustaloupCorners(double fractional_power, int pairs, double band
 /// A biproper state-space realization of the approximation of s^γ for 0 < γ < 1, as a
 /// cascade of first-order sections (s + ω')/(s + ω) so that it stays well conditioned for
 /// many pairs. The refined method appends Xue's second-order factor
-///   (d s² + b ω_h s) / (d(1−γ) s² + b ω_h s + d γ)   with gain (d ω_h / b)^γ
-/// (D. Xue, Fractional-Order Control Systems, De Gruyter 2017, §4.3).
+///   (d s² + b ω_h s) / (d(1−γ) s² + b ω_h s + d γ)
+/// (D. Xue, Fractional-Order Control Systems, De Gruyter 2017, §4.3), with the gain set so
+/// that |filter(jω_c)| = ω_c^γ at the band centre ω_c = √(ω_b ω_h) (Xue's own gain
+/// (d ω_h/b)^γ is off by the constant factor (d/b)^γ across the band).
 StateSpace FractionalPowerApproximation(double fractional_power, const OraOptions& options);
 
 /// s^{-count}: an exact chain of `count` integrators (count ≥ 0; count = 0 is unity).

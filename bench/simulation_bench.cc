@@ -1,0 +1,91 @@
+// CVODE against the exact ZOH recursion for 500 samples (Ts = 0.05 s, white input of
+// power 1) on the paper's α = 0.9 one-pair plant and on an 8-pair high-fidelity plant.
+// Each CVODE row carries `cvode_over_recursion`: its time per simulation divided by the
+// recursion's on the same plant, measured in the same process just before.
+//
+// Medians: simulation_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+
+#include <chrono>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+
+#include "core/continuous_model.h"
+#include "core/sampled_simulation.h"
+#include "core/test_input.h"
+
+namespace foid {
+namespace {
+
+constexpr double kSamplingPeriodS = 0.05;
+constexpr std::size_t kSamples = 500;
+
+StateSpace Plant(int pairs) {
+  OraOptions ora;
+  if (pairs > 1) {
+    ora.band_low_rad_s = 1e-3;
+    ora.band_high_rad_s = 1e3;
+  }
+  ora.pairs = pairs;
+  return ApproximateFractionalPlant(FractionalInertialPlant(1.0, 1.0, 0.9), ora).state_space;
+}
+
+SimulationOptions Options(SimulationMethod method) {
+  SimulationOptions options;
+  options.method = method;
+  return options;
+}
+
+// Seconds per simulation, averaged over repeats until at least 0.2 s have passed, so the
+// microsecond-scale recursion is timed above the clock's resolution.
+double SecondsPerSimulation(const StateSpace& plant, const std::vector<double>& input,
+                            SimulationMethod method) {
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point start = Clock::now();
+  long repeats = 0;
+  std::chrono::duration<double> elapsed{};
+  do {
+    benchmark::DoNotOptimize(
+        SimulateSampled(plant, input, kSamplingPeriodS, 0.0, 1, Options(method)));
+    ++repeats;
+    elapsed = Clock::now() - start;
+  } while (elapsed.count() < 0.2);
+  return elapsed.count() / static_cast<double>(repeats);
+}
+
+void BM_Simulate(benchmark::State& state, int pairs, SimulationMethod method) {
+  const StateSpace plant = Plant(pairs);
+  const std::vector<double> input = GenerateTestInput(TestInputType::kWhite, kSamples, 1.0, 17);
+  const double recursion_seconds =
+      method == SimulationMethod::kCvode
+          ? SecondsPerSimulation(plant, input, SimulationMethod::kExactRecursion)
+          : 0.0;
+  SimulationDiagnostics diagnostics;
+  const auto start = std::chrono::steady_clock::now();
+  for (auto _ : state) {
+    SampledSimulation result =
+        SimulateSampled(plant, input, kSamplingPeriodS, 0.0, 1, Options(method));
+    benchmark::DoNotOptimize(result.output.data());
+    diagnostics = std::move(result.diagnostics);
+  }
+  const std::chrono::duration<double> loop = std::chrono::steady_clock::now() - start;
+  if (!diagnostics.succeeded) state.SkipWithError(diagnostics.message.c_str());
+  state.counters["states"] = plant.states();
+  state.counters["cvode_steps"] = static_cast<double>(diagnostics.internal_steps);
+  if (method == SimulationMethod::kCvode) {
+    const double cvode_seconds = loop.count() / static_cast<double>(state.iterations());
+    state.counters["cvode_over_recursion"] = cvode_seconds / recursion_seconds;
+  }
+}
+
+BENCHMARK_CAPTURE(BM_Simulate, OnePair_Recursion, 1, SimulationMethod::kExactRecursion)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Simulate, OnePair_Cvode, 1, SimulationMethod::kCvode)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Simulate, EightPairs_Recursion, 8, SimulationMethod::kExactRecursion)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Simulate, EightPairs_Cvode, 8, SimulationMethod::kCvode)
+    ->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace foid
