@@ -19,3 +19,4 @@ target_link_libraries(foid_core
   PUBLIC Eigen3::Eigen
   PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
           SUNDIALS::sunlinsoldense)
+add_subdirectory(job)

@@ -60,8 +60,8 @@ void ValidateArguments(const std::vector<double>& input, const std::vector<doubl
     seen[index] = true;
   }
   Require(free.size() < input.size(), "model.free",
-          std::to_string(free.size()) + " free parameters need more samples (got " +
-              std::to_string(input.size()) + ")");
+          "must name fewer parameters than there are samples (" + std::to_string(free.size()) +
+              " free, " + std::to_string(input.size()) + " samples)");
   Require(IsStableDenominator(initial.f), "model.f",
           "initial denominator is unstable (a root has |z| >= 1)");
 

@@ -48,7 +48,8 @@ struct OeEstimate {
 /// With F fixed (no free f) ŷ is affine in the free b's and the estimate is the exact
 /// linear least-squares solution (rank-revealing QR; iterations = 1; a rank-deficient
 /// regressor gives the minimum-norm solution and kStalled). Otherwise
-/// Levenberg-Marquardt with Marquardt's scaling by diag(ΨᵀΨ) and the analytic gradients
+/// Levenberg-Marquardt (Marquardt's scaling by diag(ΨᵀΨ), Nielsen's damping update; see
+/// core/oe_levenberg_marquardt.h) with the analytic gradients
 ///   ∂ŷ/∂b_i = q^{−nk−i} u / F,   ∂ŷ/∂f_i = −q^{−i} ŷ / F,
 /// rejecting (and damping more) every step whose F has a root with |z| ≥ 1. It stops
 /// with kConverged when a trial step has relative loss decrease < tolerance and scaled

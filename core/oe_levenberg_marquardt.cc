@@ -9,12 +9,12 @@
 namespace foid {
 namespace {
 
+// Relative to the unit diagonal of the scaled Gauss-Newton matrix (Nielsen's τ).
 constexpr double kInitialDamping = 1e-3;
 // Below this the damped step equals the Gauss-Newton step to rounding anyway; the floor
 // keeps s / (s² + λ) finite for singular values s = 0.
 constexpr double kMinDamping = 1e-10;
 constexpr double kMaxDamping = 1e12;
-constexpr double kDampingFactor = 10.0;
 
 struct Point {
   std::vector<double> theta;
@@ -24,11 +24,11 @@ struct Point {
   double sum_squares = 0.0;
 };
 
-Point Evaluate(const DiscreteOeModel& structure, std::vector<double> theta,
-               const Eigen::VectorXd& input, const Eigen::VectorXd& output) {
+Point Evaluate(DiscreteOeModel model, const Eigen::VectorXd& input,
+               const Eigen::VectorXd& output) {
   Point point;
-  point.model = structure.WithTheta(theta);
-  point.theta = std::move(theta);
+  point.theta = model.Theta();
+  point.model = std::move(model);
   point.prediction = PredictOutputError(point.model, input);
   point.residual = output - point.prediction.output;
   point.sum_squares = point.residual.squaredNorm();
@@ -44,7 +44,7 @@ LevenbergMarquardtResult MinimizeOutputErrorLoss(const Eigen::VectorXd& input,
                                                  const IdentificationOptions& options) {
   const Eigen::Index p = static_cast<Eigen::Index>(free.size());
   const double step_tolerance = std::sqrt(options.tolerance);
-  Point current = Evaluate(initial, initial.Theta(), input, output);
+  Point current = Evaluate(initial, input, output);
   double damping = kInitialDamping;
   const auto finish = [&current](int iterations, IdentificationStatus status) {
     return LevenbergMarquardtResult{current.theta, iterations, status};
@@ -72,21 +72,34 @@ LevenbergMarquardtResult MinimizeOutputErrorLoss(const Eigen::VectorXd& input,
     for (Eigen::Index j = 0; j < p; ++j) free_values[j] = current.theta[free[j]];
     const double scaled_norm = scale.cwiseProduct(free_values).norm();
 
+    double growth = 2.0;
     while (true) {
+      const Eigen::ArrayXd shrunk = singular.square() + damping;
       const Eigen::VectorXd scaled_step =
-          svd.matrixV() * (singular / (singular.square() + damping) * projected).matrix();
+          svd.matrixV() * (singular / shrunk * projected).matrix();
+      // ‖ε‖² − ‖ε − Ψ̃ z‖² of the linearized model, written without cancellation.
+      const double predicted_decrease =
+          (projected.square() * singular.square() * (singular.square() + 2.0 * damping) /
+           shrunk.square())
+              .sum();
       const bool small_step = scaled_step.norm() <= step_tolerance * scaled_norm;
       std::vector<double> candidate = current.theta;
       for (Eigen::Index j = 0; j < p; ++j) candidate[free[j]] += scaled_step[j] / scale[j];
 
-      const DiscreteOeModel trial_model = initial.WithTheta(candidate);
+      DiscreteOeModel trial_model = initial.WithTheta(candidate);
       if (IsStableDenominator(trial_model.f)) {
-        Point trial = Evaluate(initial, std::move(candidate), input, output);
+        Point trial = Evaluate(std::move(trial_model), input, output);
         if (trial.sum_squares < current.sum_squares) {
-          const double relative_decrease =
-              (current.sum_squares - trial.sum_squares) / current.sum_squares;
+          const double decrease = current.sum_squares - trial.sum_squares;
+          const double relative_decrease = decrease / current.sum_squares;
+          // Nielsen's update: damp less the better the linear model predicted the decrease.
+          // Unlike a fixed ÷10/×10 ladder it settles on an intermediate λ, which matters in
+          // the long curved valleys of large-residual OE problems (the ladder alternates
+          // between a rejected and a barely damped step and crawls).
+          const double gain = predicted_decrease > 0.0 ? decrease / predicted_decrease : 0.0;
           current = std::move(trial);
-          damping = std::max(damping / kDampingFactor, kMinDamping);
+          damping *= std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * gain - 1.0, 3));
+          damping = std::max(damping, kMinDamping);
           if (relative_decrease < options.tolerance && small_step) {
             return finish(iteration, IdentificationStatus::kConverged);
           }
@@ -98,7 +111,8 @@ LevenbergMarquardtResult MinimizeOutputErrorLoss(const Eigen::VectorXd& input,
         // dominates the loss, as it does at an exact (noise-free) fit.
         if (small_step) return finish(iteration, IdentificationStatus::kConverged);
       }
-      damping *= kDampingFactor;
+      damping *= growth;
+      growth *= 2.0;
       if (damping > kMaxDamping) return finish(iteration, IdentificationStatus::kStalled);
     }
   }

@@ -20,10 +20,12 @@ struct LevenbergMarquardtResult {
 /// `initial`. Each direction solves (Ψ̃ᵀΨ̃ + λ I) z = Ψ̃ᵀ ε with Ψ̃ = Ψ D⁻¹,
 /// D = diag(ΨᵀΨ)^½ and δ = D⁻¹ z — Marquardt's scaled damping (Marquardt 1963), i.e.
 /// (ΨᵀΨ + λ diag(ΨᵀΨ)) δ = Ψᵀ ε — through one SVD of Ψ̃ per direction, so the
-/// condition number is not squared and trying another λ costs O(p²). λ starts at 1e-3,
-/// is divided by 10 after a decrease and multiplied by 10 after a rejected trial (the
-/// loss did not decrease, or F left the unit disc). The stopping rules are those of
-/// IdentifyOutputError.
+/// condition number is not squared and trying another λ costs O(p²). λ starts at 1e-3
+/// and follows Nielsen's rule (Madsen, Nielsen & Tingleff, Methods for Non-Linear Least
+/// Squares Problems, 2004, eq. 3.16): after a decrease it is multiplied by
+/// max(1/3, 1 − (2ρ − 1)³), ρ = actual / predicted decrease; after a rejected trial (the
+/// loss did not decrease, or F left the unit disc) by ν = 2, 4, 8, … The stopping rules
+/// are those of IdentifyOutputError.
 ///
 /// This is the backend of IdentifyOutputError and checks nothing: the signals must be
 /// equal-length, non-empty and finite, `free` valid and distinct, the initial F stable

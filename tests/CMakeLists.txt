@@ -12,3 +12,5 @@ function(foid_add_test_directory directory library)
 endfunction()
 
 foid_add_test_directory(core foid_core)
+foid_add_test_directory(job foid_job)
+foid_add_test_directory(client foid_client_lib)

@@ -1,0 +1,39 @@
+#include "client/spec_file.h"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "client/csv_data.h"
+#include "core/invalid_argument.h"
+
+namespace foid::client {
+
+nlohmann::json LoadSpecFile(const std::string& path) {
+  std::ifstream file(path);
+  Require(file.good(), "SPEC", "cannot open \"" + path + "\"");
+  std::stringstream text;
+  text << file.rdbuf();
+  nlohmann::json spec;
+  try {
+    spec = nlohmann::json::parse(text.str());
+  } catch (const nlohmann::json::exception& error) {  // syntax, or a number out of range
+    throw InvalidArgument("(document)", "\"" + path + "\" is not valid JSON: " + error.what());
+  }
+  if (spec.is_object() && spec.contains("data") && spec["data"].is_object() &&
+      spec["data"].contains("csv")) {
+    nlohmann::json& data = spec["data"];
+    Require(data["csv"].is_string(), "data.csv", "must be a file path");
+    Require(!data.contains("u") && !data.contains("y"), "data",
+            "give either csv or inline u and y, not both");
+    std::filesystem::path csv = data["csv"].get<std::string>();
+    if (csv.is_relative()) csv = std::filesystem::path(path).parent_path() / csv;
+    const InputOutputData measured = ReadInputOutputCsv(csv.string());
+    data.erase("csv");
+    data["u"] = measured.u;
+    data["y"] = measured.y;
+  }
+  return spec;
+}
+
+}  // namespace foid::client

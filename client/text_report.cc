@@ -1,0 +1,138 @@
+#include "client/text_report.h"
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace foid::client {
+namespace {
+
+using nlohmann::json;
+
+std::string Number(double value, const char* format = "%.6g") {
+  char buffer[48];
+  std::snprintf(buffer, sizeof buffer, format, value);
+  return buffer;
+}
+
+std::string ComplexNumber(const json& pair) {
+  const double re = pair[0].get<double>();
+  const double im = pair[1].get<double>();
+  if (im == 0.0) return Number(re);
+  return Number(re) + (im > 0 ? " + " : " - ") + Number(std::abs(im)) + "j";
+}
+
+std::string List(const json& values) {
+  std::string text;
+  for (const json& value : values) {
+    if (!text.empty()) text += ", ";
+    text += value.is_array() ? ComplexNumber(value) : Number(value.get<double>());
+  }
+  return text.empty() ? "none" : text;
+}
+
+double MeanSquare(const std::vector<double>& values) {
+  double sum = 0.0;
+  for (double value : values) sum += value * value;
+  return values.empty() ? 0.0 : sum / static_cast<double>(values.size());
+}
+
+void PrintSimulation(const json& result, std::ostream& out) {
+  const json& simulation = result["simulation"];
+  const std::vector<double> u = simulation["u"];
+  const std::vector<double> y = simulation["y"];
+  const std::vector<double> t = simulation["t"];
+  const json& solver = simulation["solver"];
+  out << "Simulated " << u.size() << " samples over " << Number(t.back()) << " s ("
+      << simulation["plant_states"].get<int>() << "-state plant, solver "
+      << solver["name"].get<std::string>() << ", " << solver["steps"].get<long>()
+      << " internal steps)\n";
+  out << "  input mean square:  " << Number(MeanSquare(u)) << " (input units)^2\n";
+  out << "  output mean square: " << Number(MeanSquare(y)) << " (output units)^2, noise variance "
+      << Number(simulation["noise_variance"].get<double>()) << "\n";
+  if (!solver["succeeded"].get<bool>()) out << "  FAILED: " << solver["message"].get<std::string>() << "\n";
+}
+
+void PrintEstimate(const json& result, std::ostream& out) {
+  const json& model = result["model"];
+  const json& estimate = result["estimate"];
+  const std::vector<double> theta0 = model["theta0"];
+  const std::vector<double> theta = estimate["theta"];
+  const std::vector<int> free = estimate["free"];
+  const std::vector<double> deviation = estimate["standard_deviation"];
+  out << "OE identification: " << estimate["status"].get<std::string>() << " after "
+      << estimate["iterations"].get<int>() << " iterations\n";
+  out << "  parameter      nominal θ0     estimate θ̂     std. dev.\n";
+  const int nb = static_cast<int>(model["b"].size());
+  for (std::size_t i = 0; i < theta.size(); ++i) {
+    const int index = static_cast<int>(i);
+    const std::string name = index < nb ? "b" + std::to_string(index) : "f" + std::to_string(index - nb + 1);
+    std::string sd = "(fixed)";
+    for (std::size_t k = 0; k < free.size(); ++k) {
+      if (free[k] == index) sd = Number(deviation[k], "%.3g");
+    }
+    char line[160];
+    std::snprintf(line, sizeof line, "  θ%-2zu %-6s %14.6g %14.6g %13s\n", i + 1, name.c_str(),
+                  theta0[i], theta[i], sd.c_str());
+    out << line;
+  }
+  out << "  G(q) = " << FormatPolynomial(estimate["b"], estimate["nk"]) << "  /  ("
+      << FormatPolynomial(estimate["f"], 0) << ")\n";
+  out << "  loss V_N = " << Number(estimate["loss"].get<double>())
+      << " (output units)^2, noise variance estimate "
+      << Number(estimate["noise_variance"].get<double>()) << ", fit "
+      << Number(estimate["fit"].get<double>(), "%.2f") << " %\n";
+}
+
+}  // namespace
+
+std::string FormatPolynomial(const std::vector<double>& coefficients, int delay) {
+  std::string text;
+  for (std::size_t i = 0; i < coefficients.size(); ++i) {
+    const double c = coefficients[i];
+    const int power = delay + static_cast<int>(i);
+    const std::string magnitude = Number(std::abs(c), "%.4g");
+    if (text.empty()) text = (c < 0 ? "-" : "") + magnitude;
+    else text += (c < 0 ? " - " : " + ") + magnitude;
+    if (power > 0) text += " q^-" + std::to_string(power);
+  }
+  return text;
+}
+
+void PrintModelReport(const json& report, std::ostream& out) {
+  const json& continuous = report["model"]["continuous"];
+  const json& discrete = report["model"]["discrete"];
+  out << "Continuous model: states " << continuous["states"].get<int>() << ", DC gain "
+      << Number(continuous["dc_gain"].get<double>()) << "\n";
+  out << "  num (descending powers of s): " << List(continuous["num"]) << "\n";
+  out << "  den (descending powers of s): " << List(continuous["den"]) << "\n";
+  out << "  poles (rad/s): " << List(continuous["poles"]) << "\n";
+  out << "  zeros (rad/s): " << List(continuous["zeros"]) << "\n";
+  out << "Discrete OE model (zero-order hold, Ts = " << Number(discrete["ts"].get<double>())
+      << " s):\n";
+  out << "  G(q) = (" << FormatPolynomial(discrete["b"], discrete["nk"]) << ") / ("
+      << FormatPolynomial(discrete["f"], 0) << ")\n";
+  out << "  nk = " << discrete["nk"].get<int>() << " samples, DC gain "
+      << Number(discrete["dc_gain"].get<double>()) << "\n";
+}
+
+void PrintJobResult(const json& result, std::ostream& out) {
+  out << "Job " << result["kind"].get<std::string>() << ": " << result["status"].get<std::string>();
+  if (result.contains("timing")) out << " in " << Number(result["timing"]["seconds"].get<double>(), "%.3f") << " s";
+  out << "\n";
+  if (!result["error"].is_null()) {
+    out << "  error: " << result["error"]["field"].get<std::string>() << ": "
+        << result["error"]["rule"].get<std::string>() << "\n";
+  }
+  const json& body = result["result"];
+  if (body.is_null()) return;
+  const json& model = body["model"];
+  out << "Model: G(q) = (" << FormatPolynomial(model["b"], model["nk"]) << ") / ("
+      << FormatPolynomial(model["f"], 0) << "), Ts = " << Number(model["ts"].get<double>())
+      << " s\n";
+  if (body.contains("simulation")) PrintSimulation(body, out);
+  if (body.contains("estimate")) PrintEstimate(body, out);
+}
+
+}  // namespace foid::client

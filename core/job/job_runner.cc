@@ -1,0 +1,171 @@
+#include "core/job/job_runner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "core/invalid_argument.h"
+#include "core/sampled_simulation.h"
+#include "core/zero_order_hold.h"
+
+namespace foid {
+namespace {
+
+using nlohmann::json;
+
+json ComplexList(const std::vector<std::complex<double>>& values) {
+  json list = json::array();
+  for (const std::complex<double>& value : values) list.push_back({value.real(), value.imag()});
+  return list;
+}
+
+json MatrixJson(const Eigen::MatrixXd& matrix) {
+  json rows = json::array();
+  for (Eigen::Index i = 0; i < matrix.rows(); ++i) {
+    json row = json::array();
+    for (Eigen::Index j = 0; j < matrix.cols(); ++j) row.push_back(matrix(i, j));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+json OeModelJson(const DiscreteOeModel& model) {
+  return {{"b", model.b}, {"f", model.f}, {"nk", model.delay}, {"ts", model.sampling_period_s}};
+}
+
+// The "model" object of every job result: the OE structure, θ0 and the free set.
+json JobModelJson(const PlantModel& model, const std::vector<int>& free) {
+  json out = OeModelJson(model.oe);
+  out["theta0"] = model.oe.Theta();
+  out["free"] = free;
+  out["dc_gain"] = model.discrete.DcGain();
+  out["states"] = model.continuous.state_space.states();
+  return out;
+}
+
+const char* MethodName(SimulationMethod method) {
+  return method == SimulationMethod::kCvode ? "cvode" : "exact";
+}
+
+std::vector<double> SimulationInput(const JobSpec& spec) {
+  if (spec.input.samples) return *spec.input.samples;
+  return GenerateTestInput(spec.input.type, static_cast<std::size_t>(spec.samples),
+                           spec.input.power, spec.input.seed);
+}
+
+json RunSimulate(const JobSpec& spec, const PlantModel& model, const std::vector<int>& free) {
+  const PlantModel plant = BuildPlantModel(spec.plant, spec.plant_ora, spec.sampling_period_s);
+  const SampledSimulation simulation =
+      SimulateSampled(plant.continuous.state_space, SimulationInput(spec), spec.sampling_period_s,
+                      spec.noise_variance, spec.noise_seed, spec.simulation);
+  const SimulationDiagnostics& d = simulation.diagnostics;
+  json result = {
+      {"model", JobModelJson(model, free)},
+      {"simulation",
+       {{"t", simulation.time_s},
+        {"u", simulation.input},
+        {"y", simulation.output},
+        {"y_noiseless", simulation.noiseless_output},
+        {"plant_states", plant.continuous.state_space.states()},
+        {"noise_variance", spec.noise_variance},
+        {"solver",
+         {{"name", d.solver},
+          {"method", MethodName(spec.simulation.method)},
+          {"steps", d.internal_steps},
+          {"rhs_evaluations", d.rhs_evaluations},
+          {"jacobian_evaluations", d.jacobian_evaluations},
+          {"succeeded", d.succeeded},
+          {"message", d.message}}}}}};
+  json out = {{"kind", "simulate"}, {"status", d.succeeded ? "done" : "failed"},
+              {"error", nullptr}, {"result", result}};
+  if (!d.succeeded) out["error"] = {{"field", "simulation"}, {"rule", d.message}};
+  return out;
+}
+
+json RunIdentify(const JobSpec& spec, const PlantModel& model, const std::vector<int>& free) {
+  const OeEstimate estimate =
+      IdentifyOutputError(spec.data_u, spec.data_y, model.oe, free, spec.identification);
+  std::vector<double> deviations;
+  for (Eigen::Index i = 0; i < estimate.covariance.rows(); ++i)
+    deviations.push_back(std::sqrt(std::max(0.0, estimate.covariance(i, i))));
+  json estimate_json = OeModelJson(estimate.model);
+  estimate_json.update({{"theta", estimate.theta},
+                        {"free", estimate.free},
+                        {"covariance", MatrixJson(estimate.covariance)},
+                        {"standard_deviation", deviations},
+                        {"noise_variance", estimate.noise_variance},
+                        {"loss", estimate.loss},
+                        {"fit", estimate.fit_percent},
+                        {"iterations", estimate.iterations},
+                        {"status", ToString(estimate.status)}});
+  return {{"kind", "identify"},
+          {"status", "done"},
+          {"error", nullptr},
+          {"result", {{"model", JobModelJson(model, free)}, {"estimate", estimate_json}}}};
+}
+
+}  // namespace
+
+PlantModel BuildPlantModel(const FractionalTransferFunction& plant, const OraOptions& ora,
+                           double sampling_period_s) {
+  PlantModel model;
+  model.continuous = ApproximateFractionalPlant(plant, ora);
+  model.discrete = DiscretizeZeroOrderHold(model.continuous.state_space, sampling_period_s);
+  model.oe = OeModelFromStateSpace(model.discrete);
+  return model;
+}
+
+std::vector<int> ResolveFreeParameters(const JobSpec& spec, const DiscreteOeModel& model) {
+  const int nb = model.numerator_terms();
+  const int n = model.parameters();
+  std::vector<int> free;
+  if (spec.free_name == "all") {
+    free.resize(n);
+    std::iota(free.begin(), free.end(), 0);
+  } else if (spec.free_name == "numerator") {
+    free.resize(nb);
+    std::iota(free.begin(), free.end(), 0);
+  } else if (spec.free_name == "denominator") {
+    Require(n > nb, "model.free", "the model has no denominator parameters to free");
+    for (int i = nb; i < n; ++i) free.push_back(i);
+  } else {
+    for (std::size_t i = 0; i < spec.free.size(); ++i) {
+      Require(spec.free[i] < n, "model.free[" + std::to_string(i) + "]",
+              "index " + std::to_string(spec.free[i]) + " is outside θ (the model has " +
+                  std::to_string(n) + " parameters: " + std::to_string(nb) + " b, " +
+                  std::to_string(n - nb) + " f)");
+      Require(std::count(spec.free.begin(), spec.free.end(), spec.free[i]) == 1,
+              "model.free[" + std::to_string(i) + "]", "duplicate index");
+      free.push_back(spec.free[i]);
+    }
+    std::sort(free.begin(), free.end());
+  }
+  return free;
+}
+
+json ModelReport(const JobSpec& spec) {
+  const PlantModel model = BuildPlantModel(spec.plant, spec.model_ora, spec.sampling_period_s);
+  return {{"model",
+           {{"continuous",
+             {{"num", model.continuous.numerator},
+              {"den", model.continuous.denominator},
+              {"poles", ComplexList(model.continuous.poles)},
+              {"zeros", ComplexList(model.continuous.zeros)},
+              {"states", model.continuous.state_space.states()},
+              {"dc_gain", model.continuous.state_space.DcGain()}}},
+            {"discrete",
+             {{"b", model.oe.b},
+              {"f", model.oe.f},
+              {"nk", model.oe.delay},
+              {"ts", model.oe.sampling_period_s},
+              {"dc_gain", model.discrete.DcGain()}}}}}};
+}
+
+json RunJob(const JobSpec& spec) {
+  const PlantModel model = BuildPlantModel(spec.plant, spec.model_ora, spec.sampling_period_s);
+  const std::vector<int> free = ResolveFreeParameters(spec, model.oe);
+  return spec.kind == JobKind::kSimulate ? RunSimulate(spec, model, free)
+                                         : RunIdentify(spec, model, free);
+}
+
+}  // namespace foid

@@ -1,0 +1,59 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/fractional_plant.h"
+#include "core/oe_identification.h"
+#include "core/ora.h"
+#include "core/sampled_simulation.h"
+#include "core/test_input.h"
+
+namespace foid {
+
+/// What a job computes. Persisted and sent over the wire by name, never by number.
+enum class JobKind { kSimulate, kIdentify };
+const char* ToString(JobKind kind);
+
+/// The excitation of a `simulate` job: explicit samples, or a generated test signal.
+struct InputSpec {
+  std::optional<std::vector<double>> samples;
+  TestInputType type = TestInputType::kWhite;
+  double power = 1.0;
+  std::uint64_t seed = 1;
+};
+
+/// A validated job, parsed from the JSON contract of DESIGN.md §3. One schema serves the
+/// CLI and the daemon.
+struct JobSpec {
+  JobKind kind = JobKind::kSimulate;
+  FractionalTransferFunction plant;
+  std::optional<double> alpha;  ///< Set for the inertial form k/(T s^α + 1).
+  OraOptions model_ora;         ///< Fidelity of the model (design, identification).
+  OraOptions plant_ora;         ///< Fidelity of the simulated plant (default: model_ora).
+  double sampling_period_s = 0.05;
+  std::int64_t samples = 500;
+  double noise_variance = 0.0;
+  std::uint64_t noise_seed = 1;
+  std::vector<int> free;       ///< Indices into θ = [b…, f_1…]; resolved against the model.
+  std::string free_name;       ///< "all", "numerator", "denominator" or "indices".
+  InputSpec input;
+  SimulationOptions simulation;
+  IdentificationOptions identification;
+  std::vector<double> data_u;  ///< `identify` data (inline; the client turns CSV into this).
+  std::vector<double> data_y;
+};
+
+/// Parses and validates a job. Throws InvalidArgument naming the field and the rule for
+/// any violation: unknown fields, wrong types, values out of range (see README "Job spec").
+JobSpec ParseJobSpec(const nlohmann::json& document);
+
+/// Parses only what `foid model` needs: plant, model_ora and sampling_time (other fields
+/// of a full job spec are accepted, so one file serves both commands).
+JobSpec ParseModelSpec(const nlohmann::json& document);
+
+}  // namespace foid

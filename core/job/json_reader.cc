@@ -1,0 +1,111 @@
+#include "core/job/json_reader.h"
+
+#include <cmath>
+
+#include "core/invalid_argument.h"
+
+namespace foid {
+namespace {
+
+std::string TypeName(const nlohmann::json& value) { return value.type_name(); }
+
+}  // namespace
+
+void RequireObject(const nlohmann::json& value, const std::string& path) {
+  Require(value.is_object(), path.empty() ? "(document)" : path,
+          "must be a JSON object (got " + TypeName(value) + ")");
+}
+
+double ReadFiniteNumber(const nlohmann::json& value, const std::string& path) {
+  Require(value.is_number(), path, "must be a number (got " + TypeName(value) + ")");
+  const double number = value.get<double>();
+  RequireFinite(number, path);
+  return number;
+}
+
+JsonObjectReader::JsonObjectReader(const nlohmann::json& object, std::string path)
+    : object_(object), path_(std::move(path)) {
+  RequireObject(object_, path_);
+}
+
+std::string JsonObjectReader::PathOf(const std::string& key) const {
+  return path_.empty() ? key : path_ + "." + key;
+}
+
+bool JsonObjectReader::Has(const std::string& key) const {
+  return object_.contains(key) && !object_.at(key).is_null();
+}
+
+void JsonObjectReader::Accept(const std::string& key) { consumed_.insert(key); }
+
+const nlohmann::json& JsonObjectReader::Value(const std::string& key) {
+  consumed_.insert(key);
+  Require(Has(key), PathOf(key), "is required");
+  return object_.at(key);
+}
+
+double JsonObjectReader::Number(const std::string& key) {
+  return ReadFiniteNumber(Value(key), PathOf(key));
+}
+
+std::optional<double> JsonObjectReader::OptionalNumber(const std::string& key) {
+  consumed_.insert(key);
+  if (!Has(key)) return std::nullopt;
+  return Number(key);
+}
+
+std::int64_t JsonObjectReader::Integer(const std::string& key) {
+  const nlohmann::json& value = Value(key);
+  const bool whole = value.is_number_integer() ||
+                     (value.is_number_float() && std::isfinite(value.get<double>()) &&
+                      std::floor(value.get<double>()) == value.get<double>() &&
+                      std::abs(value.get<double>()) < 9.0e15);
+  Require(whole, PathOf(key), "must be a whole number (got " + value.dump() + ")");
+  if (value.is_number_unsigned()) {
+    Require(value.get<std::uint64_t>() <= static_cast<std::uint64_t>(INT64_MAX), PathOf(key),
+            "is too large");
+  }
+  return value.is_number_integer() ? value.get<std::int64_t>()
+                                   : static_cast<std::int64_t>(value.get<double>());
+}
+
+std::optional<std::int64_t> JsonObjectReader::OptionalInteger(const std::string& key) {
+  consumed_.insert(key);
+  if (!Has(key)) return std::nullopt;
+  return Integer(key);
+}
+
+std::string JsonObjectReader::String(const std::string& key) {
+  const nlohmann::json& value = Value(key);
+  Require(value.is_string(), PathOf(key), "must be a string (got " + TypeName(value) + ")");
+  return value.get<std::string>();
+}
+
+std::optional<std::string> JsonObjectReader::OptionalString(const std::string& key) {
+  consumed_.insert(key);
+  if (!Has(key)) return std::nullopt;
+  return String(key);
+}
+
+std::vector<double> JsonObjectReader::NumberArray(const std::string& key) {
+  const nlohmann::json& value = Value(key);
+  Require(value.is_array(), PathOf(key), "must be an array of numbers (got " + TypeName(value) + ")");
+  std::vector<double> numbers;
+  numbers.reserve(value.size());
+  for (std::size_t i = 0; i < value.size(); ++i) {
+    numbers.push_back(ReadFiniteNumber(value[i], PathOf(key) + "[" + std::to_string(i) + "]"));
+  }
+  return numbers;
+}
+
+JsonObjectReader JsonObjectReader::Object(const std::string& key) {
+  return JsonObjectReader(Value(key), PathOf(key));
+}
+
+void JsonObjectReader::Finish() const {
+  for (const auto& [key, value] : object_.items()) {
+    Require(consumed_.count(key) > 0, PathOf(key), "is not a known field here");
+  }
+}
+
+}  // namespace foid

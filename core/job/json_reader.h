@@ -1,0 +1,52 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace foid {
+
+/// Reads one JSON object strictly: every read names its field path, wrong types and
+/// missing required fields throw InvalidArgument with that path, and Finish() rejects any
+/// field that was never read (so a typo such as "sampling_tme" is an error, not a default).
+class JsonObjectReader {
+ public:
+  /// `path` is the object's own path ("" for the document, "plant", "model_ora", …).
+  JsonObjectReader(const nlohmann::json& object, std::string path);
+
+  bool Has(const std::string& key) const;
+  /// Marks a key as known without reading it (for fields handled elsewhere).
+  void Accept(const std::string& key);
+
+  double Number(const std::string& key);
+  std::optional<double> OptionalNumber(const std::string& key);
+  std::int64_t Integer(const std::string& key);
+  std::optional<std::int64_t> OptionalInteger(const std::string& key);
+  std::string String(const std::string& key);
+  std::optional<std::string> OptionalString(const std::string& key);
+  std::vector<double> NumberArray(const std::string& key);
+  const nlohmann::json& Value(const std::string& key);  ///< required, any type
+  JsonObjectReader Object(const std::string& key);
+
+  /// Throws on the first field that no call above consumed.
+  void Finish() const;
+
+  std::string PathOf(const std::string& key) const;
+
+ private:
+  const nlohmann::json& object_;
+  std::string path_;
+  std::set<std::string> consumed_;
+};
+
+/// Checks that `value` is a JSON object (field `path`), for the document root.
+void RequireObject(const nlohmann::json& value, const std::string& path);
+
+/// Reads a finite number at `path` (JSON has no NaN, but "1e999" parses to inf).
+double ReadFiniteNumber(const nlohmann::json& value, const std::string& path);
+
+}  // namespace foid

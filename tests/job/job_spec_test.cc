@@ -1,0 +1,128 @@
+#include "core/job/job_spec.h"
+
+#include <gtest/gtest.h>
+
+#include "core/invalid_argument.h"
+
+namespace foid {
+namespace {
+
+using nlohmann::json;
+
+json SimulateSpec() {
+  return json::parse(R"({
+    "kind": "simulate",
+    "plant": {"gain": 1.0, "time_constant": 1.0, "alpha": 0.9},
+    "model_ora": {"band": [0.1, 100.0], "pairs": 1},
+    "sampling_time": 0.05, "samples": 500, "noise_variance": 0.1,
+    "input": {"type": "white", "power": 1.0, "seed": 3}
+  })");
+}
+
+json IdentifySpec() {
+  return json::parse(R"({
+    "kind": "identify",
+    "plant": {"alpha": 1.0},
+    "model": {"free": "all"},
+    "data": {"u": [1, 0, 0, 1], "y": [0, 0.05, 0.04, 0.03]}
+  })");
+}
+
+// The field an invalid spec is rejected on ("" if it is accepted).
+std::string RejectedField(const json& spec) {
+  try {
+    ParseJobSpec(spec);
+  } catch (const InvalidArgument& error) {
+    return error.field();
+  }
+  return "";
+}
+
+json With(json spec, const json::json_pointer& pointer, const json& value) {
+  spec[pointer] = value;
+  return spec;
+}
+
+TEST(ParseJobSpec, ReadsTheDocumentedFields) {
+  const JobSpec spec = ParseJobSpec(SimulateSpec());
+  EXPECT_EQ(spec.kind, JobKind::kSimulate);
+  EXPECT_EQ(spec.alpha, 0.9);
+  EXPECT_EQ(spec.samples, 500);
+  EXPECT_EQ(spec.noise_variance, 0.1);
+  EXPECT_EQ(spec.input.seed, 3u);
+  EXPECT_EQ(spec.model_ora.pairs, 1);
+  EXPECT_EQ(spec.plant_ora.pairs, 1);  // defaults to the model's fidelity
+  const JobSpec high = ParseJobSpec(
+      With(SimulateSpec(), "/plant_ora"_json_pointer, {{"band", {1e-3, 1e3}}, {"pairs", 8}}));
+  EXPECT_EQ(high.plant_ora.pairs, 8);
+  EXPECT_EQ(high.plant_ora.band_low_rad_s, 1e-3);
+  EXPECT_EQ(RejectedField(IdentifySpec()), "");
+}
+
+TEST(ParseJobSpec, ReadsGeneralTransferFunctions) {
+  const JobSpec spec = ParseJobSpec(With(
+      SimulateSpec(), "/plant"_json_pointer, json::parse(R"({"num": [[2, 0]], "den": [[1, 1.5], [1, 0]]})")));
+  EXPECT_FALSE(spec.alpha.has_value());
+  ASSERT_EQ(spec.plant.denominator.size(), 2u);
+}
+
+TEST(ParseJobSpec, RejectsEveryBadInputByName) {
+  const json s = SimulateSpec();
+  EXPECT_EQ(RejectedField(With(s, "/plant/alpha"_json_pointer, 0.0)), "plant.alpha");
+  EXPECT_EQ(RejectedField(With(s, "/plant/alpha"_json_pointer, -1.0)), "plant.alpha");
+  EXPECT_EQ(RejectedField(With(s, "/plant/alpha"_json_pointer, "0.9")), "plant.alpha");
+  EXPECT_EQ(RejectedField(With(s, "/plant/alpha"_json_pointer, HUGE_VAL)), "plant.alpha");
+  EXPECT_EQ(RejectedField(With(s, "/noise_variance"_json_pointer, std::nan(""))), "noise_variance");
+  EXPECT_EQ(RejectedField(With(s, "/model_ora/band"_json_pointer, {100.0, 0.1})), "model_ora.band");
+  EXPECT_EQ(RejectedField(With(s, "/model_ora/band"_json_pointer, {1.0, 1.0})), "model_ora.band");
+  EXPECT_EQ(RejectedField(With(s, "/model_ora/band"_json_pointer, {0.0, 1.0})), "model_ora.band[0]");
+  EXPECT_EQ(RejectedField(With(s, "/model_ora/band"_json_pointer, {-1.0, 1.0})), "model_ora.band[0]");
+  EXPECT_EQ(RejectedField(With(s, "/model_ora/band"_json_pointer, {1.0})), "model_ora.band");
+  EXPECT_EQ(RejectedField(With(s, "/model_ora/pairs"_json_pointer, 0)), "model_ora.pairs");
+  EXPECT_EQ(RejectedField(With(s, "/model_ora/pairs"_json_pointer, 51)), "model_ora.pairs");
+  EXPECT_EQ(RejectedField(With(s, "/model_ora/pairs"_json_pointer, 1.5)), "model_ora.pairs");
+  EXPECT_EQ(RejectedField(With(s, "/model_ora/method"_json_pointer, "xue")), "model_ora.method");
+  EXPECT_EQ(RejectedField(With(s, "/plant_ora"_json_pointer, {{"pairs", 60}})), "plant_ora.pairs");
+  EXPECT_EQ(RejectedField(With(s, "/sampling_time"_json_pointer, 0.0)), "sampling_time");
+  EXPECT_EQ(RejectedField(With(s, "/sampling_time"_json_pointer, -0.05)), "sampling_time");
+  EXPECT_EQ(RejectedField(With(s, "/samples"_json_pointer, 0)), "samples");
+  EXPECT_EQ(RejectedField(With(s, "/samples"_json_pointer, 10000001)), "samples");
+  EXPECT_EQ(RejectedField(With(s, "/noise_variance"_json_pointer, -0.1)), "noise_variance");
+  EXPECT_EQ(RejectedField(With(s, "/input/power"_json_pointer, 0.0)), "input.power");
+  EXPECT_EQ(RejectedField(With(s, "/input/type"_json_pointer, "chirp")), "input.type");
+  EXPECT_EQ(RejectedField(With(s, "/input/samples"_json_pointer, {1.0, "x"})), "input.samples[1]");
+  EXPECT_EQ(RejectedField(With(s, "/input/samples"_json_pointer, {1.0, 2.0})), "input");  // and type
+  EXPECT_EQ(RejectedField(With(s, "/input"_json_pointer, {{"samples", {1.0, 2.0}}})), "samples");
+  EXPECT_EQ(RejectedField(With(s, "/kind"_json_pointer, "optimize")), "kind");
+  EXPECT_EQ(RejectedField(With(s, "/sampling_tme"_json_pointer, 0.05)), "sampling_tme");
+  EXPECT_EQ(RejectedField(With(s, "/plant/alhpa"_json_pointer, 0.9)), "plant.alhpa");
+  EXPECT_EQ(RejectedField(With(s, "/model_ora/pair"_json_pointer, 2)), "model_ora.pair");
+  EXPECT_EQ(RejectedField(json::array()), "(document)");
+  EXPECT_EQ(RejectedField(json{{"plant", {{"alpha", 1}}}}), "kind");
+  // An improper general transfer function.
+  EXPECT_EQ(RejectedField(With(s, "/plant"_json_pointer,
+                               json::parse(R"({"num": [[1, 2]], "den": [[1, 1], [1, 0]]})"))),
+            "plant.num");
+  EXPECT_EQ(RejectedField(With(s, "/plant"_json_pointer,
+                               json::parse(R"({"num": [[1, 0]], "den": [[1]]})"))),
+            "plant.den[0]");
+  EXPECT_EQ(RejectedField(With(s, "/plant"_json_pointer,
+                               json::parse(R"({"num": [[1, 0]], "den": [[1, 1]], "alpha": 1})"))),
+            "plant");
+}
+
+TEST(ParseJobSpec, RejectsBadIdentificationData) {
+  const json s = IdentifySpec();
+  EXPECT_EQ(RejectedField(With(s, "/data/y"_json_pointer, {1.0, 2.0})), "data");
+  EXPECT_EQ(RejectedField(With(s, "/data/u"_json_pointer, json::array())), "data.u");
+  EXPECT_EQ(RejectedField(With(s, "/data/y/2"_json_pointer, "nan")), "data.y[2]");
+  EXPECT_EQ(RejectedField(With(s, "/data/y/2"_json_pointer, nullptr)), "data.y[2]");
+  EXPECT_EQ(RejectedField(With(s, "/data/csv"_json_pointer, "data.csv")), "data.csv");
+  EXPECT_EQ(RejectedField(With(s, "/model/free"_json_pointer, "some")), "model.free");
+  EXPECT_EQ(RejectedField(With(s, "/model/free"_json_pointer, {0, -1})), "model.free[1]");
+  EXPECT_EQ(RejectedField(With(s, "/input"_json_pointer, {{"type", "white"}})), "input");
+  EXPECT_EQ(RejectedField(With(s, "/samples"_json_pointer, 7)), "samples");
+}
+
+}  // namespace
+}  // namespace foid
