@@ -30,6 +30,7 @@ struct Options {
   std::string spec_path;
   bool json_output = false;
   std::string data_out;
+  std::string data_in;
 };
 
 int ReportError(const Options& options, const std::string& field, const std::string& rule,
@@ -50,7 +51,7 @@ int RunModel(const Options& options) {
 }
 
 int RunJobInProcess(const Options& options) {
-  const foid::JobSpec spec = foid::ParseJobSpec(foid::client::LoadSpecFile(options.spec_path));
+  const foid::JobSpec spec = foid::ParseJobSpec(foid::client::LoadSpecFile(options.spec_path, options.data_in));
   const auto start = std::chrono::steady_clock::now();
   json result = foid::RunJob(spec);
   const double seconds =
@@ -86,6 +87,8 @@ int main(int argc, char** argv) {
   run->add_flag("--json", options.json_output, "Print the result JSON");
   run->add_option("--data-out", options.data_out,
                   "simulate: also write t,u,y to this CSV file (input for identify)");
+  run->add_option("--data", options.data_in,
+                  "identify: read u,y from this CSV file instead of the spec's data");
 
   try {
     app.parse(argc, argv);

@@ -9,7 +9,7 @@
 
 namespace foid::client {
 
-nlohmann::json LoadSpecFile(const std::string& path) {
+nlohmann::json LoadSpecFile(const std::string& path, const std::string& data_csv) {
   std::ifstream file(path);
   Require(file.good(), "SPEC", "cannot open \"" + path + "\"");
   std::stringstream text;
@@ -20,14 +20,21 @@ nlohmann::json LoadSpecFile(const std::string& path) {
   } catch (const nlohmann::json::exception& error) {  // syntax, or a number out of range
     throw InvalidArgument("(document)", "\"" + path + "\" is not valid JSON: " + error.what());
   }
-  if (spec.is_object() && spec.contains("data") && spec["data"].is_object() &&
-      spec["data"].contains("csv")) {
-    nlohmann::json& data = spec["data"];
+  std::filesystem::path csv;
+  if (!data_csv.empty() && spec.is_object()) {
+    csv = data_csv;
+    spec["data"] = nlohmann::json::object();
+  } else if (spec.is_object() && spec.contains("data") && spec["data"].is_object() &&
+             spec["data"].contains("csv")) {
+    const nlohmann::json& data = spec["data"];
     Require(data["csv"].is_string(), "data.csv", "must be a file path");
     Require(!data.contains("u") && !data.contains("y"), "data",
             "give either csv or inline u and y, not both");
-    std::filesystem::path csv = data["csv"].get<std::string>();
+    csv = data["csv"].get<std::string>();
     if (csv.is_relative()) csv = std::filesystem::path(path).parent_path() / csv;
+  }
+  if (!csv.empty()) {
+    nlohmann::json& data = spec["data"];
     const InputOutputData measured = ReadInputOutputCsv(csv.string());
     data.erase("csv");
     data["u"] = measured.u;

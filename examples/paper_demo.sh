@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# The main job: install, build, print the paper's three discrete OE models, then simulate
+# the α = 0.9 plant and identify its model from the simulated data.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+bash .ci/install_dependencies.sh
+bash .ci/build.sh build -DCMAKE_BUILD_TYPE=Release -DFOID_BUILD_TESTS=OFF \
+  -DFOID_BUILD_BENCHMARKS=OFF >/dev/null
+
+foid=build/client/foid
+for alpha in 1.0 0.9 1.1; do
+  echo "=== The paper's model for alpha = $alpha (k = 1, T = 1 s, 1 ORA pair on [0.1, 100] rad/s)"
+  "$foid" model "examples/paper_model_alpha_$alpha.json"
+  echo
+done
+
+echo "=== Simulate the alpha = 0.9 plant with CVODE (500 samples, white input, noise variance 0.1)"
+"$foid" run examples/simulate_alpha_0.9.json --data-out build/simulated_alpha_0.9.csv
+echo
+echo "=== Identify the OE model from those data (numerator free, as in the paper)"
+"$foid" run examples/identify_alpha_0.9.json --data build/simulated_alpha_0.9.csv
