@@ -14,3 +14,8 @@ endfunction()
 foid_add_test_directory(core foid_core)
 foid_add_test_directory(job foid_job)
 foid_add_test_directory(client foid_client_lib)
+
+# The CLI test drives the real `foid` binary.
+target_compile_definitions(cli_test PRIVATE FOID_CLI="$<TARGET_FILE:foid>"
+                                            FOID_EXAMPLES="${PROJECT_SOURCE_DIR}/examples")
+add_dependencies(cli_test foid)

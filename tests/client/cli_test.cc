@@ -1,0 +1,87 @@
+// Drives the real `foid` binary: exit codes, --json twins, errors that name the field.
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace {
+
+struct Outcome {
+  int exit_code = -1;
+  std::string output;
+};
+
+Outcome RunFoid(const std::string& arguments) {
+  const std::string command = std::string(FOID_CLI) + " " + arguments + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  Outcome outcome;
+  if (pipe == nullptr) return outcome;
+  std::array<char, 4096> buffer{};
+  while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) outcome.output += buffer.data();
+  const int status = pclose(pipe);
+  outcome.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return outcome;
+}
+
+std::string Example(const std::string& name) { return std::string(FOID_EXAMPLES) + "/" + name; }
+
+std::string TempFile(const std::string& name, const std::string& text = "") {
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("foid_cli_test_" + std::to_string(::getpid()) + "_" + name))
+                               .string();
+  if (!text.empty()) std::ofstream(path) << text;
+  return path;
+}
+
+TEST(FoidCli, ModelPrintsThePapersModelAsTextAndJson) {
+  const Outcome text = RunFoid("model " + Example("paper_model_alpha_0.9.json"));
+  EXPECT_EQ(text.exit_code, 0) << text.output;
+  EXPECT_NE(text.output.find("G(q) = (0.0156 + 0.03794 q^-1) / (1 - 0.9397 q^-1)"),
+            std::string::npos)
+      << text.output;
+  const Outcome json = RunFoid("model --json " + Example("paper_model_alpha_1.0.json"));
+  ASSERT_EQ(json.exit_code, 0) << json.output;
+  const nlohmann::json report = nlohmann::json::parse(json.output);
+  EXPECT_NEAR(report["model"]["discrete"]["b"][0].get<double>(), 0.0487706, 1e-7);
+  EXPECT_EQ(report["model"]["discrete"]["nk"], 1);
+}
+
+TEST(FoidCli, SimulateThenIdentifyThroughCsv) {
+  const std::string csv = TempFile("data.csv");
+  const Outcome simulated =
+      RunFoid("run " + Example("simulate_alpha_0.9.json") + " --data-out " + csv);
+  ASSERT_EQ(simulated.exit_code, 0) << simulated.output;
+  EXPECT_NE(simulated.output.find("Simulated 500 samples"), std::string::npos) << simulated.output;
+  const Outcome identified =
+      RunFoid("run --json " + Example("identify_alpha_0.9.json") + " --data " + csv);
+  ASSERT_EQ(identified.exit_code, 0) << identified.output;
+  const nlohmann::json result = nlohmann::json::parse(identified.output);
+  EXPECT_EQ(result["status"], "done");
+  EXPECT_EQ(result["result"]["estimate"]["status"], "converged");
+  EXPECT_GT(result["timing"]["seconds"].get<double>(), 0.0);
+}
+
+TEST(FoidCli, BadInputExitsWithTwoAndNamesTheField) {
+  const std::string spec = TempFile(
+      "bad.json", R"({"kind": "simulate", "plant": {"alpha": -0.5}, "sampling_time": 0.05})");
+  const Outcome text = RunFoid("run " + spec);
+  EXPECT_EQ(text.exit_code, 2);
+  EXPECT_NE(text.output.find("plant.alpha: must be > 0"), std::string::npos) << text.output;
+  const Outcome json = RunFoid("run --json " + spec);
+  EXPECT_EQ(json.exit_code, 2);
+  EXPECT_EQ(nlohmann::json::parse(json.output)["error"]["field"], "plant.alpha");
+
+  const std::string broken = TempFile("broken.json", R"({"kind": "simulate", )");
+  EXPECT_EQ(RunFoid("run " + broken).exit_code, 2);
+  const std::string huge = TempFile("huge.json", R"({"kind": "simulate", "plant": {"alpha": 1e999}})");
+  EXPECT_EQ(RunFoid("run " + huge).exit_code, 2);
+  EXPECT_EQ(RunFoid("run /nonexistent/spec.json").exit_code, 2);
+  EXPECT_EQ(RunFoid("frobnicate").exit_code, 2);
+  EXPECT_EQ(RunFoid("run " + Example("identify_alpha_0.9.json") + " --data /nonexistent.csv").exit_code, 2);
+}
+
+}  // namespace

@@ -1,0 +1,123 @@
+#include "core/job/job_runner.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "core/invalid_argument.h"
+
+namespace foid {
+namespace {
+
+using nlohmann::json;
+
+json SimulateSpec(double alpha) {
+  return {{"kind", "simulate"},
+          {"plant", {{"gain", 1.0}, {"time_constant", 1.0}, {"alpha", alpha}}},
+          {"sampling_time", 0.05},
+          {"samples", 500},
+          {"noise_variance", 0.1},
+          {"noise_seed", 5},
+          {"input", {{"type", "white"}, {"power", 1000.0}, {"seed", 9}}}};
+}
+
+json IdentifySpecFor(const json& simulated, double alpha, const json& free) {
+  return {{"kind", "identify"},
+          {"plant", {{"alpha", alpha}}},
+          {"model", {{"free", free}}},
+          {"data",
+           {{"u", simulated["result"]["simulation"]["u"]},
+            {"y", simulated["result"]["simulation"]["y"]}}}};
+}
+
+TEST(RunJob, SimulateIsReproducibleBySeed) {
+  const json first = RunJob(ParseJobSpec(SimulateSpec(0.9)));
+  const json second = RunJob(ParseJobSpec(SimulateSpec(0.9)));
+  EXPECT_EQ(first["status"], "done");
+  EXPECT_EQ(first["result"]["simulation"]["y"], second["result"]["simulation"]["y"]);
+  json other = SimulateSpec(0.9);
+  other["noise_seed"] = 6;
+  EXPECT_NE(RunJob(ParseJobSpec(other))["result"]["simulation"]["y"],
+            first["result"]["simulation"]["y"]);
+  EXPECT_EQ(first["result"]["simulation"]["y"].size(), 500u);
+  EXPECT_EQ(first["result"]["simulation"]["solver"]["name"], "cvode-bdf");
+}
+
+TEST(RunJob, CvodeAndExactRecursionAgree) {
+  json exact = SimulateSpec(1.1);
+  exact["simulation"] = {{"method", "exact"}};
+  const std::vector<double> y_exact =
+      RunJob(ParseJobSpec(exact))["result"]["simulation"]["y_noiseless"];
+  const std::vector<double> y_cvode =
+      RunJob(ParseJobSpec(SimulateSpec(1.1)))["result"]["simulation"]["y_noiseless"];
+  double largest = 0.0, difference = 0.0;
+  for (std::size_t i = 0; i < y_exact.size(); ++i) {
+    largest = std::max(largest, std::abs(y_exact[i]));
+    difference = std::max(difference, std::abs(y_exact[i] - y_cvode[i]));
+  }
+  EXPECT_LT(difference / largest, 1e-6);
+}
+
+// Simulate then identify, as a user does with the CLI: the estimate lies within 3σ of the
+// true θ0 (the simulated plant is the model itself here), per parameter.
+TEST(RunJob, IdentifiesSimulatedDataWithinThreeSigma) {
+  for (const auto& [alpha, free] : std::vector<std::pair<double, json>>{
+           {1.0, "all"}, {0.9, "numerator"}, {1.1, "numerator"}}) {
+    const json simulated = RunJob(ParseJobSpec(SimulateSpec(alpha)));
+    const json identified = RunJob(ParseJobSpec(IdentifySpecFor(simulated, alpha, free)));
+    ASSERT_EQ(identified["status"], "done");
+    const json& estimate = identified["result"]["estimate"];
+    EXPECT_EQ(estimate["status"], "converged") << alpha;
+    const std::vector<double> theta = estimate["theta"];
+    const std::vector<double> theta0 = identified["result"]["model"]["theta0"];
+    const std::vector<int> indices = estimate["free"];
+    const std::vector<double> sigma = estimate["standard_deviation"];
+    for (std::size_t k = 0; k < indices.size(); ++k) {
+      EXPECT_LT(std::abs(theta[indices[k]] - theta0[indices[k]]), 3.0 * sigma[k])
+          << "α = " << alpha << ", θ" << indices[k] + 1;
+    }
+    EXPECT_NEAR(estimate["noise_variance"].get<double>(), 0.1, 0.03) << alpha;
+    EXPECT_GT(estimate["fit"].get<double>(), 50.0) << alpha;
+  }
+}
+
+TEST(RunJob, HighFidelityPlantDiffersFromItsOnePairModel) {
+  json spec = SimulateSpec(0.9);
+  spec["plant_ora"] = {{"band", {1e-3, 1e3}}, {"pairs", 8}};
+  spec["noise_variance"] = 0.0;
+  const json high = RunJob(ParseJobSpec(spec));
+  EXPECT_EQ(high["result"]["simulation"]["plant_states"], 8);
+  EXPECT_EQ(high["result"]["model"]["states"], 1);
+  spec.erase("plant_ora");
+  const json low = RunJob(ParseJobSpec(spec));
+  EXPECT_NE(high["result"]["simulation"]["y"], low["result"]["simulation"]["y"]);
+}
+
+TEST(RunJob, RejectsFreeIndicesOutsideTheModel) {
+  json spec = SimulateSpec(1.0);
+  spec["model"] = {{"free", {0, 2}}};
+  try {
+    RunJob(ParseJobSpec(spec));
+    FAIL();
+  } catch (const InvalidArgument& error) {
+    EXPECT_EQ(error.field(), "model.free[1]");
+  }
+  spec["model"] = {{"free", {1, 1}}};
+  EXPECT_THROW(RunJob(ParseJobSpec(spec)), InvalidArgument);
+  spec["model"] = {{"free", "denominator"}};
+  EXPECT_NO_THROW(RunJob(ParseJobSpec(spec)));
+}
+
+TEST(ModelReport, PrintsThePapersModels) {
+  json spec = SimulateSpec(0.9);
+  const json report = ModelReport(ParseModelSpec(spec));
+  const json& discrete = report["model"]["discrete"];
+  EXPECT_NEAR(discrete["b"][0].get<double>(), 0.0156, 1e-4);
+  EXPECT_NEAR(discrete["b"][1].get<double>(), 0.0379, 1e-4);
+  EXPECT_NEAR(discrete["f"][1].get<double>(), -0.9397, 1e-4);
+  EXPECT_EQ(discrete["nk"], 0);
+  EXPECT_EQ(report["model"]["continuous"]["states"], 1);
+}
+
+}  // namespace
+}  // namespace foid
