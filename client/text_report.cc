@@ -77,7 +77,7 @@ void PrintEstimate(const json& result, std::ostream& out) {
                   theta0[i], theta[i], sd.c_str());
     out << line;
   }
-  out << "  G(q) = " << FormatPolynomial(estimate["b"], estimate["nk"]) << "  /  ("
+  out << "  G(q) = (" << FormatPolynomial(estimate["b"], estimate["nk"]) << ") / ("
       << FormatPolynomial(estimate["f"], 0) << ")\n";
   out << "  loss V_N = " << Number(estimate["loss"].get<double>())
       << " (output units)^2, noise variance estimate "

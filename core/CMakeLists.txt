@@ -1,6 +1,7 @@
 add_library(foid_core
   continuous_model.cc
   discrete_oe_model.cc
+  fisher_information.cc
   fractional_plant.cc
   invalid_argument.cc
   oe_identification.cc

@@ -9,8 +9,14 @@ bash .ci/build.sh build -DCMAKE_BUILD_TYPE=Release -DFOID_BUILD_TESTS=OFF \
   -DFOID_BUILD_BENCHMARKS=OFF >/dev/null
 
 foid=build/client/foid
+declare -A printed=(
+  [1.0]="0.0487 q^-1 / (1 - 0.9512 q^-1)                      (eq. 31)"
+  [0.9]="(0.0156 + 0.0379 q^-1) / (1 - 0.9397 q^-1)           (eq. 34)"
+  [1.1]="(0.0327 - 0.0262 q^-1) / (1 - 1.86 q^-1 + 0.8663 q^-2) (eq. 36; delay implicit)"
+)
 for alpha in 1.0 0.9 1.1; do
   echo "=== The paper's model for alpha = $alpha (k = 1, T = 1 s, 1 ORA pair on [0.1, 100] rad/s)"
+  echo "  paper prints: G0(q) = ${printed[$alpha]}"
   "$foid" model "examples/paper_model_alpha_$alpha.json"
   echo
 done

@@ -117,6 +117,7 @@ TEST(ModelReport, PrintsThePapersModels) {
   EXPECT_NEAR(discrete["f"][1].get<double>(), -0.9397, 1e-4);
   EXPECT_EQ(discrete["nk"], 0);
   EXPECT_EQ(report["model"]["continuous"]["states"], 1);
+  EXPECT_NEAR(discrete["state_space"]["a"][0][0].get<double>(), 0.9397, 1e-4);  // one state: Ad = −f_1
 }
 
 }  // namespace
