@@ -92,10 +92,13 @@ std::string FormatPolynomial(const std::vector<double>& coefficients, int delay)
   for (std::size_t i = 0; i < coefficients.size(); ++i) {
     const double c = coefficients[i];
     const int power = delay + static_cast<int>(i);
-    const std::string magnitude = Number(std::abs(c), "%.4g");
-    if (text.empty()) text = (c < 0 ? "-" : "") + magnitude;
-    else text += (c < 0 ? " - " : " + ") + magnitude;
-    if (power > 0) text += " q^-" + std::to_string(power);
+    if (i == 0) {
+      if (c < 0) text.append("-");
+    } else {
+      text.append(c < 0 ? " - " : " + ");
+    }
+    text.append(Number(std::abs(c), "%.4g"));
+    if (power > 0) text.append(" q^-").append(std::to_string(power));
   }
   return text;
 }

@@ -146,7 +146,8 @@ std::vector<Eigen::MatrixXd> Autocovariances(const VectorFilterRealization& filt
   r.reserve(static_cast<std::size_t>(lags));
   const Eigen::MatrixXd r0 = filter.c * p * filter.c.transpose() + filter.d * filter.d.transpose();
   r.push_back(0.5 * (r0 + r0.transpose()));
-  Eigen::MatrixXd propagated = filter.a * p * filter.c.transpose() + filter.b * filter.d.transpose();
+  Eigen::MatrixXd propagated =
+      filter.a * p * filter.c.transpose() + filter.b * filter.d.transpose();
   for (int k = 1; k < lags; ++k) {
     r.push_back(filter.c * propagated);
     propagated = filter.a * propagated;

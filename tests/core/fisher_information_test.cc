@@ -133,8 +133,16 @@ Eigen::MatrixXd ImpulseSumFim(const DiscreteOeModel& model, const std::vector<in
   return m / noise_variance;
 }
 
-double RelativeError(const Eigen::MatrixXd& value, const Eigen::MatrixXd& reference) {
-  return (value - reference).norm() / reference.norm();
+// Frobenius-norm relative error, recorded in the XML report (--gtest_output=xml).
+double RelativeError(const Eigen::MatrixXd& value, const Eigen::MatrixXd& reference,
+                     const std::string& label) {
+  const double error = (value - reference).norm() / reference.norm();
+  ::testing::Test::RecordProperty(label, FormatValue(error));
+  return error;
+}
+
+std::string Label(double alpha) {
+  return "alpha_" + std::to_string(std::lround(alpha * 10)) + "_tenths";
 }
 
 struct PaperCase {
@@ -157,9 +165,8 @@ TEST(FisherInformationBasis, MatchesQuadratureForRandomSpectrum) {
     const Eigen::MatrixXd exact = FisherInformation(basis, c);
     const Eigen::MatrixXd reference =
         Quadrature(model, paper.free, [&](double w) { return Spectrum(c, w); }) / kNoiseVariance;
-    const double error = RelativeError(exact, reference);
-    RecordProperty("alpha_" + std::to_string(paper.alpha), std::to_string(error));
-    EXPECT_LE(error, 1e-8) << "alpha " << paper.alpha;
+    EXPECT_LE(RelativeError(exact, reference, Label(paper.alpha)), 1e-8)
+        << "alpha " << paper.alpha;
   }
 }
 
@@ -173,7 +180,8 @@ TEST(FisherInformationBasis, WhiteInputMatchesImpulseResponseSum) {
     const Eigen::MatrixXd exact = FisherInformation(
         ComputeFisherInformationBasis(model, paper.free, kNoiseVariance, 5), white);
     const Eigen::MatrixXd reference = ImpulseSumFim(model, paper.free, kNoiseVariance, 20000);
-    EXPECT_LE(RelativeError(exact, reference), 1e-10) << "alpha " << paper.alpha;
+    EXPECT_LE(RelativeError(exact, reference, Label(paper.alpha)), 1e-10)
+        << "alpha " << paper.alpha;
   }
 }
 
@@ -185,7 +193,7 @@ TEST(FisherInformationBasis, ManyPairModelMatchesImpulseResponseSum) {
   for (std::size_t i = 0; i < free.size(); ++i) free[i] = int(i);
   const Eigen::MatrixXd exact = ComputeFisherInformationBasis(model, free, 1.0, 2).terms[0];
   const Eigen::MatrixXd reference = ImpulseSumFim(model, free, 1.0, 20000);
-  EXPECT_LE(RelativeError(exact, reference), 1e-10);
+  EXPECT_LE(RelativeError(exact, reference, "four_pairs"), 1e-10);
 }
 
 // (c) G = b q⁻¹/(1 + f q⁻¹), b free, white unit input: M_0 = (1/λ0)/(1 − f²).
@@ -215,20 +223,21 @@ TEST(ApplicationHessian, MatchesQuadrature) {
     for (int i = 0; i < entry.model.parameters(); ++i) entry.free.push_back(i);
   }
   cases.push_back({MakeModel({1.0, 0.5, 1.69}, {1.0, -1.2, 0.5}, 2), {3, 0}});
-  for (const Case& entry : cases) {
-    const DiscreteOeModel& model = entry.model;
+  for (std::size_t index = 0; index < cases.size(); ++index) {
+    const DiscreteOeModel& model = cases[index].model;
+    const std::vector<int>& free = cases[index].free;
+    const std::string label = "case_" + std::to_string(index);
     const Eigen::MatrixXd absolute =
-        ApplicationHessian(model, entry.free, ApplicationCriterion::kFrequencyError);
+        ApplicationHessian(model, free, ApplicationCriterion::kFrequencyError);
     const Eigen::MatrixXd absolute_reference =
-        2.0 * Quadrature(model, entry.free, [](double) { return 1.0; });
-    EXPECT_LE(RelativeError(absolute, absolute_reference), 1e-8);
+        2.0 * Quadrature(model, free, [](double) { return 1.0; });
+    EXPECT_LE(RelativeError(absolute, absolute_reference, label + "_absolute"), 1e-8) << label;
     const Eigen::MatrixXd relative =
-        ApplicationHessian(model, entry.free, ApplicationCriterion::kRelativeFrequencyError);
-    const Eigen::MatrixXd relative_reference = 2.0 * Quadrature(model, entry.free, [&](double w) {
+        ApplicationHessian(model, free, ApplicationCriterion::kRelativeFrequencyError);
+    const Eigen::MatrixXd relative_reference = 2.0 * Quadrature(model, free, [&](double w) {
       return std::norm(LagPolynomialAt(model.f, w)) / std::norm(LagPolynomialAt(model.b, w));
     });
-    EXPECT_LE(RelativeError(relative, relative_reference), 1e-8)
-        << "b[0] " << model.b[0] << ", nb " << model.b.size();
+    EXPECT_LE(RelativeError(relative, relative_reference, label + "_relative"), 1e-8) << label;
   }
 }
 
