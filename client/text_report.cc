@@ -67,7 +67,8 @@ void PrintEstimate(const json& result, std::ostream& out) {
   const int nb = static_cast<int>(model["b"].size());
   for (std::size_t i = 0; i < theta.size(); ++i) {
     const int index = static_cast<int>(i);
-    const std::string name = index < nb ? "b" + std::to_string(index) : "f" + std::to_string(index - nb + 1);
+    std::string name(index < nb ? "b" : "f");
+    name.append(std::to_string(index < nb ? index : index - nb + 1));
     std::string sd = "(fixed)";
     for (std::size_t k = 0; k < free.size(); ++k) {
       if (free[k] == index) sd = Number(deviation[k], "%.3g");
