@@ -5,10 +5,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 bash .ci/install_dependencies.sh
-bash .ci/build.sh build -DCMAKE_BUILD_TYPE=Release -DFOID_BUILD_TESTS=OFF \
+bash .ci/build.sh build-release -DCMAKE_BUILD_TYPE=Release -DFOID_BUILD_TESTS=OFF \
   -DFOID_BUILD_BENCHMARKS=OFF >/dev/null
 
-foid=build/client/foid
+foid=build-release/client/foid
 declare -A printed=(
   [1.0]="0.0487 q^-1 / (1 - 0.9512 q^-1)                      (eq. 31)"
   [0.9]="(0.0156 + 0.0379 q^-1) / (1 - 0.9397 q^-1)           (eq. 34)"
@@ -22,7 +22,7 @@ for alpha in 1.0 0.9 1.1; do
 done
 
 echo "=== Simulate the alpha = 0.9 plant with CVODE (500 samples, white input, noise variance 0.1)"
-"$foid" run examples/simulate_alpha_0.9.json --data-out build/simulated_alpha_0.9.csv
+"$foid" run examples/simulate_alpha_0.9.json --data-out build-release/simulated_alpha_0.9.csv
 echo
 echo "=== Identify the OE model from those data (numerator free, as in the paper)"
-"$foid" run examples/identify_alpha_0.9.json --data build/simulated_alpha_0.9.csv
+"$foid" run examples/identify_alpha_0.9.json --data build-release/simulated_alpha_0.9.csv
