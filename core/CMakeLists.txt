@@ -3,7 +3,9 @@ add_library(foid_core
   discrete_oe_model.cc
   fisher_information.cc
   fractional_plant.cc
+  input_realization.cc
   invalid_argument.cc
+  monte_carlo.cc
   oe_identification.cc
   oe_levenberg_marquardt.cc
   oe_predictor.cc
@@ -21,3 +23,5 @@ target_link_libraries(foid_core
   PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
           SUNDIALS::sunlinsoldense)
 add_subdirectory(job)
+add_subdirectory(sdp)
+add_subdirectory(design)

@@ -19,3 +19,5 @@ foid_add_test_directory(client foid_client_lib)
 target_compile_definitions(cli_test PRIVATE FOID_CLI="$<TARGET_FILE:foid>"
                                             FOID_EXAMPLES="${PROJECT_SOURCE_DIR}/examples")
 add_dependencies(cli_test foid)
+foid_add_test_directory(sdp foid_sdp)
+foid_add_test_directory(design foid_design)

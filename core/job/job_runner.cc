@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include "core/invalid_argument.h"
+#include "core/job/design_jobs.h"
 #include "core/sampled_simulation.h"
 #include "core/zero_order_hold.h"
 
@@ -169,8 +170,16 @@ json ModelReport(const JobSpec& spec) {
 json RunJob(const JobSpec& spec) {
   const PlantModel model = BuildPlantModel(spec.plant, spec.model_ora, spec.sampling_period_s);
   const std::vector<int> free = ResolveFreeParameters(spec, model.oe);
-  return spec.kind == JobKind::kSimulate ? RunSimulate(spec, model, free)
-                                         : RunIdentify(spec, model, free);
+  json out;
+  switch (spec.kind) {
+    case JobKind::kSimulate: out = RunSimulate(spec, model, free); break;
+    case JobKind::kIdentify: out = RunIdentify(spec, model, free); break;
+    case JobKind::kDesign: out = RunDesignJob(spec, model, free); break;
+    case JobKind::kExperiment: out = RunExperimentJob(spec, model, free); break;
+  }
+  if (out["result"].is_object() && !out["result"].contains("model"))
+    out["result"]["model"] = JobModelJson(model, free);
+  return out;
 }
 
 }  // namespace foid

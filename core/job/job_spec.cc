@@ -184,12 +184,111 @@ void ReadData(JsonObjectReader data, JobSpec& spec) {
   data.Finish();
 }
 
+void ReadDesign(JsonObjectReader design, JobSpec& spec) {
+  DesignSpec& out = spec.design;
+  const std::string objective = design.OptionalString("objective").value_or("A");
+  Require(objective == "min-power" || objective == "A" || objective == "D" || objective == "E",
+          "design.objective",
+          "must be \"min-power\", \"A\", \"D\" or \"E\" (got \"" + objective + "\")");
+  out.objective = objective == "min-power" ? DesignObjective::kMinPower
+                  : objective == "A"       ? DesignObjective::kAOptimal
+                  : objective == "D"       ? DesignObjective::kDOptimal
+                                           : DesignObjective::kEOptimal;
+  if (auto m = design.OptionalInteger("fir_length")) {
+    Require(*m >= 2 && *m <= 1000, "design.fir_length",
+            "must be an integer from 2 to 1000 (got " + std::to_string(*m) + ")");
+    out.fir_length = static_cast<int>(*m);
+  }
+  out.power_bound = design.OptionalNumber("power_bound");
+  if (out.power_bound) {
+    Require(*out.power_bound > 0.0, "design.power_bound",
+            "must be > 0 (got " + FormatValue(*out.power_bound) + ")");
+  }
+  out.spectrum_bound = design.OptionalNumber("spectrum_bound");
+  if (out.spectrum_bound) {
+    Require(*out.spectrum_bound > 0.0, "design.spectrum_bound",
+            "must be > 0 (got " + FormatValue(*out.spectrum_bound) + ")");
+  }
+  if (auto solver = design.OptionalString("solver")) {
+    Require(*solver == "dsdp" || *solver == "csdp", "design.solver",
+            "must be \"dsdp\" or \"csdp\" (got \"" + *solver + "\")");
+    out.solver = *solver;
+  }
+  if (design.Has("application")) {
+    JsonObjectReader application = design.Object("application");
+    out.has_application = true;
+    out.gamma = application.OptionalNumber("gamma").value_or(100.0);
+    Require(out.gamma > 0.0, "design.application.gamma",
+            "must be > 0 (got " + FormatValue(out.gamma) + ")");
+    out.confidence = application.OptionalNumber("confidence").value_or(0.95);
+    Require(out.confidence > 0.0 && out.confidence < 1.0, "design.application.confidence",
+            "must be in (0, 1) (got " + FormatValue(out.confidence) + ")");
+    const std::string mode = application.OptionalString("mode").value_or("constrain");
+    Require(mode == "constrain" || mode == "check", "design.application.mode",
+            "must be \"constrain\" or \"check\" (got \"" + mode + "\")");
+    out.constrain_application = mode == "constrain";
+    Require(out.constrain_application || out.objective != DesignObjective::kMinPower,
+            "design.application.mode",
+            "a min-power design needs the application set as a constraint");
+    out.criterion = application.OptionalString("criterion").value_or("relative-frequency-error");
+    Require(out.criterion == "relative-frequency-error" || out.criterion == "frequency-error" ||
+                out.criterion == "hessian",
+            "design.application.criterion",
+            "must be \"relative-frequency-error\", \"frequency-error\" or \"hessian\" (got \"" +
+                out.criterion + "\")");
+    if (out.criterion == "hessian") {
+      const nlohmann::json& rows = application.Value("hessian");
+      Require(rows.is_array() && !rows.empty(), "design.application.hessian",
+              "must be a square matrix (a list of rows)");
+      const auto n = static_cast<Eigen::Index>(rows.size());
+      out.hessian.resize(n, n);
+      for (Eigen::Index i = 0; i < n; ++i) {
+        const std::string row_path = "design.application.hessian[" + std::to_string(i) + "]";
+        Require(rows[i].is_array() && static_cast<Eigen::Index>(rows[i].size()) == n, row_path,
+                "must have " + std::to_string(n) + " entries (the matrix must be square)");
+        for (Eigen::Index j = 0; j < n; ++j)
+          out.hessian(i, j) = ReadFiniteNumber(rows[i][j], row_path + "[" + std::to_string(j) + "]");
+      }
+    } else {
+      Require(!application.Has("hessian"), "design.application.hessian",
+              "is only used with criterion \"hessian\"");
+      application.Accept("hessian");
+    }
+    application.Finish();
+  }
+  design.Accept("application");
+  design.Finish();
+}
+
+void ReadExperiment(JsonObjectReader experiment, JobSpec& spec) {
+  ExperimentSpec& out = spec.experiment;
+  if (auto runs = experiment.OptionalInteger("runs")) {
+    Require(*runs >= 1 && *runs <= 1'000'000, "experiment.runs",
+            "must be from 1 to 10^6 (got " + std::to_string(*runs) + ")");
+    out.runs = static_cast<int>(*runs);
+  }
+  out.seed = ReadSeed(experiment, "seed", 1);
+  if (experiment.Has("power_bounds")) {
+    out.power_bounds = experiment.NumberArray("power_bounds");
+    Require(!out.power_bounds.empty() && out.power_bounds.size() <= 100,
+            "experiment.power_bounds", "must list 1 to 100 power bounds");
+    for (std::size_t i = 0; i < out.power_bounds.size(); ++i) {
+      Require(out.power_bounds[i] > 0.0, "experiment.power_bounds[" + std::to_string(i) + "]",
+              "must be > 0 (got " + FormatValue(out.power_bounds[i]) + ")");
+    }
+  }
+  experiment.Accept("power_bounds");
+  experiment.Finish();
+}
+
 }  // namespace
 
 const char* ToString(JobKind kind) {
   switch (kind) {
     case JobKind::kSimulate: return "simulate";
     case JobKind::kIdentify: return "identify";
+    case JobKind::kDesign: return "design";
+    case JobKind::kExperiment: return "experiment";
   }
   return "unknown";
 }
@@ -198,9 +297,14 @@ JobSpec ParseJobSpec(const nlohmann::json& document) {
   JsonObjectReader root(document, "");
   JobSpec spec;
   const std::string kind = root.String("kind");
-  Require(kind == "simulate" || kind == "identify", "kind",
-          "must be \"simulate\" or \"identify\" (got \"" + kind + "\")");
-  spec.kind = kind == "simulate" ? JobKind::kSimulate : JobKind::kIdentify;
+  Require(kind == "simulate" || kind == "identify" || kind == "design" || kind == "experiment",
+          "kind",
+          "must be \"design\", \"experiment\", \"simulate\" or \"identify\" (got \"" + kind +
+              "\")");
+  spec.kind = kind == "simulate"   ? JobKind::kSimulate
+              : kind == "identify" ? JobKind::kIdentify
+              : kind == "design"   ? JobKind::kDesign
+                                   : JobKind::kExperiment;
   ReadCommonModel(root, spec);
   if (auto variance = root.OptionalNumber("noise_variance")) {
     Require(*variance >= 0.0, "noise_variance", "must be >= 0 (got " + FormatValue(*variance) + ")");
@@ -213,9 +317,39 @@ JobSpec ParseJobSpec(const nlohmann::json& document) {
   if (root.Has("identification")) ReadIdentificationOptions(root.Object("identification"), spec);
   root.Accept("identification");
 
-  if (spec.kind == JobKind::kSimulate) {
-    Require(!root.Has("data"), "data", "is for identify jobs; a simulate job takes \"input\"");
-    if (root.Has("input")) ReadInput(root.Object("input"), spec);
+  const bool designs = spec.kind == JobKind::kDesign || spec.kind == JobKind::kExperiment;
+  if (designs) {
+    Require(root.Has("design"), "design", "is required for " + kind + " jobs");
+    ReadDesign(root.Object("design"), spec);
+  } else {
+    Require(!root.Has("design"), "design", "is for design and experiment jobs");
+  }
+  root.Accept("design");
+  if (spec.kind == JobKind::kExperiment) {
+    if (root.Has("experiment")) ReadExperiment(root.Object("experiment"), spec);
+    if (spec.experiment.power_bounds.empty()) {
+      Require(spec.design.power_bound || spec.design.spectrum_bound ||
+                  spec.design.objective == DesignObjective::kMinPower,
+              "experiment.power_bounds", "give power bounds to sweep, or design.power_bound");
+    }
+    Require(spec.noise_variance > 0.0, "noise_variance",
+            "must be > 0 for an experiment (it sets the Fisher information)");
+  } else {
+    Require(!root.Has("experiment"), "experiment", "is for experiment jobs");
+  }
+  root.Accept("experiment");
+  if (spec.kind == JobKind::kDesign) {
+    Require(spec.noise_variance > 0.0, "noise_variance",
+            "must be > 0 for a design (it sets the Fisher information)");
+  }
+
+  if (spec.kind == JobKind::kSimulate || spec.kind == JobKind::kExperiment) {
+    Require(!root.Has("data"), "data", "is for identify jobs");
+    if (root.Has("input")) {
+      Require(spec.kind == JobKind::kSimulate, "input",
+              "is for simulate jobs; an experiment's input is the designed spectrum");
+      ReadInput(root.Object("input"), spec);
+    }
     root.Accept("input");
     if (root.Has("simulation")) ReadSimulationOptions(root.Object("simulation"), spec);
     root.Accept("simulation");
@@ -227,6 +361,12 @@ JobSpec ParseJobSpec(const nlohmann::json& document) {
     } else if (samples) {
       spec.samples = *samples;
     }
+    Require(spec.samples >= 1 && spec.samples <= kMaximumSamples, "samples",
+            "must be from 1 to 10^7 (got " + std::to_string(spec.samples) + ")");
+  } else if (spec.kind == JobKind::kDesign) {
+    Require(!root.Has("input") && !root.Has("data") && !root.Has("simulation"), "input",
+            "a design job takes no input, data or simulation settings");
+    if (auto samples = root.OptionalInteger("samples")) spec.samples = *samples;
     Require(spec.samples >= 1 && spec.samples <= kMaximumSamples, "samples",
             "must be from 1 to 10^7 (got " + std::to_string(spec.samples) + ")");
   } else {

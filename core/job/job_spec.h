@@ -7,6 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/design/input_design.h"
+#include "core/fisher_information.h"
 #include "core/fractional_plant.h"
 #include "core/oe_identification.h"
 #include "core/ora.h"
@@ -16,7 +18,7 @@
 namespace foid {
 
 /// What a job computes. Persisted and sent over the wire by name, never by number.
-enum class JobKind { kSimulate, kIdentify };
+enum class JobKind { kSimulate, kIdentify, kDesign, kExperiment };
 const char* ToString(JobKind kind);
 
 /// The excitation of a `simulate` job: explicit samples, or a generated test signal.
@@ -25,6 +27,30 @@ struct InputSpec {
   TestInputType type = TestInputType::kWhite;
   double power = 1.0;
   std::uint64_t seed = 1;
+};
+
+/// The `design` section: objective, FIR length, bounds, application set, backend.
+struct DesignSpec {
+  DesignObjective objective = DesignObjective::kAOptimal;
+  int fir_length = 20;
+  std::optional<double> power_bound;
+  std::optional<double> spectrum_bound;
+  bool has_application = false;
+  /// "constrain": ε_SI ⊂ Θapp is a constraint of the SDP; "check": the design ignores it
+  /// and the result only reports whether it holds (the paper's Tables 1-3).
+  bool constrain_application = true;
+  double gamma = 100.0;
+  double confidence = 0.95;
+  std::string criterion = "relative-frequency-error";  ///< or "frequency-error", "hessian"
+  Eigen::MatrixXd hessian;  ///< Only for criterion "hessian".
+  std::string solver = "dsdp";  ///< or "csdp"
+};
+
+/// The `experiment` section: Monte-Carlo runs, seed, and an optional sweep of δ.
+struct ExperimentSpec {
+  int runs = 100;
+  std::uint64_t seed = 1;
+  std::vector<double> power_bounds;  ///< Empty: one row at design.power_bound.
 };
 
 /// A validated job, parsed from the JSON contract of DESIGN.md §3. One schema serves the
@@ -46,6 +72,8 @@ struct JobSpec {
   IdentificationOptions identification;
   std::vector<double> data_u;  ///< `identify` data (inline; the client turns CSV into this).
   std::vector<double> data_y;
+  DesignSpec design;
+  ExperimentSpec experiment;
 };
 
 /// Parses and validates a job. Throws InvalidArgument naming the field and the rule for

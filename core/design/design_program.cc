@@ -1,0 +1,240 @@
+#include "core/design/design_program.h"
+
+#include <cmath>
+
+#include "core/invalid_argument.h"
+
+namespace foid {
+namespace {
+
+using Expression = std::vector<SdpEntry>;  // a linear functional ⟨A, X⟩
+
+// X(row, column) as a functional; an off-diagonal entry counts twice in ⟨A, X⟩, so ½.
+Expression Element(int block, int row, int column, double coefficient = 1.0) {
+  if (row > column) std::swap(row, column);
+  return {{block, row, column, row == column ? coefficient : 0.5 * coefficient}};
+}
+
+void Append(Expression& sum, const Expression& term, double factor = 1.0) {
+  for (SdpEntry entry : term) {
+    entry.value *= factor;
+    sum.push_back(entry);
+  }
+}
+
+// coefficient · c_k(X_block), where c_k = Σ_i X(i, i+k).
+void AppendSpectrumCoefficient(Expression& sum, int block, int m, int k, double coefficient) {
+  if (coefficient == 0.0) return;
+  for (int i = 0; i + k < m; ++i) Append(sum, Element(block, i, i + k, coefficient));
+}
+
+// Entry (p, q) of Σ_k c_k(X_g) basis_k.
+Expression InformationEntry(const std::vector<Eigen::MatrixXd>& basis, int gram_block, int p,
+                            int q) {
+  Expression entry;
+  const int m = static_cast<int>(basis.size());
+  for (int k = 0; k < m; ++k) AppendSpectrumCoefficient(entry, gram_block, m, k, basis[k](p, q));
+  return entry;
+}
+
+class ProgramBuilder {
+ public:
+  explicit ProgramBuilder(SemidefiniteProgram& sdp) : sdp_(sdp) {}
+
+  // left − right = rhs
+  void Equal(const Expression& left, const Expression& right, double rhs) {
+    Expression row = left;
+    Append(row, right, -1.0);
+    sdp_.AddConstraint(std::move(row), rhs);
+  }
+
+  // block(offset+p, offset+q) − factor·M(c)(p, q) = rhs(p, q) for p ≤ q.
+  void MatrixEqual(int block, int offset, const std::vector<Eigen::MatrixXd>& basis, int gram,
+                   double information_factor, const Eigen::MatrixXd& rhs) {
+    const int n = static_cast<int>(rhs.rows());
+    for (int p = 0; p < n; ++p) {
+      for (int q = p; q < n; ++q) {
+        Expression row = Element(block, offset + p, offset + q);
+        Append(row, InformationEntry(basis, gram, p, q), -information_factor);
+        sdp_.AddConstraint(std::move(row), rhs(p, q));
+      }
+    }
+  }
+
+ private:
+  SemidefiniteProgram& sdp_;
+};
+
+std::vector<Eigen::MatrixXd> Whitened(const std::vector<Eigen::MatrixXd>& terms,
+                                      const Eigen::MatrixXd& inverse_factor) {
+  std::vector<Eigen::MatrixXd> whitened;
+  for (const Eigen::MatrixXd& term : terms) {
+    const Eigen::MatrixXd t = inverse_factor * term * inverse_factor.transpose();
+    whitened.push_back(0.5 * (t + t.transpose()));
+  }
+  return whitened;
+}
+
+// Tower of 2×2 blocks: t ≤ geometric mean of `values` (each a functional of X).
+void AddGeometricMeanTower(SemidefiniteProgram& sdp, std::vector<Expression> values,
+                           const Expression& t) {
+  int width = 1;
+  while (width < static_cast<int>(values.size())) width *= 2;
+  while (static_cast<int>(values.size()) < width) values.push_back(t);  // gm(x, t…) ≥ t ⇔ gm(x) ≥ t
+  ProgramBuilder builder(sdp);
+  while (values.size() > 1) {
+    std::vector<Expression> next;
+    for (std::size_t j = 0; j + 1 < values.size(); j += 2) {
+      const int block = sdp.AddBlock(2);  // [[a, v],[v, b]] ⪰ 0 ⇔ v² ≤ a b (a, b ≥ 0)
+      builder.Equal(Element(block, 0, 0), values[j], 0.0);
+      builder.Equal(Element(block, 1, 1), values[j + 1], 0.0);
+      next.push_back(Element(block, 0, 1));
+    }
+    values = std::move(next);
+  }
+  builder.Equal(values[0], t, 0.0);
+}
+
+}  // namespace
+
+DesignProgram BuildDesignProgram(const FisherInformationBasis& basis,
+                                 const InputDesignProblem& problem) {
+  const int m = static_cast<int>(basis.terms.size());
+  const int n = static_cast<int>(basis.free.size());
+  const Eigen::MatrixXd& white = basis.terms[0];
+  const Eigen::LLT<Eigen::MatrixXd> cholesky(white);
+  Require(cholesky.info() == Eigen::Success, "model.free",
+          "the free parameters are not identifiable (the white-input Fisher information is "
+          "singular)");
+  const Eigen::MatrixXd inverse_factor =
+      cholesky.matrixL().solve(Eigen::MatrixXd::Identity(n, n));  // L⁻¹
+  const std::vector<Eigen::MatrixXd> whitened = Whitened(basis.terms, inverse_factor);
+  const Eigen::VectorXd white_eigenvalues =
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(white, Eigen::EigenvaluesOnly).eigenvalues();
+
+  DesignProgram program;
+  program.fir_length = m;
+  program.condition_number = white_eigenvalues.maxCoeff() / white_eigenvalues.minCoeff();
+  const double samples = static_cast<double>(problem.samples);
+
+  Eigen::MatrixXd whitened_requirement;
+  if (problem.application) {
+    whitened_requirement = ApplicationScale(*problem.application, n) * inverse_factor *
+                           problem.application->hessian * inverse_factor.transpose();
+    whitened_requirement = 0.5 * (whitened_requirement + whitened_requirement.transpose());
+  }
+  // σ: after division the binding bound is 1 (homogeneity makes the rescaling exact).
+  if (problem.power_bound) program.scale = *problem.power_bound;
+  else if (problem.spectrum_bound) program.scale = *problem.spectrum_bound;
+  else program.scale = std::max(whitened_requirement.norm(), 1e-300) / samples;
+  const double sigma = program.scale;
+
+  SemidefiniteProgram& sdp = program.sdp;
+  ProgramBuilder builder(sdp);
+  program.gram_block = sdp.AddBlock(m);
+  const int g = program.gram_block;
+  Expression power;
+  AppendSpectrumCoefficient(power, g, m, 0, 1.0);
+
+  if (problem.power_bound) {
+    const int slack = sdp.AddBlock(1, true);
+    Expression row = power;
+    Append(row, Element(slack, 0, 0));
+    sdp.AddConstraint(std::move(row), *problem.power_bound / sigma);
+  }
+  if (problem.spectrum_bound) {
+    const int h = sdp.AddBlock(m);
+    for (int k = 0; k < m; ++k) {
+      Expression row;
+      AppendSpectrumCoefficient(row, g, m, k, 1.0);
+      AppendSpectrumCoefficient(row, h, m, k, 1.0);
+      sdp.AddConstraint(std::move(row), k == 0 ? *problem.spectrum_bound / sigma : 0.0);
+    }
+  }
+  if (problem.application) {
+    // S = N M̃(c) − κṼ/σ  ⇔  S(p,q) − N M̃(c)(p,q) = −κṼ(p,q)/σ.
+    const int s = sdp.AddBlock(n);
+    builder.MatrixEqual(s, 0, whitened, g, samples, -whitened_requirement / sigma);
+  }
+
+  switch (problem.objective) {
+    case DesignObjective::kMinPower:
+      sdp.objective = power;
+      break;
+    case DesignObjective::kAOptimal: {
+      // Q = L⁻¹/‖L⁻¹‖: the argmin is unchanged and tr W becomes O(1), which CSDP's
+      // relative stopping tests need (unscaled, it stops at "reduced accuracy" 0.3 % off).
+      const Eigen::MatrixXd q_matrix = inverse_factor / inverse_factor.norm();
+      const int z = sdp.AddBlock(2 * n);
+      for (int p = 0; p < n; ++p) {
+        for (int q = 0; q < n; ++q) sdp.AddConstraint(Element(z, q, n + p), q_matrix(p, q));
+      }
+      builder.MatrixEqual(z, n, whitened, g, 1.0, Eigen::MatrixXd::Zero(n, n));
+      for (int p = 0; p < n; ++p) Append(sdp.objective, Element(z, p, p));
+      break;
+    }
+    case DesignObjective::kDOptimal: {
+      const int b = sdp.AddBlock(2 * n);
+      builder.MatrixEqual(b, 0, whitened, g, 1.0, Eigen::MatrixXd::Zero(n, n));
+      std::vector<Expression> diagonal;
+      for (int p = 0; p < n; ++p) {
+        for (int q = p + 1; q < n; ++q) {
+          sdp.AddConstraint(Element(b, p, n + q), 0.0);      // Δ lower triangular
+          sdp.AddConstraint(Element(b, n + p, n + q), 0.0);  // diag Δ block
+        }
+        builder.Equal(Element(b, n + p, n + p), Element(b, p, n + p), 0.0);
+        diagonal.push_back(Element(b, p, n + p));
+      }
+      const int t = sdp.AddBlock(1, true);
+      AddGeometricMeanTower(sdp, diagonal, Element(t, 0, 0));
+      Append(sdp.objective, Element(t, 0, 0), -1.0);
+      break;
+    }
+    case DesignObjective::kEOptimal: {
+      const double norm = white_eigenvalues.maxCoeff();
+      std::vector<Eigen::MatrixXd> normalized;
+      for (const Eigen::MatrixXd& term : basis.terms) normalized.push_back(term / norm);
+      const int s = sdp.AddBlock(n);
+      const int t = sdp.AddBlock(1, true);
+      for (int p = 0; p < n; ++p) {
+        for (int q = p; q < n; ++q) {
+          // S_E(p,q) + t δ_pq − M(c)(p,q)/‖M_0‖ = 0
+          Expression row = Element(s, p, q);
+          if (p == q) Append(row, Element(t, 0, 0));
+          Append(row, InformationEntry(normalized, g, p, q), -1.0);
+          sdp.AddConstraint(std::move(row), 0.0);
+        }
+      }
+      Append(sdp.objective, Element(t, 0, 0), -1.0);
+      break;
+    }
+  }
+  return program;
+}
+
+double PrimalResidual(const SemidefiniteProgram& sdp, const SdpSolution& solution) {
+  double worst = 0.0;
+  for (std::size_t i = 0; i < sdp.constraints.size(); ++i) {
+    double value = 0.0;
+    for (const SdpEntry& entry : sdp.constraints[i]) {
+      const Eigen::MatrixXd& block = solution.x[entry.block];
+      const double x = sdp.diagonal_blocks[entry.block] ? block(entry.row, 0)
+                                                        : block(entry.row, entry.column);
+      value += (entry.row == entry.column ? 1.0 : 2.0) * entry.value * x;
+    }
+    worst = std::max(worst, std::abs(value - sdp.rhs[i]) / (1.0 + std::abs(sdp.rhs[i])));
+  }
+  return worst;
+}
+
+std::vector<double> ExtractSpectrum(const DesignProgram& program, const SdpSolution& solution) {
+  const Eigen::MatrixXd& gram = solution.x[program.gram_block];
+  std::vector<double> c(program.fir_length, 0.0);
+  for (int k = 0; k < program.fir_length; ++k) {
+    for (int i = 0; i + k < program.fir_length; ++i) c[k] += gram(i, i + k);
+    c[k] *= program.scale;
+  }
+  return c;
+}
+
+}  // namespace foid

@@ -1,0 +1,41 @@
+#pragma once
+
+#include <vector>
+
+#include "core/design/input_design.h"
+#include "core/sdp/semidefinite_program.h"
+
+namespace foid {
+
+/// The input-design SDP in the solver's primal standard form, and what is needed to map
+/// its solution back to a spectrum. Internal to DesignInput; separate for testing.
+struct DesignProgram {
+  SemidefiniteProgram sdp;
+  int gram_block = 0;       ///< X_g, m × m: c_k = σ Σ_i X_g(i, i+k).
+  int fir_length = 0;
+  double scale = 1.0;       ///< σ: the problem was divided by it.
+  double condition_number = 0.0;  ///< cond(M_0), the conditioning that whitening removes.
+};
+
+/// Blocks (all in the primal X):
+///   X_g (m×m)  Gram matrix of the spectrum;
+///   power:     LP slack s with tr X_g + s = δ/σ;
+///   spectrum:  a second Gram matrix X_h with c_k(X_g) + c_k(X_h) = [k = 0] δ_ω/σ;
+///   application: S ⪰ 0 with N M̃(c) − S = κ Ṽ/σ;
+///   A: Z = [[W, ·],[Q, M̃(c)]] with Z_21 = Q = L⁻¹, minimize tr W  (tr M⁻¹ = tr Qᵀ M̃⁻¹ Q);
+///   D: [[M̃(c), Δ],[Δᵀ, diag Δ]] ⪰ 0 (Δ lower triangular) and a tower of 2×2 blocks
+///      t ≤ (Π Δ_ii)^{1/n}, maximize t  (det M̃ ≥ Π Δ_ii);
+///   E: M(c)/‖M_0‖ − S_E = t I, maximize t (E is not whitening-invariant);
+///   min-power: minimize tr X_g.
+/// M̃_k = L⁻¹ M_k L⁻ᵀ with L Lᵀ = M_0; Ṽ = L⁻¹ V'' L⁻ᵀ.
+DesignProgram BuildDesignProgram(const FisherInformationBasis& basis,
+                                 const InputDesignProblem& problem);
+
+/// max_i |⟨A_i, X⟩ − b_i| / (1 + |b_i|) for the solver's X: a backend's "converged" is
+/// trusted only when its point actually satisfies the constraints.
+double PrimalResidual(const SemidefiniteProgram& sdp, const SdpSolution& solution);
+
+/// c_k = σ Σ_i X_g(i, i+k), k = 0 … m−1.
+std::vector<double> ExtractSpectrum(const DesignProgram& program, const SdpSolution& solution);
+
+}  // namespace foid

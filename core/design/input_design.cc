@@ -1,0 +1,157 @@
+#include "core/design/input_design.h"
+
+#include <cmath>
+#include <limits>
+
+#include <boost/math/distributions/chi_squared.hpp>
+
+#include "core/design/design_program.h"
+#include "core/invalid_argument.h"
+
+namespace foid {
+namespace {
+
+constexpr double kPrimalTolerance = 1e-6;
+
+double MinEigenvalue(const Eigen::MatrixXd& symmetric) {
+  return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(symmetric, Eigen::EigenvaluesOnly)
+      .eigenvalues()(0);
+}
+
+void ValidateProblem(const FisherInformationBasis& basis, const InputDesignProblem& problem) {
+  Require(problem.samples >= 1 && problem.samples <= 10'000'000, "samples",
+          "must be from 1 to 10^7 (got " + std::to_string(problem.samples) + ")");
+  if (problem.power_bound) {
+    RequireFinite(*problem.power_bound, "design.power_bound");
+    Require(*problem.power_bound > 0.0, "design.power_bound",
+            "must be > 0 (got " + FormatValue(*problem.power_bound) + ")");
+  }
+  if (problem.spectrum_bound) {
+    RequireFinite(*problem.spectrum_bound, "design.spectrum_bound");
+    Require(*problem.spectrum_bound > 0.0, "design.spectrum_bound",
+            "must be > 0 (got " + FormatValue(*problem.spectrum_bound) + ")");
+  }
+  if (problem.objective == DesignObjective::kMinPower) {
+    Require(problem.application.has_value(), "design.application",
+            "a min-power (least-costly) design needs an application requirement");
+  } else {
+    Require(problem.power_bound || problem.spectrum_bound, "design.power_bound",
+            std::string("an ") + ToString(problem.objective) +
+                "-optimal design needs a power bound or a spectrum bound (more power is "
+                "always more information)");
+  }
+  if (problem.application) {
+    const ApplicationRequirement& app = *problem.application;
+    RequireFinite(app.gamma, "design.application.gamma");
+    Require(app.gamma > 0.0, "design.application.gamma",
+            "must be > 0 (got " + FormatValue(app.gamma) + ")");
+    RequireFinite(app.confidence, "design.application.confidence");
+    Require(app.confidence > 0.0 && app.confidence < 1.0, "design.application.confidence",
+            "must be in (0, 1) (got " + FormatValue(app.confidence) + ")");
+    const auto n = static_cast<Eigen::Index>(basis.free.size());
+    Require(app.hessian.rows() == n && app.hessian.cols() == n, "design.application.hessian",
+            "must be " + std::to_string(n) + "×" + std::to_string(n) +
+                " (one row and column per free parameter)");
+    Require(app.hessian.allFinite(), "design.application.hessian", "must be finite");
+    Require((app.hessian - app.hessian.transpose()).norm() <= 1e-9 * (1.0 + app.hessian.norm()),
+            "design.application.hessian", "must be symmetric");
+    Require(MinEigenvalue(app.hessian) >= -1e-9 * (1.0 + app.hessian.norm()),
+            "design.application.hessian", "must be positive semidefinite");
+  }
+}
+
+}  // namespace
+
+const char* ToString(DesignObjective objective) {
+  switch (objective) {
+    case DesignObjective::kMinPower: return "min-power";
+    case DesignObjective::kAOptimal: return "A";
+    case DesignObjective::kDOptimal: return "D";
+    case DesignObjective::kEOptimal: return "E";
+  }
+  return "unknown";
+}
+
+double ApplicationScale(const ApplicationRequirement& requirement, int parameters) {
+  const boost::math::chi_squared distribution(parameters);
+  return requirement.gamma * boost::math::quantile(distribution, requirement.confidence) / 2.0;
+}
+
+ApplicationCheck CheckApplication(const FisherInformationBasis& basis, const std::vector<double>& c,
+                                  long samples, const ApplicationRequirement& requirement) {
+  const int n = static_cast<int>(basis.free.size());
+  const Eigen::MatrixXd information = static_cast<double>(samples) * FisherInformation(basis, c);
+  const Eigen::MatrixXd required = ApplicationScale(requirement, n) * requirement.hessian;
+  ApplicationCheck check;
+  check.lmi_min_eigenvalue = MinEigenvalue(information - required);
+  check.satisfied = check.lmi_min_eigenvalue >= 0.0;
+  const Eigen::LLT<Eigen::MatrixXd> factor(information);
+  if (factor.info() != Eigen::Success || MinEigenvalue(information) <= 0.0) {
+    check.margin = -1.0;
+    check.power_needed = std::numeric_limits<double>::infinity();
+    return check;
+  }
+  // μ* = 1/λ_max(L⁻¹ κV'' L⁻ᵀ) with L Lᵀ = N M.
+  const Eigen::MatrixXd left = factor.matrixL().solve(required);
+  const Eigen::MatrixXd reduced = factor.matrixL().solve(left.transpose());
+  const double largest = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(
+                             0.5 * (reduced + reduced.transpose()), Eigen::EigenvaluesOnly)
+                             .eigenvalues()
+                             .maxCoeff();
+  const double mu = largest > 0.0 ? 1.0 / largest : std::numeric_limits<double>::infinity();
+  check.margin = mu - 1.0;
+  check.power_needed = largest > 0.0 ? c[0] / mu : 0.0;
+  return check;
+}
+
+InputDesign DesignInput(const FisherInformationBasis& basis, const InputDesignProblem& problem,
+                        const SdpSolver& solver) {
+  ValidateProblem(basis, problem);
+  const DesignProgram program = BuildDesignProgram(basis, problem);
+  SdpSolution solution = solver.Solve(program.sdp);
+  if ((solution.status == SdpStatus::kOptimal || solution.status == SdpStatus::kInaccurate) &&
+      PrimalResidual(program.sdp, solution) > kPrimalTolerance) {
+    // Seen with DSDP on infeasible designs: "converged" with a point far outside the
+    // constraints. The residual decides.
+    solution.message += "; its point violates the constraints (residual " +
+                        FormatValue(PrimalResidual(program.sdp, solution)) + ")";
+    solution.status = SdpStatus::kPrimalInfeasible;
+  }
+
+  InputDesign design;
+  design.status = solution.status;
+  design.reason = solution.message;
+  design.solver = solver.name();
+  design.iterations = solution.iterations;
+  design.solver_seconds = solution.seconds;
+  design.whitened_condition_number = program.condition_number;
+  if (solution.status != SdpStatus::kOptimal && solution.status != SdpStatus::kInaccurate) {
+    if (solution.status == SdpStatus::kPrimalInfeasible) {
+      design.reason = "no input spectrum satisfies the constraints together (e.g. the "
+                      "application set needs more power than the bounds allow) [" +
+                      solution.message + "]";
+    }
+    return design;
+  }
+  design.c = ExtractSpectrum(program, solution);
+  design.power = design.c[0];
+  design.fim = FisherInformation(basis, design.c);
+  const Eigen::LDLT<Eigen::MatrixXd> ldlt(design.fim);
+  design.covariance_bound =
+      ldlt.solve(Eigen::MatrixXd::Identity(design.fim.rows(), design.fim.cols())) /
+      static_cast<double>(problem.samples);
+  switch (problem.objective) {
+    case DesignObjective::kMinPower: design.objective_value = design.power; break;
+    case DesignObjective::kAOptimal: design.objective_value = design.covariance_bound.trace(); break;
+    case DesignObjective::kDOptimal:
+      design.objective_value = std::log(std::max(design.fim.determinant(), 0.0));
+      break;
+    case DesignObjective::kEOptimal: design.objective_value = MinEigenvalue(design.fim); break;
+  }
+  if (problem.application) {
+    design.application = CheckApplication(basis, design.c, problem.samples, *problem.application);
+  }
+  return design;
+}
+
+}  // namespace foid

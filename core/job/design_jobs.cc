@@ -1,0 +1,188 @@
+#include "core/job/design_jobs.h"
+
+#include <memory>
+
+#include "core/design/input_design.h"
+#include "core/fisher_information.h"
+#include "core/input_realization.h"
+#include "core/monte_carlo.h"
+#include "core/sdp/csdp_solver.h"
+#include "core/sdp/dsdp_solver.h"
+
+namespace foid {
+namespace {
+
+using nlohmann::json;
+
+json MatrixJson(const Eigen::MatrixXd& matrix) {
+  json rows = json::array();
+  for (Eigen::Index i = 0; i < matrix.rows(); ++i) {
+    json row = json::array();
+    for (Eigen::Index j = 0; j < matrix.cols(); ++j) row.push_back(matrix(i, j));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+std::unique_ptr<SdpSolver> MakeSolver(const std::string& name) {
+  return name == "csdp" ? MakeCsdpSolver() : MakeDsdpSolver();
+}
+
+Eigen::MatrixXd ApplicationHessianOf(const JobSpec& spec, const PlantModel& model,
+                                     const std::vector<int>& free) {
+  if (spec.design.criterion == "hessian") return spec.design.hessian;
+  return ApplicationHessian(model.oe, free,
+                            spec.design.criterion == "frequency-error"
+                                ? ApplicationCriterion::kFrequencyError
+                                : ApplicationCriterion::kRelativeFrequencyError);
+}
+
+ApplicationRequirement Requirement(const JobSpec& spec, const Eigen::MatrixXd& hessian) {
+  return ApplicationRequirement{spec.design.gamma, spec.design.confidence, hessian};
+}
+
+// A design that did not carry the requirement as a constraint is still checked against it.
+void CheckIfUnconstrained(const JobSpec& spec, const FisherInformationBasis& basis,
+                          const Eigen::MatrixXd& hessian, InputDesign& design) {
+  if (design.application || design.c.empty() || hessian.size() == 0) return;
+  design.application = CheckApplication(basis, design.c, spec.samples, Requirement(spec, hessian));
+}
+
+InputDesignProblem DesignProblemOf(const JobSpec& spec, const Eigen::MatrixXd& hessian) {
+  InputDesignProblem problem;
+  problem.objective = spec.design.objective;
+  problem.samples = spec.samples;
+  problem.power_bound = spec.design.power_bound;
+  problem.spectrum_bound = spec.design.spectrum_bound;
+  if (spec.design.has_application && spec.design.constrain_application) {
+    problem.application = Requirement(spec, hessian);
+  }
+  return problem;
+}
+
+json ApplicationJson(const std::optional<ApplicationCheck>& check) {
+  if (!check) return nullptr;
+  return {{"satisfied", check->satisfied},
+          {"margin", check->margin},
+          {"power_needed", check->power_needed},
+          {"lmi_min_eigenvalue", check->lmi_min_eigenvalue}};
+}
+
+json DesignJson(const InputDesign& design, const DesignObjective objective) {
+  const bool solved = !design.c.empty();
+  return {{"spectrum",
+           {{"c", design.c},
+            {"power", design.power},
+            {"max", solved ? SpectrumMaximum(design.c) : 0.0}}},
+          {"fim", MatrixJson(design.fim)},
+          {"covariance_bound", MatrixJson(design.covariance_bound)},
+          {"objective", {{"name", ToString(objective)}, {"value", design.objective_value}}},
+          {"application", ApplicationJson(design.application)},
+          {"condition_number", design.whitened_condition_number},
+          {"solver",
+           {{"name", design.solver},
+            {"status", ToString(design.status)},
+            {"iterations", design.iterations},
+            {"seconds", design.solver_seconds},
+            {"message", design.reason}}}};
+}
+
+bool Solved(const InputDesign& design) { return !design.c.empty(); }
+
+json Envelope(const char* kind, bool done, const json& error, json result) {
+  return {{"kind", kind}, {"status", done ? "done" : "failed"}, {"error", error},
+          {"result", std::move(result)}};
+}
+
+json SolverError(const InputDesign& design) {
+  return {{"field", "design"},
+          {"rule", std::string("the design SDP ended ") + ToString(design.status) +
+                       (design.reason.empty() ? "" : ": " + design.reason)}};
+}
+
+}  // namespace
+
+json RunDesignJob(const JobSpec& spec, const PlantModel& model, const std::vector<int>& free) {
+  const FisherInformationBasis basis =
+      ComputeFisherInformationBasis(model.oe, free, spec.noise_variance, spec.design.fir_length);
+  const Eigen::MatrixXd hessian = spec.design.has_application
+                                      ? ApplicationHessianOf(spec, model, free)
+                                      : Eigen::MatrixXd();
+  InputDesign design =
+      DesignInput(basis, DesignProblemOf(spec, hessian), *MakeSolver(spec.design.solver));
+  CheckIfUnconstrained(spec, basis, hessian, design);
+  json result = DesignJson(design, spec.design.objective);
+  if (spec.design.has_application) result["application_hessian"] = MatrixJson(hessian);
+  return Envelope("design", Solved(design), Solved(design) ? json(nullptr) : SolverError(design),
+                  std::move(result));
+}
+
+json RunExperimentJob(const JobSpec& spec, const PlantModel& model, const std::vector<int>& free) {
+  const FisherInformationBasis basis =
+      ComputeFisherInformationBasis(model.oe, free, spec.noise_variance, spec.design.fir_length);
+  // Θapp is counted with the spec's criterion, or the default one if no requirement is set.
+  const Eigen::MatrixXd hessian = ApplicationHessianOf(spec, model, free);
+  const PlantModel plant = BuildPlantModel(spec.plant, spec.plant_ora, spec.sampling_period_s);
+  const std::unique_ptr<SdpSolver> solver = MakeSolver(spec.design.solver);
+
+  std::vector<std::optional<double>> bounds;
+  for (double bound : spec.experiment.power_bounds) bounds.emplace_back(bound);
+  if (bounds.empty()) bounds.push_back(spec.design.power_bound);
+
+  json table = json::array();
+  json last_summary;
+  for (const std::optional<double>& bound : bounds) {
+    InputDesignProblem problem = DesignProblemOf(spec, hessian);
+    problem.power_bound = bound;
+    InputDesign design = DesignInput(basis, problem, *solver);
+    CheckIfUnconstrained(spec, basis, hessian, design);
+    json row = {{"power_bound", bound ? json(*bound) : json(nullptr)},
+                {"design", DesignJson(design, spec.design.objective)}};
+    if (!Solved(design)) {
+      row["error"] = SolverError(design);
+      table.push_back(row);
+      continue;
+    }
+    MonteCarloSetup setup;
+    setup.spectrum = design.c;
+    setup.plant = plant.continuous.state_space;
+    setup.model = model.oe;
+    setup.free = free;
+    setup.samples = spec.samples;
+    setup.sampling_period_s = spec.sampling_period_s;
+    setup.noise_variance = spec.noise_variance;
+    setup.simulation = spec.simulation;
+    setup.identification = spec.identification;
+    setup.seed = spec.experiment.seed;
+    setup.application_hessian = hessian;
+    setup.gamma = spec.design.gamma;
+    std::vector<MonteCarloRun> runs;
+    runs.reserve(spec.experiment.runs);
+    for (int r = 0; r < spec.experiment.runs; ++r) runs.push_back(RunMonteCarloTrial(setup, r));
+    const MonteCarloSummary summary = SummarizeMonteCarlo(setup, runs);
+    json estimates = json::array();
+    for (const MonteCarloRun& run : runs) estimates.push_back(run.theta);
+    row.update({{"mape", summary.mape_percent},
+                {"mean_estimate", summary.mean_estimate},
+                {"standard_deviation", summary.standard_deviation},
+                {"inside_share", summary.inside_share},
+                {"mean_sample_power", summary.mean_sample_power},
+                {"max_instantaneous_power", summary.max_instantaneous_power},
+                {"failed_runs", summary.failed_runs},
+                {"estimates", estimates}});
+    last_summary = row;
+    table.push_back(row);
+  }
+  json monte_carlo = {{"runs", spec.experiment.runs},
+                      {"seed", spec.experiment.seed},
+                      {"plant_states", plant.continuous.state_space.states()},
+                      {"table", table}};
+  if (!last_summary.is_null()) {
+    monte_carlo["mape"] = last_summary["mape"];
+    monte_carlo["inside_share"] = last_summary["inside_share"];
+  }
+  return Envelope("experiment", !last_summary.is_null(), nullptr,
+                  {{"monte_carlo", monte_carlo}, {"application_hessian", MatrixJson(hessian)}});
+}
+
+}  // namespace foid
