@@ -9,7 +9,7 @@ bash .ci/build.sh build -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFOID_BUILD_TESTS=ON 
   -DFOID_BUILD_BENCHMARKS=ON
 ctest --test-dir build --output-on-failure -j "$(nproc)"
 
-bash .ci/build.sh build-sanitize -DCMAKE_BUILD_TYPE=Debug -DFOID_SANITIZE=ON -DFOID_BUILD_TESTS=ON \
+bash .ci/build.sh build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFOID_SANITIZE=ON -DFOID_BUILD_TESTS=ON \
   -DFOID_BUILD_BENCHMARKS=OFF
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-sanitize --output-on-failure -j "$(nproc)"

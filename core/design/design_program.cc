@@ -191,6 +191,8 @@ DesignProgram BuildDesignProgram(const FisherInformationBasis& basis,
       break;
     }
     case DesignObjective::kEOptimal: {
+      // By λ_max(M_0); normalizing by λ_min or √(λ_min λ_max) instead makes t = O(1) but
+      // DSDP's recovered point then misses the constraints by 2e-4 to 4e-4 (α = 1.1).
       const double norm = white_eigenvalues.maxCoeff();
       std::vector<Eigen::MatrixXd> normalized;
       for (const Eigen::MatrixXd& term : basis.terms) normalized.push_back(term / norm);
