@@ -2,5 +2,5 @@ file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cc
 foreach(source IN LISTS bench_sources)
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE foid_core benchmark::benchmark_main)
+  target_link_libraries(${name} PRIVATE foid_job benchmark::benchmark_main)
 endforeach()

@@ -86,6 +86,70 @@ void PrintEstimate(const json& result, std::ostream& out) {
       << Number(estimate["fit"].get<double>(), "%.2f") << " %\n";
 }
 
+std::string ApplicationText(const json& application) {
+  if (application.is_null()) return "not checked";
+  const double margin = application["margin"].get<double>();
+  return std::string(application["satisfied"].get<bool>() ? "satisfied" : "NOT satisfied") +
+         " (margin " + Number(margin, "%+.3g") + ")";
+}
+
+void PrintDesign(const json& design, std::ostream& out) {
+  const json& solver = design["solver"];
+  out << "Input design (" << design["objective"]["name"].get<std::string>() << "): "
+      << solver["status"].get<std::string>() << ", " << solver["name"].get<std::string>() << " "
+      << solver["iterations"].get<int>() << " iterations, " << Number(solver["seconds"].get<double>() * 1e3, "%.1f")
+      << " ms\n";
+  if (design["spectrum"]["c"].empty()) {
+    out << "  no design: " << solver["message"].get<std::string>() << "\n";
+    return;
+  }
+  out << "  input power c0 = " << Number(design["spectrum"]["power"].get<double>())
+      << " (input units)^2, max spectrum " << Number(design["spectrum"]["max"].get<double>())
+      << " (input units)^2 per rad/sample\n";
+  out << "  objective value = " << Number(design["objective"]["value"].get<double>()) << "\n";
+  out << "  application set: " << ApplicationText(design["application"]);
+  if (!design["application"].is_null()) {
+    out << "; least power for this spectrum shape "
+        << Number(design["application"]["power_needed"].get<double>()) << " (input units)^2";
+  }
+  out << "\n  c = [" << List(design["spectrum"]["c"]) << "]\n";
+}
+
+void PrintMonteCarlo(const json& monte_carlo, std::ostream& out) {
+  out << "Monte-Carlo: " << monte_carlo["runs"].get<int>() << " runs per power bound (seed "
+      << monte_carlo["seed"].get<std::uint64_t>() << "), simulated plant with "
+      << monte_carlo["plant_states"].get<int>() << " states\n";
+  const json& table = monte_carlo["table"];
+  std::size_t parameters = 0;
+  for (const json& row : table) {
+    if (row.contains("mape")) parameters = std::max(parameters, row["mape"].size());
+  }
+  out << "  power bound δ  ";
+  for (std::size_t k = 0; k < parameters; ++k) {
+    char header[48];
+    std::snprintf(header, sizeof header, " θ%zu MAPE (%%)", k + 1);
+    out << header;
+  }
+  out << "  inside Θapp  ε_SI ⊂ Θapp            max u(t)^2\n";
+  for (const json& row : table) {
+    char cell[64];
+    std::snprintf(cell, sizeof cell, "  %-13s", row["power_bound"].is_null() ? "-" : Number(row["power_bound"].get<double>()).c_str());
+    out << cell;
+    if (!row.contains("mape")) {
+      out << "  design failed: " << row["error"]["rule"].get<std::string>() << "\n";
+      continue;
+    }
+    for (const json& value : row["mape"]) {
+      std::snprintf(cell, sizeof cell, " %12.3f", value.get<double>());
+      out << cell;
+    }
+    std::snprintf(cell, sizeof cell, "  %9.0f %%", row["inside_share"].get<double>() * 100.0);
+    out << cell << "  ";
+    std::snprintf(cell, sizeof cell, "%-22s", ApplicationText(row["design"]["application"]).c_str());
+    out << cell << " " << Number(row["max_instantaneous_power"].get<double>(), "%.4g") << "\n";
+  }
+}
+
 }  // namespace
 
 std::string FormatPolynomial(const std::vector<double>& coefficients, int delay) {
@@ -137,6 +201,8 @@ void PrintJobResult(const json& result, std::ostream& out) {
       << " s\n";
   if (body.contains("simulation")) PrintSimulation(body, out);
   if (body.contains("estimate")) PrintEstimate(body, out);
+  if (body.contains("spectrum")) PrintDesign(body, out);
+  if (body.contains("monte_carlo")) PrintMonteCarlo(body["monte_carlo"], out);
 }
 
 }  // namespace foid::client

@@ -26,3 +26,10 @@ echo "=== Simulate the alpha = 0.9 plant with CVODE (500 samples, white input, n
 echo
 echo "=== Identify the OE model from those data (numerator free, as in the paper)"
 "$foid" run examples/identify_alpha_0.9.json --data build-release/simulated_alpha_0.9.csv
+
+for alpha in 1.0 0.9 1.1; do
+  echo
+  echo "=== The paper's Table for alpha = $alpha: A-optimal designs (m = 20) at delta = 1, 170, 1000,"
+  echo "    100 Monte-Carlo runs each (realize -> CVODE -> PEM); compare with docs/reproduction.md"
+  "$foid" run "examples/paper_experiment_alpha_$alpha.json"
+done

@@ -126,3 +126,66 @@ TEST(ParseJobSpec, RejectsBadIdentificationData) {
 
 }  // namespace
 }  // namespace foid
+
+namespace foid {
+namespace {
+
+nlohmann::json DesignSpecJson() {
+  return nlohmann::json::parse(R"({
+    "kind": "experiment", "plant": {"alpha": 1.0}, "noise_variance": 0.1,
+    "design": {"objective": "A", "fir_length": 20, "power_bound": 1.0,
+               "application": {"gamma": 100, "confidence": 0.95}},
+    "experiment": {"runs": 10, "seed": 1, "power_bounds": [1, 170, 1000]}
+  })");
+}
+
+std::string DesignRejectedField(const nlohmann::json& spec) {
+  try {
+    ParseJobSpec(spec);
+  } catch (const InvalidArgument& error) {
+    return error.field();
+  }
+  return "";
+}
+
+TEST(ParseJobSpec, RejectsBadDesignsAndExperiments) {
+  using nlohmann::json;
+  const json s = DesignSpecJson();
+  auto with = [&](const json::json_pointer& pointer, const json& value) {
+    json spec = s;
+    spec[pointer] = value;
+    return DesignRejectedField(spec);
+  };
+  EXPECT_EQ(DesignRejectedField(s), "");
+  EXPECT_EQ(with("/design/fir_length"_json_pointer, 1), "design.fir_length");
+  EXPECT_EQ(with("/design/fir_length"_json_pointer, 1001), "design.fir_length");
+  EXPECT_EQ(with("/design/power_bound"_json_pointer, 0.0), "design.power_bound");
+  EXPECT_EQ(with("/design/power_bound"_json_pointer, -5.0), "design.power_bound");
+  EXPECT_EQ(with("/design/objective"_json_pointer, "G"), "design.objective");
+  EXPECT_EQ(with("/design/solver"_json_pointer, "mosek"), "design.solver");
+  EXPECT_EQ(with("/design/application/gamma"_json_pointer, 0.0), "design.application.gamma");
+  EXPECT_EQ(with("/design/application/confidence"_json_pointer, 1.0), "design.application.confidence");
+  EXPECT_EQ(with("/design/application/confidence"_json_pointer, 0.0), "design.application.confidence");
+  EXPECT_EQ(with("/design/application/criterion"_json_pointer, "h2"), "design.application.criterion");
+  EXPECT_EQ(with("/design/application/mode"_json_pointer, "warn"), "design.application.mode");
+  EXPECT_EQ(with("/design/application/criterion"_json_pointer, "hessian"), "design.application.hessian");
+  json hessian = s;
+  hessian["design"]["application"]["criterion"] = "hessian";
+  hessian["design"]["application"]["hessian"] = {{1.0, 0.0}, {0.0}};
+  EXPECT_EQ(DesignRejectedField(hessian), "design.application.hessian[1]");
+  EXPECT_EQ(with("/experiment/runs"_json_pointer, 0), "experiment.runs");
+  EXPECT_EQ(with("/experiment/runs"_json_pointer, 1000001), "experiment.runs");
+  EXPECT_EQ(with("/experiment/power_bounds/1"_json_pointer, -1.0), "experiment.power_bounds[1]");
+  EXPECT_EQ(with("/noise_variance"_json_pointer, 0.0), "noise_variance");
+  EXPECT_EQ(with("/experiment/rums"_json_pointer, 3), "experiment.rums");
+  json no_design = s;
+  no_design.erase("design");
+  EXPECT_EQ(DesignRejectedField(no_design), "design");
+  json min_power_check = s;
+  min_power_check["design"]["objective"] = "min-power";
+  min_power_check["design"]["application"]["mode"] = "check";
+  EXPECT_EQ(DesignRejectedField(min_power_check), "design.application.mode");
+}
+
+}  // namespace
+}  // namespace foid
