@@ -113,6 +113,16 @@ json RunDesignJob(const JobSpec& spec, const PlantModel& model, const std::vecto
   CheckIfUnconstrained(spec, basis, hessian, design);
   json result = DesignJson(design, spec.design.objective);
   if (spec.design.has_application) result["application_hessian"] = MatrixJson(hessian);
+  if (Solved(design)) {
+    // One realization of the designed input, N samples (the paper's Figs. 2a, 4a, 6a).
+    const RealizedInput signal = RealizeInput(design.c, static_cast<std::size_t>(spec.samples),
+                                              spec.design.signal_seed);
+    result["signal"] = {{"u", signal.u},
+                        {"seed", spec.design.signal_seed},
+                        {"sample_power", signal.sample_power},
+                        {"max_instantaneous_power", signal.max_instantaneous_power},
+                        {"filter", signal.filter}};
+  }
   return Envelope("design", Solved(design), Solved(design) ? json(nullptr) : SolverError(design),
                   std::move(result));
 }

@@ -209,6 +209,7 @@ void ReadDesign(JsonObjectReader design, JobSpec& spec) {
     Require(*out.spectrum_bound > 0.0, "design.spectrum_bound",
             "must be > 0 (got " + FormatValue(*out.spectrum_bound) + ")");
   }
+  out.signal_seed = ReadSeed(design, "signal_seed", 1);
   if (auto solver = design.OptionalString("solver")) {
     Require(*solver == "dsdp" || *solver == "csdp", "design.solver",
             "must be \"dsdp\" or \"csdp\" (got \"" + *solver + "\")");

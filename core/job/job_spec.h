@@ -44,6 +44,7 @@ struct DesignSpec {
   std::string criterion = "relative-frequency-error";  ///< or "frequency-error", "hessian"
   Eigen::MatrixXd hessian;  ///< Only for criterion "hessian".
   std::string solver = "dsdp";  ///< or "csdp"
+  std::uint64_t signal_seed = 1;  ///< Seed of the time signal realized from a design.
 };
 
 /// The `experiment` section: Monte-Carlo runs, seed, and an optional sweep of δ.

@@ -122,3 +122,39 @@ TEST(ModelReport, PrintsThePapersModels) {
 
 }  // namespace
 }  // namespace foid
+
+namespace foid {
+namespace {
+
+TEST(RunJob, DesignReportsSpectrumApplicationSolverAndSignal) {
+  const nlohmann::json spec = {
+      {"kind", "design"},
+      {"plant", {{"alpha", 1.0}}},
+      {"noise_variance", 0.1},
+      {"design", {{"objective", "A"}, {"power_bound", 1.0}, {"signal_seed", 3},
+                  {"application", {{"gamma", 100}, {"mode", "check"}}}}}};
+  const nlohmann::json result = RunJob(ParseJobSpec(spec));
+  ASSERT_EQ(result["status"], "done");
+  const nlohmann::json& body = result["result"];
+  EXPECT_NEAR(body["spectrum"]["power"].get<double>(), 1.0, 1e-6);
+  EXPECT_EQ(body["spectrum"]["c"].size(), 20u);
+  EXPECT_GE(body["spectrum"]["max"].get<double>(), body["spectrum"]["power"].get<double>());
+  EXPECT_TRUE(body["application"]["satisfied"].get<bool>());  // the paper: α = 1 passes at δ = 1
+  EXPECT_EQ(body["solver"]["status"], "optimal");
+  EXPECT_EQ(body["signal"]["u"].size(), 500u);
+  EXPECT_EQ(RunJob(ParseJobSpec(spec))["result"]["signal"]["u"], body["signal"]["u"]);
+  EXPECT_GE(body["signal"]["max_instantaneous_power"].get<double>(),
+            body["signal"]["sample_power"].get<double>());
+  // An infeasible constrained design is a failed job with the reason, not an exception.
+  nlohmann::json constrained = spec;
+  constrained["plant"]["alpha"] = 0.9;
+  constrained["model"] = {{"free", "numerator"}};
+  constrained["design"]["application"]["mode"] = "constrain";
+  const nlohmann::json infeasible = RunJob(ParseJobSpec(constrained));
+  EXPECT_EQ(infeasible["status"], "failed");
+  EXPECT_EQ(infeasible["result"]["solver"]["status"], "primal-infeasible");
+  EXPECT_NE(infeasible["error"]["rule"].get<std::string>().find("no input spectrum"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace foid
