@@ -5,6 +5,7 @@
 #include "core/design/input_design.h"
 #include "core/fisher_information.h"
 #include "core/input_realization.h"
+#include "core/job/json_matrix.h"
 #include "core/monte_carlo.h"
 #include "core/sdp/csdp_solver.h"
 #include "core/sdp/dsdp_solver.h"
@@ -14,15 +15,6 @@ namespace {
 
 using nlohmann::json;
 
-json MatrixJson(const Eigen::MatrixXd& matrix) {
-  json rows = json::array();
-  for (Eigen::Index i = 0; i < matrix.rows(); ++i) {
-    json row = json::array();
-    for (Eigen::Index j = 0; j < matrix.cols(); ++j) row.push_back(matrix(i, j));
-    rows.push_back(row);
-  }
-  return rows;
-}
 
 std::unique_ptr<SdpSolver> MakeSolver(const std::string& name) {
   return name == "csdp" ? MakeCsdpSolver() : MakeDsdpSolver();

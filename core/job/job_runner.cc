@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include "core/invalid_argument.h"
+#include "core/job/json_matrix.h"
 #include "core/job/design_jobs.h"
 #include "core/sampled_simulation.h"
 #include "core/zero_order_hold.h"
@@ -20,15 +21,6 @@ json ComplexList(const std::vector<std::complex<double>>& values) {
   return list;
 }
 
-json MatrixJson(const Eigen::MatrixXd& matrix) {
-  json rows = json::array();
-  for (Eigen::Index i = 0; i < matrix.rows(); ++i) {
-    json row = json::array();
-    for (Eigen::Index j = 0; j < matrix.cols(); ++j) row.push_back(matrix(i, j));
-    rows.push_back(row);
-  }
-  return rows;
-}
 
 json OeModelJson(const DiscreteOeModel& model) {
   return {{"b", model.b}, {"f", model.f}, {"nk", model.delay}, {"ts", model.sampling_period_s}};
