@@ -284,11 +284,7 @@ SdpSolution CsdpSolver::DoSolve(const SemidefiniteProgram& problem) const {
 }  // namespace
 
 std::unique_ptr<SdpSolver> MakeCsdpSolver(const SdpSolverOptions& options) {
-  RequireFinite(options.gap_tolerance, "solver.gap_tolerance");
-  Require(options.gap_tolerance > 0.0, "solver.gap_tolerance",
-          "must be > 0 (got " + FormatValue(options.gap_tolerance) + ")");
-  Require(options.max_iterations > 0, "solver.max_iterations",
-          "must be > 0 (got " + std::to_string(options.max_iterations) + ")");
+  ValidateSdpSolverOptions(options);
   return std::make_unique<CsdpSolver>(options);
 }
 

@@ -170,4 +170,12 @@ SdpSolution SdpSolver::Solve(const SemidefiniteProgram& problem) const {
   return solution;
 }
 
+void ValidateSdpSolverOptions(const SdpSolverOptions& options) {
+  RequireFinite(options.gap_tolerance, "solver.gap_tolerance");
+  Require(options.gap_tolerance > 0.0, "solver.gap_tolerance",
+          "must be > 0 (got " + FormatValue(options.gap_tolerance) + ")");
+  Require(options.max_iterations > 0, "solver.max_iterations",
+          "must be > 0 (got " + std::to_string(options.max_iterations) + ")");
+}
+
 }  // namespace foid

@@ -72,6 +72,10 @@ struct SdpSolverOptions {
   int max_iterations = 500;
 };
 
+/// Throws InvalidArgument ("solver.gap_tolerance", "solver.max_iterations") unless the
+/// tolerance is finite and positive and the iteration limit positive.
+void ValidateSdpSolverOptions(const SdpSolverOptions& options);
+
 /// A backend. The public entry validates the problem (structure only: indices in range,
 /// matching sizes, finite values; a programming error aborts) and never throws for a
 /// numerical outcome: infeasibility or breakdown come back in SdpSolution::status.
