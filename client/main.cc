@@ -1,7 +1,7 @@
 // foid — the command-line client. `model` and `run` work in-process; they translate the
 // command line into the job layer and print its JSON (--json) or a readable report.
 //
-// Exit codes: 0 success, 1 the job ran but failed (e.g. the integrator gave up),
+// Exit codes: 0 success, 1 the job ran but failed (the integrator gave up, an infeasible design),
 // 2 invalid input (command line, spec, data), 3 internal error.
 
 #include <chrono>
