@@ -214,21 +214,6 @@ DesignProgram BuildDesignProgram(const FisherInformationBasis& basis,
   return program;
 }
 
-double PrimalResidual(const SemidefiniteProgram& sdp, const SdpSolution& solution) {
-  double worst = 0.0;
-  for (std::size_t i = 0; i < sdp.constraints.size(); ++i) {
-    double value = 0.0;
-    for (const SdpEntry& entry : sdp.constraints[i]) {
-      const Eigen::MatrixXd& block = solution.x[entry.block];
-      const double x = sdp.diagonal_blocks[entry.block] ? block(entry.row, 0)
-                                                        : block(entry.row, entry.column);
-      value += (entry.row == entry.column ? 1.0 : 2.0) * entry.value * x;
-    }
-    worst = std::max(worst, std::abs(value - sdp.rhs[i]) / (1.0 + std::abs(sdp.rhs[i])));
-  }
-  return worst;
-}
-
 std::vector<double> ExtractSpectrum(const DesignProgram& program, const SdpSolution& solution) {
   const Eigen::MatrixXd& gram = solution.x[program.gram_block];
   std::vector<double> c(program.fir_length, 0.0);

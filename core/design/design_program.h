@@ -31,10 +31,6 @@ struct DesignProgram {
 DesignProgram BuildDesignProgram(const FisherInformationBasis& basis,
                                  const InputDesignProblem& problem);
 
-/// max_i |⟨A_i, X⟩ − b_i| / (1 + |b_i|) for the solver's X: a backend's "converged" is
-/// trusted only when its point actually satisfies the constraints.
-double PrimalResidual(const SemidefiniteProgram& sdp, const SdpSolution& solution);
-
 /// c_k = σ Σ_i X_g(i, i+k), k = 0 … m−1.
 std::vector<double> ExtractSpectrum(const DesignProgram& program, const SdpSolution& solution);
 

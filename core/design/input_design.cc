@@ -110,11 +110,11 @@ InputDesign DesignInput(const FisherInformationBasis& basis, const InputDesignPr
   const DesignProgram program = BuildDesignProgram(basis, problem);
   SdpSolution solution = solver.Solve(program.sdp);
   if ((solution.status == SdpStatus::kOptimal || solution.status == SdpStatus::kInaccurate) &&
-      PrimalResidual(program.sdp, solution) > kPrimalTolerance) {
+      solution.primal_residual > kPrimalTolerance) {
     // Seen with DSDP on infeasible designs: "converged" with a point far outside the
-    // constraints. The residual decides.
+    // constraints. The residual Solve recomputed decides, at the design's tighter bound.
     solution.message += "; its point violates the constraints (residual " +
-                        FormatValue(PrimalResidual(program.sdp, solution)) + ")";
+                        FormatValue(solution.primal_residual) + ")";
     solution.status = SdpStatus::kPrimalInfeasible;
   }
 

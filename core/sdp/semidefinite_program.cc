@@ -113,7 +113,17 @@ void CompleteFromPoint(const SemidefiniteProgram& problem, SdpSolution& solution
 // whose own gap or primal residual is this large, relative to the data, is downgraded.
 constexpr double kOptimalitySanityTolerance = 1e-5;
 
-void CheckClaimedOptimum(const SemidefiniteProgram& problem, SdpSolution& solution) {
+void ComputePrimalResidual(const SemidefiniteProgram& problem, SdpSolution& solution) {
+  if (solution.x.empty()) return;
+  double residual = 0.0;
+  for (std::size_t i = 0; i < problem.constraints.size(); ++i) {
+    const double ax = InnerProduct(problem, problem.constraints[i], solution.x);
+    residual = std::max(residual, std::abs(ax - problem.rhs[i]) / (1.0 + std::abs(problem.rhs[i])));
+  }
+  solution.primal_residual = residual;
+}
+
+void CheckClaimedOptimum(SdpSolution& solution) {
   if (solution.status != SdpStatus::kOptimal) return;
   if (solution.x.empty() || solution.s.empty()) {  // no readable point: not an optimum
     solution.status = SdpStatus::kNumericalError;
@@ -123,11 +133,7 @@ void CheckClaimedOptimum(const SemidefiniteProgram& problem, SdpSolution& soluti
   const double p = solution.primal_objective;
   const double d = solution.dual_objective;
   const double relative_gap = std::abs(p - d) / (1.0 + std::abs(p) + std::abs(d));
-  double residual = 0.0;
-  for (std::size_t i = 0; i < problem.constraints.size(); ++i) {
-    const double ax = InnerProduct(problem, problem.constraints[i], solution.x);
-    residual = std::max(residual, std::abs(ax - problem.rhs[i]) / (1.0 + std::abs(problem.rhs[i])));
-  }
+  const double residual = solution.primal_residual;
   if (relative_gap > kOptimalitySanityTolerance || residual > kOptimalitySanityTolerance ||
       !std::isfinite(relative_gap) || !std::isfinite(residual)) {
     solution.status = SdpStatus::kInaccurate;
@@ -166,7 +172,8 @@ SdpSolution SdpSolver::Solve(const SemidefiniteProgram& problem) const {
   Validate(problem);
   SdpSolution solution = DoSolve(problem);
   CompleteFromPoint(problem, solution);
-  CheckClaimedOptimum(problem, solution);
+  ComputePrimalResidual(problem, solution);
+  CheckClaimedOptimum(solution);
   return solution;
 }
 

@@ -51,8 +51,9 @@ enum class SdpStatus {
 const char* ToString(SdpStatus status);
 
 /// The outcome of SdpSolver::Solve. x and y are the backend's last point; s,
-/// primal_objective and dual_objective are recomputed from them by Solve (s = C − Σ y_i A_i,
-/// ⟨C, X⟩, bᵀy), so that every backend reports the objectives of the point it returns.
+/// primal_objective, dual_objective and primal_residual are recomputed from them by Solve
+/// (s = C − Σ y_i A_i, ⟨C, X⟩, bᵀy, max_i |⟨A_i, X⟩ − b_i| / (1 + |b_i|)), so that every
+/// backend reports the numbers of the point it returns.
 /// They are empty/zero when the backend gave no point. On kPrimalInfeasible, y is the
 /// backend's evidence (CSDP: a Farkas certificate; DSDP: its last, bound-limited iterate).
 struct SdpSolution {
@@ -62,6 +63,7 @@ struct SdpSolution {
   Eigen::VectorXd y;               ///< Dual variables, one per constraint.
   double primal_objective = 0.0;   ///< ⟨C, X⟩
   double dual_objective = 0.0;     ///< bᵀy
+  double primal_residual = 0.0;    ///< max_i |⟨A_i, X⟩ − b_i| / (1 + |b_i|); 0 without a point
   int iterations = 0;
   double seconds = 0.0;            ///< Wall time of the backend's solve (a diagnostic).
   std::string message;             ///< The backend's own stop reason, for the report.
