@@ -21,3 +21,6 @@ target_compile_definitions(cli_test PRIVATE FOID_CLI="$<TARGET_FILE:foid>"
 add_dependencies(cli_test foid)
 foid_add_test_directory(sdp foid_sdp)
 foid_add_test_directory(design foid_design)
+foid_add_test_directory(proto foid_transport)
+foid_add_test_directory(store foid_store)
+foid_add_test_directory(worker foid_worker_pool)

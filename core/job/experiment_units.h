@@ -1,0 +1,37 @@
+#pragma once
+
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/job/job_spec.h"
+
+namespace foid {
+
+/// A piece of a job that one worker runs alone. Simulate, identify and design jobs are one
+/// unit; an experiment is split into (power bound, block of Monte-Carlo runs) units, so
+/// several workers can share it. Every run is deterministic by its index (RunMonteCarloTrial),
+/// so the merged result does not depend on how the runs were split or scheduled.
+struct JobUnit {
+  int bound_index = 0;  ///< Row of monte_carlo.table (experiments only).
+  int first_run = 0;
+  int run_count = 0;    ///< 0: the whole job in one unit.
+};
+
+nlohmann::json ToJson(const JobUnit& unit);
+/// Throws InvalidArgument naming the field for a malformed unit.
+JobUnit JobUnitFromJson(const nlohmann::json& document);
+
+/// Splits a job into units of at most `runs_per_unit` Monte-Carlo runs (experiments), or one
+/// whole-job unit (every other kind). runs_per_unit ≥ 1.
+std::vector<JobUnit> PlanJobUnits(const JobSpec& spec, int runs_per_unit);
+
+/// Runs one unit. For a whole-job unit this is RunJob(spec); for an experiment unit it is the
+/// design of its power bound and its runs: {"bound_index", "first_run", "row", "runs": [...]}.
+nlohmann::json RunJobUnit(const JobSpec& spec, const JobUnit& unit);
+
+/// Combines the outputs of every unit of PlanJobUnits (any order) into the job's result,
+/// exactly what RunJob(spec) returns. Throws InvalidArgument if a unit is missing.
+nlohmann::json MergeJobUnits(const JobSpec& spec, const std::vector<nlohmann::json>& outputs);
+
+}  // namespace foid

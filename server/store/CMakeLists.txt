@@ -1,0 +1,1 @@
+# The SQLite job store (filled in by the store work).

@@ -1,0 +1,1 @@
+# The worker processes and their supervisor (filled in by the worker work).
