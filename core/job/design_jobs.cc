@@ -1,11 +1,15 @@
 #include "core/job/design_jobs.h"
 
+#include <algorithm>
 #include <memory>
+#include <string>
 
 #include "core/design/input_design.h"
 #include "core/fisher_information.h"
 #include "core/input_realization.h"
+#include "core/invalid_argument.h"
 #include "core/job/json_matrix.h"
+#include "core/job/monte_carlo_json.h"
 #include "core/monte_carlo.h"
 #include "core/sdp/csdp_solver.h"
 #include "core/sdp/dsdp_solver.h"
@@ -81,6 +85,25 @@ json DesignJson(const InputDesign& design, const DesignObjective objective) {
 
 bool Solved(const InputDesign& design) { return !design.c.empty(); }
 
+MonteCarloSetup MonteCarloSetupOf(const JobSpec& spec, const std::vector<double>& spectrum,
+                                  const StateSpace& plant, const DiscreteOeModel& model,
+                                  const std::vector<int>& free, const Eigen::MatrixXd& hessian) {
+  MonteCarloSetup setup;
+  setup.spectrum = spectrum;
+  setup.plant = plant;
+  setup.model = model;
+  setup.free = free;
+  setup.samples = spec.samples;
+  setup.sampling_period_s = spec.sampling_period_s;
+  setup.noise_variance = spec.noise_variance;
+  setup.simulation = spec.simulation;
+  setup.identification = spec.identification;
+  setup.seed = spec.experiment.seed;
+  setup.application_hessian = hessian;
+  setup.gamma = spec.design.gamma;
+  return setup;
+}
+
 json Envelope(const char* kind, bool done, const json& error, json result) {
   return {{"kind", kind}, {"status", done ? "done" : "failed"}, {"error", error},
           {"result", std::move(result)}};
@@ -119,72 +142,116 @@ json RunDesignJob(const JobSpec& spec, const PlantModel& model, const std::vecto
                   std::move(result));
 }
 
-json RunExperimentJob(const JobSpec& spec, const PlantModel& model, const std::vector<int>& free) {
+std::vector<std::optional<double>> ExperimentPowerBounds(const JobSpec& spec) {
+  std::vector<std::optional<double>> bounds;
+  for (double bound : spec.experiment.power_bounds) bounds.emplace_back(bound);
+  if (bounds.empty()) bounds.push_back(spec.design.power_bound);
+  return bounds;
+}
+
+json RunExperimentBound(const JobSpec& spec, const PlantModel& model, const std::vector<int>& free,
+                        int bound_index, int first_run, int run_count) {
+  const std::vector<std::optional<double>> bounds = ExperimentPowerBounds(spec);
+  Require(bound_index >= 0 && bound_index < static_cast<int>(bounds.size()), "unit.bound_index",
+          "must index experiment.power_bounds (0.." + std::to_string(bounds.size() - 1) + ")");
+  Require(first_run >= 0 && run_count >= 0 && first_run + run_count <= spec.experiment.runs,
+          "unit.first_run", "the runs must lie within experiment.runs");
+  const std::optional<double>& bound = bounds[bound_index];
   const FisherInformationBasis basis =
       ComputeFisherInformationBasis(model.oe, free, spec.noise_variance, spec.design.fir_length);
   // Θapp is counted with the spec's criterion, or the default one if no requirement is set.
   const Eigen::MatrixXd hessian = ApplicationHessianOf(spec, model, free);
   const PlantModel plant = BuildPlantModel(spec.plant, spec.plant_ora, spec.sampling_period_s);
-  const std::unique_ptr<SdpSolver> solver = MakeSolver(spec.design.solver);
 
-  std::vector<std::optional<double>> bounds;
-  for (double bound : spec.experiment.power_bounds) bounds.emplace_back(bound);
-  if (bounds.empty()) bounds.push_back(spec.design.power_bound);
+  // Every unit of a bound designs its input again: the SDP is deterministic and cheap next
+  // to the runs, and it keeps units independent of each other.
+  InputDesignProblem problem = DesignProblemOf(spec, hessian);
+  problem.power_bound = bound;
+  InputDesign design = DesignInput(basis, problem, *MakeSolver(spec.design.solver));
+  CheckIfUnconstrained(spec, basis, hessian, design);
+  json row = {{"power_bound", bound ? json(*bound) : json(nullptr)},
+              {"design", DesignJson(design, spec.design.objective)}};
+  json runs = json::array();
+  if (!Solved(design)) {
+    row["error"] = SolverError(design);
+  } else {
+    const MonteCarloSetup setup =
+        MonteCarloSetupOf(spec, design.c, plant.continuous.state_space, model.oe, free, hessian);
+    for (int r = first_run; r < first_run + run_count; ++r)
+      runs.push_back(ToJson(RunMonteCarloTrial(setup, r)));
+  }
+  return {{"bound_index", bound_index},
+          {"first_run", first_run},
+          {"row", row},
+          {"runs", runs},
+          {"plant_states", plant.continuous.state_space.states()},
+          {"application_hessian", MatrixJson(hessian)}};
+}
 
+json MergeExperimentBounds(const JobSpec& spec, const DiscreteOeModel& model,
+                           const std::vector<int>& free, const std::vector<json>& outputs) {
+  const std::size_t bound_count = ExperimentPowerBounds(spec).size();
+  Require(!outputs.empty(), "units", "an experiment needs the output of every unit");
+  std::vector<json> rows(bound_count);
+  std::vector<std::vector<MonteCarloRun>> runs(bound_count);
+  for (const json& output : outputs) {
+    const std::size_t b = output.at("bound_index").get<std::size_t>();
+    Require(b < bound_count, "units.bound_index", "must index experiment.power_bounds");
+    if (rows[b].is_null()) rows[b] = output.at("row");
+    for (const json& run : output.at("runs")) runs[b].push_back(MonteCarloRunFromJson(run));
+  }
   json table = json::array();
   json last_summary;
-  for (const std::optional<double>& bound : bounds) {
-    InputDesignProblem problem = DesignProblemOf(spec, hessian);
-    problem.power_bound = bound;
-    InputDesign design = DesignInput(basis, problem, *solver);
-    CheckIfUnconstrained(spec, basis, hessian, design);
-    json row = {{"power_bound", bound ? json(*bound) : json(nullptr)},
-                {"design", DesignJson(design, spec.design.objective)}};
-    if (!Solved(design)) {
-      row["error"] = SolverError(design);
-      table.push_back(row);
-      continue;
+  MonteCarloSetup setup;  // SummarizeMonteCarlo reads only θ0 and the free indices.
+  setup.model = model;
+  setup.free = free;
+  for (std::size_t b = 0; b < bound_count; ++b) {
+    Require(!rows[b].is_null(), "units", "the unit of power bound " + std::to_string(b) + " is missing");
+    json row = rows[b];
+    if (!row.contains("error")) {
+      std::sort(runs[b].begin(), runs[b].end(),
+                [](const MonteCarloRun& x, const MonteCarloRun& y) { return x.index < y.index; });
+      for (int r = 0; r < spec.experiment.runs; ++r) {
+        Require(r < static_cast<int>(runs[b].size()) && runs[b][r].index == r, "units",
+                "run " + std::to_string(r) + " of power bound " + std::to_string(b) +
+                    " is missing or duplicated");
+      }
+      Require(static_cast<int>(runs[b].size()) == spec.experiment.runs, "units",
+              "power bound " + std::to_string(b) + " has more runs than experiment.runs");
+      const MonteCarloSummary summary = SummarizeMonteCarlo(setup, runs[b]);
+      json estimates = json::array();
+      for (const MonteCarloRun& run : runs[b]) estimates.push_back(run.theta);
+      row.update({{"mape", summary.mape_percent},
+                  {"mean_estimate", summary.mean_estimate},
+                  {"standard_deviation", summary.standard_deviation},
+                  {"inside_share", summary.inside_share},
+                  {"mean_sample_power", summary.mean_sample_power},
+                  {"max_instantaneous_power", summary.max_instantaneous_power},
+                  {"failed_runs", summary.failed_runs},
+                  {"estimates", estimates}});
+      last_summary = row;
     }
-    MonteCarloSetup setup;
-    setup.spectrum = design.c;
-    setup.plant = plant.continuous.state_space;
-    setup.model = model.oe;
-    setup.free = free;
-    setup.samples = spec.samples;
-    setup.sampling_period_s = spec.sampling_period_s;
-    setup.noise_variance = spec.noise_variance;
-    setup.simulation = spec.simulation;
-    setup.identification = spec.identification;
-    setup.seed = spec.experiment.seed;
-    setup.application_hessian = hessian;
-    setup.gamma = spec.design.gamma;
-    std::vector<MonteCarloRun> runs;
-    runs.reserve(spec.experiment.runs);
-    for (int r = 0; r < spec.experiment.runs; ++r) runs.push_back(RunMonteCarloTrial(setup, r));
-    const MonteCarloSummary summary = SummarizeMonteCarlo(setup, runs);
-    json estimates = json::array();
-    for (const MonteCarloRun& run : runs) estimates.push_back(run.theta);
-    row.update({{"mape", summary.mape_percent},
-                {"mean_estimate", summary.mean_estimate},
-                {"standard_deviation", summary.standard_deviation},
-                {"inside_share", summary.inside_share},
-                {"mean_sample_power", summary.mean_sample_power},
-                {"max_instantaneous_power", summary.max_instantaneous_power},
-                {"failed_runs", summary.failed_runs},
-                {"estimates", estimates}});
-    last_summary = row;
     table.push_back(row);
   }
   json monte_carlo = {{"runs", spec.experiment.runs},
                       {"seed", spec.experiment.seed},
-                      {"plant_states", plant.continuous.state_space.states()},
+                      {"plant_states", outputs.front().at("plant_states")},
                       {"table", table}};
   if (!last_summary.is_null()) {
     monte_carlo["mape"] = last_summary["mape"];
     monte_carlo["inside_share"] = last_summary["inside_share"];
   }
   return Envelope("experiment", !last_summary.is_null(), nullptr,
-                  {{"monte_carlo", monte_carlo}, {"application_hessian", MatrixJson(hessian)}});
+                  {{"monte_carlo", monte_carlo},
+                   {"application_hessian", outputs.front().at("application_hessian")}});
+}
+
+json RunExperimentJob(const JobSpec& spec, const PlantModel& model, const std::vector<int>& free) {
+  std::vector<json> outputs;
+  const int bound_count = static_cast<int>(ExperimentPowerBounds(spec).size());
+  for (int b = 0; b < bound_count; ++b)
+    outputs.push_back(RunExperimentBound(spec, model, free, b, 0, spec.experiment.runs));
+  return MergeExperimentBounds(spec, model.oe, free, outputs);
 }
 
 }  // namespace foid

@@ -1,5 +1,8 @@
 #pragma once
 
+#include <optional>
+#include <vector>
+
 #include <nlohmann/json.hpp>
 
 #include "core/job/job_runner.h"
@@ -10,6 +13,22 @@ namespace foid {
 /// spectrum, fim, covariance_bound, objective, application, solver).
 nlohmann::json RunDesignJob(const JobSpec& spec, const PlantModel& model,
                             const std::vector<int>& free);
+
+/// The power bounds an experiment sweeps: experiment.power_bounds, or design.power_bound alone.
+std::vector<std::optional<double>> ExperimentPowerBounds(const JobSpec& spec);
+
+/// One power bound of an experiment: its design and the Monte-Carlo runs
+/// [first_run, first_run + run_count): {"bound_index", "first_run", "row" (power_bound, design,
+/// error if the SDP failed), "runs": [...], "plant_states", "application_hessian"}.
+nlohmann::json RunExperimentBound(const JobSpec& spec, const PlantModel& model,
+                                  const std::vector<int>& free, int bound_index, int first_run,
+                                  int run_count);
+
+/// Combines the outputs of RunExperimentBound covering every run of every bound (any order,
+/// any split) into the experiment's result; the split does not change a single number.
+nlohmann::json MergeExperimentBounds(const JobSpec& spec, const DiscreteOeModel& model,
+                                     const std::vector<int>& free,
+                                     const std::vector<nlohmann::json>& outputs);
 
 /// The `experiment` job: for each power bound, design → R Monte-Carlo runs of realize →
 /// simulate (plant_ora) → identify; the paper's Table 1-3 layout in monte_carlo.table.

@@ -169,9 +169,13 @@ json RunJob(const JobSpec& spec) {
     case JobKind::kDesign: out = RunDesignJob(spec, model, free); break;
     case JobKind::kExperiment: out = RunExperimentJob(spec, model, free); break;
   }
-  if (out["result"].is_object() && !out["result"].contains("model"))
-    out["result"]["model"] = JobModelJson(model, free);
+  AddJobModel(out, model, free);
   return out;
+}
+
+void AddJobModel(json& job_output, const PlantModel& model, const std::vector<int>& free) {
+  if (job_output["result"].is_object() && !job_output["result"].contains("model"))
+    job_output["result"]["model"] = JobModelJson(model, free);
 }
 
 }  // namespace foid

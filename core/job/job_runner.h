@@ -34,4 +34,7 @@ nlohmann::json ModelReport(const JobSpec& spec);
 /// only for inputs that the spec alone could not reveal (e.g. a free index out of range).
 nlohmann::json RunJob(const JobSpec& spec);
 
+/// Adds result.model {b, f, nk, ts, theta0, free} to a job's output unless it has one.
+void AddJobModel(nlohmann::json& job_output, const PlantModel& model, const std::vector<int>& free);
+
 }  // namespace foid

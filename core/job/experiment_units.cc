@@ -1,0 +1,68 @@
+#include "core/job/experiment_units.h"
+
+#include <algorithm>
+#include <string>
+
+#include "core/invalid_argument.h"
+#include "core/job/design_jobs.h"
+#include "core/job/job_runner.h"
+
+namespace foid {
+
+nlohmann::json ToJson(const JobUnit& unit) {
+  return {{"bound_index", unit.bound_index},
+          {"first_run", unit.first_run},
+          {"run_count", unit.run_count}};
+}
+
+JobUnit JobUnitFromJson(const nlohmann::json& document) {
+  Require(document.is_object(), "unit", "must be an object {bound_index, first_run, run_count}");
+  JobUnit unit;
+  const auto read = [&](const char* name, int& value) {
+    const auto it = document.find(name);
+    Require(it != document.end() && it->is_number_integer(), std::string("unit.") + name,
+            "must be an integer");
+    value = it->get<int>();
+    Require(value >= 0, std::string("unit.") + name, "must be ≥ 0");
+  };
+  read("bound_index", unit.bound_index);
+  read("first_run", unit.first_run);
+  read("run_count", unit.run_count);
+  return unit;
+}
+
+std::vector<JobUnit> PlanJobUnits(const JobSpec& spec, int runs_per_unit) {
+  Require(runs_per_unit >= 1, "runs_per_unit", "must be ≥ 1");
+  if (spec.kind != JobKind::kExperiment) return {JobUnit{}};
+  std::vector<JobUnit> units;
+  const int bound_count = static_cast<int>(ExperimentPowerBounds(spec).size());
+  for (int b = 0; b < bound_count; ++b) {
+    for (int first = 0; first < spec.experiment.runs; first += runs_per_unit) {
+      units.push_back({b, first, std::min(runs_per_unit, spec.experiment.runs - first)});
+    }
+  }
+  return units;
+}
+
+nlohmann::json RunJobUnit(const JobSpec& spec, const JobUnit& unit) {
+  if (unit.run_count == 0) return RunJob(spec);
+  Require(spec.kind == JobKind::kExperiment, "unit.run_count",
+          "must be 0 for a job that is not an experiment");
+  const PlantModel model = BuildPlantModel(spec.plant, spec.model_ora, spec.sampling_period_s);
+  const std::vector<int> free = ResolveFreeParameters(spec, model.oe);
+  return RunExperimentBound(spec, model, free, unit.bound_index, unit.first_run, unit.run_count);
+}
+
+nlohmann::json MergeJobUnits(const JobSpec& spec, const std::vector<nlohmann::json>& outputs) {
+  Require(!outputs.empty(), "units", "a job needs the output of at least one unit");
+  const bool whole_job = outputs.size() == 1 && outputs.front().contains("kind");
+  if (whole_job) return outputs.front();
+  Require(spec.kind == JobKind::kExperiment, "units", "only an experiment is split into units");
+  const PlantModel model = BuildPlantModel(spec.plant, spec.model_ora, spec.sampling_period_s);
+  const std::vector<int> free = ResolveFreeParameters(spec, model.oe);
+  nlohmann::json merged = MergeExperimentBounds(spec, model.oe, free, outputs);
+  AddJobModel(merged, model, free);
+  return merged;
+}
+
+}  // namespace foid

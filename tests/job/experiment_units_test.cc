@@ -1,0 +1,81 @@
+#include <algorithm>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "core/invalid_argument.h"
+#include "core/job/experiment_units.h"
+#include "core/job/job_runner.h"
+
+namespace foid {
+namespace {
+
+using nlohmann::json;
+
+json Experiment(const json& bounds, int runs) {
+  return {{"kind", "experiment"},
+          {"plant", {{"alpha", 0.9}}},
+          {"samples", 300},
+          {"noise_variance", 0.1},
+          {"model", {{"free", "numerator"}}},
+          {"design", {{"objective", "A"}, {"fir_length", 10},
+                      {"application", {{"gamma", 100}, {"mode", "check"}}}}},
+          {"simulation", {{"method", "exact"}}},
+          {"experiment", {{"runs", runs}, {"seed", 7}, {"power_bounds", bounds}}}};
+}
+
+// Everything but the solver's own wall-clock time, which differs between any two solves.
+json WithoutSolverSeconds(json result) {
+  for (json& row : result["result"]["monte_carlo"]["table"]) row["design"]["solver"].erase("seconds");
+  return result;
+}
+
+TEST(JobUnits, NonExperimentsAreOneWholeJobUnit) {
+  json spec = Experiment({1.0}, 3);
+  spec["kind"] = "design";
+  spec.erase("experiment");
+  spec.erase("simulation");
+  const std::vector<JobUnit> units = PlanJobUnits(ParseJobSpec(spec), 2);
+  ASSERT_EQ(units.size(), 1u);
+  EXPECT_EQ(units[0].run_count, 0);
+}
+
+TEST(JobUnits, PlanCoversEveryRunOfEveryBoundOnce) {
+  const std::vector<JobUnit> units = PlanJobUnits(ParseJobSpec(Experiment({1.0, 10.0}, 7)), 3);
+  ASSERT_EQ(units.size(), 6u);  // per bound: runs 0-2, 3-5, 6
+  EXPECT_EQ(units[2].first_run, 6);
+  EXPECT_EQ(units[2].run_count, 1);
+  EXPECT_EQ(units[3].bound_index, 1);
+  EXPECT_EQ(JobUnitFromJson(ToJson(units[4])).first_run, 3);
+}
+
+// The split and the order in which units finish must not change a single number.
+TEST(JobUnits, MergedUnitsEqualTheWholeJobInAnyOrder) {
+  const JobSpec spec = ParseJobSpec(Experiment({1.0, 170.0}, 5));
+  const json whole = RunJob(spec);
+  std::vector<json> outputs;
+  for (const JobUnit& unit : PlanJobUnits(spec, 2)) {
+    outputs.push_back(json::parse(RunJobUnit(spec, JobUnitFromJson(ToJson(unit))).dump()));
+  }
+  std::shuffle(outputs.begin(), outputs.end(), std::mt19937(3));
+  EXPECT_EQ(WithoutSolverSeconds(MergeJobUnits(spec, outputs)), WithoutSolverSeconds(whole));
+}
+
+TEST(JobUnits, MergeRefusesAMissingUnit) {
+  const JobSpec spec = ParseJobSpec(Experiment({1.0}, 4));
+  std::vector<json> outputs;
+  for (const JobUnit& unit : PlanJobUnits(spec, 2)) outputs.push_back(RunJobUnit(spec, unit));
+  outputs.pop_back();
+  EXPECT_THROW(MergeJobUnits(spec, outputs), InvalidArgument);
+}
+
+TEST(JobUnits, RejectsAUnitOutsideTheExperiment) {
+  const JobSpec spec = ParseJobSpec(Experiment({1.0}, 4));
+  EXPECT_THROW(RunJobUnit(spec, JobUnit{1, 0, 2}), InvalidArgument);
+  EXPECT_THROW(RunJobUnit(spec, JobUnit{0, 3, 2}), InvalidArgument);
+  EXPECT_THROW(JobUnitFromJson(json{{"bound_index", -1}, {"first_run", 0}, {"run_count", 1}}),
+               InvalidArgument);
+}
+
+}  // namespace
+}  // namespace foid
