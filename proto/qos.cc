@@ -1,0 +1,56 @@
+#include "proto/qos.h"
+
+#include "proto/dds_error.h"
+
+namespace foid::transport {
+namespace {
+
+Qos NewQos() {
+  Qos qos(dds_create_qos());
+  if (!qos) throw DdsError("dds_create_qos", DDS_RETCODE_OUT_OF_RESOURCES);
+  dds_qset_reliability(qos.get(), DDS_RELIABILITY_RELIABLE, kMaxBlockingTime);
+  return qos;
+}
+
+Qos RequestReplyQos(int32_t max_samples) {
+  Qos qos = NewQos();
+  dds_qset_history(qos.get(), DDS_HISTORY_KEEP_ALL, 0);
+  dds_qset_durability(qos.get(), DDS_DURABILITY_VOLATILE);
+  dds_qset_resource_limits(qos.get(), max_samples, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
+  return qos;
+}
+
+Qos RequestReplyWriterQos() {
+  // Unlimited: a writer's unacknowledged data is bounded by Cyclone's flow control (the
+  // writer history watermarks), which blocks a write for at most kMaxBlockingTime.
+  Qos qos = RequestReplyQos(DDS_LENGTH_UNLIMITED);
+  dds_qset_writer_data_lifecycle(qos.get(), false);
+  return qos;
+}
+
+Qos JobEventQos() {
+  Qos qos = NewQos();
+  dds_qset_history(qos.get(), DDS_HISTORY_KEEP_LAST, 1);
+  dds_qset_durability(qos.get(), DDS_DURABILITY_TRANSIENT_LOCAL);
+  dds_qset_resource_limits(qos.get(), DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED, 1);
+  return qos;
+}
+
+}  // namespace
+
+Qos RequestWriterQos() { return RequestReplyWriterQos(); }
+Qos RequestReaderQos() { return RequestReplyQos(kMaxQueuedRequests); }
+Qos ReplyWriterQos() { return RequestReplyWriterQos(); }
+Qos ReplyReaderQos() { return RequestReplyQos(kMaxQueuedReplies); }
+
+Qos JobEventWriterQos() {
+  Qos qos = JobEventQos();
+  // What a TRANSIENT_LOCAL writer keeps for late readers: the last event of each job.
+  dds_qset_durability_service(qos.get(), 0, DDS_HISTORY_KEEP_LAST, 1, DDS_LENGTH_UNLIMITED,
+                              DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
+  return qos;
+}
+
+Qos JobEventReaderQos() { return JobEventQos(); }
+
+}  // namespace foid::transport

@@ -1,0 +1,35 @@
+#pragma once
+
+#include <memory>
+
+#include <dds/dds.h>
+
+// Internal to foid_transport: the explicit QoS of foid's three topics, in one place.
+namespace foid::transport {
+
+struct QosDeleter {
+  void operator()(dds_qos_t* qos) const { dds_delete_qos(qos); }
+};
+using Qos = std::unique_ptr<dds_qos_t, QosDeleter>;
+
+// The most samples a daemon's request reader holds before back-pressure on the clients
+// (the daemon takes them at once; this only bounds memory if it stalls).
+inline constexpr int32_t kMaxQueuedRequests = 4096;
+// The most replies a client's reader holds (a client waits for one at a time).
+inline constexpr int32_t kMaxQueuedReplies = 256;
+// How long a reliable write may block for flow control before failing with a timeout.
+inline constexpr dds_duration_t kMaxBlockingTime = DDS_SECS(1);
+
+// Requests and replies: reliable, KEEP_ALL, VOLATILE. Writers do not auto-dispose on
+// unregister: a per-request instance is unregistered once answered, which is not a dispose.
+Qos RequestWriterQos();
+Qos RequestReaderQos();
+Qos ReplyWriterQos();
+Qos ReplyReaderQos();
+
+// Job events: reliable, KEEP_LAST 1 per job, TRANSIENT_LOCAL on writer and reader, so a late
+// subscriber still receives the latest state of every job.
+Qos JobEventWriterQos();
+Qos JobEventReaderQos();
+
+}  // namespace foid::transport

@@ -1,0 +1,127 @@
+#include "proto/request_client.h"
+
+#include <algorithm>
+
+#include <dds/dds.h>
+
+#include "proto/dds_error.h"
+#include "proto/filtered_reader.h"
+#include "proto/qos.h"
+#include "proto/uuid.h"
+#include "proto/wait_set.h"
+#include "proto/wire_codec.h"
+
+namespace foid::transport {
+namespace {
+
+// Runs inside Cyclone when a reply reaches this client's reader (any thread): compares only.
+bool IsReplyForClient(const void* sample, void* client_id) {
+  const char* addressee = static_cast<const foid_wire_Reply*>(sample)->client_id;
+  return addressee != nullptr && *static_cast<const std::string*>(client_id) == addressee;
+}
+
+// Writes `sample`. A write that flow control held up for the whole max_blocking_time
+// (DDS_RETCODE_TIMEOUT) is left to the next resend; every other failure throws DdsError.
+void WriteRequest(EntityHandle writer, const foid_wire_Request& sample) {
+  const dds_return_t rc = dds_write(writer, &sample);
+  if (rc != DDS_RETCODE_TIMEOUT) CheckDds(rc, "dds_write(foid_request)");
+}
+
+}  // namespace
+
+struct RequestClient::Impl {
+  Impl(EntityHandle participant, std::string id);
+
+  // On the heap with the Impl, so the filter's pointer to it survives moves of the client.
+  std::string client_id;
+  DdsEntity request_topic;
+  DdsEntity request_writer;
+  FilteredReader replies;  // only the replies addressed to client_id
+  WaitSet match_waitset;   // the writer and reader themselves, on their matched statuses
+};
+
+RequestClient::Impl::Impl(EntityHandle participant, std::string id)
+    : client_id(std::move(id)),
+      request_topic(CreateTopic(participant, foid_wire_Request_desc, kRequestTopic)),
+      request_writer(CheckDds(
+          dds_create_writer(participant, request_topic.get(), RequestWriterQos().get(), nullptr),
+          "dds_create_writer(foid_request)")),
+      replies(participant, foid_wire_Reply_desc, kReplyTopic, ReplyReaderQos().get(),
+              IsReplyForClient, &client_id),
+      match_waitset(participant) {
+  CheckDds(dds_set_status_mask(request_writer.get(), DDS_PUBLICATION_MATCHED_STATUS),
+           "dds_set_status_mask(foid_request writer)");
+  CheckDds(dds_set_status_mask(replies.reader(), DDS_SUBSCRIPTION_MATCHED_STATUS),
+           "dds_set_status_mask(foid_reply reader)");
+  match_waitset.Attach(request_writer.get());
+  match_waitset.Attach(replies.reader());
+}
+
+RequestClient::RequestClient(const Participant& participant, std::string client_id)
+    : impl_(std::make_unique<Impl>(participant.handle(), std::move(client_id))) {}
+
+RequestClient::~RequestClient() = default;
+RequestClient::RequestClient(RequestClient&&) noexcept = default;
+RequestClient& RequestClient::operator=(RequestClient&&) noexcept = default;
+
+const std::string& RequestClient::client_id() const { return impl_->client_id; }
+
+bool RequestClient::WaitForService(std::chrono::milliseconds timeout) {
+  const Clock::time_point deadline = DeadlineAfter(timeout);
+  for (;;) {
+    // Reading a status resets its trigger, so the wait below sleeps until the next change.
+    dds_publication_matched_status_t writer_status{};
+    CheckDds(dds_get_publication_matched_status(impl_->request_writer.get(), &writer_status),
+             "dds_get_publication_matched_status(foid_request)");
+    dds_subscription_matched_status_t reader_status{};
+    CheckDds(dds_get_subscription_matched_status(impl_->replies.reader(), &reader_status),
+             "dds_get_subscription_matched_status(foid_reply)");
+    if (writer_status.current_count > 0 && reader_status.current_count > 0) return true;
+    if (Clock::now() >= deadline) return false;
+    impl_->match_waitset.WaitUntil(deadline);
+  }
+}
+
+std::optional<ReplyMessage> RequestClient::Call(const std::string& method,
+                                                const std::string& body,
+                                                std::chrono::milliseconds timeout,
+                                                std::chrono::milliseconds resend_interval) {
+  return Call(RandomUuid(), method, body, timeout, resend_interval);
+}
+
+std::optional<ReplyMessage> RequestClient::Call(const std::string& request_id,
+                                                const std::string& method,
+                                                const std::string& body,
+                                                std::chrono::milliseconds timeout,
+                                                std::chrono::milliseconds resend_interval) {
+  const RequestMessage request{request_id, impl_->client_id, method, body};
+  const foid_wire_Request sample = ToWire(request);
+  const EntityHandle writer = impl_->request_writer.get();
+  const Clock::time_point deadline = DeadlineAfter(timeout);
+  const auto resend_step = std::max(resend_interval, std::chrono::milliseconds(1));
+
+  WriteRequest(writer, sample);
+  Clock::time_point next_resend = DeadlineAfter(resend_step);
+  std::optional<ReplyMessage> reply;
+  for (;;) {
+    TakeEach(impl_->replies.reader(), [&](const void* taken) {
+      const auto& candidate = *static_cast<const foid_wire_Reply*>(taken);
+      if (!reply && candidate.request_id != nullptr && request_id == candidate.request_id) {
+        reply = FromWire(candidate);
+      }
+    });
+    if (reply) break;
+    const Clock::time_point now = Clock::now();
+    if (now >= deadline) break;
+    if (now >= next_resend) {
+      WriteRequest(writer, sample);
+      next_resend = DeadlineAfter(resend_step);
+    }
+    impl_->replies.WaitForSamples(std::min(deadline, next_resend));
+  }
+  // Done with this request id: let the daemon's reader (and this writer) drop the instance.
+  UnregisterAfterWrite(writer, &sample, "dds_unregister_instance(foid_request)");
+  return reply;
+}
+
+}  // namespace foid::transport

@@ -1,0 +1,52 @@
+#pragma once
+
+#include <chrono>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "proto/participant.h"
+#include "proto/wire_messages.h"
+
+namespace foid::transport {
+
+// A client's end of the service. Its reply reader is filtered to its own client_id, so it never
+// holds another client's replies. One thread at a time per client; destroy it before its
+// Participant.
+class RequestClient {
+ public:
+  // client_id: unique per client, e.g. RandomUuid().
+  RequestClient(const Participant& participant, std::string client_id);
+  ~RequestClient();
+  RequestClient(RequestClient&&) noexcept;
+  RequestClient& operator=(RequestClient&&) noexcept;
+
+  const std::string& client_id() const;
+
+  // True once the request writer has matched a reader and the reply reader a writer (a daemon
+  // is there); false if that did not happen within `timeout`. Matching is seen from this side:
+  // the daemon may discover this client a moment later, which Call's resending covers.
+  bool WaitForService(std::chrono::milliseconds timeout);
+
+  // Sends a request with a fresh UUID request_id and waits for the reply with that id. If none
+  // arrives within resend_interval, the same request (same id) is written again, until
+  // `timeout` passes: std::nullopt. Replies to earlier calls that arrive late are discarded.
+  // A write held up by flow control for longer than 1 s is retried at the next resend, so the
+  // call may overrun `timeout` by up to 1 s. Throws DdsError if DDS fails otherwise.
+  std::optional<ReplyMessage> Call(
+      const std::string& method, const std::string& body, std::chrono::milliseconds timeout,
+      std::chrono::milliseconds resend_interval = std::chrono::milliseconds(1000));
+
+  // The same with a request_id chosen by the caller (to resend a call across restarts of the
+  // client, or to prove that the daemon treats duplicates idempotently).
+  std::optional<ReplyMessage> Call(
+      const std::string& request_id, const std::string& method, const std::string& body,
+      std::chrono::milliseconds timeout,
+      std::chrono::milliseconds resend_interval = std::chrono::milliseconds(1000));
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace foid::transport

@@ -1,0 +1,49 @@
+#pragma once
+
+#include <chrono>
+#include <memory>
+#include <vector>
+
+#include "proto/participant.h"
+#include "proto/wire_messages.h"
+
+namespace foid::transport {
+
+// The daemon's end of the service: reads requests, writes replies and job events.
+//
+// Wake, SendReply and PublishJobEvent may be called from any thread; WaitForRequests from one
+// thread at a time. Destroy the server before its Participant.
+class RequestServer {
+ public:
+  explicit RequestServer(const Participant& participant);
+  ~RequestServer();
+  RequestServer(RequestServer&&) noexcept;
+  RequestServer& operator=(RequestServer&&) noexcept;
+
+  // Blocks until requests arrive, Wake() is called, or `timeout` passes; returns every request
+  // taken (possibly none: after a Wake, a timeout, or only an unregister notice). A Wake that
+  // came while no one was waiting makes the next call return at once.
+  std::vector<RequestMessage> WaitForRequests(std::chrono::milliseconds timeout);
+
+  // Thread-safe (a guard condition in the waitset); safe in the thread that handles SIGTERM,
+  // not inside an async signal handler.
+  void Wake();
+
+  // Writes the reply, then unregisters its instance so that per-request instances do not
+  // accumulate in the daemon or the clients. Throws DdsError if the write fails: then the
+  // reply is lost, and the client's resend asks again. DDS_RETCODE_TIMEOUT means flow control
+  // held the write for the reliable max_blocking_time (1 s): some reader has not acknowledged
+  // more than Cyclone's Internal/Watermarks/WhcHigh bytes (default 500 kB), e.g. a large reply
+  // still in flight or a client that died mid-transfer and whose lease has not yet expired.
+  void SendReply(const ReplyMessage& reply);
+
+  // The latest state of a job: KEEP_LAST 1 per job id, TRANSIENT_LOCAL, so a late listener
+  // still gets it while this server lives.
+  void PublishJobEvent(const JobEventMessage& event);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace foid::transport

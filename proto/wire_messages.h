@@ -1,0 +1,43 @@
+#pragma once
+
+#include <cstddef>
+#include <string>
+
+#include "proto/reply_status.h"
+
+namespace foid::transport {
+
+// The topics of foid's request-reply service (types in proto/foid.idl).
+inline constexpr const char* kRequestTopic = "foid_request";
+inline constexpr const char* kReplyTopic = "foid_reply";
+inline constexpr const char* kJobEventTopic = "foid_job_event";
+
+// The largest request or reply body the service accepts. The transport carries larger ones
+// (so that the daemon can refuse them with a reply); enforcing the limit is the daemon's job.
+inline constexpr std::size_t kMaxBodyBytes = 16u << 20;  // 16 MiB
+
+// Plain C++ copies of foid.idl's types. DDS strings are NUL-terminated, so writing a field
+// that contains a NUL byte is refused (std::invalid_argument) rather than silently cut.
+struct RequestMessage {
+  std::string request_id;  // key; a UUID chosen by the client, resent unchanged
+  std::string client_id;
+  std::string method;      // submit | status | result | list | query | cancel | health
+  std::string body;        // JSON
+};
+
+struct ReplyMessage {
+  std::string request_id;  // key; the request answered
+  std::string client_id;   // the requesting client (its reply reader filters on this)
+  ReplyStatus status = ReplyStatus::kOk;
+  std::string error;       // "field: rule" when status != kOk
+  std::string body;        // JSON
+};
+
+struct JobEventMessage {
+  std::string job_id;      // key
+  std::string state;       // queued | running | done | failed | cancelled
+  double progress = 0.0;   // 0..1
+  std::string message;
+};
+
+}  // namespace foid::transport
