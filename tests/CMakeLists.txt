@@ -24,3 +24,15 @@ foid_add_test_directory(design foid_design)
 foid_add_test_directory(proto foid_transport)
 foid_add_test_directory(store foid_store)
 foid_add_test_directory(worker foid_worker_pool)
+
+# proto: the loopback-only Cyclone DDS configuration for the transport tests, and the test
+# service as a process of its own for the tests that cross the loopback network.
+add_executable(proto_test_service proto/test_service_main.cc)
+target_link_libraries(proto_test_service PRIVATE foid_transport)
+foreach(proto_test IN ITEMS request_reply_test job_event_test loopback_test)
+  target_compile_definitions(${proto_test} PRIVATE
+    FOID_CYCLONEDDS_LOOPBACK_XML="${CMAKE_CURRENT_SOURCE_DIR}/cyclonedds-loopback.xml")
+endforeach()
+target_compile_definitions(loopback_test PRIVATE
+  FOID_PROTO_TEST_SERVICE="$<TARGET_FILE:proto_test_service>")
+add_dependencies(loopback_test proto_test_service)
