@@ -1,8 +1,10 @@
-// foid — the command-line client. `model` and `run` work in-process; they translate the
-// command line into the job layer and print its JSON (--json) or a readable report.
+// foid — the command-line client. `model` and `run` work in-process; the service commands
+// (submit, status, wait, result, list, query, cancel, health) talk to foidd over Cyclone DDS.
+// All translate the command line and print JSON (--json) or a readable report.
 //
-// Exit codes: 0 success, 1 the job ran but failed (the integrator gave up, an infeasible design),
-// 2 invalid input (command line, spec, data), 3 internal error.
+// Exit codes (client/exit_codes.h): 0 success, 1 the job ran but failed or was cancelled,
+// 2 invalid input (command line, spec, data), 3 internal error, 4 no such job, 5 no daemon
+// answered, 6 the job has not finished.
 
 #include <chrono>
 #include <iostream>
@@ -12,6 +14,8 @@
 #include <nlohmann/json.hpp>
 
 #include "client/csv_data.h"
+#include "client/exit_codes.h"
+#include "client/service_commands.h"
 #include "client/spec_file.h"
 #include "client/text_report.h"
 #include "core/invalid_argument.h"
@@ -22,9 +26,10 @@ namespace {
 
 using nlohmann::json;
 
-constexpr int kExitJobFailed = 1;
-constexpr int kExitInvalidInput = 2;
-constexpr int kExitInternalError = 3;
+using foid::client::kExitInternalError;
+using foid::client::kExitInvalidInput;
+using foid::client::kExitJobFailed;
+using foid::client::kExitNoDaemon;
 
 struct Options {
   std::string spec_path;
@@ -70,6 +75,71 @@ int RunJobInProcess(const Options& options) {
   return result["status"] == "done" ? 0 : kExitJobFailed;
 }
 
+struct ServiceCli {
+  foid::client::ServiceCommandOptions options;
+  std::uint32_t domain = 0;
+  std::vector<std::pair<CLI::App*, int (*)(const foid::client::ServiceCommandOptions&)>> commands;
+  std::vector<CLI::Option*> domain_options;
+};
+
+CLI::App* AddServiceCommand(CLI::App& app, ServiceCli& cli, const std::string& name,
+                            const std::string& description,
+                            int (*command)(const foid::client::ServiceCommandOptions&)) {
+  CLI::App* sub = app.add_subcommand(name, description);
+  sub->add_flag("--json", cli.options.json_output, "Print the daemon's JSON reply");
+  cli.domain_options.push_back(
+      sub->add_option("--domain", cli.domain, "DDS domain id of foidd (default: CYCLONEDDS_URI's, else 0)")
+          ->check(CLI::Range(0, 232)));
+  sub->add_option("--timeout", cli.options.connection.timeout_s,
+                  "seconds to wait for foidd to be found and to answer each call")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cli.commands.emplace_back(sub, command);
+  return sub;
+}
+
+void AddServiceCommands(CLI::App& app, ServiceCli& cli) {
+  using namespace foid::client;
+  ServiceCommandOptions& o = cli.options;
+  CLI::App* submit = AddServiceCommand(app, cli, "submit", "Submit a job to foidd; prints its id", SubmitCommand);
+  submit->add_option("SPEC", o.spec_path, "Job spec (JSON)")->required();
+  submit->add_option("--data", o.data_path, "identify: read u,y from this CSV file");
+  submit->add_flag("--wait", o.wait, "Wait for the job (progress bar on a terminal) and print its result");
+  submit->add_option("--max-wait", o.max_wait_s, "with --wait: give up after this many seconds");
+  submit->add_option("--request-id", o.request_id,
+                     "resend an earlier submit: the same id returns the original job");
+  struct JobCommand {
+    const char* name;
+    const char* description;
+    int (*command)(const ServiceCommandOptions&);
+  };
+  for (const JobCommand& job_command :
+       {JobCommand{"status", "Show a job's state and progress", StatusCommand},
+        JobCommand{"wait", "Wait for a job to end (progress bar on a terminal), print its result", WaitCommand},
+        JobCommand{"result", "Print a finished job's result", ResultCommand},
+        JobCommand{"cancel", "Cancel a queued or running job", CancelCommand}}) {
+    const std::string name = job_command.name;
+    CLI::App* sub = AddServiceCommand(app, cli, name, job_command.description, job_command.command);
+    sub->add_option("JOB", o.job_id, "Job id")->required();
+    if (name == "wait")
+      sub->add_option("--max-wait", o.max_wait_s, "give up after this many seconds (exit code 6)");
+  }
+  for (CLI::App* sub : {AddServiceCommand(app, cli, "list", "List jobs, newest first", ListCommand),
+                        AddServiceCommand(app, cli, "query", "Find stored jobs and results", QueryCommand)}) {
+    sub->add_option("--kind", o.kind, "simulate, identify, design or experiment");
+    sub->add_option("--status", o.status, "queued, running, done, failed or cancelled");
+    sub->add_option("--limit", o.limit, "jobs per page")->check(CLI::Range(1, 1000))->capture_default_str();
+    sub->add_option("--offset", o.offset, "jobs to skip (paging)")->check(CLI::NonNegativeNumber);
+  }
+  CLI::App* query = cli.commands.back().first;
+  query->add_option("--where", o.where,
+                    "conditions: alpha=0.9, alpha>=0.8, objective=A, power_bound>=10, "
+                    "created>=2026-12-01, kind=design, status=done (comma-separated or repeated)");
+  query->add_option("--objective", o.objective, "min-power, A, D or E");
+  query->add_flag("--results", o.include_results, "include each job's result (headline in text)");
+  AddServiceCommand(app, cli, "health", "Show the daemon's state: workers, jobs, uptime", HealthCommand);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -90,16 +160,26 @@ int main(int argc, char** argv) {
   run->add_option("--data", options.data_in,
                   "identify: read u,y from this CSV file instead of the spec's data");
 
+  ServiceCli service;
+  AddServiceCommands(app, service);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
     return app.exit(error) == 0 ? 0 : kExitInvalidInput;
   }
+  for (CLI::Option* domain : service.domain_options)
+    if (*domain) service.options.connection.domain_id = service.domain;
+  options.json_output = options.json_output || service.options.json_output;
   try {
+    for (const auto& [sub, command] : service.commands)
+      if (*sub) return command(service.options);
     if (*model) return RunModel(options);
     return RunJobInProcess(options);
   } catch (const foid::InvalidArgument& error) {
     return ReportError(options, error.field(), error.rule(), kExitInvalidInput);
+  } catch (const foid::client::NoDaemonError& error) {
+    return ReportError(options, "foidd", error.what(), kExitNoDaemon);
   } catch (const std::exception& error) {
     return ReportError(options, "(internal)", error.what(), kExitInternalError);
   }

@@ -9,6 +9,7 @@ namespace foid {
 namespace {
 
 constexpr std::int64_t kMaximumSamples = 10'000'000;
+constexpr double kMaximumTimeLimitS = 604800.0;
 
 std::vector<FractionalTerm> ReadTerms(const nlohmann::json& value, const std::string& path) {
   Require(value.is_array(), path, "must be a list of [coefficient, order] pairs");
@@ -261,6 +262,16 @@ void ReadDesign(JsonObjectReader design, JobSpec& spec) {
   design.Finish();
 }
 
+// How long the daemon lets the job run (foid run ignores it: the user is at the terminal).
+void ReadLimits(JsonObjectReader limits, JobSpec& spec) {
+  if (auto time_s = limits.OptionalNumber("time_s")) {
+    Require(*time_s > 0.0 && *time_s <= kMaximumTimeLimitS, "limits.time_s",
+            "must be > 0 and at most 604800 s, one week (got " + FormatValue(*time_s) + ")");
+    spec.time_limit_s = *time_s;
+  }
+  limits.Finish();
+}
+
 void ReadExperiment(JsonObjectReader experiment, JobSpec& spec) {
   ExperimentSpec& out = spec.experiment;
   if (auto runs = experiment.OptionalInteger("runs")) {
@@ -378,6 +389,8 @@ JobSpec ParseJobSpec(const nlohmann::json& document) {
             "must equal the length of the data (" + std::to_string(spec.samples) + ")");
     root.Accept("samples");
   }
+  if (root.Has("limits")) ReadLimits(root.Object("limits"), spec);
+  root.Accept("limits");
   root.Finish();
   return spec;
 }

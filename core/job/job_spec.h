@@ -75,6 +75,7 @@ struct JobSpec {
   std::vector<double> data_y;
   DesignSpec design;
   ExperimentSpec experiment;
+  double time_limit_s = 0.0;  ///< "limits.time_s": the daemon stops the job after this; 0 = none.
 };
 
 /// Parses and validates a job. Throws InvalidArgument naming the field and the rule for

@@ -189,3 +189,19 @@ TEST(ParseJobSpec, RejectsBadDesignsAndExperiments) {
 
 }  // namespace
 }  // namespace foid
+
+namespace foid {
+namespace {
+
+TEST(ParseJobSpec, ReadsTheDaemonTimeLimit) {
+  nlohmann::json spec = nlohmann::json::parse(R"({"kind": "simulate", "plant": {"alpha": 0.9},
+                                                  "limits": {"time_s": 30}})");
+  EXPECT_DOUBLE_EQ(ParseJobSpec(spec).time_limit_s, 30.0);
+  spec["limits"]["time_s"] = 0;
+  EXPECT_THROW(ParseJobSpec(spec), InvalidArgument);
+  spec["limits"] = {{"memory", 1}};
+  EXPECT_THROW(ParseJobSpec(spec), InvalidArgument);
+}
+
+}  // namespace
+}  // namespace foid

@@ -1,0 +1,202 @@
+#include "client/service_commands.h"
+
+#include <chrono>
+#include <iostream>
+
+#include "client/exit_codes.h"
+#include "client/progress_bar.h"
+#include "client/query_filter.h"
+#include "client/service_report.h"
+#include "client/spec_file.h"
+#include "client/text_report.h"
+#include "proto/job_event_listener.h"
+
+namespace foid::client {
+namespace {
+
+using nlohmann::json;
+using transport::ReplyStatus;
+using Clock = std::chrono::steady_clock;
+
+// How often `wait` asks for the status although no event came: events are the fast path, the
+// poll covers a daemon restart (its new event writer starts empty).
+constexpr std::chrono::seconds kStatusPollInterval(5);
+
+int ExitCodeOf(ReplyStatus status) {
+  switch (status) {
+    case ReplyStatus::kOk: return kExitSuccess;
+    case ReplyStatus::kJobFailed: return kExitJobFailed;
+    case ReplyStatus::kInvalidRequest: return kExitInvalidInput;
+    case ReplyStatus::kInternalError: return kExitInternalError;
+    case ReplyStatus::kNotFound: return kExitNotFound;
+    case ReplyStatus::kUnavailable: return kExitNotFinished;
+  }
+  return kExitInternalError;
+}
+
+// Prints a reply that is not a success: the JSON as it came with --json, else "field: rule".
+int ReportFailure(const ServiceCommandOptions& options, const ServiceReply& reply) {
+  if (options.json_output) {
+    std::cout << reply.body.dump(2) << "\n";
+  } else {
+    const json& error = reply.body.contains("error") ? reply.body["error"] : json();
+    std::cerr << "foid: error: "
+              << (error.is_object() ? error.value("field", "?") + ": " + error.value("rule", "?")
+                                    : std::string(ToString(reply.status)))
+              << "\n";
+  }
+  return ExitCodeOf(reply.status);
+}
+
+bool IsTerminal(const std::string& state) {
+  return state == "done" || state == "failed" || state == "cancelled";
+}
+
+// A finished job's result, printed as `foid run` prints it.
+int PrintResult(const ServiceCommandOptions& options, ServiceConnection& connection,
+                const std::string& job_id) {
+  const ServiceReply reply = connection.Call("result", {{"job", job_id}});
+  if (reply.status != ReplyStatus::kOk && reply.status != ReplyStatus::kJobFailed)
+    return ReportFailure(options, reply);
+  if (options.json_output) std::cout << reply.body.dump(2) << "\n";
+  else PrintJobResult(reply.body, std::cout);
+  return reply.body.value("status", "") == "done" ? kExitSuccess : kExitJobFailed;
+}
+
+int WaitForJob(const ServiceCommandOptions& options, ServiceConnection& connection,
+               const std::string& job_id) {
+  transport::JobEventListener listener(connection.participant(), job_id);
+  ProgressBar bar(std::cerr, !options.json_output && StandardErrorIsTerminal());
+  const auto give_up = options.max_wait_s > 0
+                           ? Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                                std::chrono::duration<double>(options.max_wait_s))
+                           : Clock::time_point::max();
+  std::string state;
+  auto last_status = Clock::time_point::min();
+  while (!IsTerminal(state)) {
+    if (Clock::now() - last_status >= kStatusPollInterval) {
+      const ServiceReply status = connection.Call("status", {{"job", job_id}});
+      if (status.status != ReplyStatus::kOk) return ReportFailure(options, status);
+      state = status.body["state"].get<std::string>();
+      bar.Update(status.body["progress"].get<double>(), state, status.body["message"].get<std::string>());
+      last_status = Clock::now();
+      continue;
+    }
+    if (Clock::now() >= give_up) {
+      bar.Finish();
+      std::cerr << "foid: job " << job_id << " is still " << state << " after --max-wait "
+                << options.max_wait_s << " s\n";
+      return kExitNotFinished;
+    }
+    if (const auto event = listener.WaitForEvent(std::chrono::milliseconds(500))) {
+      state = event->state;
+      bar.Update(event->progress, event->state, event->message);
+    }
+  }
+  bar.Finish();
+  return PrintResult(options, connection, job_id);
+}
+
+}  // namespace
+
+int SubmitCommand(const ServiceCommandOptions& options) {
+  const json spec = LoadSpecFile(options.spec_path, options.data_path);
+  ServiceConnection connection(options.connection);
+  const ServiceReply reply = connection.CallWithText("submit", spec.dump(), options.request_id);
+  if (reply.status != ReplyStatus::kOk) return ReportFailure(options, reply);
+  const std::string job_id = reply.body["job"].get<std::string>();
+  if (options.wait) {
+    if (!options.json_output) std::cerr << "job " << job_id << " submitted\n";
+    return WaitForJob(options, connection, job_id);
+  }
+  if (options.json_output) {
+    std::cout << reply.body.dump(2) << "\n";
+  } else {
+    std::cout << job_id << "\n";
+    std::cerr << "job " << job_id << " " << reply.body["state"].get<std::string>() << " ("
+              << spec.value("kind", "?") << ", " << reply.body["units"].get<int>() << " units"
+              << (reply.body["duplicate"].get<bool>() ? "; already submitted with this request id"
+                                                      : "")
+              << "); `foid wait " << job_id << "` follows it\n";
+  }
+  return kExitSuccess;
+}
+
+int StatusCommand(const ServiceCommandOptions& options) {
+  ServiceConnection connection(options.connection);
+  const ServiceReply reply = connection.Call("status", {{"job", options.job_id}});
+  if (reply.status != ReplyStatus::kOk) return ReportFailure(options, reply);
+  if (options.json_output) std::cout << reply.body.dump(2) << "\n";
+  else PrintJobStatus(reply.body, std::cout);
+  return kExitSuccess;
+}
+
+int WaitCommand(const ServiceCommandOptions& options) {
+  ServiceConnection connection(options.connection);
+  return WaitForJob(options, connection, options.job_id);
+}
+
+int ResultCommand(const ServiceCommandOptions& options) {
+  ServiceConnection connection(options.connection);
+  return PrintResult(options, connection, options.job_id);
+}
+
+namespace {
+
+json PagingBody(const ServiceCommandOptions& options) {
+  json body = json::object();
+  if (!options.kind.empty()) body["kind"] = options.kind;
+  if (!options.status.empty()) body["status"] = options.status;
+  body["limit"] = options.limit;
+  body["offset"] = options.offset;
+  return body;
+}
+
+int PrintPage(const ServiceCommandOptions& options, const ServiceReply& reply) {
+  if (reply.status != ReplyStatus::kOk) return ReportFailure(options, reply);
+  if (options.json_output) std::cout << reply.body.dump(2) << "\n";
+  else PrintJobTable(reply.body, std::cout);
+  return kExitSuccess;
+}
+
+}  // namespace
+
+int ListCommand(const ServiceCommandOptions& options) {
+  ServiceConnection connection(options.connection);
+  return PrintPage(options, connection.Call("list", PagingBody(options)));
+}
+
+int QueryCommand(const ServiceCommandOptions& options) {
+  json body = QueryBodyFromConditions(options.where);
+  body.update(PagingBody(options));  // --kind/--status given as options override --where
+  if (!options.objective.empty()) body["objective"] = options.objective;
+  if (options.include_results) body["include_results"] = true;
+  ServiceConnection connection(options.connection);
+  return PrintPage(options, connection.Call("query", body));
+}
+
+int CancelCommand(const ServiceCommandOptions& options) {
+  ServiceConnection connection(options.connection);
+  const ServiceReply reply = connection.Call("cancel", {{"job", options.job_id}});
+  if (reply.status != ReplyStatus::kOk) return ReportFailure(options, reply);
+  if (options.json_output) {
+    std::cout << reply.body.dump(2) << "\n";
+  } else if (reply.body["cancelled"].get<bool>()) {
+    std::cout << "job " << options.job_id << " cancelled\n";
+  } else {
+    std::cout << "job " << options.job_id << " had already ended: "
+              << reply.body["state"].get<std::string>() << "\n";
+  }
+  return kExitSuccess;
+}
+
+int HealthCommand(const ServiceCommandOptions& options) {
+  ServiceConnection connection(options.connection);
+  const ServiceReply reply = connection.Call("health", json::object());
+  if (reply.status != ReplyStatus::kOk) return ReportFailure(options, reply);
+  if (options.json_output) std::cout << reply.body.dump(2) << "\n";
+  else PrintHealth(reply.body, std::cout);
+  return kExitSuccess;
+}
+
+}  // namespace foid::client

@@ -1,0 +1,40 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "client/service_connection.h"
+
+namespace foid::client {
+
+/// The command line of the service commands (`foid submit|status|wait|result|list|query|
+/// cancel|health`), filled in by CLI11 in main.cc.
+struct ServiceCommandOptions {
+  ConnectionOptions connection;
+  bool json_output = false;
+  std::string spec_path;  ///< submit
+  std::string data_path;  ///< submit: identify data from CSV
+  bool wait = false;      ///< submit --wait
+  std::string job_id;     ///< status, wait, result, cancel
+  double max_wait_s = 0;  ///< wait: give up after this long (0 = never)
+  std::string request_id; ///< submit: resend an earlier submit idempotently
+  // list / query
+  std::string kind, status, objective;
+  std::vector<std::string> where;
+  int limit = 20;
+  int offset = 0;
+  bool include_results = false;
+};
+
+/// Each returns the process exit code (client/exit_codes.h) and prints text, or JSON with
+/// --json; errors name the field and the rule. NoDaemonError propagates to main.
+int SubmitCommand(const ServiceCommandOptions& options);
+int StatusCommand(const ServiceCommandOptions& options);
+int WaitCommand(const ServiceCommandOptions& options);
+int ResultCommand(const ServiceCommandOptions& options);
+int ListCommand(const ServiceCommandOptions& options);
+int QueryCommand(const ServiceCommandOptions& options);
+int CancelCommand(const ServiceCommandOptions& options);
+int HealthCommand(const ServiceCommandOptions& options);
+
+}  // namespace foid::client

@@ -1,0 +1,74 @@
+#include "client/service_connection.h"
+
+#include <cstdlib>
+
+#include "proto/uuid.h"
+
+namespace foid::client {
+namespace {
+
+std::chrono::milliseconds Milliseconds(double seconds) {
+  return std::chrono::milliseconds(static_cast<long long>(seconds * 1000.0));
+}
+
+transport::Participant MakeParticipant(const ConnectionOptions& options) {
+  return options.domain_id ? transport::Participant(*options.domain_id) : transport::Participant();
+}
+
+}  // namespace
+
+ServiceConnection::ServiceConnection(const ConnectionOptions& options)
+    : options_(options),
+      participant_(MakeParticipant(options)),
+      client_(participant_, transport::RandomUuid()) {}
+
+std::string ServiceConnection::DomainDescription() const {
+  std::string text = options_.domain_id ? "DDS domain " + std::to_string(*options_.domain_id)
+                                        : std::string("the default DDS domain");
+  const char* uri = std::getenv("CYCLONEDDS_URI");
+  text += uri && *uri ? std::string(" (CYCLONEDDS_URI=") + uri + ")"
+                      : std::string(" (CYCLONEDDS_URI unset)");
+  return text;
+}
+
+void ServiceConnection::EnsureService() {
+  if (service_seen_) return;
+  if (!client_.WaitForService(Milliseconds(options_.timeout_s))) {
+    char seconds[32];
+    std::snprintf(seconds, sizeof seconds, "%g", options_.timeout_s);
+    throw NoDaemonError("no foidd answered on " + DomainDescription() + " within " + seconds +
+                        " s: start one with `foidd --db foid.sqlite`, or pass the daemon's "
+                        "--domain and CYCLONEDDS_URI");
+  }
+  service_seen_ = true;
+}
+
+ServiceReply ServiceConnection::Call(const std::string& method, const nlohmann::json& body,
+                                     const std::string& request_id) {
+  return CallWithText(method, body.dump(), request_id);
+}
+
+ServiceReply ServiceConnection::CallWithText(const std::string& method, const std::string& body,
+                                             const std::string& request_id) {
+  EnsureService();
+  const std::string id = request_id.empty() ? transport::RandomUuid() : request_id;
+  const std::optional<transport::ReplyMessage> reply =
+      client_.Call(id, method, body, Milliseconds(options_.timeout_s));
+  if (!reply) {
+    char seconds[32];
+    std::snprintf(seconds, sizeof seconds, "%g", options_.timeout_s);
+    throw NoDaemonError("foidd did not answer the " + method + " request within " + seconds +
+                        " s on " + DomainDescription() + " (it may be busy or stopping; "
+                        "a submit can be resent safely)");
+  }
+  ServiceReply decoded;
+  decoded.status = reply->status;
+  decoded.body = nlohmann::json::parse(reply->body, nullptr, /*allow_exceptions=*/false);
+  if (decoded.body.is_discarded()) {
+    decoded.status = transport::ReplyStatus::kInternalError;
+    decoded.body = {{"error", {{"field", "reply"}, {"rule", "the daemon sent a body that is not JSON"}}}};
+  }
+  return decoded;
+}
+
+}  // namespace foid::client

@@ -1,0 +1,89 @@
+#include "server/daemon.h"
+
+#include <iostream>
+
+#include "proto/participant.h"
+#include "proto/request_server.h"
+#include "proto/uuid.h"
+#include "server/request_handlers.h"
+#include "server/scheduler.h"
+#include "server/store/database_lock.h"
+#include "server/store/job_store.h"
+#include "server/time_format.h"
+
+namespace foid::server {
+
+// Declaration order is construction order: the lock before any connection, the participant
+// before the entities below it, the scheduler (and its workers) before the handlers that use it.
+struct Daemon::Parts {
+  explicit Parts(const DaemonOptions& options)
+      : lock(options.database_path),
+        store(store::JobStore::Open(options.database_path)),
+        requeued(store.RequeueInterrupted()),
+        participant(options.domain_id ? transport::Participant(*options.domain_id)
+                                      : transport::Participant()),
+        server(participant),
+        scheduler(options.database_path,
+                  SchedulerOptions{WorkerPoolOptions{options.workers, options.worker_executable,
+                                                     options.worker_memory_limit_mib}},
+                  [this](const transport::JobEventMessage& event) { Publish(event); }),
+        handlers(store, scheduler,
+                 AdmissionPolicy{options.runs_per_unit, options.default_time_limit_s},
+                 DaemonIdentity{transport::RandomUuid(), options.database_path,
+                                options.domain_id.value_or(0), UnixNow()},
+                 [this](const transport::JobEventMessage& event) { Publish(event); }) {}
+
+  void Publish(const transport::JobEventMessage& event) {
+    try {
+      server.PublishJobEvent(event);
+    } catch (const std::exception& error) {
+      // Events are advisory (status is always in the store): losing one must not fail a job.
+      std::cerr << "foidd: could not publish the event of job " << event.job_id << ": "
+                << error.what() << "\n";
+    }
+  }
+
+  store::DatabaseLock lock;
+  store::JobStore store;  // the request front's connection
+  int requeued;
+  transport::Participant participant;
+  transport::RequestServer server;
+  Scheduler scheduler;
+  RequestHandlers handlers;
+};
+
+Daemon::Daemon(DaemonOptions options) : parts_(std::make_unique<Parts>(options)) {
+  std::cerr << "foidd: serving " << options.database_path << " with " << options.workers
+            << " workers";
+  if (options.domain_id) std::cerr << " on DDS domain " << *options.domain_id;
+  std::cerr << " (" << parts_->requeued << " interrupted jobs re-queued)\n";
+  parts_->scheduler.Start();
+}
+
+Daemon::~Daemon() = default;
+
+void Daemon::Serve() {
+  while (!stop_requested_.load()) {
+    for (const transport::RequestMessage& request :
+         parts_->server.WaitForRequests(std::chrono::milliseconds(500))) {
+      const transport::ReplyMessage reply = parts_->handlers.Handle(request);
+      try {
+        parts_->server.SendReply(reply);
+      } catch (const std::exception& error) {
+        // The client resends with the same request id; a submit was already committed and
+        // its duplicate returns the original job.
+        std::cerr << "foidd: could not send the reply to " << request.request_id << ": "
+                  << error.what() << "\n";
+      }
+    }
+  }
+  parts_->scheduler.Stop();
+  std::cerr << "foidd: stopped\n";
+}
+
+void Daemon::Stop() {
+  stop_requested_.store(true);
+  parts_->server.Wake();
+}
+
+}  // namespace foid::server

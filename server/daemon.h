@@ -1,0 +1,44 @@
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace foid::server {
+
+/// foidd's configuration: the command line (`foidd --help`) maps onto these one to one.
+struct DaemonOptions {
+  std::string database_path = "foid.sqlite";
+  int workers = 2;
+  std::optional<std::uint32_t> domain_id;  ///< Unset: CYCLONEDDS_URI's domain (default 0).
+  std::string worker_executable;           ///< foid-worker; default: next to foidd.
+  std::size_t worker_memory_limit_mib = 4096;  ///< RLIMIT_AS per worker; 0 = none.
+  int runs_per_unit = 25;
+  double default_time_limit_s = 0;  ///< For jobs without limits.time_s; 0 = none.
+};
+
+/// The daemon, assembled: takes the database lock, opens and migrates the store, re-queues the
+/// jobs a crash left running, starts the scheduler and its workers, and answers requests until
+/// `Stop()`. Throws (StoreError, DdsError, std::invalid_argument) if it cannot start; once
+/// running, a failing request only ever fails that request.
+class Daemon {
+ public:
+  explicit Daemon(DaemonOptions options);
+  ~Daemon();
+  Daemon(const Daemon&) = delete;
+  Daemon& operator=(const Daemon&) = delete;
+
+  /// Serves until Stop(); then stops the scheduler (running units go back to the queue).
+  void Serve();
+  /// Thread-safe; not async-signal-safe (call it from a thread that waited for the signal).
+  void Stop();
+
+ private:
+  struct Parts;
+  std::unique_ptr<Parts> parts_;
+  std::atomic<bool> stop_requested_{false};
+};
+
+}  // namespace foid::server

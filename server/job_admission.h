@@ -1,0 +1,23 @@
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "server/store/job_records.h"
+
+namespace foid::server {
+
+/// How foidd cuts jobs into units and which limits it applies when a spec sets none.
+struct AdmissionPolicy {
+  int runs_per_unit = 25;           ///< Monte-Carlo runs per unit of an experiment.
+  double default_time_limit_s = 0;  ///< For specs without limits.time_s; 0 = none.
+};
+
+/// Validates a submitted job spec with core's parser (the one schema the CLI uses too) and
+/// prepares its store row: the spec's text, the fields list/query filter on, and its units.
+/// Throws InvalidArgument naming the field and the rule for an invalid spec.
+store::NewJob AdmitJob(const nlohmann::json& spec_document, const std::string& request_id,
+                       const std::string& client_id, const AdmissionPolicy& policy);
+
+}  // namespace foid::server

@@ -1,0 +1,93 @@
+// foidd — the foid daemon: answers requests over Cyclone DDS, runs jobs on supervised worker
+// processes, keeps every job and result in SQLite. SIGTERM or SIGINT stops it cleanly: the
+// request loop ends, running units are killed and re-queued, the database is closed.
+//
+// Exit codes: 0 clean stop, 2 invalid command line, 3 could not start (database in use or
+// newer than this foidd, DDS failure, no worker executable).
+
+#include <csignal>
+#include <cstring>
+#include <filesystem>
+#include <iostream>
+#include <thread>
+
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+
+#include "server/daemon.h"
+
+namespace {
+
+// The path of this executable, to find foid-worker beside it.
+std::filesystem::path SelfDirectory() {
+  std::error_code error;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", error);
+  return error ? std::filesystem::path(".") : self.parent_path();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  foid::server::DaemonOptions options;
+  CLI::App app{"foidd: the foid daemon (optimal input design and identification of "
+               "fractional-order systems), serving requests over Cyclone DDS"};
+  app.add_option("--db", options.database_path, "SQLite database file (created if missing)")
+      ->capture_default_str();
+  app.add_option("--workers", options.workers, "worker processes running jobs in parallel")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  std::uint32_t domain = 0;
+  auto* domain_option = app.add_option("--domain", domain,
+                                       "DDS domain id (default: CYCLONEDDS_URI's, else 0)")
+                            ->check(CLI::Range(0, 232));
+  app.add_option("--worker-executable", options.worker_executable,
+                 "path of foid-worker (default: beside foidd)");
+  app.add_option("--worker-memory-mib", options.worker_memory_limit_mib,
+                 "address-space limit of each worker in MiB, 0 for none")
+      ->capture_default_str();
+  app.add_option("--runs-per-unit", options.runs_per_unit,
+                 "Monte-Carlo runs per unit of work (experiments are split into units)")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  app.add_option("--default-time-limit", options.default_time_limit_s,
+                 "time limit in s for jobs without limits.time_s, 0 for none")
+      ->check(CLI::Range(0.0, 604800.0))
+      ->capture_default_str();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    return app.exit(error) == 0 ? 0 : 2;
+  }
+  if (*domain_option) options.domain_id = domain;
+  if (options.worker_executable.empty())
+    options.worker_executable = (SelfDirectory() / "foid-worker").string();
+
+  // Signals go to one thread that waits for them; the handler-free design keeps everything
+  // that stops the daemon out of async-signal context. Blocked before any thread starts, so
+  // every thread inherits the mask. A writer to a dead worker's pipe must get EPIPE, not die.
+  sigset_t stop_signals;
+  sigemptyset(&stop_signals);
+  sigaddset(&stop_signals, SIGTERM);
+  sigaddset(&stop_signals, SIGINT);
+  sigaddset(&stop_signals, SIGHUP);
+  pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+  std::signal(SIGPIPE, SIG_IGN);
+
+  try {
+    foid::server::Daemon daemon(options);
+    std::thread signal_waiter([&daemon, stop_signals] {
+      int received = 0;
+      sigwait(&stop_signals, &received);
+      std::cerr << "foidd: " << strsignal(received) << ", stopping\n";
+      daemon.Stop();
+    });
+    daemon.Serve();
+    // Serve returns only after a stop signal, so the waiter has already returned.
+    signal_waiter.join();
+  } catch (const std::exception& error) {
+    std::cerr << "foidd: cannot start: " << error.what() << "\n";
+    return 3;
+  }
+  return 0;
+}

@@ -1,0 +1,62 @@
+#pragma once
+
+#include <functional>
+#include <map>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "proto/wire_messages.h"
+#include "server/job_admission.h"
+#include "server/store/job_store.h"
+
+namespace foid::server {
+
+class Scheduler;
+
+/// What `health` reports about the daemon itself.
+struct DaemonIdentity {
+  std::string daemon_id;
+  std::string database_path;
+  std::uint32_t domain_id = 0;
+  double started_at = 0;  ///< unix seconds
+};
+
+/// The service's methods as data: a name → handler table (submit, status, result, list,
+/// query, cancel, health). Handle never throws: every failure becomes a reply status with an
+/// error that names the field and the rule, so nothing thrown crosses DDS.
+///
+/// Runs on the request front's thread with that thread's own store connection.
+class RequestHandlers {
+ public:
+  RequestHandlers(store::JobStore& store, Scheduler& scheduler, AdmissionPolicy policy,
+                  DaemonIdentity identity,
+                  std::function<void(const transport::JobEventMessage&)> publish_event);
+
+  transport::ReplyMessage Handle(const transport::RequestMessage& request);
+
+ private:
+  struct Outcome {
+    transport::ReplyStatus status = transport::ReplyStatus::kOk;
+    nlohmann::json body;
+  };
+  using Handler = Outcome (RequestHandlers::*)(const transport::RequestMessage&,
+                                               const nlohmann::json&);
+
+  Outcome Submit(const transport::RequestMessage& request, const nlohmann::json& body);
+  Outcome Status(const transport::RequestMessage& request, const nlohmann::json& body);
+  Outcome Result(const transport::RequestMessage& request, const nlohmann::json& body);
+  Outcome List(const transport::RequestMessage& request, const nlohmann::json& body);
+  Outcome Query(const transport::RequestMessage& request, const nlohmann::json& body);
+  Outcome Cancel(const transport::RequestMessage& request, const nlohmann::json& body);
+  Outcome Health(const transport::RequestMessage& request, const nlohmann::json& body);
+
+  store::JobStore& store_;
+  Scheduler& scheduler_;
+  AdmissionPolicy policy_;
+  DaemonIdentity identity_;
+  std::function<void(const transport::JobEventMessage&)> publish_event_;
+  std::map<std::string, Handler> handlers_;
+};
+
+}  // namespace foid::server

@@ -1,0 +1,250 @@
+#include "server/scheduler.h"
+
+#include <exception>
+#include <iostream>
+#include <vector>
+
+#include "core/invalid_argument.h"
+#include "core/job/experiment_units.h"
+#include "core/job/job_spec.h"
+#include "server/store/job_state.h"
+#include "server/time_format.h"
+
+namespace foid::server {
+namespace {
+
+using nlohmann::json;
+using Clock = std::chrono::steady_clock;
+
+// How often the scheduler looks at the store without being notified (jobs re-queued by a
+// crash recovery, a notification lost to a race): a backstop, not the normal path.
+constexpr std::chrono::milliseconds kPollInterval(250);
+
+json Error(const std::string& field, const std::string& rule) {
+  return {{"field", field}, {"rule", rule}};
+}
+
+std::string FormatSeconds(double seconds) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", seconds);
+  return text;
+}
+
+}  // namespace
+
+Scheduler::Scheduler(const std::string& database_path, SchedulerOptions options,
+                     JobEventSink events)
+    : store_(store::JobStore::Open(database_path)),
+      options_(std::move(options)),
+      events_(std::move(events)),
+      pool_(options_.pool, [this](TaskOutcome outcome) {
+        {
+          std::lock_guard lock(mutex_);
+          outcomes_.push_back(std::move(outcome));
+        }
+        wake_.notify_one();
+      }) {}
+
+Scheduler::~Scheduler() { Stop(); }
+
+void Scheduler::Start() {
+  // The daemon died after the last unit of these jobs and before their result was written.
+  for (const std::string& job_id : store_.JobsAwaitingFinish()) FinishFromUnits(job_id);
+  thread_ = std::thread([this] { Run(); });
+}
+
+void Scheduler::Notify() {
+  {
+    std::lock_guard lock(mutex_);
+    notified_ = true;
+  }
+  wake_.notify_one();
+}
+
+void Scheduler::CancelJob(const std::string& job_id) { pool_.CancelJob(job_id); }
+
+void Scheduler::Stop() {
+  {
+    std::lock_guard lock(mutex_);
+    if (stopping_ && !thread_.joinable()) return;
+    stopping_ = true;
+  }
+  wake_.notify_one();
+  if (thread_.joinable()) thread_.join();
+  pool_.Shutdown();
+  // The killed units go back to the queue now rather than at the next start, so that the
+  // database tells the truth while no daemon runs.
+  try {
+    store_.RequeueInterrupted();
+  } catch (const std::exception& error) {
+    std::cerr << "foidd: could not re-queue running jobs at shutdown: " << error.what()
+              << " (they are re-queued at the next start)\n";
+  }
+}
+
+void Scheduler::Run() {
+  while (true) {
+    std::deque<TaskOutcome> outcomes;
+    {
+      std::unique_lock lock(mutex_);
+      wake_.wait_for(lock, kPollInterval,
+                     [this] { return stopping_ || notified_ || !outcomes_.empty(); });
+      if (stopping_) return;
+      outcomes.swap(outcomes_);
+      notified_ = false;
+    }
+    try {
+      for (const TaskOutcome& outcome : outcomes) Handle(outcome);
+      DispatchQueuedUnits();
+    } catch (const std::exception& error) {
+      // A store failure (disk full, I/O error) must not end the daemon: the work stays in the
+      // database and is retried at the next wake-up.
+      std::cerr << "foidd: scheduler: " << error.what() << "\n";
+    }
+  }
+}
+
+void Scheduler::DispatchQueuedUnits() {
+  while (pool_.WaitForIdleSlot(std::chrono::milliseconds(0))) {
+    const std::optional<store::UnitRecord> unit = store_.ClaimNextUnit();
+    if (!unit) return;
+    Dispatch(*unit);
+  }
+}
+
+Clock::time_point Scheduler::DeadlineOf(const store::JobRecord& job) {
+  const auto [first, inserted] = first_dispatch_.try_emplace(job.id, Clock::now());
+  if (job.time_limit_s <= 0) return Clock::time_point::max();
+  return first->second + std::chrono::duration_cast<Clock::duration>(
+                             std::chrono::duration<double>(job.time_limit_s));
+}
+
+void Scheduler::Dispatch(const store::UnitRecord& unit) {
+  const std::optional<store::JobRecord> job = store_.Find(unit.job_id);
+  if (!job) return;  // cannot happen: units reference their job
+  WorkerTask task;
+  task.job_id = unit.job_id;
+  task.unit_index = unit.index;
+  task.payload_json =
+      json{{"spec", json::parse(job->spec_json)}, {"unit", json::parse(unit.payload_json)}}.dump();
+  task.deadline = DeadlineOf(*job);
+  if (task.deadline <= Clock::now()) {
+    Fail(job->id, Error("limits.time_s", "the job ran longer than its limit of " +
+                                             FormatSeconds(job->time_limit_s) + " s"));
+    return;
+  }
+  pool_.Start(std::move(task));
+  Publish(job->id);
+}
+
+void Scheduler::Handle(const TaskOutcome& outcome) {
+  const std::string& job_id = outcome.task.job_id;
+  switch (outcome.kind) {
+    case TaskOutcomeKind::kCompleted:
+      HandleWorkerResult(outcome);
+      break;
+    case TaskOutcomeKind::kTimedOut: {
+      const std::optional<store::JobRecord> job = store_.Find(job_id);
+      Fail(job_id, Error("limits.time_s", "the job ran longer than its limit of " +
+                                              FormatSeconds(job ? job->time_limit_s : 0) + " s"));
+      break;
+    }
+    case TaskOutcomeKind::kCrashed:
+      HandleCrash(outcome);
+      break;
+    case TaskOutcomeKind::kCancelled:
+      break;  // the front already recorded the cancellation and published it
+  }
+}
+
+void Scheduler::HandleWorkerResult(const TaskOutcome& outcome) {
+  const std::string& job_id = outcome.task.job_id;
+  const json frame = json::parse(outcome.result_json, nullptr, /*allow_exceptions=*/false);
+  if (frame.is_discarded() || !frame.is_object()) {
+    Fail(job_id, Error("worker", "sent a malformed result frame"));
+    return;
+  }
+  if (frame.contains("error")) {
+    Fail(job_id, frame["error"]);
+    return;
+  }
+  if (store_.CompleteUnit(job_id, outcome.task.unit_index, frame.at("output").dump())) {
+    FinishFromUnits(job_id);
+  } else {
+    Publish(job_id);
+  }
+}
+
+void Scheduler::HandleCrash(const TaskOutcome& outcome) {
+  const std::string& job_id = outcome.task.job_id;
+  int attempts = 0;
+  for (const store::UnitRecord& unit : store_.Units(job_id))
+    if (unit.index == outcome.task.unit_index) attempts = unit.attempts;
+  if (attempts >= options_.max_unit_attempts) {
+    Fail(job_id, Error("worker", "the worker died " + std::to_string(attempts) +
+                                     " times running unit " +
+                                     std::to_string(outcome.task.unit_index) + " of this job (" +
+                                     outcome.detail + ")"));
+    return;
+  }
+  store_.RequeueUnit(job_id, outcome.task.unit_index);
+  store_.SetMessage(job_id, "a worker died (" + outcome.detail + "); the unit is retried");
+  Publish(job_id);
+}
+
+void Scheduler::FinishFromUnits(const std::string& job_id) {
+  const std::optional<store::JobRecord> job = store_.Find(job_id);
+  if (!job || store::IsTerminal(job->state)) return;
+  json merged;
+  try {
+    std::vector<json> outputs;
+    for (const store::UnitRecord& unit : store_.Units(job_id))
+      outputs.push_back(json::parse(unit.result_json));
+    merged = MergeJobUnits(ParseJobSpec(json::parse(job->spec_json)), outputs);
+  } catch (const InvalidArgument& error) {
+    Fail(job_id, Error(error.field(), error.rule()));
+    return;
+  } catch (const std::exception& error) {
+    Fail(job_id, Error("daemon", std::string("could not assemble the result: ") + error.what()));
+    return;
+  }
+  const double finished_at = UnixNow();
+  const double started_at = job->started_at.value_or(finished_at);
+  merged["job"] = job_id;
+  merged["timing"] = {{"seconds", finished_at - started_at},
+                      {"queued_seconds", started_at - job->created_at},
+                      {"units", job->units_total}};
+  const bool done = merged.value("status", "") == "done";
+  store_.Finish(job_id, done ? store::JobState::kDone : store::JobState::kFailed, merged.dump(),
+                merged["error"].is_null() ? "" : merged["error"].dump());
+  first_dispatch_.erase(job_id);
+  Publish(job_id);
+}
+
+void Scheduler::Fail(const std::string& job_id, const json& error) {
+  pool_.CancelJob(job_id);  // its other units, if any are running
+  const std::optional<store::JobRecord> job = store_.Find(job_id);
+  if (!job) return;
+  const json result = {{"job", job_id},
+                       {"kind", job->kind},
+                       {"status", "failed"},
+                       {"error", error},
+                       {"timing", nullptr},
+                       {"result", nullptr}};
+  store_.Finish(job_id, store::JobState::kFailed, result.dump(), error.dump());
+  first_dispatch_.erase(job_id);
+  Publish(job_id);
+}
+
+void Scheduler::Publish(const std::string& job_id) {
+  const std::optional<store::JobRecord> job = store_.Find(job_id);
+  if (!job || !events_) return;
+  std::string message = job->message;
+  if (message.empty() && job->state == store::JobState::kRunning) {
+    message = std::to_string(job->units_done) + " of " + std::to_string(job->units_total) +
+              " units done";
+  }
+  events_({job->id, store::ToString(job->state), job->progress, message});
+}
+
+}  // namespace foid::server

@@ -1,0 +1,86 @@
+#pragma once
+
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <functional>
+#include <map>
+#include <mutex>
+#include <string>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "proto/wire_messages.h"
+#include "server/store/job_store.h"
+#include "server/worker/worker_pool.h"
+
+namespace foid::server {
+
+struct SchedulerOptions {
+  WorkerPoolOptions pool;
+  /// A unit whose worker died this many times fails its job (a crash is retried, since it
+  /// may have been the machine; a spec that kills every worker is not).
+  int max_unit_attempts = 3;
+};
+
+/// Called with every state or progress change of a job (from the scheduler's thread).
+using JobEventSink = std::function<void(const transport::JobEventMessage&)>;
+
+/// Runs queued units on the worker pool and turns their outcomes into job results.
+///
+/// The database is the queue: the scheduler thread claims a unit only when a worker is idle,
+/// so an accepted job is never held only in memory. It owns its own JobStore connection and is
+/// the only writer of unit results; the request front writes submissions and cancellations
+/// through its connection and calls Notify / CancelJob.
+class Scheduler {
+ public:
+  Scheduler(const std::string& database_path, SchedulerOptions options, JobEventSink events);
+  ~Scheduler();  ///< Stop().
+  Scheduler(const Scheduler&) = delete;
+  Scheduler& operator=(const Scheduler&) = delete;
+
+  /// Finishes jobs whose units all completed before a crash, then starts the thread.
+  void Start();
+  /// New work was committed: claim it now rather than at the next poll.
+  void Notify();
+  /// The job was cancelled in the store: kill the workers running its units.
+  void CancelJob(const std::string& job_id);
+  /// Kills running workers (their units are re-queued in the store) and joins the thread.
+  void Stop();
+
+  int workers() const { return pool_.workers(); }
+  int busy_workers() const { return pool_.busy(); }
+
+ private:
+  void Run();
+  void DispatchQueuedUnits();
+  void Dispatch(const store::UnitRecord& unit);
+  void Handle(const TaskOutcome& outcome);
+  void HandleWorkerResult(const TaskOutcome& outcome);
+  void HandleCrash(const TaskOutcome& outcome);
+  void FinishFromUnits(const std::string& job_id);
+  void Fail(const std::string& job_id, const nlohmann::json& error);
+  void Publish(const std::string& job_id);
+  std::chrono::steady_clock::time_point DeadlineOf(const store::JobRecord& job);
+
+  store::JobStore store_;
+  SchedulerOptions options_;
+  JobEventSink events_;
+
+  // Outcomes arrive from the pool's slot threads; only the scheduler thread handles them.
+  // Declared before pool_ so that they outlive its slot threads.
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::deque<TaskOutcome> outcomes_;
+  bool notified_ = false;
+  bool stopping_ = false;
+
+  // When this daemon first ran a unit of each job: time limits count from there (a restart
+  // after a crash gives the job its full time again; documented).
+  std::map<std::string, std::chrono::steady_clock::time_point> first_dispatch_;
+  WorkerPool pool_;
+  std::thread thread_;
+};
+
+}  // namespace foid::server

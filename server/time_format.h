@@ -1,0 +1,18 @@
+#pragma once
+
+#include <string>
+
+namespace foid::server {
+
+/// Unix seconds (UTC, with fraction) as ISO 8601 with milliseconds: "2026-12-14T14:03:07.125Z".
+std::string FormatUtc(double unix_seconds);
+
+/// The inverse for what users type: "2026-12-14", "2026-12-14T14:03", "2026-12-14T14:03:07",
+/// each with an optional fraction and "Z"; or plain unix seconds ("1765721000.5"). Throws
+/// InvalidArgument naming `field` for anything else.
+double ParseUtc(const std::string& text, const std::string& field);
+
+/// The wall clock, unix seconds.
+double UnixNow();
+
+}  // namespace foid::server
