@@ -1,0 +1,66 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "server/store/job_state.h"
+
+namespace foid::store {
+
+/// What the daemon stores for an accepted submit: the spec's text plus the few fields that
+/// list and query filter on, already extracted from it.
+struct NewJob {
+  // Client-chosen, non-empty; UNIQUE: resubmitting it returns the original job.
+  std::string request_id{};
+  std::string client_id{};
+  std::string kind{};             // simulate | identify | design | experiment
+  std::string spec_json{};        // the job spec as submitted (canonical JSON text)
+  std::optional<double> alpha{};  // fractional order, when the plant has one
+  std::string objective{};        // "", "min-power", "A", "D", "E"
+  // The power bound δ (or the sweep's range). A single value may be given in either field; it
+  // is stored as the range [δ, δ].
+  std::optional<double> power_bound_min{}, power_bound_max{};
+  double time_limit_s = 0;           // 0 = none
+  std::vector<std::string> units{};  // ≥ 1 unit payloads (JSON text), executed independently
+};
+
+/// A job as stored.
+struct JobRecord {
+  std::string id, request_id, client_id, kind;
+  JobState state = JobState::kQueued;
+  // result/error are empty until set. JobStore::Query leaves spec_json and result_json empty
+  // unless JobFilter::include_documents is set.
+  std::string spec_json, result_json, error_json, message;
+  double progress = 0;    // units_done / units_total while running; 1 when done
+  double created_at = 0;  // unix seconds (UTC, with fraction)
+  std::optional<double> started_at, finished_at;
+  int attempts = 0;  // times the job went from queued to running (> 1 after a requeue)
+  std::optional<double> alpha;
+  std::string objective;
+  std::optional<double> power_bound_min, power_bound_max;
+  double time_limit_s = 0;
+  int units_total = 0, units_done = 0;
+};
+
+struct SubmitOutcome {
+  JobRecord job;
+  bool duplicate = false;  // the request_id was known: `job` is the original, nothing was written
+};
+
+/// One independently executed piece of a job.
+struct UnitRecord {
+  std::string job_id;
+  int index = 0;
+  std::string payload_json;
+  JobState state = JobState::kQueued;
+  std::string result_json;  // empty until done
+  int attempts = 0;         // times a worker claimed it
+};
+
+/// Jobs per state, over the whole database.
+struct StateCounts {
+  int queued = 0, running = 0, done = 0, failed = 0, cancelled = 0;
+};
+
+}  // namespace foid::store

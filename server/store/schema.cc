@@ -1,0 +1,137 @@
+#include "server/store/schema.h"
+
+#include <array>
+#include <string>
+
+#include "server/store/sqlite_statement.h"
+#include "server/store/store_error.h"
+#include "server/store/transaction.h"
+
+namespace foid::store {
+namespace {
+
+// Version 0 → 1: the whole store.
+//
+// The big documents (spec, result, error, payload) are the last columns of their rows: SQLite
+// keeps a row's leading bytes on its b-tree page and the rest in a chain of overflow pages, so
+// columns placed after a large document would cost a walk down that chain on every list query.
+//
+// States are JobState values (0 queued, 1 running, 2 done, 3 failed, 4 cancelled).
+constexpr std::string_view kCreateStore = R"sql(
+PRAGMA application_id = 1718577508;  -- kApplicationId, "foid"
+
+-- One row per accepted job.
+CREATE TABLE jobs (
+  id              TEXT PRIMARY KEY,         -- 16 lowercase hex characters chosen by foidd
+  seq             INTEGER NOT NULL UNIQUE,  -- submission order 1, 2, ...: the FIFO key
+  request_id      TEXT NOT NULL UNIQUE,     -- client-chosen; resubmitting it returns this row
+  client_id       TEXT NOT NULL,            -- who submitted
+  kind            TEXT NOT NULL,            -- simulate | identify | design | experiment
+  state           INTEGER NOT NULL CHECK (state BETWEEN 0 AND 4),
+  message         TEXT NOT NULL DEFAULT '', -- latest human-readable progress line
+  progress        REAL NOT NULL DEFAULT 0   -- units_done / units_total; 1 when done
+                  CHECK (progress BETWEEN 0 AND 1),
+  created_at      REAL NOT NULL,            -- unix seconds (UTC) when accepted
+  started_at      REAL,                     -- when a unit was first claimed
+  finished_at     REAL,                     -- when it became done, failed or cancelled
+  attempts        INTEGER NOT NULL DEFAULT 0,  -- times it went from queued to running
+  alpha           REAL,                     -- the plant's fractional order, when it has one
+  objective       TEXT NOT NULL DEFAULT '', -- '' | min-power | A | D | E
+  power_bound_min REAL,                     -- the power bound δ, or the sweep's range
+  power_bound_max REAL,                     --   [min, max]; a single δ has min = max
+  time_limit_s    REAL NOT NULL DEFAULT 0,  -- 0 = none
+  units_total     INTEGER NOT NULL CHECK (units_total >= 1),
+  units_done      INTEGER NOT NULL DEFAULT 0 CHECK (units_done BETWEEN 0 AND units_total),
+  spec            TEXT NOT NULL,            -- the job spec as submitted (JSON)
+  result          TEXT,                     -- the result document (JSON), once set
+  error           TEXT,                     -- {"field", "rule"} (JSON) of a failed or cancelled job
+  CHECK ((power_bound_min IS NULL) = (power_bound_max IS NULL)),
+  CHECK (power_bound_min <= power_bound_max)
+);
+
+-- The independently executed pieces of a job (one or more per job), in the order their results
+-- are assembled.
+CREATE TABLE job_units (
+  job_id     TEXT NOT NULL REFERENCES jobs (id),
+  unit_index INTEGER NOT NULL CHECK (unit_index >= 0),  -- 0, 1, ... within the job
+  job_seq    INTEGER NOT NULL,              -- copy of jobs.seq (immutable), for job_units_queued
+  state      INTEGER NOT NULL CHECK (state BETWEEN 0 AND 4),
+  attempts   INTEGER NOT NULL DEFAULT 0,    -- times a worker claimed it
+  payload    TEXT NOT NULL,                 -- the unit's input (JSON)
+  result     TEXT,                          -- the unit's output (JSON), once done
+  PRIMARY KEY (job_id, unit_index)
+);
+
+-- Lists and counts: equality on the first column, newest first by (created_at, seq).
+CREATE INDEX jobs_by_state     ON jobs (state, created_at, seq);
+CREATE INDEX jobs_by_kind      ON jobs (kind, created_at, seq);
+CREATE INDEX jobs_by_objective ON jobs (objective, created_at, seq);
+CREATE INDEX jobs_by_created   ON jobs (created_at, seq);
+CREATE INDEX jobs_by_alpha     ON jobs (alpha);
+
+-- The work queue: only queued units, in claim order. ClaimNextUnit reads its first entry. The
+-- literal 0 (JobState::kQueued) must stay a literal in the queries that use it: SQLite uses a
+-- partial index only when the query's WHERE visibly implies the index's.
+CREATE INDEX job_units_queued ON job_units (job_seq, unit_index) WHERE state = 0;
+)sql";
+
+constexpr std::array<std::string_view, 1> kMigrations = {kCreateStore};
+
+int ReadPragmaInt(SqliteDatabase& database, std::string_view pragma) {
+  Statement statement(database, "PRAGMA " + std::string(pragma));
+  if (!statement.Step()) throw StoreError("PRAGMA " + std::string(pragma) + ": returned no row");
+  return statement.ColumnInt(0);
+}
+
+bool HasSchemaObjects(SqliteDatabase& database) {
+  Statement statement(database, "SELECT 1 FROM sqlite_schema LIMIT 1");
+  return statement.Step();
+}
+
+// Refuses files that some other program wrote (checked before touching them).
+void RequireFoidDatabase(SqliteDatabase& database, int version) {
+  const int application_id = ReadPragmaInt(database, "application_id");
+  const bool fresh = application_id == 0 && version == 0 && !HasSchemaObjects(database);
+  if (!fresh && application_id != kApplicationId) {
+    throw StoreError(
+        "database " + database.path() + " is not a foid job database (application_id " +
+        std::to_string(application_id) + ", user_version " + std::to_string(version) + ")");
+  }
+}
+
+void RequireNotNewer(int version, int supported) {
+  if (version > supported) {
+    throw StoreError("database schema version " + std::to_string(version) +
+                     " is newer than this foidd (" + std::to_string(supported) + ")");
+  }
+}
+
+}  // namespace
+
+std::span<const std::string_view> Migrations() { return kMigrations; }
+
+int CurrentSchemaVersion() { return static_cast<int>(kMigrations.size()); }
+
+int SchemaVersion(SqliteDatabase& database) { return ReadPragmaInt(database, "user_version"); }
+
+void MigrateSchema(SqliteDatabase& database) { ApplyMigrations(database, Migrations()); }
+
+void ApplyMigrations(SqliteDatabase& database, std::span<const std::string_view> migrations) {
+  const int target = static_cast<int>(migrations.size());
+  // The usual case, an up-to-date file, needs no write lock.
+  const int initial = SchemaVersion(database);
+  RequireFoidDatabase(database, initial);
+  RequireNotNewer(initial, target);
+  while (true) {
+    Transaction transaction(database);
+    const int version = SchemaVersion(database);
+    RequireNotNewer(version, target);
+    if (version == target) return;  // nothing written: the rollback is a no-op
+    database.Execute(migrations[static_cast<std::size_t>(version)]);
+    // PRAGMA takes no bound parameters; the value is our own integer.
+    database.Execute("PRAGMA user_version = " + std::to_string(version + 1));
+    transaction.Commit();
+  }
+}
+
+}  // namespace foid::store

@@ -1,0 +1,35 @@
+#pragma once
+
+#include <span>
+#include <string_view>
+
+#include "server/store/sqlite_database.h"
+
+namespace foid::store {
+
+/// PRAGMA application_id of a foid job database: "foid" in ASCII. A file with another non-zero
+/// application id belongs to some other program and is refused.
+inline constexpr int kApplicationId = 0x666F6964;
+
+/// The schema's history: kMigrations[N] takes a database from version N to N + 1 (PRAGMA
+/// user_version). Append to it; never edit a step that has shipped.
+std::span<const std::string_view> Migrations();
+
+/// The version this code creates and understands: Migrations().size().
+int CurrentSchemaVersion();
+
+/// PRAGMA user_version of the open database (0 for a new file).
+int SchemaVersion(SqliteDatabase& database);
+
+/// Brings the database to CurrentSchemaVersion(). Throws StoreError
+/// "database schema version N is newer than this foidd (M)" for a database written by a newer
+/// foidd, and StoreError for a file that is not a foid job database.
+void MigrateSchema(SqliteDatabase& database);
+
+/// MigrateSchema with an explicit history, so that tests can exercise several steps. Each step
+/// runs in its own IMMEDIATE transaction together with the user_version bump: a step that fails
+/// leaves the database at the version before it. The version is read again inside each
+/// transaction, so two connections opening one new file concurrently migrate it once.
+void ApplyMigrations(SqliteDatabase& database, std::span<const std::string_view> migrations);
+
+}  // namespace foid::store

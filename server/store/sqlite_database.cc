@@ -1,0 +1,86 @@
+#include "server/store/sqlite_database.h"
+
+#include <sqlite3.h>
+
+#include <string>
+
+#include "server/store/store_error.h"
+
+namespace foid::store {
+namespace {
+
+// How long a connection waits for another connection's write lock before SQLITE_BUSY.
+constexpr int kBusyTimeoutMs = 5000;
+
+}  // namespace
+
+void SqliteDatabase::Closer::operator()(sqlite3* connection) const {
+  // sqlite3_close_v2 defers the close until any forgotten statement is finalized; there is no
+  // one to report a failure to in a destructor.
+  sqlite3_close_v2(connection);
+}
+
+SqliteDatabase::SqliteDatabase(std::unique_ptr<sqlite3, Closer> connection, std::string path)
+    : connection_(std::move(connection)), path_(std::move(path)) {}
+
+SqliteDatabase SqliteDatabase::Open(const std::string& path) {
+  sqlite3* raw = nullptr;
+  // NOMUTEX: a connection is used by one thread at a time, so SQLite's per-connection mutex is
+  // not needed. Even on failure sqlite3_open_v2 returns a handle that must be closed.
+  const int result =
+      sqlite3_open_v2(path.c_str(), &raw,
+                      SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_NOMUTEX, nullptr);
+  std::unique_ptr<sqlite3, Closer> connection(raw);
+  if (result != SQLITE_OK) {
+    const std::string reason = raw != nullptr ? sqlite3_errmsg(raw) : sqlite3_errstr(result);
+    throw StoreError("open " + path + ": " + reason, result);
+  }
+  sqlite3_extended_result_codes(raw, 1);
+  SqliteDatabase database(std::move(connection), path);
+
+  // busy_timeout first: switching to WAL needs a lock that another connection may hold.
+  if (sqlite3_busy_timeout(raw, kBusyTimeoutMs) != SQLITE_OK)
+    database.ThrowLastError("busy_timeout");
+  // journal_mode answers with the mode now in force; a file system without shared memory
+  // support would silently stay in "delete" mode, which the store's concurrency relies on.
+  {
+    sqlite3_stmt* statement = nullptr;
+    if (sqlite3_prepare_v2(raw, "PRAGMA journal_mode = WAL", -1, &statement, nullptr) !=
+        SQLITE_OK) {
+      database.ThrowLastError("PRAGMA journal_mode = WAL");
+    }
+    const int step = sqlite3_step(statement);
+    const unsigned char* mode = step == SQLITE_ROW ? sqlite3_column_text(statement, 0) : nullptr;
+    const std::string mode_text = mode != nullptr ? reinterpret_cast<const char*>(mode) : "";
+    sqlite3_finalize(statement);
+    if (step != SQLITE_ROW) database.ThrowLastError("PRAGMA journal_mode = WAL");
+    if (mode_text != "wal") {
+      throw StoreError("PRAGMA journal_mode = WAL on " + path + ": SQLite kept journal mode \"" +
+                       mode_text + "\"");
+    }
+  }
+  database.Execute("PRAGMA synchronous = FULL; PRAGMA foreign_keys = ON;");
+  return database;
+}
+
+void SqliteDatabase::Execute(std::string_view sql) {
+  const std::string text(sql);
+  char* message = nullptr;
+  const int result = sqlite3_exec(handle(), text.c_str(), nullptr, nullptr, &message);
+  if (result != SQLITE_OK) {
+    const std::string reason = message != nullptr ? message : sqlite3_errstr(result);
+    sqlite3_free(message);
+    throw StoreError("execute `" + text + "`: " + reason, sqlite3_extended_errcode(handle()));
+  }
+}
+
+int SqliteDatabase::Changes() const { return sqlite3_changes(handle()); }
+
+bool SqliteDatabase::InAutocommit() const { return sqlite3_get_autocommit(handle()) != 0; }
+
+void SqliteDatabase::ThrowLastError(std::string_view operation) const {
+  throw StoreError(std::string(operation) + " on " + path_ + ": " + sqlite3_errmsg(handle()),
+                   sqlite3_extended_errcode(handle()));
+}
+
+}  // namespace foid::store

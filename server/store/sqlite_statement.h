@@ -1,0 +1,69 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "server/store/sqlite_database.h"
+
+struct sqlite3_stmt;
+
+namespace foid::store {
+
+/// One prepared statement (RAII). Values go in through named parameters (":name") only, so
+/// no value is ever spliced into SQL text. Usage:
+///   Statement select(db, "SELECT state FROM jobs WHERE id = :id");
+///   select.Bind(":id", job_id);
+///   while (select.Step()) use(select.ColumnInt(0));
+class Statement {
+ public:
+  Statement(SqliteDatabase& database, std::string_view sql);
+
+  Statement(Statement&&) noexcept = default;
+  Statement& operator=(Statement&&) noexcept = default;
+  ~Statement() = default;
+
+  // Binds `value` to the named parameter; throws StoreError when `sql` has no such parameter.
+  Statement& Bind(std::string_view name, std::string_view value);
+  Statement& Bind(std::string_view name, const char* value) {
+    return Bind(name, std::string_view(value));
+  }
+  Statement& Bind(std::string_view name, double value);
+  Statement& Bind(std::string_view name, std::int64_t value);
+  Statement& Bind(std::string_view name, int value) { return Bind(name, std::int64_t{value}); }
+  /// std::nullopt binds SQL NULL.
+  Statement& Bind(std::string_view name, const std::optional<double>& value);
+  /// An empty string binds SQL NULL (documents that are "not set yet").
+  Statement& BindTextOrNull(std::string_view name, std::string_view value);
+
+  /// Advances: true when a row is available, false when the statement has finished.
+  bool Step();
+  /// Steps a statement that returns no rows (INSERT/UPDATE/DELETE) to completion.
+  void Run();
+  /// Rewinds so that the statement can run again; bindings are kept.
+  void Reset();
+
+  // Columns of the current row, numbered from 0.
+  bool ColumnIsNull(int column) const;
+  std::int64_t ColumnInt64(int column) const;
+  int ColumnInt(int column) const;
+  double ColumnDouble(int column) const;
+  /// NULL reads as "".
+  std::string ColumnText(int column) const;
+  std::optional<double> ColumnOptionalDouble(int column) const;
+
+ private:
+  struct Finalizer {
+    void operator()(sqlite3_stmt* statement) const;
+  };
+
+  int ParameterIndex(std::string_view name) const;
+  void CheckBind(int result, std::string_view name) const;
+  [[noreturn]] void ThrowError(std::string_view operation) const;
+
+  std::unique_ptr<sqlite3_stmt, Finalizer> statement_;
+};
+
+}  // namespace foid::store

@@ -1,0 +1,130 @@
+#pragma once
+
+#include <signal.h>
+#include <stdlib.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "server/store/job_records.h"
+#include "server/store/sqlite_database.h"
+#include "server/store/sqlite_statement.h"
+
+namespace foid::store::testing {
+
+/// A fresh directory under the system temp dir (TMPDIR), removed with everything in it.
+class TempDirectory {
+ public:
+  TempDirectory() {
+    std::string pattern = (std::filesystem::temp_directory_path() / "foid-store-XXXXXX").string();
+    if (mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp " + pattern);
+    path_ = pattern;
+  }
+  ~TempDirectory() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path_, ignored);
+  }
+  TempDirectory(const TempDirectory&) = delete;
+  TempDirectory& operator=(const TempDirectory&) = delete;
+
+  /// A path inside the directory.
+  std::string File(const std::string& name) const { return (path_ / name).string(); }
+
+ private:
+  std::filesystem::path path_;
+};
+
+/// A forked child process that runs `body(report)` and exits with its return value; `report`
+/// sends text to the parent through a pipe. The parent must not share SQLite connections or
+/// DatabaseLocks with the child: the child opens its own.
+class ForkedChild {
+ public:
+  template <typename Body>
+  explicit ForkedChild(Body body) {
+    int ends[2];
+    if (pipe(ends) != 0) throw std::runtime_error("pipe");
+    pid_ = fork();
+    if (pid_ < 0) throw std::runtime_error("fork");
+    if (pid_ == 0) {
+      close(ends[0]);
+      const auto report = [fd = ends[1]](std::string_view text) {
+        if (write(fd, text.data(), text.size()) != static_cast<ssize_t>(text.size())) _exit(125);
+      };
+      int code = 126;
+      try {
+        code = body(report);
+      } catch (...) {
+      }
+      _exit(code);
+    }
+    close(ends[1]);
+    report_fd_ = ends[0];
+  }
+  ~ForkedChild() {
+    close(report_fd_);
+    if (status_ < 0) {
+      kill(pid_, SIGKILL);
+      Wait();
+    }
+  }
+  ForkedChild(const ForkedChild&) = delete;
+  ForkedChild& operator=(const ForkedChild&) = delete;
+
+  pid_t pid() const { return pid_; }
+
+  /// Up to `bytes` of what the child reported: fewer if it exits (or closes the pipe) first.
+  std::string Read(std::size_t bytes = std::string::npos) {
+    std::string text;
+    char buffer[256];
+    while (text.size() < bytes) {
+      const ssize_t size = read(report_fd_, buffer, std::min(sizeof buffer, bytes - text.size()));
+      if (size <= 0) break;
+      text.append(buffer, static_cast<std::size_t>(size));
+    }
+    return text;
+  }
+
+  /// waitpid's status (test it with WIFEXITED, WTERMSIG, ...).
+  int Wait() {
+    if (status_ < 0 && waitpid(pid_, &status_, 0) != pid_) throw std::runtime_error("waitpid");
+    return status_;
+  }
+
+ private:
+  pid_t pid_ = -1;
+  int report_fd_ = -1;
+  int status_ = -1;
+};
+
+/// A design job with `units` unit payloads {"unit": i} and the given filter fields.
+inline NewJob DesignJob(const std::string& request_id, int units = 1) {
+  NewJob job;
+  job.request_id = request_id;
+  job.client_id = "client-1";
+  job.kind = "design";
+  job.spec_json = R"({"kind":"design","request":")" + request_id + R"("})";
+  job.alpha = 0.9;
+  job.objective = "A";
+  job.power_bound_min = 1000.0;
+  job.power_bound_max = 1000.0;
+  job.time_limit_s = 60;
+  for (int index = 0; index < units; ++index)
+    job.units.push_back(R"({"unit":)" + std::to_string(index) + "}");
+  return job;
+}
+
+/// The detail lines of EXPLAIN QUERY PLAN `sql`, one per plan step, joined by newlines.
+inline std::string QueryPlan(SqliteDatabase& database, const std::string& sql) {
+  Statement explain(database, "EXPLAIN QUERY PLAN " + sql);
+  std::string plan;
+  while (explain.Step()) plan += explain.ColumnText(3) + "\n";
+  return plan;
+}
+
+}  // namespace foid::store::testing
