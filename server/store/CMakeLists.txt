@@ -1,7 +1,11 @@
 # The SQLite job store of foidd: connection, statement and transaction RAII, the schema and its
 # migrations, the job/unit store and the one-daemon-per-database lock.
 add_library(foid_store
+  database_lock.cc
+  job_filter.cc
+  job_rows.cc
   job_state.cc
+  job_store.cc
   schema.cc
   sqlite_database.cc
   sqlite_statement.cc

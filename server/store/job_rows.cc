@@ -1,0 +1,93 @@
+#include "server/store/job_rows.h"
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "server/store/store_error.h"
+
+namespace foid::store {
+
+std::string JobColumns(bool with_documents) {
+  std::string columns =
+      "id, request_id, client_id, kind, state, message, progress, created_at, started_at, "
+      "finished_at, attempts, alpha, objective, power_bound_min, power_bound_max, time_limit_s, "
+      "units_total, units_done, error";
+  if (with_documents) columns += ", spec, result";
+  return columns;
+}
+
+JobState StoredState(const Statement& row, int column) {
+  const int value = row.ColumnInt(column);
+  const std::optional<JobState> state = JobStateFromStoredValue(value);
+  if (!state) throw StoreError("stored state " + std::to_string(value) + " is not a JobState");
+  return *state;
+}
+
+JobRecord RecordFromRow(const Statement& row, bool with_documents) {
+  JobRecord job;
+  job.id = row.ColumnText(0);
+  job.request_id = row.ColumnText(1);
+  job.client_id = row.ColumnText(2);
+  job.kind = row.ColumnText(3);
+  job.state = StoredState(row, 4);
+  job.message = row.ColumnText(5);
+  job.progress = row.ColumnDouble(6);
+  job.created_at = row.ColumnDouble(7);
+  job.started_at = row.ColumnOptionalDouble(8);
+  job.finished_at = row.ColumnOptionalDouble(9);
+  job.attempts = row.ColumnInt(10);
+  job.alpha = row.ColumnOptionalDouble(11);
+  job.objective = row.ColumnText(12);
+  job.power_bound_min = row.ColumnOptionalDouble(13);
+  job.power_bound_max = row.ColumnOptionalDouble(14);
+  job.time_limit_s = row.ColumnDouble(15);
+  job.units_total = row.ColumnInt(16);
+  job.units_done = row.ColumnInt(17);
+  job.error_json = row.ColumnText(18);
+  if (with_documents) {
+    job.spec_json = row.ColumnText(19);
+    job.result_json = row.ColumnText(20);
+  }
+  return job;
+}
+
+void RequireJobArgument(bool condition, const std::string& field, const std::string& rule) {
+  if (!condition) throw std::invalid_argument(field + ": " + rule);
+}
+
+namespace {
+
+std::string FormatNumber(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.10g", value);
+  return text;
+}
+
+void RequireFiniteIfSet(const std::optional<double>& value, const std::string& field) {
+  RequireJobArgument(!value || std::isfinite(*value), field,
+                     "must be a finite number (got " + (value ? FormatNumber(*value) : "") + ")");
+}
+
+}  // namespace
+
+std::pair<std::optional<double>, std::optional<double>> CheckNewJob(const NewJob& job) {
+  RequireJobArgument(!job.request_id.empty(), "NewJob.request_id", "must not be empty");
+  RequireJobArgument(!job.units.empty(), "NewJob.units",
+                     "must hold at least one unit payload (got 0)");
+  RequireFiniteIfSet(job.alpha, "NewJob.alpha");
+  RequireFiniteIfSet(job.power_bound_min, "NewJob.power_bound_min");
+  RequireFiniteIfSet(job.power_bound_max, "NewJob.power_bound_max");
+  RequireJobArgument(std::isfinite(job.time_limit_s) && job.time_limit_s >= 0,
+                     "NewJob.time_limit_s",
+                     "must be >= 0 (got " + FormatNumber(job.time_limit_s) + ")");
+  const std::optional<double> low = job.power_bound_min ? job.power_bound_min : job.power_bound_max;
+  const std::optional<double> high =
+      job.power_bound_max ? job.power_bound_max : job.power_bound_min;
+  RequireJobArgument(!low || *low <= *high, "NewJob.power_bound_min",
+                     "must not exceed power_bound_max (got " + (low ? FormatNumber(*low) : "") +
+                         " > " + (high ? FormatNumber(*high) : "") + ")");
+  return {low, high};
+}
+
+}  // namespace foid::store

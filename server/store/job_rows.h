@@ -1,0 +1,30 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <utility>
+
+#include "server/store/job_records.h"
+#include "server/store/job_state.h"
+#include "server/store/sqlite_statement.h"
+
+// How jobs map to rows of the `jobs` table (schema.cc): internal to JobStore.
+namespace foid::store {
+
+/// The columns RecordFromRow reads, in its order; spec and result last, only when asked for.
+std::string JobColumns(bool with_documents);
+
+/// The job in the current row of a statement that selected JobColumns(with_documents).
+JobRecord RecordFromRow(const Statement& row, bool with_documents);
+
+/// A `state` column's value; StoreError if it is no JobState.
+JobState StoredState(const Statement& row, int column);
+
+/// Checks `job` before it is stored (std::invalid_argument naming the field and rule) and
+/// returns its power range, a single bound widened to [δ, δ].
+std::pair<std::optional<double>, std::optional<double>> CheckNewJob(const NewJob& job);
+
+/// Throws std::invalid_argument("<field>: <rule>") unless `condition` holds.
+void RequireJobArgument(bool condition, const std::string& field, const std::string& rule);
+
+}  // namespace foid::store

@@ -1,0 +1,110 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "server/store/job_filter.h"
+#include "server/store/job_records.h"
+#include "server/store/job_state.h"
+#include "server/store/sqlite_database.h"
+
+namespace foid::store {
+
+/// The durable job store of foidd: jobs and their units in one SQLite file (schema.cc).
+///
+/// One JobStore is one SQLite connection: use it from one thread at a time, and open one per
+/// thread; several may open the same file, in one process or several (writers queue for up to
+/// 5 s). Each mutating call is one IMMEDIATE transaction and is on disk when it returns. A
+/// forked child must not use its parent's JobStore. Only one foidd may run on a file: hold a
+/// DatabaseLock before opening (RequeueInterrupted would otherwise take units that another
+/// daemon is running).
+///
+/// Caller mistakes (an unknown job id where one is required, a unit list that is empty) throw
+/// std::invalid_argument; SQLite failures throw StoreError.
+class JobStore {
+ public:
+  /// Opens (creating if needed) and migrates the database at `path`.
+  static JobStore Open(const std::string& path);
+
+  JobStore(JobStore&&) noexcept = default;
+  JobStore& operator=(JobStore&&) noexcept = default;
+  ~JobStore() = default;
+
+  /// Stores a queued job and its units (states queued), generating its id (16 lowercase hex
+  /// characters from std::random_device). A known request_id returns the original job with
+  /// duplicate = true and writes nothing, whatever the rest of `job` says.
+  SubmitOutcome Submit(const NewJob& job);
+
+  /// The job with every field, documents included; nullopt if there is none.
+  std::optional<JobRecord> Find(const std::string& job_id);
+
+  /// Jobs matching `filter`, newest first, paged by its limit and offset. spec_json and
+  /// result_json are filled only with filter.include_documents.
+  std::vector<JobRecord> Query(const JobFilter& filter);
+
+  /// How many jobs match `filter`, ignoring limit and offset.
+  int Count(const JobFilter& filter);
+
+  StateCounts Counts();
+
+  /// For start-up, after a crash: every running unit and every running job back to queued.
+  /// Returns the number of jobs requeued. Attempt counters are kept, so they count crashes.
+  int RequeueInterrupted();
+
+  /// Ids of jobs that are not terminal although all their units are done (the daemon died
+  /// between the last CompleteUnit and Finish), oldest first. For start-up: Finish them from
+  /// Units(); no unit of theirs will ever be claimed again.
+  std::vector<std::string> JobsAwaitingFinish();
+
+  /// Takes the next unit to run: the lowest-index queued unit of the earliest-submitted job that
+  /// has one (FIFO by submission, then unit index). The unit becomes running with attempts + 1;
+  /// its job becomes running, and on that queued → running step gets attempts + 1 and, the first
+  /// time, started_at. nullopt when nothing is queued.
+  std::optional<UnitRecord> ClaimNextUnit();
+
+  /// Records a running unit's output. Returns true when it was the job's last unfinished unit
+  /// (the caller then assembles the result and calls Finish). A unit that is no longer running
+  /// (its job was cancelled or finished meanwhile) is left as it is and false returned. Throws
+  /// std::invalid_argument for an unknown unit.
+  bool CompleteUnit(const std::string& job_id, int index, const std::string& result_json);
+
+  /// A worker died running the unit: it goes back to queued (attempts kept). A unit that is not
+  /// running is left alone. Throws std::invalid_argument for an unknown unit.
+  void RequeueUnit(const std::string& job_id, int index);
+
+  /// The job's units by index, with payloads and results.
+  std::vector<UnitRecord> Units(const std::string& job_id);
+
+  /// Terminal transition to `final_state` (done, failed or cancelled; anything else throws
+  /// std::invalid_argument): sets result/error (empty = none), finished_at, progress 1 if done,
+  /// and cancels the job's unfinished units. Returns false and changes nothing if the job was
+  /// already terminal. Throws std::invalid_argument for an unknown job.
+  bool Finish(const std::string& job_id, JobState final_state, const std::string& result_json,
+              const std::string& error_json);
+
+  /// Queued or running → cancelled, with error {"field":"job","rule":"cancelled by request"}.
+  /// Returns the state after the call (unchanged if already terminal); nullopt if no such job.
+  std::optional<JobState> Cancel(const std::string& job_id);
+
+  /// Replaces the job's progress line. Throws std::invalid_argument for an unknown job.
+  void SetMessage(const std::string& job_id, const std::string& message);
+
+ private:
+  explicit JobStore(SqliteDatabase database);
+
+  std::optional<JobRecord> FindByRequestId(const std::string& request_id);
+  std::optional<JobState> ReadState(const std::string& job_id);
+  void RequireUnit(const std::string& job_id, int index);
+  std::string UnusedJobId();
+  void FinishInTransaction(const std::string& job_id, JobState final_state,
+                           const std::string& result_json, const std::string& error_json);
+
+  SqliteDatabase database_;
+};
+
+/// The SELECT with which ClaimNextUnit picks its unit, so that tests can EXPLAIN QUERY PLAN it.
+std::string_view NextQueuedUnitSql();
+
+}  // namespace foid::store
