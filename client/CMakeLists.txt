@@ -4,3 +4,4 @@ target_link_libraries(foid_client_lib PUBLIC foid_job foid_transport)
 
 add_executable(foid main.cc)
 target_link_libraries(foid PRIVATE foid_client_lib CLI11::CLI11)
+install(TARGETS foid RUNTIME DESTINATION bin)

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# The main job: install, build, print the paper's three discrete OE models, then simulate
-# the α = 0.9 plant and identify its model from the simulated data.
+# The main job: install, build, print the paper's three discrete OE models, simulate the
+# α = 0.9 plant and identify its model, then start foidd in the background on a local SQLite
+# file, submit the paper's three experiments through the client, print their tables (the
+# paper's Tables 1-3) and stop the daemon.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -9,6 +11,7 @@ bash .ci/build.sh build-release -DCMAKE_BUILD_TYPE=Release -DFOID_BUILD_TESTS=OF
   -DFOID_BUILD_BENCHMARKS=OFF >/dev/null
 
 foid=build-release/client/foid
+foidd=build-release/server/foidd
 declare -A printed=(
   [1.0]="0.0487 q^-1 / (1 - 0.9512 q^-1)                      (eq. 31)"
   [0.9]="(0.0156 + 0.0379 q^-1) / (1 - 0.9397 q^-1)           (eq. 34)"
@@ -27,9 +30,31 @@ echo
 echo "=== Identify the OE model from those data (numerator free, as in the paper)"
 "$foid" run examples/identify_alpha_0.9.json --data build-release/simulated_alpha_0.9.csv
 
+# The daemon: loopback DDS (unless CYCLONEDDS_URI says otherwise), a DDS domain of this run's
+# own so that no other foidd on the machine answers, a fresh database in build-release/.
+export CYCLONEDDS_URI="${CYCLONEDDS_URI:-file://$PWD/examples/cyclonedds-local.xml}"
+domain=$((1 + $$ % 230))
+database=build-release/paper_demo.sqlite
+rm -f "$database" "$database-wal" "$database-shm"
+echo
+echo "=== Starting foidd (2 workers, DDS domain $domain, database $database)"
+"$foidd" --db "$database" --domain "$domain" --workers 2 2>build-release/foidd.log &
+daemon=$!
+trap 'kill -TERM $daemon 2>/dev/null; wait $daemon 2>/dev/null || true' EXIT
+"$foid" health --domain "$domain" --timeout 30
+
 for alpha in 1.0 0.9 1.1; do
   echo
-  echo "=== The paper's Table for alpha = $alpha: A-optimal designs (m = 20) at delta = 1, 170, 1000,"
-  echo "    100 Monte-Carlo runs each (realize -> CVODE -> PEM); compare with docs/reproduction.md"
-  "$foid" run "examples/paper_experiment_alpha_$alpha.json"
+  echo "=== The paper's Table for alpha = $alpha through foidd: A-optimal designs (m = 20) at"
+  echo "    delta = 1, 170, 1000, 100 Monte-Carlo runs each (realize -> CVODE -> PEM),"
+  echo "    spread over the workers; compare with docs/reproduction.md"
+  "$foid" submit "examples/paper_experiment_alpha_$alpha.json" --wait --domain "$domain"
 done
+
+echo
+echo "=== The stored jobs"
+"$foid" list --domain "$domain"
+kill -TERM "$daemon"
+wait "$daemon"
+trap - EXIT
+echo "foidd stopped; its log is build-release/foidd.log"

@@ -10,5 +10,7 @@ target_link_libraries(foid_server PUBLIC foid_job foid_store foid_worker_pool fo
 
 add_executable(foidd main.cc)
 target_link_libraries(foidd PRIVATE foid_server CLI11::CLI11)
-# foidd finds its workers beside itself.
+# foidd finds its workers beside itself (in the build tree as once installed).
+set_target_properties(foid-worker PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 add_dependencies(foidd foid-worker)
+install(TARGETS foidd foid-worker RUNTIME DESTINATION bin)
