@@ -25,6 +25,15 @@ foid_add_test_directory(proto foid_transport)
 foid_add_test_directory(store foid_store)
 foid_add_test_directory(worker foid_worker_pool)
 
+# The worker tests run the real foid-worker and build tasks from the committed examples.
+target_link_libraries(worker_loop_test PRIVATE foid_worker_loop)
+foreach(test worker_loop_test)
+  target_link_libraries(${test} PRIVATE nlohmann_json::nlohmann_json)
+  target_compile_definitions(${test} PRIVATE FOID_WORKER="$<TARGET_FILE:foid-worker>"
+                                             FOID_EXAMPLES="${PROJECT_SOURCE_DIR}/examples")
+  add_dependencies(${test} foid-worker)
+endforeach()
+
 # proto: the loopback-only Cyclone DDS configuration for the transport tests, and the test
 # service as a process of its own for the tests that cross the loopback network.
 add_executable(proto_test_service proto/test_service_main.cc)

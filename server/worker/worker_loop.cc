@@ -1,0 +1,74 @@
+#include "server/worker/worker_loop.h"
+
+#include <chrono>
+#include <exception>
+#include <iostream>
+#include <optional>
+
+#include <nlohmann/json.hpp>
+
+#include "core/invalid_argument.h"
+#include "core/job/experiment_units.h"
+#include "core/job/job_spec.h"
+#include "server/worker/frame.h"
+
+namespace foid::server {
+namespace {
+
+using nlohmann::json;
+
+json ErrorResult(const std::string& field, const std::string& rule, const char* error_class) {
+  return {{"error", {{"field", field}, {"rule", rule}}}, {"class", error_class}};
+}
+
+json RunTask(std::string_view task_json) {
+  const auto start = std::chrono::steady_clock::now();
+  const json task = json::parse(task_json.begin(), task_json.end(), nullptr, false);
+  Require(!task.is_discarded(), "task", "must be valid JSON");
+  Require(task.is_object(), "task", "must be a JSON object {spec, unit}");
+  for (const auto& [key, value] : task.items()) {
+    Require(key == "spec" || key == "unit", "task." + key, "is not a task field (spec, unit)");
+  }
+  Require(task.contains("spec"), "task.spec", "is required");
+  Require(task.contains("unit"), "task.unit", "is required");
+  const JobSpec spec = ParseJobSpec(task["spec"]);
+  const JobUnit unit = JobUnitFromJson(task["unit"]);
+  json output = RunJobUnit(spec, unit);
+  const std::chrono::duration<double> seconds = std::chrono::steady_clock::now() - start;
+  return {{"output", std::move(output)}, {"seconds", seconds.count()}};
+}
+
+}  // namespace
+
+std::string RunWorkerTask(std::string_view task_json) {
+  // Every failure becomes a result; the worker lives on for the next task.
+  try {
+    try {
+      return RunTask(task_json).dump();
+    } catch (const InvalidArgument& error) {
+      return ErrorResult(error.field(), error.rule(), "invalid").dump();
+    } catch (const std::exception& error) {
+      return ErrorResult("worker", error.what(), "internal").dump();
+    } catch (...) {
+      return ErrorResult("worker", "unknown exception", "internal").dump();
+    }
+  } catch (...) {
+    // Only dump() itself (out of memory, invalid UTF-8 in a message) lands here.
+    return R"({"error":{"field":"worker","rule":"the result could not be encoded"},)"
+           R"("class":"internal"})";
+  }
+}
+
+int RunWorkerLoop(int in_fd, int out_fd) {
+  try {
+    while (const std::optional<std::string> task = ReadFrame(in_fd)) {
+      WriteFrame(out_fd, RunWorkerTask(*task));
+    }
+    return 0;
+  } catch (const std::exception& error) {
+    std::cerr << "foid-worker: " << error.what() << '\n';
+    return 1;
+  }
+}
+
+}  // namespace foid::server
