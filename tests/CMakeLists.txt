@@ -27,7 +27,7 @@ foid_add_test_directory(worker foid_worker_pool)
 
 # The worker tests run the real foid-worker and build tasks from the committed examples.
 target_link_libraries(worker_loop_test PRIVATE foid_worker_loop)
-foreach(test worker_loop_test)
+foreach(test worker_loop_test worker_process_test worker_pool_test)
   target_link_libraries(${test} PRIVATE nlohmann_json::nlohmann_json)
   target_compile_definitions(${test} PRIVATE FOID_WORKER="$<TARGET_FILE:foid-worker>"
                                              FOID_EXAMPLES="${PROJECT_SOURCE_DIR}/examples")

@@ -3,7 +3,7 @@
 # daemon's side (frames, one supervised child, the pool of slots) and needs no numerics.
 find_package(Threads REQUIRED)
 
-add_library(foid_worker_pool frame.cc)
+add_library(foid_worker_pool frame.cc worker_process.cc worker_pool.cc)
 target_include_directories(foid_worker_pool PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(foid_worker_pool PUBLIC Threads::Threads)
 

@@ -1,0 +1,263 @@
+#include "server/worker/worker_process.h"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <string>
+#include <system_error>
+#include <thread>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "tests/worker/process_probe.h"
+#include "tests/worker/worker_tasks.h"
+
+namespace foid::server {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using nlohmann::json;
+using testing::DesignTask;
+using testing::ExperimentTask;
+using testing::LongTask;
+using testing::ProcessIsGone;
+
+constexpr auto kGenerous = testing::kGenerousTimeout;
+
+WorkerProcessOptions Options(std::size_t memory_limit_mib = 0) {
+  return {FOID_WORKER, memory_limit_mib};
+}
+
+void ExpectDesignCompleted(const TaskRun& run) {
+  ASSERT_EQ(run.end, TaskEnd::kCompleted) << run.detail;
+  const json result = json::parse(run.result_json);
+  EXPECT_EQ(result["output"]["status"], "done") << run.result_json;
+}
+
+// Runs `action` on another thread after `delay`, while the test thread sits in RunTask.
+class Later {
+ public:
+  template <typename Action>
+  Later(std::chrono::milliseconds delay, Action action)
+      : thread_([delay, action] {
+          std::this_thread::sleep_for(delay);
+          action();
+        }) {}
+  ~Later() { thread_.join(); }
+
+ private:
+  std::thread thread_;
+};
+
+TEST(WorkerProcess, RunsADesignTask) {
+  WorkerProcess worker(Options());
+  ExpectDesignCompleted(worker.RunTask(DesignTask(), Clock::now() + kGenerous));
+  EXPECT_GT(worker.pid(), 0);
+}
+
+TEST(WorkerProcess, SpawnTime) {
+  // fork + exec until exec has succeeded, and until the first (trivial) reply, which adds
+  // the worker's dynamic loading and library start-up.
+  constexpr int kSpawns = 10;
+  double exec_seconds = 0;
+  double first_reply_seconds = 0;
+  for (int i = 0; i < kSpawns; ++i) {
+    WorkerProcess worker(Options());
+    const auto start = Clock::now();
+    worker.Start();
+    exec_seconds += std::chrono::duration<double>(Clock::now() - start).count();
+    const TaskRun run = worker.RunTask("{}", Clock::now() + kGenerous);
+    first_reply_seconds += std::chrono::duration<double>(Clock::now() - start).count();
+    ASSERT_EQ(run.end, TaskEnd::kCompleted) << run.detail;
+  }
+  std::printf("[ spawn    ] fork+exec %.2f ms, to first reply %.2f ms (mean of %d)\n",
+              1e3 * exec_seconds / kSpawns, 1e3 * first_reply_seconds / kSpawns, kSpawns);
+}
+
+TEST(WorkerProcess, ChildGetsTheProtocolFdsOneBlasThreadAndNothingElse) {
+  // An fd of the "daemon" without O_CLOEXEC must not reach the worker.
+  const int leaked = open("/dev/null", O_RDONLY);
+  ASSERT_GE(leaked, 0);
+  WorkerProcess worker(Options());
+  // After one reply the worker is done loading libraries and waits in its loop.
+  ASSERT_EQ(worker.RunTask("{}", Clock::now() + kGenerous).end, TaskEnd::kCompleted);
+  const pid_t pid = worker.pid();
+  const std::vector<std::string> environment = testing::EnvironmentOf(pid);
+  EXPECT_NE(std::find(environment.begin(), environment.end(), "OPENBLAS_NUM_THREADS=1"),
+            environment.end());
+  EXPECT_NE(std::find(environment.begin(), environment.end(), "OMP_NUM_THREADS=1"),
+            environment.end());
+  std::vector<int> fd_numbers;
+  for (const auto& [fd, target] : testing::OpenFdsOf(pid)) {
+    fd_numbers.push_back(fd);
+    if (fd == 0 || fd == 1) {
+      EXPECT_EQ(target, "/dev/null") << "fd " << fd;
+    }
+    if (fd == 3 || fd == 4) {
+      EXPECT_EQ(target.rfind("pipe:", 0), 0u) << "fd " << fd;
+    }
+  }
+  std::sort(fd_numbers.begin(), fd_numbers.end());
+  EXPECT_EQ(fd_numbers, (std::vector<int>{0, 1, 2, 3, 4}));
+  EXPECT_EQ(getpgid(pid), pid);  // its own process group
+  close(leaked);
+}
+
+TEST(WorkerProcess, MissingExecutableIsReportedAsCrashed) {
+  WorkerProcess worker({"/nonexistent/foid-worker", 0});
+  try {
+    worker.Start();
+    FAIL() << "started a missing executable";
+  } catch (const std::system_error& error) {
+    EXPECT_EQ(error.code().value(), ENOENT);
+  }
+  const TaskRun run = worker.RunTask(DesignTask(), Clock::now() + kGenerous);
+  EXPECT_EQ(run.end, TaskEnd::kCrashed);
+  EXPECT_NE(run.detail.find("/nonexistent/foid-worker"), std::string::npos) << run.detail;
+  EXPECT_EQ(worker.pid(), 0);
+}
+
+TEST(WorkerProcess, DeadlineKillsAndTheNextTaskGetsAFreshWorker) {
+  WorkerProcess worker(Options());
+  worker.Start();
+  const pid_t first = worker.pid();
+  const auto start = Clock::now();
+  const TaskRun run = worker.RunTask(LongTask(), start + std::chrono::milliseconds(300));
+  EXPECT_EQ(run.end, TaskEnd::kTimedOut);
+  EXPECT_LT(Clock::now() - start, std::chrono::seconds(5));
+  EXPECT_TRUE(ProcessIsGone(first));
+  EXPECT_EQ(worker.pid(), 0);
+  ExpectDesignCompleted(worker.RunTask(DesignTask(), Clock::now() + kGenerous));
+  EXPECT_NE(worker.pid(), first);
+}
+
+TEST(WorkerProcess, PastDeadlineTimesOutWithoutTouchingTheWorker) {
+  WorkerProcess worker(Options());
+  worker.Start();
+  const pid_t pid = worker.pid();
+  EXPECT_EQ(worker.RunTask(DesignTask(), Clock::now()).end, TaskEnd::kTimedOut);
+  EXPECT_EQ(worker.pid(), pid);
+}
+
+TEST(WorkerProcess, KillFromAnotherThreadEndsTheTask) {
+  WorkerProcess worker(Options());
+  worker.Start();
+  const pid_t first = worker.pid();
+  TaskRun run;
+  {
+    Later kill(std::chrono::milliseconds(300), [&] { worker.Kill(); });
+    run = worker.RunTask(LongTask(), Clock::now() + kGenerous);
+  }
+  EXPECT_EQ(run.end, TaskEnd::kKilled) << run.detail;
+  EXPECT_LT(run.seconds, 5.0);
+  EXPECT_TRUE(ProcessIsGone(first));
+  ExpectDesignCompleted(worker.RunTask(DesignTask(), Clock::now() + kGenerous));
+}
+
+TEST(WorkerProcess, KillBeforeATaskEndsThatTaskOnlyAndClearKillDropsIt) {
+  WorkerProcess worker(Options());
+  worker.Kill();
+  EXPECT_EQ(worker.RunTask(DesignTask(), Clock::now() + kGenerous).end, TaskEnd::kKilled);
+  ExpectDesignCompleted(worker.RunTask(DesignTask(), Clock::now() + kGenerous));
+  worker.Kill();
+  worker.ClearKill();
+  ExpectDesignCompleted(worker.RunTask(DesignTask(), Clock::now() + kGenerous));
+}
+
+// Sends `signal_number` to the worker from outside while it runs a long task.
+TaskRun SignalDuringATask(WorkerProcess& worker, int signal_number) {
+  worker.Start();
+  const pid_t pid = worker.pid();
+  TaskRun run;
+  {
+    Later signal(std::chrono::milliseconds(300), [=] { ::kill(pid, signal_number); });
+    run = worker.RunTask(LongTask(), Clock::now() + kGenerous);
+  }
+  EXPECT_TRUE(ProcessIsGone(pid));
+  return run;
+}
+
+TEST(WorkerProcess, SigkillFromOutsideIsACrashNamingTheSignal) {
+  WorkerProcess worker(Options());
+  const TaskRun run = SignalDuringATask(worker, SIGKILL);
+  EXPECT_EQ(run.end, TaskEnd::kCrashed);
+  EXPECT_EQ(run.detail, "worker killed by SIGKILL");
+  ExpectDesignCompleted(worker.RunTask(DesignTask(), Clock::now() + kGenerous));
+}
+
+TEST(WorkerProcess, SegfaultIsACrashNamingTheSignal) {
+  WorkerProcess worker(Options());
+  const TaskRun run = SignalDuringATask(worker, SIGSEGV);
+  EXPECT_EQ(run.end, TaskEnd::kCrashed);
+  // AddressSanitizer turns a SEGV into a report and exit status 1.
+  EXPECT_TRUE(run.detail == "worker killed by SIGSEGV" ||
+              run.detail == "worker exited with status 1")
+      << run.detail;
+}
+
+TEST(WorkerProcess, WorkerThatDiedWhileIdleIsReplacedSilently) {
+  WorkerProcess worker(Options());
+  worker.Start();
+  const pid_t pid = worker.pid();
+  ASSERT_EQ(::kill(pid, SIGKILL), 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  ExpectDesignCompleted(worker.RunTask(DesignTask(), Clock::now() + kGenerous));
+  EXPECT_NE(worker.pid(), pid);
+}
+
+// Under AddressSanitizer the worker cannot start with any address-space limit (its shadow
+// memory is terabytes of reservations).
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAddressSanitizer = true;
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+
+TEST(WorkerProcess, TinyMemoryLimitStopsTheWorkerAtStartAndIsReported) {
+  WorkerProcess worker(Options(16));
+  const auto start = Clock::now();
+  const TaskRun run = worker.RunTask(DesignTask(), start + kGenerous);
+  EXPECT_LT(Clock::now() - start, std::chrono::seconds(30));
+  std::printf("[ memory   ] 16 MiB RLIMIT_AS: \"%s\"\n", run.detail.c_str());
+  EXPECT_EQ(run.end, TaskEnd::kCrashed);
+  // The dynamic loader fails (exit status 127), or AddressSanitizer's start-up crashes.
+  EXPECT_EQ(run.detail.rfind("worker ", 0), 0u) << run.detail;
+  EXPECT_EQ(worker.pid(), 0);
+}
+
+TEST(WorkerProcess, MemoryLimitTurnsAnOversizeTaskIntoAnErrorAndTheWorkerLivesOn) {
+  if (kAddressSanitizer) GTEST_SKIP() << "RLIMIT_AS and AddressSanitizer do not mix";
+  WorkerProcess worker(Options(64));
+  const TaskRun run = worker.RunTask(testing::HugeSimulationTask(), Clock::now() + kGenerous);
+  ASSERT_EQ(run.end, TaskEnd::kCompleted) << run.detail;
+  const json result = json::parse(run.result_json);
+  EXPECT_EQ(result.value("class", ""), "internal") << run.result_json;
+  EXPECT_EQ(result["error"]["rule"], "std::bad_alloc");
+  const pid_t pid = worker.pid();
+  ExpectDesignCompleted(worker.RunTask(DesignTask(), Clock::now() + kGenerous));
+  EXPECT_EQ(worker.pid(), pid);
+}
+
+TEST(WorkerProcess, StopAndDestructorReapTheWorker) {
+  pid_t pid = 0;
+  {
+    WorkerProcess worker(Options());
+    worker.Start();
+    pid = worker.pid();
+    worker.Stop();
+    EXPECT_TRUE(ProcessIsGone(pid));
+    worker.Stop();
+    worker.Start();
+    pid = worker.pid();
+  }
+  EXPECT_TRUE(ProcessIsGone(pid));
+  EXPECT_TRUE(testing::HasNoChildren());
+}
+
+}  // namespace
+}  // namespace foid::server
