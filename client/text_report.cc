@@ -194,7 +194,8 @@ void PrintModelReport(const json& report, std::ostream& out) {
 
 void PrintJobResult(const json& result, std::ostream& out) {
   out << "Job " << result["kind"].get<std::string>() << ": " << result["status"].get<std::string>();
-  if (result.contains("timing")) out << " in " << Number(result["timing"]["seconds"].get<double>(), "%.3f") << " s";
+  if (result.contains("job") && result["job"].is_string()) out << " (job " << result["job"].get<std::string>() << ")";
+  if (result.contains("timing") && result["timing"].is_object()) out << " in " << Number(result["timing"]["seconds"].get<double>(), "%.3f") << " s";
   out << "\n";
   if (!result["error"].is_null()) {
     out << "  error: " << result["error"]["field"].get<std::string>() << ": "

@@ -138,10 +138,33 @@ transport::ReplyMessage RequestHandlers::Handle(const transport::RequestMessage&
   return reply;
 }
 
+namespace {
+
+// An identify job may name a finished simulate job as its data ("data_from": JOB_ID): the
+// daemon copies that job's u and y into the spec, so the stored spec is self-contained and
+// runs the same way as `foid run` would with that data inline.
+json ResolveDataFrom(store::JobStore& store, json spec) {
+  if (!spec.is_object() || !spec.contains("data_from")) return spec;
+  Require(spec["data_from"].is_string(), "data_from", "must be the id of a simulate job");
+  Require(!spec.contains("data"), "data_from", "give data or data_from, not both");
+  const std::string source_id = spec["data_from"].get<std::string>();
+  const std::optional<store::JobRecord> source = store.Find(source_id);
+  Require(source.has_value(), "data_from", "no job has the id " + source_id);
+  Require(source->kind == "simulate" && source->state == store::JobState::kDone, "data_from",
+          "must name a simulate job that is done (" + source_id + " is a " + source->kind +
+              " job, " + store::ToString(source->state) + ")");
+  const json simulation = json::parse(source->result_json)["result"]["simulation"];
+  spec.erase("data_from");
+  spec["data"] = {{"u", simulation["u"]}, {"y", simulation["y"]}};
+  return spec;
+}
+
+}  // namespace
+
 RequestHandlers::Outcome RequestHandlers::Submit(const transport::RequestMessage& request,
                                                  const json& body) {
-  const store::SubmitOutcome submitted =
-      store_.Submit(AdmitJob(body, request.request_id, request.client_id, policy_));
+  const store::SubmitOutcome submitted = store_.Submit(
+      AdmitJob(ResolveDataFrom(store_, body), request.request_id, request.client_id, policy_));
   // Acknowledged only now: Submit returns after the commit (synchronous=FULL).
   if (!submitted.duplicate) {
     publish_event_({submitted.job.id, "queued", 0.0, ""});

@@ -45,3 +45,24 @@ endforeach()
 target_compile_definitions(loopback_test PRIVATE
   FOID_PROTO_TEST_SERVICE="$<TARGET_FILE:proto_test_service>")
 add_dependencies(loopback_test proto_test_service)
+
+# server: end-to-end tests of the real foidd (and the real foid client) over loopback DDS,
+# each test process on a DDS domain of its own and a fresh SQLite file.
+add_library(foid_daemon_harness STATIC server/daemon_harness.cc)
+target_link_libraries(foid_daemon_harness PUBLIC foid_transport nlohmann_json::nlohmann_json)
+target_compile_definitions(foid_daemon_harness PUBLIC
+  FOIDD="$<TARGET_FILE:foidd>"
+  FOID_WORKER="$<TARGET_FILE:foid-worker>"
+  FOID_CLI="$<TARGET_FILE:foid>"
+  FOID_EXAMPLES="${PROJECT_SOURCE_DIR}/examples"
+  FOID_CYCLONEDDS_LOOPBACK_XML="${CMAKE_CURRENT_SOURCE_DIR}/cyclonedds-loopback.xml")
+add_dependencies(foid_daemon_harness foidd foid-worker foid)
+foid_add_test_directory(server foid_daemon_harness)
+# The daemon's parts (admission, views, time formats) and the client's, without DDS.
+foid_add_test_directory(server_parts foid_server)
+file(GLOB server_parts_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/server_parts/*_test.cc)
+foreach(source IN LISTS server_parts_tests)
+  get_filename_component(name ${source} NAME_WE)
+  target_link_libraries(${name} PRIVATE foid_client_lib)
+endforeach()
+target_compile_definitions(job_admission_test PRIVATE FOID_EXAMPLES="${PROJECT_SOURCE_DIR}/examples")

@@ -1,0 +1,196 @@
+#include "tests/server/daemon_harness.h"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "proto/uuid.h"
+
+namespace foid::testing {
+namespace {
+
+using nlohmann::json;
+
+// Waits for a child; false if it still runs after `timeout`.
+bool WaitForExit(pid_t pid, std::chrono::milliseconds timeout, int& status) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < deadline) {
+    const pid_t done = waitpid(pid, &status, WNOHANG);
+    if (done == pid) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return false;
+}
+
+std::vector<char*> Argv(std::vector<std::string>& arguments) {
+  std::vector<char*> argv;
+  for (std::string& argument : arguments) argv.push_back(argument.data());
+  argv.push_back(nullptr);
+  return argv;
+}
+
+}  // namespace
+
+std::uint32_t UseLoopbackDomain() {
+  setenv("CYCLONEDDS_URI", "file://" FOID_CYCLONEDDS_LOOPBACK_XML, /*overwrite=*/1);
+  return 1 + static_cast<std::uint32_t>(getpid()) % 230;
+}
+
+ProgramRun RunProgram(const std::vector<std::string>& arguments) {
+  int pipe_fds[2];
+  if (pipe(pipe_fds) != 0) throw std::runtime_error("pipe failed");
+  std::vector<std::string> copy = arguments;
+  std::vector<char*> argv = Argv(copy);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    dup2(pipe_fds[1], STDOUT_FILENO);
+    close(pipe_fds[0]);
+    close(pipe_fds[1]);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  close(pipe_fds[1]);
+  ProgramRun run;
+  char buffer[65536];
+  ssize_t got = 0;
+  while ((got = read(pipe_fds[0], buffer, sizeof buffer)) > 0) run.out.append(buffer, got);
+  close(pipe_fds[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return run;
+}
+
+ProgramRun RunClient(std::vector<std::string> arguments, std::uint32_t domain) {
+  arguments.insert(arguments.begin(), FOID_CLI);
+  arguments.push_back("--domain");
+  arguments.push_back(std::to_string(domain));
+  return RunProgram(arguments);
+}
+
+json ReadExample(const std::string& name) {
+  std::ifstream file(std::string(FOID_EXAMPLES) + "/" + name);
+  if (!file) throw std::runtime_error("cannot read example " + name);
+  return json::parse(file);
+}
+
+std::string WriteSpec(const std::filesystem::path& folder, const std::string& name,
+                      const json& spec) {
+  const std::filesystem::path path = folder / name;
+  std::ofstream(path) << spec.dump(2);
+  return path.string();
+}
+
+json WithoutTimes(json result) {
+  result.erase("job");
+  result.erase("timing");
+  json& body = result["result"];
+  if (body.is_object() && body.contains("solver")) body["solver"].erase("seconds");
+  if (body.is_object() && body.contains("monte_carlo")) {
+    for (json& row : body["monte_carlo"]["table"]) row["design"]["solver"].erase("seconds");
+  }
+  return result;
+}
+
+DaemonProcess::DaemonProcess() : domain_(UseLoopbackDomain()) {
+  char pattern[] = "/tmp/foidd-test-XXXXXX";
+  if (mkdtemp(pattern) == nullptr) throw std::runtime_error("mkdtemp failed");
+  folder_ = pattern;
+}
+
+DaemonProcess::~DaemonProcess() {
+  client_.reset();
+  participant_.reset();
+  if (pid_ > 0) Kill();
+  std::error_code ignored;
+  std::filesystem::remove_all(folder_, ignored);
+}
+
+void DaemonProcess::Start(const std::vector<std::string>& extra_arguments) {
+  std::vector<std::string> arguments = {FOIDD,         "--db",       database(),
+                                        "--domain",    std::to_string(domain_),
+                                        "--workers",   "2",
+                                        "--worker-executable", FOID_WORKER};
+#if defined(__SANITIZE_ADDRESS__)
+  // AddressSanitizer reserves terabytes of address space: an RLIMIT_AS stops its workers.
+  arguments.insert(arguments.end(), {"--worker-memory-mib", "0"});
+#endif
+  arguments.insert(arguments.end(), extra_arguments.begin(), extra_arguments.end());
+  std::vector<char*> argv = Argv(arguments);
+  const std::string log = (folder_ / "foidd.log").string();
+  pid_ = fork();
+  if (pid_ == 0) {
+    const int log_fd = open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+    dup2(log_fd, STDERR_FILENO);
+    dup2(log_fd, STDOUT_FILENO);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  if (!participant_) {
+    participant_.emplace(domain_);
+    client_.emplace(*participant_, transport::RandomUuid());
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (!Running()) throw std::runtime_error("foidd exited at start-up: " + Log());
+    if (Call("health", "{}", std::chrono::seconds(2)).status == 0) return;
+  }
+  throw std::runtime_error("foidd did not answer health within 30 s: " + Log());
+}
+
+int DaemonProcess::Stop() {
+  if (pid_ <= 0) return -1;
+  kill(pid_, SIGTERM);
+  int status = 0;
+  if (!WaitForExit(pid_, std::chrono::seconds(30), status)) {
+    Kill();
+    throw std::runtime_error("foidd did not stop within 30 s of SIGTERM");
+  }
+  pid_ = -1;
+  return status;
+}
+
+void DaemonProcess::Kill() {
+  if (pid_ <= 0) return;
+  kill(pid_, SIGKILL);
+  int status = 0;
+  waitpid(pid_, &status, 0);
+  pid_ = -1;
+}
+
+bool DaemonProcess::Running() {
+  if (pid_ <= 0) return false;
+  int status = 0;
+  if (waitpid(pid_, &status, WNOHANG) == pid_) {
+    pid_ = -1;
+    return false;
+  }
+  return true;
+}
+
+DaemonProcess::Reply DaemonProcess::Call(const std::string& method, const std::string& body,
+                                         std::chrono::milliseconds timeout) {
+  Reply reply;
+  const auto message = client_->Call(method, body, timeout, std::chrono::milliseconds(500));
+  if (!message) return reply;
+  reply.status = static_cast<int>(message->status);
+  reply.error = message->error;
+  reply.body = json::parse(message->body, nullptr, false);
+  return reply;
+}
+
+std::string DaemonProcess::Log() const {
+  std::ifstream file(folder_ / "foidd.log");
+  std::stringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
+
+}  // namespace foid::testing

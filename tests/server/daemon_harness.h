@@ -1,0 +1,80 @@
+#pragma once
+
+// The real foidd, run as a child process on a fresh SQLite file in a temporary folder and on a
+// DDS domain of this test process's own (loopback only), plus the calls the tests make on it.
+
+#include <sys/types.h>
+
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "proto/participant.h"
+#include "proto/request_client.h"
+
+namespace foid::testing {
+
+/// Points CYCLONEDDS_URI at tests/cyclonedds-loopback.xml and returns this process's domain id.
+std::uint32_t UseLoopbackDomain();
+
+/// Runs a program to completion; stdout captured, stderr to a file in `folder`.
+struct ProgramRun {
+  int exit_code = -1;
+  std::string out;
+};
+ProgramRun RunProgram(const std::vector<std::string>& arguments);
+
+/// The `foid` client against the test domain.
+ProgramRun RunClient(std::vector<std::string> arguments, std::uint32_t domain);
+
+nlohmann::json ReadExample(const std::string& name);
+/// Writes `spec` to a file in `folder` and returns its path.
+std::string WriteSpec(const std::filesystem::path& folder, const std::string& name,
+                      const nlohmann::json& spec);
+
+/// A result without what differs between two runs of the same spec: the job id, wall-clock
+/// timing, and the SDP solver's own time.
+nlohmann::json WithoutTimes(nlohmann::json result);
+
+class DaemonProcess {
+ public:
+  /// Makes a temporary folder for the database and the log; does not start foidd.
+  DaemonProcess();
+  ~DaemonProcess();  ///< Kills foidd if it still runs, removes the folder.
+
+  /// Starts foidd and waits until it answers `health`. Extra arguments are appended.
+  void Start(const std::vector<std::string>& extra_arguments = {});
+  /// SIGTERM, and waits for a clean exit; returns the exit status.
+  int Stop();
+  /// SIGKILL, as a crash would.
+  void Kill();
+  bool Running();
+
+  /// A raw request over DDS (the tests of malformed input need to send what `foid` refuses).
+  struct Reply {
+    int status = -1;  // ReplyStatus, -1: no reply
+    std::string error;
+    nlohmann::json body;
+  };
+  Reply Call(const std::string& method, const std::string& body,
+             std::chrono::milliseconds timeout = std::chrono::seconds(20));
+
+  std::uint32_t domain() const { return domain_; }
+  const std::filesystem::path& folder() const { return folder_; }
+  std::string database() const { return (folder_ / "foid.sqlite").string(); }
+  std::string Log() const;
+
+ private:
+  std::uint32_t domain_;
+  std::filesystem::path folder_;
+  pid_t pid_ = -1;
+  std::optional<transport::Participant> participant_;
+  std::optional<transport::RequestClient> client_;
+};
+
+}  // namespace foid::testing

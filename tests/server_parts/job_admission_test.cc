@@ -1,0 +1,57 @@
+#include "server/job_admission.h"
+
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "core/invalid_argument.h"
+
+namespace foid::server {
+namespace {
+
+using nlohmann::json;
+
+json Example(const std::string& name) {
+  std::ifstream file(std::string(FOID_EXAMPLES) + "/" + name);
+  return json::parse(file);
+}
+
+TEST(JobAdmission, ExtractsWhatQueriesFilterOnAndSplitsExperiments) {
+  const store::NewJob job =
+      AdmitJob(Example("paper_experiment_alpha_0.9.json"), "request", "client", {25, 0});
+  EXPECT_EQ(job.kind, "experiment");
+  EXPECT_EQ(job.alpha, 0.9);
+  EXPECT_EQ(job.objective, "A");
+  EXPECT_EQ(job.power_bound_min, 1.0);
+  EXPECT_EQ(job.power_bound_max, 1000.0);
+  EXPECT_EQ(job.units.size(), 12u);  // 3 bounds × 100 runs / 25
+  EXPECT_EQ(json::parse(job.units[5]), (json{{"bound_index", 1}, {"first_run", 25}, {"run_count", 25}}));
+  EXPECT_EQ(json::parse(job.spec_json), Example("paper_experiment_alpha_0.9.json"));
+}
+
+TEST(JobAdmission, OneUnitForOtherKindsAndTheDefaultTimeLimit) {
+  const store::NewJob design = AdmitJob(Example("design_alpha_1.0.json"), "r", "c", {25, 60});
+  EXPECT_EQ(design.units.size(), 1u);
+  EXPECT_EQ(design.power_bound_min, 1.0);
+  EXPECT_EQ(design.time_limit_s, 60.0);
+  json simulate = Example("simulate_alpha_0.9.json");
+  simulate["limits"] = {{"time_s", 5}};
+  const store::NewJob simulated = AdmitJob(simulate, "r", "c", {25, 60});
+  EXPECT_EQ(simulated.objective, "");
+  EXPECT_FALSE(simulated.power_bound_min.has_value());
+  EXPECT_EQ(simulated.time_limit_s, 5.0);
+}
+
+TEST(JobAdmission, RejectsAnInvalidSpecByField) {
+  json spec = Example("design_alpha_1.0.json");
+  spec["design"]["fir_length"] = 1;
+  try {
+    AdmitJob(spec, "r", "c", {});
+    FAIL();
+  } catch (const InvalidArgument& error) {
+    EXPECT_EQ(error.field(), "design.fir_length");
+  }
+}
+
+}  // namespace
+}  // namespace foid::server
