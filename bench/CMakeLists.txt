@@ -1,4 +1,6 @@
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cc)
+# The service bench is a plain program of its own (below), not a Google Benchmark.
+list(FILTER bench_sources EXCLUDE REGEX "/service_bench\\.cc$")
 foreach(source IN LISTS bench_sources)
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
@@ -8,17 +10,16 @@ endforeach()
 # foid_service_bench: foidd's round trips, design-job throughput and experiment time, measured
 # from outside on foidd children of its own (a plain main: multi-process wall-clock times are
 # not what Google Benchmark repeats). bench/run_service_bench.sh runs it beside ddsperf.
-# The glob above also makes a `service_bench` target of the same file; it gets the same setup
-# so that it builds too, but stays out of `all`.
 add_executable(foid_service_bench service_bench.cc)
-foreach(target IN ITEMS foid_service_bench service_bench)
-  target_link_libraries(${target} PRIVATE foid_transport nlohmann_json::nlohmann_json CLI11::CLI11)
-  target_compile_definitions(${target} PRIVATE
-    FOIDD="$<TARGET_FILE:foidd>"
-    FOID_WORKER="$<TARGET_FILE:foid-worker>"
-    FOID_CLI="$<TARGET_FILE:foid>"
-    FOID_EXAMPLES="${PROJECT_SOURCE_DIR}/examples"
-    FOID_CYCLONEDDS_LOOPBACK_XML="${PROJECT_SOURCE_DIR}/tests/cyclonedds-loopback.xml")
-  add_dependencies(${target} foidd foid-worker foid)
-endforeach()
-set_target_properties(service_bench PROPERTIES EXCLUDE_FROM_ALL TRUE)
+target_link_libraries(foid_service_bench PRIVATE foid_transport nlohmann_json::nlohmann_json
+                                                 CLI11::CLI11)
+target_compile_definitions(foid_service_bench PRIVATE
+  FOIDD="$<TARGET_FILE:foidd>"
+  FOID_WORKER="$<TARGET_FILE:foid-worker>"
+  FOID_CLI="$<TARGET_FILE:foid>"
+  FOID_EXAMPLES="${PROJECT_SOURCE_DIR}/examples"
+  FOID_CYCLONEDDS_LOOPBACK_XML="${PROJECT_SOURCE_DIR}/tests/cyclonedds-loopback.xml")
+add_dependencies(foid_service_bench foidd foid-worker foid)
+
+# The job store's hot calls on a real file (fsync per commit).
+target_link_libraries(store_bench PRIVATE foid_store)
