@@ -36,13 +36,12 @@ class TemporaryDatabase {
 
 NewJob DesignJob(long serial) {
   NewJob job;
-  // (Not "request-" + std::to_string(serial): GCC 12 warns falsely on it, -Wrestrict, PR 105329.)
-  job.request_id = std::to_string(serial);
+  job.request_id = "request-" + std::to_string(serial);
   job.client_id = "bench";
   job.kind = "design";
   job.spec_json = R"({"kind":"design","plant":{"alpha":0.9}})";
   job.alpha = 0.9;
-  job.objective = "A";
+  job.objective = std::string(1, 'A');  // not = "A": GCC 12's false -Wrestrict (PR 105329)
   job.power_bound_min = job.power_bound_max = 1000.0;
   job.units = {R"({"bound_index":0,"first_run":0,"run_count":0})"};
   return job;
