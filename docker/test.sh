@@ -1,0 +1,253 @@
+#!/usr/bin/env bash
+# Builds the foid image with podman and runs it end to end: foidd in a container on a podman
+# network, a design job submitted from a client container that finds the daemon by its name
+# through docker/cyclonedds.xml, its result read; then foidd is stopped (SIGTERM), its
+# container removed, a new one started on the same volume, and the result read again: it must
+# be the same JSON, byte for byte. Exits non-zero on any failure.
+#   bash docker/test.sh        (as root; installs podman and its helpers if they are missing)
+# No Docker engine or registry is needed (../shared/CONTAINERS.md): the base image
+# localhost/debian:bookworm is made with debootstrap from this machine's Debian mirror.
+# FOID_DOCKER_CACHE (default /var/tmp/foid-docker) keeps podman's configuration and storage
+# (so the image layers) and the debootstrap tarball between runs.
+set -euo pipefail
+
+repo=$(cd "$(dirname "$0")/.." && pwd)
+cache=${FOID_DOCKER_CACHE:-/var/tmp/foid-docker}
+base_image=localhost/debian:bookworm
+image=localhost/foid:test
+run=foid-test-$$
+network=$run
+volume=$run-data
+daemon=$run-foidd
+spec=design_alpha_1.0.json
+started=$SECONDS
+
+log() { printf '[docker/test.sh %4d s] %s\n' $((SECONDS - started)) "$*"; }
+fail() {
+  log "FAIL: $*"
+  exit 1
+}
+
+# podman without systemd or syslog: drop its complaints that it cannot set up health-check
+# timers (the test runs the HEALTHCHECK by hand) or that aardvark-dns cannot reach syslog.
+podman() {
+  command podman "$@" 2> >(grep -v -e 'unable to get systemd connection' \
+    -e 'failed to connect to syslog' >&2)
+}
+
+install_packages() {
+  local packages=(podman buildah debootstrap runc uidmap fuse-overlayfs slirp4netns netavark
+                  aardvark-dns) missing=() package
+  for package in "${packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" ||
+      missing+=("$package")
+  done
+  ((${#missing[@]})) || return 0
+  [[ $(id -u) -eq 0 ]] || fail "missing packages: ${missing[*]}; run as root"
+  log "installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+}
+
+# runc and low ulimits as ../shared/CONTAINERS.md says; no systemd or journald here, so
+# cgroupfs and plain log files; netavark with aardvark-dns so that containers on a network
+# find each other by name, as under docker compose.
+configure_podman() {
+  mkdir -p "$cache/networks"
+  cat >"$cache/containers.conf" <<EOF
+[containers]
+default_ulimits = ["nofile=4096:4096", "nproc=4096:4096"]
+log_driver = "k8s-file"
+[engine]
+runtime = "runc"
+cgroup_manager = "cgroupfs"
+events_logger = "file"
+events_logfile_path = "$cache/events.log"
+[network]
+network_backend = "netavark"
+network_config_dir = "$cache/networks"
+EOF
+  cat >"$cache/storage.conf" <<EOF
+[storage]
+driver = "overlay"
+graphroot = "$cache/storage"
+runroot = "$cache/run"
+EOF
+  export CONTAINERS_CONF=$cache/containers.conf CONTAINERS_STORAGE_CONF=$cache/storage.conf
+}
+
+# The first bookworm URI of /etc/apt/sources.list or sources.list.d (one-line or deb822 form)
+# whose suite is "$1".
+apt_uri() {
+  local suite=$1
+  # shellcheck disable=SC2086  # the globs may match nothing
+  {
+    cat /etc/apt/sources.list /etc/apt/sources.list.d/*.list 2>/dev/null |
+      awk -v suite="$suite" '$1 == "deb" {
+        for (i = 2; i < NF; i++) if ($i ~ /^[a-z+]+:\/\//) { if ($(i + 1) == suite) print $i; break }
+      }'
+    cat /etc/apt/sources.list.d/*.sources 2>/dev/null |
+      awk -v suite="$suite" 'BEGIN { RS = "" } {
+        uris = ""; matched = 0; n = split($0, lines, "\n")
+        for (j = 1; j <= n; j++) {
+          if (lines[j] ~ /^URIs:/) { split(lines[j], words, /[ \t]+/); uris = words[2] }
+          if (lines[j] ~ /^Suites:/) {
+            m = split(lines[j], words, /[ \t]+/)
+            for (k = 2; k <= m; k++) if (words[k] == suite) matched = 1
+          }
+        }
+        if (matched && uris != "") print uris
+      }'
+  } | head -n 1
+}
+
+make_base_image() {
+  if podman image exists "$base_image"; then
+    log "base image $base_image: cached"
+    return
+  fi
+  local tarball=$cache/debian-bookworm.tar
+  if [[ ! -s $tarball ]]; then
+    local mirror security rootfs=$cache/rootfs
+    mirror=$(apt_uri bookworm)
+    mirror=${mirror:-http://deb.debian.org/debian}
+    security=$(apt_uri bookworm-security)
+    log "debootstrap bookworm from $mirror (once; cached in $tarball)"
+    rm -rf "$rootfs"
+    debootstrap --variant=minbase bookworm "$rootfs" "$mirror" >"$cache/debootstrap.log" 2>&1 ||
+      { tail -n 20 "$cache/debootstrap.log"; fail "debootstrap failed ($cache/debootstrap.log)"; }
+    {
+      echo "deb $mirror bookworm main"
+      echo "deb $mirror bookworm-updates main"
+      [[ -z $security ]] || echo "deb $security bookworm-security main"
+    } >"$rootfs/etc/apt/sources.list"
+    rm -rf "$rootfs"/var/cache/apt/archives/*.deb "$rootfs"/var/cache/apt/*.bin \
+      "$rootfs"/var/lib/apt/lists/*
+    tar -C "$rootfs" -cf "$tarball.part" .
+    mv "$tarball.part" "$tarball"
+    rm -rf "$rootfs"
+  fi
+  log "importing $tarball as $base_image"
+  podman import --quiet "$tarball" "$base_image" >/dev/null
+}
+
+build_image() {
+  log "podman build $image (a changed source tree compiles foid and runs ctest; log: $cache/build.log)"
+  local build_started=$SECONDS
+  # Each line of the log starts with the seconds since the build began.
+  if ! nice -n 10 podman build --format docker --build-arg "BASE_IMAGE=$base_image" \
+      -f "$repo/docker/Dockerfile" -t "$image" "$repo" 2>&1 |
+      while IFS= read -r line; do printf '%5d s  %s\n' $((SECONDS - build_started)) "$line"; done \
+        >"$cache/build.log"; then
+    tail -n 60 "$cache/build.log"
+    fail "podman build failed (full log: $cache/build.log)"
+  fi
+  grep -E '  (\[[0-9]/[0-9]\] )?STEP |Using cache|tests passed|tests failed|Total Test time' \
+    "$cache/build.log" | cut -c 1-150 | sed 's/^/    /'
+  local bytes
+  bytes=$(podman image inspect --format '{{.Size}}' "$image")
+  log "image $image built in $((SECONDS - build_started)) s: $((bytes / 1000000)) MB"
+}
+
+cleanup() {
+  local status=$?
+  local container
+  for container in $(podman ps --all --quiet --filter "label=foid-test=$run" 2>/dev/null); do
+    podman rm --force --time 0 "$container" >/dev/null 2>&1 || true
+  done
+  podman volume rm --force "$volume" >/dev/null 2>&1 || true
+  podman network rm --force "$network" >/dev/null 2>&1 || true
+  if ((status)); then log "failed (exit $status)"; else log "passed"; fi
+}
+
+start_daemon() {
+  # Without systemd podman cannot time the HEALTHCHECK itself: run it by hand below.
+  podman run --detach --name "$daemon" --label "foid-test=$run" --network "$network" \
+    --network-alias foidd --volume "$volume:/var/lib/foid" --health-interval disable \
+    "$image" >/dev/null
+  local tries
+  for ((tries = 0; tries < 60; tries++)); do
+    # The image's HEALTHCHECK (foid health inside the foidd container).
+    if podman healthcheck run "$daemon" >/dev/null 2>&1; then
+      log "foidd is up in container $daemon (image HEALTHCHECK: healthy)"
+      return
+    fi
+    if [[ $(podman inspect --format '{{.State.Running}}' "$daemon") != true ]]; then
+      podman logs "$daemon" || true
+      fail "foidd exited"
+    fi
+    sleep 1
+  done
+  podman logs "$daemon" || true
+  fail "foidd did not become healthy within 60 s"
+}
+
+stop_daemon() {
+  local stop_started=$SECONDS code
+  podman stop --time 30 "$daemon" >/dev/null
+  code=$(podman inspect --format '{{.State.ExitCode}}' "$daemon")
+  log "foidd stopped by SIGTERM in $((SECONDS - stop_started)) s, exit code $code; its log:"
+  podman logs "$daemon" 2>&1 | sed 's/^/    /'
+  [[ $code == 0 ]] || fail "foidd did not stop cleanly (exit code $code)"
+  podman rm "$daemon" >/dev/null
+}
+
+# A client in a container of its own on the network: `foid ARGS…` with the examples mounted.
+client() {
+  podman run --rm --label "foid-test=$run" --network "$network" --no-healthcheck \
+    --volume "$repo/examples:/examples:ro" "$image" foid "$@"
+}
+
+# The value of "key" in the object "object" of foid's pretty-printed JSON (keys are sorted,
+# so the first such key after the object opens is the object's own).
+json_number() {
+  awk -v object="\"$2\": {" -v key="\"$3\": " 'index($0, object) { inside = 1 }
+    inside && index($0, key) { sub(/.*: /, ""); sub(/,$/, ""); print; exit }' "$1"
+}
+
+report() {
+  log "$1: spectrum power c0 = $(json_number "$2" spectrum power)," \
+    "A objective = $(json_number "$2" objective value)," \
+    "realized sample power = $(json_number "$2" signal sample_power)"
+}
+
+install_packages
+configure_podman
+trap cleanup EXIT
+trap 'exit 130' INT TERM
+make_base_image
+build_image
+
+podman network create "$network" >/dev/null
+podman volume create "$volume" >/dev/null
+log "network $network, volume $volume"
+start_daemon
+client health | sed 's/^/    /'
+
+log "submitting examples/$spec from a client container"
+submission=$(client submit "/examples/$spec" --json)
+job=$(sed -n 's/.*"job": *"\([0-9a-f]*\)".*/\1/p' <<<"$submission" | head -n 1)
+[[ -n $job ]] || fail "no job id in the submit reply: $submission"
+log "job id: $job"
+client wait "$job" --max-wait 120 | sed 's/^/    /'
+before=$cache/$run-before.json after=$cache/$run-after.json
+client result "$job" --json >"$before"
+grep -q '"status": "done"' "$before" || fail "job $job did not finish as done: $(head -c 400 "$before")"
+report "computed in the container" "$before"
+client list | sed 's/^/    /'
+
+log "restart: stopping foidd, removing its container, starting a new one on volume $volume"
+stop_daemon
+start_daemon
+client health | sed 's/^/    /'
+client result "$job" --json >"$after"
+report "read back after the restart" "$after"
+if ! cmp --silent "$before" "$after"; then
+  diff "$before" "$after" | head -n 20
+  fail "the result read after the restart differs from the one computed before"
+fi
+log "identical result JSON before and after the restart ($(wc -c <"$after") bytes," \
+  "sha256 $(sha256sum "$after" | cut -c 1-16))"
+rm -f "$before" "$after"
+stop_daemon
