@@ -72,7 +72,8 @@ int WaitForJob(const ServiceCommandOptions& options, ServiceConnection& connecti
                                                 std::chrono::duration<double>(options.max_wait_s))
                            : Clock::time_point::max();
   std::string state;
-  auto last_status = Clock::time_point::min();
+  // Due at once (not time_point::min(): now() - min() overflows).
+  auto last_status = Clock::now() - kStatusPollInterval;
   while (!IsTerminal(state)) {
     if (Clock::now() - last_status >= kStatusPollInterval) {
       const ServiceReply status = connection.Call("status", {{"job", job_id}});

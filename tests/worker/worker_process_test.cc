@@ -194,9 +194,11 @@ TEST(WorkerProcess, SegfaultIsACrashNamingTheSignal) {
   WorkerProcess worker(Options());
   const TaskRun run = SignalDuringATask(worker, SIGSEGV);
   EXPECT_EQ(run.end, TaskEnd::kCrashed);
-  // AddressSanitizer turns a SEGV into a report and exit status 1.
+  // AddressSanitizer turns a SEGV into a report and exit status 1, or SIGABRT with
+  // ASAN_OPTIONS=abort_on_error=1 (as the test script sets it).
   EXPECT_TRUE(run.detail == "worker killed by SIGSEGV" ||
-              run.detail == "worker exited with status 1")
+              run.detail == "worker exited with status 1" ||
+              run.detail == "worker killed by SIGABRT")
       << run.detail;
 }
 
