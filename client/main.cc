@@ -6,6 +6,8 @@
 // 2 invalid input (command line, spec, data), 3 internal error, 4 no such job, 5 no daemon
 // answered, 6 the job has not finished.
 
+#include <dlfcn.h>
+
 #include <chrono>
 #include <iostream>
 #include <string>
@@ -55,7 +57,18 @@ int RunModel(const Options& options) {
   return 0;
 }
 
+// OpenBLAS (which Debian's SUNDIALS pulls in as the system BLAS) rounds differently with more
+// than one thread. foidd's workers run with one; `foid run` does the same, so that a job gives
+// the same numbers, to the last bit, in-process and through the daemon. The reference BLAS has
+// no such function and needs nothing.
+void UseOneBlasThread() {
+  using SetThreads = void (*)(int);
+  if (void* symbol = dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))
+    reinterpret_cast<SetThreads>(symbol)(1);
+}
+
 int RunJobInProcess(const Options& options) {
+  UseOneBlasThread();
   const foid::JobSpec spec = foid::ParseJobSpec(foid::client::LoadSpecFile(options.spec_path, options.data_in));
   const auto start = std::chrono::steady_clock::now();
   json result = foid::RunJob(spec);
