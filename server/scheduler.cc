@@ -125,8 +125,9 @@ void Scheduler::Dispatch(const store::UnitRecord& unit) {
   WorkerTask task;
   task.job_id = unit.job_id;
   task.unit_index = unit.index;
-  task.payload_json =
-      json{{"spec", json::parse(job->spec_json)}, {"unit", json::parse(unit.payload_json)}}.dump();
+  // Both parts are JSON text the store holds as written: joined, not parsed and re-encoded
+  // (an identify spec carries its data, so this runs once per unit on possibly large text).
+  task.payload_json = R"({"spec":)" + job->spec_json + R"(,"unit":)" + unit.payload_json + "}";
   task.deadline = DeadlineOf(*job);
   if (task.deadline <= Clock::now()) {
     Fail(job->id, Error("limits.time_s", "the job ran longer than its limit of " +
