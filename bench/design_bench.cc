@@ -3,12 +3,12 @@
 // 100-run Monte-Carlo experiment.
 #include <benchmark/benchmark.h>
 
-#include "core/continuous_model.h"
+#include "core/model/continuous_model.h"
 #include "core/design/input_design.h"
 #include "core/job/job_runner.h"
 #include "core/sdp/csdp_solver.h"
 #include "core/sdp/dsdp_solver.h"
-#include "core/zero_order_hold.h"
+#include "core/model/zero_order_hold.h"
 
 namespace {
 

@@ -6,8 +6,8 @@
 
 #include <benchmark/benchmark.h>
 
-#include "core/oe_identification.h"
-#include "core/white_noise.h"
+#include "core/identification/oe_identification.h"
+#include "core/simulation/white_noise.h"
 
 namespace foid {
 namespace {

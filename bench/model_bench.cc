@@ -2,8 +2,8 @@
 // it, for the paper's one-pair models and high-fidelity plants.
 #include <benchmark/benchmark.h>
 
-#include "core/continuous_model.h"
-#include "core/zero_order_hold.h"
+#include "core/model/continuous_model.h"
+#include "core/model/zero_order_hold.h"
 
 namespace {
 

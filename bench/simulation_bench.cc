@@ -10,9 +10,9 @@
 
 #include <benchmark/benchmark.h>
 
-#include "core/continuous_model.h"
-#include "core/sampled_simulation.h"
-#include "core/test_input.h"
+#include "core/model/continuous_model.h"
+#include "core/simulation/sampled_simulation.h"
+#include "core/simulation/test_input.h"
 
 namespace foid {
 namespace {

@@ -11,16 +11,23 @@ function(foid_add_test_directory directory library)
   endforeach()
 endfunction()
 
-foid_add_test_directory(core foid_core)
-foid_add_test_directory(job foid_job)
+# core/, mirrored by stage: each stage's tests link only that stage.
+foid_add_test_directory(core/model foid_model)
+foid_add_test_directory(core/simulation foid_simulation)
+foid_add_test_directory(core/identification foid_identification)
+foid_add_test_directory(core/sdp foid_sdp)
+foid_add_test_directory(core/design foid_design)
+foid_add_test_directory(core/job foid_job)
+# Tests that draw their signals from the simulation stage (seeded noise, a realized input).
+foreach(test oe_identification_test oe_predictor_test input_design_test)
+  target_link_libraries(${test} PRIVATE foid_simulation)
+endforeach()
 foid_add_test_directory(client foid_client_lib)
 
 # The CLI test drives the real `foid` binary.
 target_compile_definitions(cli_test PRIVATE FOID_CLI="$<TARGET_FILE:foid>"
                                             FOID_EXAMPLES="${PROJECT_SOURCE_DIR}/examples")
 add_dependencies(cli_test foid)
-foid_add_test_directory(sdp foid_sdp)
-foid_add_test_directory(design foid_design)
 foid_add_test_directory(proto foid_transport)
 foid_add_test_directory(store foid_store)
 foid_add_test_directory(worker foid_worker_pool)

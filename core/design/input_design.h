@@ -6,7 +6,7 @@
 
 #include <Eigen/Dense>
 
-#include "core/fisher_information.h"
+#include "core/design/fisher_information.h"
 #include "core/sdp/semidefinite_program.h"
 
 namespace foid {

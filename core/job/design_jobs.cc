@@ -5,12 +5,12 @@
 #include <string>
 
 #include "core/design/input_design.h"
-#include "core/fisher_information.h"
-#include "core/input_realization.h"
+#include "core/design/fisher_information.h"
+#include "core/simulation/input_realization.h"
 #include "core/invalid_argument.h"
 #include "core/job/json_matrix.h"
 #include "core/job/monte_carlo_json.h"
-#include "core/monte_carlo.h"
+#include "core/experiment/monte_carlo.h"
 #include "core/sdp/csdp_solver.h"
 #include "core/sdp/dsdp_solver.h"
 

@@ -7,8 +7,8 @@
 #include "core/invalid_argument.h"
 #include "core/job/json_matrix.h"
 #include "core/job/design_jobs.h"
-#include "core/sampled_simulation.h"
-#include "core/zero_order_hold.h"
+#include "core/simulation/sampled_simulation.h"
+#include "core/model/zero_order_hold.h"
 
 namespace foid {
 namespace {

@@ -4,8 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/continuous_model.h"
-#include "core/discrete_oe_model.h"
+#include "core/model/continuous_model.h"
+#include "core/model/discrete_oe_model.h"
 #include "core/job/job_spec.h"
 
 namespace foid {

@@ -8,12 +8,12 @@
 #include <nlohmann/json.hpp>
 
 #include "core/design/input_design.h"
-#include "core/fisher_information.h"
-#include "core/fractional_plant.h"
-#include "core/oe_identification.h"
-#include "core/ora.h"
-#include "core/sampled_simulation.h"
-#include "core/test_input.h"
+#include "core/design/fisher_information.h"
+#include "core/model/fractional_plant.h"
+#include "core/identification/oe_identification.h"
+#include "core/model/ora.h"
+#include "core/simulation/sampled_simulation.h"
+#include "core/simulation/test_input.h"
 
 namespace foid {
 

@@ -2,7 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/monte_carlo.h"
+#include "core/experiment/monte_carlo.h"
 
 namespace foid {
 

@@ -14,5 +14,5 @@ target_include_directories(foid_sdp SYSTEM PRIVATE ${DSDP_INCLUDE_DIR} ${CSDP_IN
 # CSDP's index.h switches its index macros to 64-bit arithmetic under BIT64; the Debian
 # build does not define it and the data structures use int either way, so neither do we.
 target_link_libraries(foid_sdp
-  PUBLIC foid_core Eigen3::Eigen
+  PUBLIC foid_core_errors Eigen3::Eigen
   PRIVATE ${DSDP_LIBRARY} ${CSDP_LIBRARY} LAPACK::LAPACK BLAS::BLAS)

@@ -1,0 +1,122 @@
+#include "core/identification/oe_levenberg_marquardt.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "core/identification/oe_predictor.h"
+
+namespace foid {
+namespace {
+
+// Relative to the unit diagonal of the scaled Gauss-Newton matrix (Nielsen's τ).
+constexpr double kInitialDamping = 1e-3;
+// Below this the damped step equals the Gauss-Newton step to rounding anyway; the floor
+// keeps s / (s² + λ) finite for singular values s = 0.
+constexpr double kMinDamping = 1e-10;
+constexpr double kMaxDamping = 1e12;
+
+struct Point {
+  std::vector<double> theta;
+  DiscreteOeModel model;
+  OutputErrorPrediction prediction;
+  Eigen::VectorXd residual;
+  double sum_squares = 0.0;
+};
+
+Point Evaluate(DiscreteOeModel model, const Eigen::VectorXd& input,
+               const Eigen::VectorXd& output) {
+  Point point;
+  point.theta = model.Theta();
+  point.model = std::move(model);
+  point.prediction = PredictOutputError(point.model, input);
+  point.residual = output - point.prediction.output;
+  point.sum_squares = point.residual.squaredNorm();
+  return point;
+}
+
+}  // namespace
+
+LevenbergMarquardtResult MinimizeOutputErrorLoss(const Eigen::VectorXd& input,
+                                                 const Eigen::VectorXd& output,
+                                                 const DiscreteOeModel& initial,
+                                                 const std::vector<int>& free,
+                                                 const IdentificationOptions& options) {
+  const Eigen::Index p = static_cast<Eigen::Index>(free.size());
+  const double step_tolerance = std::sqrt(options.tolerance);
+  Point current = Evaluate(initial, input, output);
+  double damping = kInitialDamping;
+  const auto finish = [&current](int iterations, IdentificationStatus status) {
+    return LevenbergMarquardtResult{current.theta, iterations, status};
+  };
+
+  for (int iteration = 1; iteration <= options.max_iterations; ++iteration) {
+    const Eigen::MatrixXd sensitivities =
+        OutputErrorSensitivities(current.model, current.prediction, free);
+    // A parameter without influence (zero column) keeps scale 1; its singular value is
+    // 0, so it is never moved.
+    Eigen::VectorXd scale = sensitivities.colwise().norm().transpose();
+    for (double& value : scale) value = value > 0.0 ? value : 1.0;
+    const Eigen::MatrixXd scaled = sensitivities * scale.cwiseInverse().asDiagonal();
+
+    // Every column orthogonal to the residual (cosine below the tolerance): stationary.
+    const Eigen::VectorXd gradient = scaled.transpose() * current.residual;
+    if (gradient.cwiseAbs().maxCoeff() <= options.tolerance * std::sqrt(current.sum_squares)) {
+      return finish(iteration, IdentificationStatus::kConverged);
+    }
+
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(scaled, Eigen::ComputeThinU | Eigen::ComputeThinV);
+    const Eigen::ArrayXd singular = svd.singularValues().array();
+    const Eigen::ArrayXd projected = (svd.matrixU().transpose() * current.residual).array();
+    Eigen::VectorXd free_values(p);
+    for (Eigen::Index j = 0; j < p; ++j) free_values[j] = current.theta[free[j]];
+    const double scaled_norm = scale.cwiseProduct(free_values).norm();
+
+    double growth = 2.0;
+    while (true) {
+      const Eigen::ArrayXd shrunk = singular.square() + damping;
+      const Eigen::VectorXd scaled_step =
+          svd.matrixV() * (singular / shrunk * projected).matrix();
+      // ‖ε‖² − ‖ε − Ψ̃ z‖² of the linearized model, written without cancellation.
+      const double predicted_decrease =
+          (projected.square() * singular.square() * (singular.square() + 2.0 * damping) /
+           shrunk.square())
+              .sum();
+      const bool small_step = scaled_step.norm() <= step_tolerance * scaled_norm;
+      std::vector<double> candidate = current.theta;
+      for (Eigen::Index j = 0; j < p; ++j) candidate[free[j]] += scaled_step[j] / scale[j];
+
+      DiscreteOeModel trial_model = initial.WithTheta(candidate);
+      if (IsStableDenominator(trial_model.f)) {
+        Point trial = Evaluate(std::move(trial_model), input, output);
+        if (trial.sum_squares < current.sum_squares) {
+          const double decrease = current.sum_squares - trial.sum_squares;
+          const double relative_decrease = decrease / current.sum_squares;
+          // Nielsen's update: damp less the better the linear model predicted the decrease.
+          // Unlike a fixed ÷10/×10 ladder it settles on an intermediate λ, which matters in
+          // the long curved valleys of large-residual OE problems (the ladder alternates
+          // between a rejected and a barely damped step and crawls).
+          const double gain = predicted_decrease > 0.0 ? decrease / predicted_decrease : 0.0;
+          current = std::move(trial);
+          damping *= std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * gain - 1.0, 3));
+          damping = std::max(damping, kMinDamping);
+          if (relative_decrease < options.tolerance && small_step) {
+            return finish(iteration, IdentificationStatus::kConverged);
+          }
+          break;
+        }
+        // The trial failed to decrease the loss (a relative decrease ≤ 0 < tolerance) with
+        // a step below the step tolerance: the minimum is resolved as finely as asked.
+        // Without this the search would only end by stalling once rounding noise
+        // dominates the loss, as it does at an exact (noise-free) fit.
+        if (small_step) return finish(iteration, IdentificationStatus::kConverged);
+      }
+      damping *= growth;
+      growth *= 2.0;
+      if (damping > kMaxDamping) return finish(iteration, IdentificationStatus::kStalled);
+    }
+  }
+  return finish(options.max_iterations, IdentificationStatus::kMaxIterations);
+}
+
+}  // namespace foid

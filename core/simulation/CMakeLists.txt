@@ -1,0 +1,13 @@
+# Stage 2, the experiment's signals: seeded white noise, test inputs, an input realized from
+# a designed spectrum, and the continuous plant sampled under it (SUNDIALS CVODE or the exact
+# ZOH recursion).
+add_library(foid_simulation
+  input_realization.cc
+  sampled_simulation.cc
+  test_input.cc
+  white_noise.cc
+)
+target_link_libraries(foid_simulation
+  PUBLIC foid_model
+  PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
+          SUNDIALS::sunlinsoldense)

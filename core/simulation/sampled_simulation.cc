@@ -1,0 +1,282 @@
+#include "core/simulation/sampled_simulation.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <memory>
+#include <type_traits>
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include "core/invalid_argument.h"
+#include "core/simulation/white_noise.h"
+#include "core/model/zero_order_hold.h"
+
+namespace foid {
+namespace {
+
+constexpr std::size_t kMaxSamples = 10'000'000;
+
+void ValidateArguments(const StateSpace& plant, const std::vector<double>& input,
+                       double sampling_period_s, double noise_variance,
+                       const SimulationOptions& options) {
+  // A discrete or malformed plant cannot come from user input, only from a caller bug.
+  const int n = plant.states();
+  if (plant.is_discrete() || plant.a.cols() != n || plant.b.size() != n || plant.c.size() != n) {
+    std::abort();
+  }
+  RequireFinite(sampling_period_s, "sampling_time");
+  Require(sampling_period_s > 0.0, "sampling_time",
+          "must be > 0 seconds (got " + FormatValue(sampling_period_s) + ")");
+  RequireFinite(noise_variance, "noise_variance");
+  Require(noise_variance >= 0.0, "noise_variance",
+          "must be >= 0 (got " + FormatValue(noise_variance) + ")");
+  Require(!input.empty(), "input", "must have at least one sample");
+  Require(input.size() <= kMaxSamples, "input",
+          "must have at most 10^7 samples (got " + std::to_string(input.size()) + ")");
+  for (std::size_t k = 0; k < input.size(); ++k) {
+    // The field name is built only on failure: a string per sample would cost more than
+    // the whole exact recursion.
+    if (!std::isfinite(input[k])) {
+      RequireFinite(input[k], "input.samples[" + std::to_string(k) + "]");
+    }
+  }
+  RequireFinite(options.relative_tolerance, "options.relative_tolerance");
+  Require(options.relative_tolerance > 0.0, "options.relative_tolerance",
+          "must be > 0 (got " + FormatValue(options.relative_tolerance) + ")");
+  RequireFinite(options.absolute_tolerance, "options.absolute_tolerance");
+  Require(options.absolute_tolerance > 0.0, "options.absolute_tolerance",
+          "must be > 0 (got " + FormatValue(options.absolute_tolerance) + ")");
+  Require(options.max_steps_per_sample > 0, "options.max_steps_per_sample",
+          "must be > 0 (got " + std::to_string(options.max_steps_per_sample) + ")");
+}
+
+// ---- SUNDIALS handles: one owner each, released in reverse order of creation. ----
+struct ContextDeleter {
+  void operator()(SUNContext context) const { SUNContext_Free(&context); }
+};
+struct VectorDeleter {
+  void operator()(N_Vector vector) const { N_VDestroy(vector); }
+};
+struct MatrixDeleter {
+  void operator()(SUNMatrix matrix) const { SUNMatDestroy(matrix); }
+};
+struct LinearSolverDeleter {
+  void operator()(SUNLinearSolver solver) const { SUNLinSolFree(solver); }
+};
+struct CvodeDeleter {
+  void operator()(void* memory) const { CVodeFree(&memory); }
+};
+struct MallocDeleter {
+  void operator()(char* text) const { std::free(text); }
+};
+using ContextHandle = std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextDeleter>;
+using VectorHandle = std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorDeleter>;
+using MatrixHandle = std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatrixDeleter>;
+using LinearSolverHandle =
+    std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, LinearSolverDeleter>;
+using CvodeHandle = std::unique_ptr<void, CvodeDeleter>;
+
+// CVodeGetReturnFlagName and CVodeGetLinReturnFlagName return malloc'ed strings.
+std::string FlagName(char* malloced_name, int flag) {
+  const std::unique_ptr<char, MallocDeleter> name(malloced_name);
+  return name ? std::string(name.get()) : "flag " + std::to_string(flag);
+}
+
+// What the right-hand side needs: the plant and the input held over the current sample.
+struct HeldInputSystem {
+  const StateSpace* plant = nullptr;
+  double held_input = 0.0;
+};
+
+int RightHandSide(sunrealtype /*t*/, N_Vector state, N_Vector derivative, void* user_data) {
+  const auto& system = *static_cast<const HeldInputSystem*>(user_data);
+  const int n = system.plant->states();
+  const Eigen::Map<const Eigen::VectorXd> x(N_VGetArrayPointer(state), n);
+  Eigen::Map<Eigen::VectorXd> x_dot(N_VGetArrayPointer(derivative), n);
+  x_dot.noalias() = system.plant->a * x;
+  x_dot += system.plant->b * system.held_input;
+  return 0;
+}
+
+// The system is linear, so the Jacobian is A exactly; this spares CVODE n difference
+// quotients per Jacobian and makes Newton converge in one iteration.
+int Jacobian(sunrealtype /*t*/, N_Vector /*state*/, N_Vector /*derivative*/, SUNMatrix jacobian,
+             void* user_data, N_Vector, N_Vector, N_Vector) {
+  const auto& system = *static_cast<const HeldInputSystem*>(user_data);
+  const int n = system.plant->states();
+  // SUNDenseMatrix stores columns contiguously, as Eigen does by default.
+  Eigen::Map<Eigen::MatrixXd>(SUNDenseMatrix_Data(jacobian), n, n) = system.plant->a;
+  return 0;
+}
+
+// core/ does no I/O: CVODE's messages are kept for the diagnostics instead of stderr.
+void CaptureError(int /*code*/, const char* /*module*/, const char* function, char* message,
+                  void* last_error) {
+  *static_cast<std::string*>(last_error) = std::string(function) + ": " + message;
+}
+
+// Sets `diagnostics` to the failure and returns false, for `return Fail(...)`.
+bool Fail(SimulationDiagnostics& diagnostics, const std::string& what,
+          const std::string& last_error) {
+  diagnostics.succeeded = false;
+  diagnostics.message = what;
+  if (!last_error.empty()) diagnostics.message += " (" + last_error + ")";
+  return false;
+}
+
+// Adds the counters of the integration since the last (re)initialization, which resets
+// them. Returns the failing call's name or nullptr.
+const char* AccumulateCounters(void* cvode, SimulationDiagnostics& diagnostics, int& flag) {
+  long steps = 0;
+  long rhs = 0;
+  long jacobians = 0;
+  long linear_solver_rhs = 0;  // difference-quotient Jacobians only; 0 with ours
+  if ((flag = CVodeGetNumSteps(cvode, &steps)) < 0) return "CVodeGetNumSteps";
+  if ((flag = CVodeGetNumRhsEvals(cvode, &rhs)) < 0) return "CVodeGetNumRhsEvals";
+  if ((flag = CVodeGetNumJacEvals(cvode, &jacobians)) < 0) return "CVodeGetNumJacEvals";
+  if ((flag = CVodeGetNumLinRhsEvals(cvode, &linear_solver_rhs)) < 0) {
+    return "CVodeGetNumLinRhsEvals";
+  }
+  diagnostics.internal_steps += steps;
+  diagnostics.rhs_evaluations += rhs + linear_solver_rhs;
+  diagnostics.jacobian_evaluations += jacobians;
+  return nullptr;
+}
+
+// Fills output[0..] with y(k) = C x(k·Ts) + D u(k); on failure `output` holds the samples
+// reached and diagnostics say which call failed, with which flag, at which sample.
+bool SimulateWithCvode(const StateSpace& plant, const std::vector<double>& input,
+                       double sampling_period_s, const SimulationOptions& options,
+                       std::vector<double>& output, SimulationDiagnostics& diagnostics) {
+  const int n = plant.states();
+  // Both outlive the CVODE memory that points at them.
+  std::string last_error;
+  HeldInputSystem system{&plant, 0.0};
+  // Flags of CVodeSetLinearSolver and CVodeSetJacFn are CVLS codes with their own names.
+  const auto failure = [&](const char* call, int flag, const std::string& where,
+                           bool linear_solver_call = false) {
+    char* name =
+        linear_solver_call ? CVodeGetLinReturnFlagName(flag) : CVodeGetReturnFlagName(flag);
+    return Fail(diagnostics, std::string(call) + " returned " + FlagName(name, flag) + " " + where,
+                last_error);
+  };
+  const std::string setup = "during setup";
+
+  SUNContext raw_context = nullptr;
+  if (const int flag = SUNContext_Create(nullptr, &raw_context); flag != 0) {
+    return Fail(diagnostics, "SUNContext_Create failed with " + std::to_string(flag), "");
+  }
+  const ContextHandle context(raw_context);
+  // CVODE integrates in place in this Eigen vector (N_VMake_Serial does not copy it).
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
+  const VectorHandle state(N_VMake_Serial(n, x.data(), context.get()));
+  const MatrixHandle matrix(SUNDenseMatrix(n, n, context.get()));
+  if (!state || !matrix) return Fail(diagnostics, "SUNDIALS allocation failed " + setup, "");
+  const LinearSolverHandle linear_solver(SUNLinSol_Dense(state.get(), matrix.get(), context.get()));
+  const CvodeHandle cvode(CVodeCreate(CV_BDF, context.get()));
+  if (!linear_solver || !cvode) return Fail(diagnostics, "CVODE allocation failed " + setup, "");
+  void* mem = cvode.get();
+
+  int flag = CVodeSetErrHandlerFn(mem, CaptureError, &last_error);
+  if (flag < 0) return failure("CVodeSetErrHandlerFn", flag, setup);
+  if ((flag = CVodeInit(mem, RightHandSide, 0.0, state.get())) < 0) {
+    return failure("CVodeInit", flag, setup);
+  }
+  if ((flag = CVodeSStolerances(mem, options.relative_tolerance, options.absolute_tolerance)) < 0) {
+    return failure("CVodeSStolerances", flag, setup);
+  }
+  if ((flag = CVodeSetUserData(mem, &system)) < 0) {
+    return failure("CVodeSetUserData", flag, setup);
+  }
+  if ((flag = CVodeSetMaxNumSteps(mem, options.max_steps_per_sample)) < 0) {
+    return failure("CVodeSetMaxNumSteps", flag, setup);
+  }
+  if ((flag = CVodeSetLinearSolver(mem, linear_solver.get(), matrix.get())) < 0) {
+    return failure("CVodeSetLinearSolver", flag, setup, true);
+  }
+  if ((flag = CVodeSetJacFn(mem, Jacobian)) < 0) return failure("CVodeSetJacFn", flag, setup, true);
+
+  const std::size_t count = input.size();
+  for (std::size_t k = 0; k < count; ++k) {
+    output.push_back((plant.c * x)(0) + plant.d * input[k]);
+    if (k + 1 == count) break;
+    const double t_start = static_cast<double>(k) * sampling_period_s;
+    const double t_end = static_cast<double>(k + 1) * sampling_period_s;
+    const auto where = [&] {
+      return "at sample " + std::to_string(k) + " (t = " + FormatValue(t_start) + " to " +
+             FormatValue(t_end) + " s)";
+    };
+    // The held input jumps at every sample; restarting there lets CVODE begin with a
+    // fresh low-order step instead of stepping across the discontinuity.
+    system.held_input = input[k];
+    if ((flag = CVodeReInit(mem, t_start, state.get())) < 0) {
+      return failure("CVodeReInit", flag, where());
+    }
+    // Never evaluate the right-hand side beyond the next sample, where u is different.
+    if ((flag = CVodeSetStopTime(mem, t_end)) < 0) {
+      return failure("CVodeSetStopTime", flag, where());
+    }
+    sunrealtype t_reached = t_start;
+    const int solve_flag = CVode(mem, t_end, state.get(), &t_reached, CV_NORMAL);
+    if (const char* call = AccumulateCounters(mem, diagnostics, flag)) {
+      return failure(call, flag, where());
+    }
+    if (solve_flag < 0) return failure("CVode", solve_flag, where());
+  }
+  return true;
+}
+
+void SimulateWithRecursion(const StateSpace& plant, const std::vector<double>& input,
+                           double sampling_period_s, std::vector<double>& output) {
+  const StateSpace discrete = DiscretizeZeroOrderHold(plant, sampling_period_s);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(plant.states());
+  Eigen::VectorXd next(plant.states());
+  for (const double u : input) {
+    output.push_back((discrete.c * x)(0) + discrete.d * u);
+    next.noalias() = discrete.a * x;
+    next += discrete.b * u;
+    x.swap(next);
+  }
+}
+
+}  // namespace
+
+SampledSimulation SimulateSampled(const StateSpace& continuous_plant,
+                                  const std::vector<double>& input, double sampling_period_s,
+                                  double noise_variance, std::uint64_t noise_seed,
+                                  const SimulationOptions& options) {
+  ValidateArguments(continuous_plant, input, sampling_period_s, noise_variance, options);
+  SampledSimulation result;
+  result.input = input;
+  result.noiseless_output.reserve(input.size());
+  SimulationDiagnostics& diagnostics = result.diagnostics;
+  if (options.method == SimulationMethod::kExactRecursion) {
+    diagnostics.solver = "exact-zoh";
+    SimulateWithRecursion(continuous_plant, input, sampling_period_s, result.noiseless_output);
+  } else if (continuous_plant.states() == 0) {
+    // CVODE cannot integrate an empty state; a static gain needs no integration.
+    diagnostics.solver = "cvode-bdf";
+    for (const double u : input) result.noiseless_output.push_back(continuous_plant.d * u);
+  } else {
+    diagnostics.solver = "cvode-bdf";
+    SimulateWithCvode(continuous_plant, input, sampling_period_s, options, result.noiseless_output,
+                      diagnostics);
+  }
+
+  // After a failure only the samples reached are reported; the noise of sample k does not
+  // depend on how many samples were reached.
+  const std::size_t reached = result.noiseless_output.size();
+  const std::vector<double> noise = WhiteGaussianNoise(reached, noise_variance, noise_seed);
+  result.time_s.resize(reached);
+  result.output.resize(reached);
+  for (std::size_t k = 0; k < reached; ++k) {
+    result.time_s[k] = static_cast<double>(k) * sampling_period_s;
+    result.output[k] = result.noiseless_output[k] + noise[k];
+  }
+  return result;
+}
+
+}  // namespace foid

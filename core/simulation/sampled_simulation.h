@@ -1,0 +1,64 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/model/state_space.h"
+
+namespace foid {
+
+/// How the continuous plant is integrated between samples.
+enum class SimulationMethod {
+  kCvode = 0,           ///< SUNDIALS CVODE (BDF, dense direct solver), re-initialized per sample.
+  kExactRecursion = 1,  ///< The exact ZOH recursion x(k+1) = Ad x(k) + Bd u(k): the fast path.
+};
+
+/// Integrator settings. Plain struct; the defaults reach 1e-6 relative agreement with the
+/// exact recursion even on stiff many-pair ORA plants.
+struct SimulationOptions {
+  SimulationMethod method = SimulationMethod::kCvode;
+  double relative_tolerance = 1e-10;   ///< CVODE rtol (kCvode only); finite, > 0.
+  double absolute_tolerance = 1e-12;   ///< CVODE atol on every state (kCvode only); finite, > 0.
+  long max_steps_per_sample = 100000;  ///< CVODE mxstep per sample interval (kCvode only); > 0.
+};
+
+/// How the integration went. A failed integration is an outcome, reported here.
+struct SimulationDiagnostics {
+  std::string solver;             ///< "cvode-bdf" or "exact-zoh".
+  long internal_steps = 0;        ///< CVODE steps in all (0 for the recursion).
+  long rhs_evaluations = 0;       ///< Right-hand-side evaluations in all (CVODE).
+  long jacobian_evaluations = 0;  ///< Analytic Jacobian (= A) evaluations in all (CVODE).
+  bool succeeded = true;          ///< False if CVODE failed; `message` says why.
+  std::string message;            ///< The failing call, its flag name and the sample index.
+};
+
+/// y(k·Ts) = G u + e for k = 0..N−1 with u held constant on [k·Ts, (k+1)·Ts).
+struct SampledSimulation {
+  std::vector<double> time_s;  ///< k·Ts
+  std::vector<double> input;   ///< u(k), as given
+  std::vector<double> noiseless_output;
+  std::vector<double> output;  ///< noiseless_output + white Gaussian noise
+  SimulationDiagnostics diagnostics;
+};
+
+/// Simulates a continuous plant from rest under a zero-order-held input and samples its
+/// output at t = k·Ts, then adds seeded white Gaussian noise of variance `noise_variance`:
+///   x(0) = 0,  x' = A x + B u(k) on [k·Ts, (k+1)·Ts),  y(k) = C x(k·Ts) + D u(k) + e(k),
+/// so y(0) = D u(0) + e(0). e = WhiteGaussianNoise(N, noise_variance, noise_seed).
+///
+/// kCvode integrates each sample interval separately (CVodeReInit at k·Ts, stop time
+/// (k+1)·Ts) because u jumps at every sample; the exact recursion uses Ad, Bd from
+/// DiscretizeZeroOrderHold. A plant without states is y = D u for either method.
+///
+/// Throws InvalidArgument on "sampling_time" (finite, > 0), "noise_variance" (finite, ≥ 0),
+/// "input" (1..10^7 samples), "input.samples[k]" (finite) and "options.*" (see
+/// SimulationOptions). A discrete or dimensionally inconsistent plant is a programming
+/// error and aborts. An integrator failure is not thrown: diagnostics.succeeded is false,
+/// and time_s, noiseless_output and output hold only the samples reached before it.
+SampledSimulation SimulateSampled(const StateSpace& continuous_plant,
+                                  const std::vector<double>& input, double sampling_period_s,
+                                  double noise_variance, std::uint64_t noise_seed,
+                                  const SimulationOptions& options = {});
+
+}  // namespace foid

@@ -1,0 +1,228 @@
+#include "core/simulation/sampled_simulation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "core/model/continuous_model.h"
+#include "core/invalid_argument.h"
+#include "core/simulation/test_input.h"
+#include "core/simulation/white_noise.h"
+
+namespace foid {
+namespace {
+
+constexpr double kSamplingPeriodS = 0.05;
+constexpr std::size_t kSamples = 500;
+
+// k = 1, T = 1 fractional inertial plant approximated with `pairs` ORA pairs on a band.
+StateSpace InertialPlant(double alpha, int pairs, double band_low, double band_high) {
+  OraOptions ora;
+  ora.band_low_rad_s = band_low;
+  ora.band_high_rad_s = band_high;
+  ora.pairs = pairs;
+  return ApproximateFractionalPlant(FractionalInertialPlant(1.0, 1.0, alpha), ora).state_space;
+}
+
+SimulationOptions Method(SimulationMethod method) {
+  SimulationOptions options;
+  options.method = method;
+  return options;
+}
+
+// max |Δy| / max |y|, the agreement measure of the design (DESIGN.md §1 "Simulation").
+double RelativeDifference(const std::vector<double>& reference, const std::vector<double>& other) {
+  double largest_difference = 0.0;
+  double largest_value = 0.0;
+  for (std::size_t k = 0; k < reference.size(); ++k) {
+    largest_difference = std::max(largest_difference, std::abs(reference[k] - other[k]));
+    largest_value = std::max(largest_value, std::abs(reference[k]));
+  }
+  return largest_difference / largest_value;
+}
+
+struct PlantCase {
+  const char* name;
+  double alpha;
+  int pairs;
+  double band_low;
+  double band_high;
+};
+
+class CvodeAgainstRecursion : public testing::TestWithParam<PlantCase> {};
+
+// The shared fixture of both backends: the same plant and input, noise-free.
+TEST_P(CvodeAgainstRecursion, AgreeToOnePartPerMillion) {
+  const PlantCase& plant_case = GetParam();
+  const StateSpace plant =
+      InertialPlant(plant_case.alpha, plant_case.pairs, plant_case.band_low, plant_case.band_high);
+  const std::vector<double> input = GenerateTestInput(TestInputType::kWhite, kSamples, 1.0, 17);
+  const SampledSimulation cvode =
+      SimulateSampled(plant, input, kSamplingPeriodS, 0.0, 1, Method(SimulationMethod::kCvode));
+  const SampledSimulation exact = SimulateSampled(plant, input, kSamplingPeriodS, 0.0, 1,
+                                                  Method(SimulationMethod::kExactRecursion));
+  ASSERT_TRUE(cvode.diagnostics.succeeded) << cvode.diagnostics.message;
+  ASSERT_EQ(cvode.noiseless_output.size(), kSamples);
+  ASSERT_EQ(exact.noiseless_output.size(), kSamples);
+  const double difference = RelativeDifference(exact.noiseless_output, cvode.noiseless_output);
+  EXPECT_LE(difference, 1e-6);
+  EXPECT_EQ(cvode.diagnostics.solver, "cvode-bdf");
+  EXPECT_EQ(exact.diagnostics.solver, "exact-zoh");
+  EXPECT_GE(cvode.diagnostics.internal_steps, static_cast<long>(kSamples - 1));
+  EXPECT_GT(cvode.diagnostics.rhs_evaluations, cvode.diagnostics.internal_steps);
+  EXPECT_GT(cvode.diagnostics.jacobian_evaluations, 0);
+  EXPECT_EQ(exact.diagnostics.internal_steps, 0);
+  RecordProperty("relative_difference", FormatValue(difference));
+  RecordProperty("cvode_steps", std::to_string(cvode.diagnostics.internal_steps));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    PaperAndHighFidelityPlants, CvodeAgainstRecursion,
+    testing::Values(PlantCase{"alpha_1_0_one_pair", 1.0, 1, 0.1, 100.0},
+                    PlantCase{"alpha_0_9_one_pair", 0.9, 1, 0.1, 100.0},
+                    PlantCase{"alpha_1_1_one_pair", 1.1, 1, 0.1, 100.0},
+                    // Poles spread over [1e-3, 1e3] rad/s: stiff at Ts = 0.05 s.
+                    PlantCase{"alpha_0_9_eight_pairs", 0.9, 8, 1e-3, 1e3}),
+    [](const testing::TestParamInfo<PlantCase>& info) { return std::string(info.param.name); });
+
+// 1/(s + 1) from rest under a unit step: y(k·Ts) = 1 − exp(−k·Ts) in closed form.
+TEST(SimulateSampled, FirstOrderStepResponseMatchesClosedForm) {
+  StateSpace plant;
+  plant.a = Eigen::MatrixXd::Constant(1, 1, -1.0);
+  plant.b = Eigen::VectorXd::Ones(1);
+  plant.c = Eigen::RowVectorXd::Ones(1);
+  const std::vector<double> step = GenerateTestInput(TestInputType::kStep, 200, 1.0, 0);
+  for (SimulationMethod method : {SimulationMethod::kCvode, SimulationMethod::kExactRecursion}) {
+    const SampledSimulation result =
+        SimulateSampled(plant, step, kSamplingPeriodS, 0.0, 1, Method(method));
+    ASSERT_TRUE(result.diagnostics.succeeded) << result.diagnostics.message;
+    ASSERT_EQ(result.output.size(), step.size());
+    for (std::size_t k = 0; k < step.size(); ++k) {
+      const double t = static_cast<double>(k) * kSamplingPeriodS;
+      EXPECT_EQ(result.time_s[k], t);
+      EXPECT_NEAR(result.noiseless_output[k], 1.0 - std::exp(-t), 1e-8) << k;
+    }
+  }
+}
+
+// The α = 0.9 ORA plant is biproper: its output jumps with the input at t = 0.
+TEST(SimulateSampled, FirstSampleIsTheFeedthroughOfTheFirstInput) {
+  const StateSpace plant = InertialPlant(0.9, 1, 0.1, 100.0);
+  ASSERT_GT(plant.d, 0.0);
+  const std::vector<double> input = {0.7, -1.2, 0.4};
+  for (SimulationMethod method : {SimulationMethod::kCvode, SimulationMethod::kExactRecursion}) {
+    const SampledSimulation result =
+        SimulateSampled(plant, input, kSamplingPeriodS, 0.0, 1, Method(method));
+    EXPECT_DOUBLE_EQ(result.noiseless_output[0], plant.d * 0.7);
+    EXPECT_EQ(result.input, input);
+  }
+}
+
+TEST(SimulateSampled, StaticGainIsFeedthroughOnly) {
+  const std::vector<double> input = {1.0, -2.0, 3.0};
+  for (SimulationMethod method : {SimulationMethod::kCvode, SimulationMethod::kExactRecursion}) {
+    const SampledSimulation result =
+        SimulateSampled(StaticGain(2.5), input, kSamplingPeriodS, 0.0, 1, Method(method));
+    EXPECT_EQ(result.noiseless_output, (std::vector<double>{2.5, -5.0, 7.5}));
+  }
+}
+
+TEST(SimulateSampled, AddsReproducibleNoiseOfTheRequestedVariance) {
+  constexpr std::size_t kCount = 20000;
+  constexpr double kNoiseVariance = 0.1;
+  const StateSpace plant = InertialPlant(0.9, 1, 0.1, 100.0);
+  const std::vector<double> input = GenerateTestInput(TestInputType::kPrbs, kCount, 1.0, 4);
+  const SimulationOptions exact = Method(SimulationMethod::kExactRecursion);
+  const SampledSimulation first =
+      SimulateSampled(plant, input, kSamplingPeriodS, kNoiseVariance, 99, exact);
+  const SampledSimulation again =
+      SimulateSampled(plant, input, kSamplingPeriodS, kNoiseVariance, 99, exact);
+  const SampledSimulation other =
+      SimulateSampled(plant, input, kSamplingPeriodS, kNoiseVariance, 100, exact);
+  EXPECT_EQ(first.output, again.output);
+  EXPECT_NE(first.output, other.output);
+  EXPECT_EQ(first.noiseless_output, other.noiseless_output);
+
+  const std::vector<double> noise = WhiteGaussianNoise(kCount, kNoiseVariance, 99);
+  double sum_of_squares = 0.0;
+  for (std::size_t k = 0; k < kCount; ++k) {
+    // The same floating-point sum as the implementation's, so equality is exact.
+    EXPECT_EQ(first.output[k], first.noiseless_output[k] + noise[k]) << k;
+    sum_of_squares += noise[k] * noise[k];
+  }
+  // Standard error of the sample variance: λ √(2/N) = 1% of λ; allow 5.
+  EXPECT_NEAR(sum_of_squares / kCount, kNoiseVariance,
+              5.0 * kNoiseVariance * std::sqrt(2.0 / kCount));
+
+  const SampledSimulation silent = SimulateSampled(plant, input, kSamplingPeriodS, 0.0, 99, exact);
+  EXPECT_EQ(silent.output, silent.noiseless_output);
+}
+
+// An integrator failure is an outcome: reported with the flag and the sample, not thrown.
+TEST(SimulateSampled, CvodeFailureIsReportedNotThrown) {
+  const StateSpace plant = InertialPlant(0.9, 8, 1e-3, 1e3);
+  const std::vector<double> input = GenerateTestInput(TestInputType::kWhite, 50, 1.0, 2);
+  SimulationOptions options;
+  options.max_steps_per_sample = 1;
+  SampledSimulation result;
+  ASSERT_NO_THROW(result = SimulateSampled(plant, input, kSamplingPeriodS, 0.1, 3, options));
+  EXPECT_FALSE(result.diagnostics.succeeded);
+  EXPECT_NE(result.diagnostics.message.find("CV_TOO_MUCH_WORK"), std::string::npos)
+      << result.diagnostics.message;
+  EXPECT_NE(result.diagnostics.message.find("sample 0"), std::string::npos)
+      << result.diagnostics.message;
+  // Only y(0) = D u(0) was reached; its noise is the first of the seeded sequence.
+  ASSERT_EQ(result.noiseless_output.size(), 1U);
+  ASSERT_EQ(result.output.size(), 1U);
+  ASSERT_EQ(result.time_s.size(), 1U);
+  EXPECT_EQ(result.input, input);
+  EXPECT_EQ(result.output[0], result.noiseless_output[0] + WhiteGaussianNoise(1, 0.1, 3)[0]);
+}
+
+void ExpectInvalid(const std::vector<double>& input, double sampling_period_s,
+                   double noise_variance, const SimulationOptions& options,
+                   const std::string& field) {
+  const StateSpace plant = InertialPlant(1.0, 1, 0.1, 100.0);
+  try {
+    SimulateSampled(plant, input, sampling_period_s, noise_variance, 1, options);
+    ADD_FAILURE() << "no throw; expected a complaint about " << field;
+  } catch (const InvalidArgument& error) {
+    EXPECT_EQ(error.field(), field) << error.what();
+  }
+}
+
+TEST(SimulateSampled, BadArgumentsThrowNamingTheField) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double infinity = std::numeric_limits<double>::infinity();
+  const std::vector<double> input(10, 1.0);
+  const SimulationOptions defaults;
+  for (double ts : {0.0, -0.05, nan, infinity})
+    ExpectInvalid(input, ts, 0.0, defaults, "sampling_time");
+  for (double variance : {-1.0, nan, infinity}) {
+    ExpectInvalid(input, kSamplingPeriodS, variance, defaults, "noise_variance");
+  }
+  ExpectInvalid({}, kSamplingPeriodS, 0.0, defaults, "input");
+  ExpectInvalid(std::vector<double>(10'000'001, 0.0), kSamplingPeriodS, 0.0, defaults, "input");
+  std::vector<double> with_nan(30, 1.0);
+  with_nan[17] = nan;
+  ExpectInvalid(with_nan, kSamplingPeriodS, 0.0, defaults, "input.samples[17]");
+  std::vector<double> with_infinity(30, 1.0);
+  with_infinity[0] = -infinity;
+  ExpectInvalid(with_infinity, kSamplingPeriodS, 0.0, defaults, "input.samples[0]");
+
+  SimulationOptions options;
+  options.relative_tolerance = 0.0;
+  ExpectInvalid(input, kSamplingPeriodS, 0.0, options, "options.relative_tolerance");
+  options = {};
+  options.absolute_tolerance = nan;
+  ExpectInvalid(input, kSamplingPeriodS, 0.0, options, "options.absolute_tolerance");
+  options = {};
+  options.max_steps_per_sample = 0;
+  ExpectInvalid(input, kSamplingPeriodS, 0.0, options, "options.max_steps_per_sample");
+}
+
+}  // namespace
+}  // namespace foid
