@@ -10,7 +10,7 @@ namespace foid::server {
 /// times (ISO 8601 UTC), attempts, units, and the fields that queries filter on.
 nlohmann::json JobStatusJson(const store::JobRecord& job);
 
-/// The result document of a finished job (DESIGN.md §3): {job, kind, status, error, timing,
+/// The result document of a finished job (docs/design.md §4): {job, kind, status, error, timing,
 /// result}. For a job that ended without one (cancelled, or failed before any unit ran) it is
 /// assembled from the record, with result null.
 nlohmann::json JobResultJson(const store::JobRecord& job);

@@ -11,7 +11,7 @@
 
 namespace foid {
 
-/// What the design optimizes (DESIGN.md §1 "Design (SDP)").
+/// What the design optimizes (docs/design.md §1 "Design").
 enum class DesignObjective {
   kMinPower = 0,  ///< Least costly: minimize c_0 subject to the application set.
   kAOptimal = 1,  ///< Minimize tr M(c)⁻¹.

@@ -29,7 +29,7 @@ std::vector<int> ResolveFreeParameters(const JobSpec& spec, const DiscreteOeMode
 nlohmann::json ModelReport(const JobSpec& spec);
 
 /// Runs a simulate or identify job in this process and returns the result object of
-/// DESIGN.md §3 without the envelope fields the caller owns (job id, timing):
+/// docs/design.md §4 without the envelope fields the caller owns (job id, timing):
 /// {"kind", "status": "done"|"failed", "error", "result": {...}}. Throws InvalidArgument
 /// only for inputs that the spec alone could not reveal (e.g. a free index out of range).
 nlohmann::json RunJob(const JobSpec& spec);

@@ -54,7 +54,7 @@ struct ExperimentSpec {
   std::vector<double> power_bounds;  ///< Empty: one row at design.power_bound.
 };
 
-/// A validated job, parsed from the JSON contract of DESIGN.md §3. One schema serves the
+/// A validated job, parsed from the JSON contract of docs/design.md §4. One schema serves the
 /// CLI and the daemon.
 struct JobSpec {
   JobKind kind = JobKind::kSimulate;

@@ -109,7 +109,7 @@ void CompleteFromPoint(const SemidefiniteProgram& problem, SdpSolution& solution
 }
 
 // Backends have been seen to report success on points far from optimal (CSDP on a primal
-// unbounded problem; CSDP on unscaled design problems, DESIGN.md §5). A claimed optimum
+// unbounded problem; CSDP on unscaled design problems, docs/design.md §5). A claimed optimum
 // whose own gap or primal residual is this large, relative to the data, is downgraded.
 constexpr double kOptimalitySanityTolerance = 1e-5;
 

@@ -15,7 +15,7 @@ enum class JobState : int {
   kCancelled = 4,
 };
 
-/// "queued", "running", "done", "failed", "cancelled" (the `status` of DESIGN.md §3).
+/// "queued", "running", "done", "failed", "cancelled" (the `status` of docs/design.md §4).
 const char* ToString(JobState state);
 
 /// The inverse of ToString; nullopt for any other text.

@@ -33,7 +33,7 @@ SimulationOptions Method(SimulationMethod method) {
   return options;
 }
 
-// max |Δy| / max |y|, the agreement measure of the design (DESIGN.md §1 "Simulation").
+// max |Δy| / max |y|, the agreement measure of the design (docs/design.md §1 "Simulation").
 double RelativeDifference(const std::vector<double>& reference, const std::vector<double>& other) {
   double largest_difference = 0.0;
   double largest_value = 0.0;
