@@ -36,8 +36,11 @@ podman() {
 }
 
 install_packages() {
+  # netavark runs iptables to set up the container network; --no-install-recommends leaves
+  # it out, and the first RUN of the build then fails with "netavark: No such file or
+  # directory".
   local packages=(podman buildah debootstrap runc uidmap fuse-overlayfs slirp4netns netavark
-                  aardvark-dns) missing=() package
+                  aardvark-dns iptables) missing=() package
   for package in "${packages[@]}"; do
     dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" ||
       missing+=("$package")
