@@ -23,3 +23,8 @@ add_dependencies(foid_service_bench foidd foid-worker foid)
 
 # The job store's hot calls on a real file (fsync per commit).
 target_link_libraries(store_bench PRIVATE foid_store)
+
+# Starting a foid-worker, as the pool does after every crash, time limit or cancellation.
+target_link_libraries(worker_bench PRIVATE foid_worker_pool)
+target_compile_definitions(worker_bench PRIVATE FOID_WORKER="$<TARGET_FILE:foid-worker>")
+add_dependencies(worker_bench foid-worker)

@@ -5,12 +5,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <functional>
 #include <future>
-#include <iostream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -34,10 +32,6 @@ using std::chrono::seconds;
 using Clock = std::chrono::steady_clock;
 
 constexpr auto kGenerous = seconds(20);  // never reached when things work
-
-double Milliseconds(Clock::duration duration) {
-  return std::chrono::duration<double, std::milli>(duration).count();
-}
 
 // proto_test_service in a child process whose standard input is a pipe from this one:
 // closing the pipe stops it, and if this process dies the child stops too.
@@ -95,35 +89,19 @@ class LoopbackTest : public ::testing::Test {
   Participant participant_{domain_id_};
 };
 
-TEST_F(LoopbackTest, DiscoveryAndRoundTripTime) {
+// Discovery, then 200 calls one after another, each answered with its own body. How long they
+// take is measured by bench/run_service_bench.sh (foid's round trips beside ddsperf's), not here.
+TEST_F(LoopbackTest, DiscoveryAndTwoHundredRoundTrips) {
   RequestClient client(participant_, RandomUuid());
-  const auto start = Clock::now();
   ASSERT_TRUE(client.WaitForService(kGenerous));
-  const auto discovery = Clock::now() - start;
-
   // The first call also waits for the service to discover this client's reply reader.
-  const auto first_start = Clock::now();
   ASSERT_TRUE(client.Call("echo", "first", kGenerous, milliseconds(200)).has_value());
-  const auto first_call = Clock::now() - first_start;
-  for (int i = 0; i < 10; ++i) ASSERT_TRUE(client.Call("echo", "warm-up", kGenerous).has_value());
-
-  std::vector<double> round_trips_ms;
   for (int i = 0; i < 200; ++i) {
     const std::string body = R"({"call": )" + std::to_string(i) + "}";
-    const auto call_start = Clock::now();
     const auto reply = client.Call("echo", body, kGenerous);
-    round_trips_ms.push_back(Milliseconds(Clock::now() - call_start));
-    ASSERT_TRUE(reply.has_value());
+    ASSERT_TRUE(reply.has_value()) << "call " << i;
     ASSERT_EQ(reply->body, body);
   }
-  std::sort(round_trips_ms.begin(), round_trips_ms.end());
-  const double median = round_trips_ms[round_trips_ms.size() / 2];
-  const double p90 = round_trips_ms[round_trips_ms.size() * 9 / 10];
-  std::cout << "discovery " << Milliseconds(discovery) << " ms, first call "
-            << Milliseconds(first_call) << " ms, round trip median " << median << " ms, p90 "
-            << p90 << " ms, max " << round_trips_ms.back() << " ms (200 calls)\n";
-  RecordProperty("round_trip_median_us", static_cast<int>(median * 1000));
-  EXPECT_LT(median, 50.0);
 }
 
 TEST_F(LoopbackTest, SeventeenMebibyteBodyCrossesBothWays) {
@@ -133,22 +111,15 @@ TEST_F(LoopbackTest, SeventeenMebibyteBodyCrossesBothWays) {
 
   const std::string body = test_support::PatternText(kMaxBodyBytes + (1u << 20));
   // One way, as when the daemon refuses an oversized request by its size.
-  const auto one_way_start = Clock::now();
   const auto size = client.Call("size", body, seconds(60), seconds(30));
-  const auto one_way = Clock::now() - one_way_start;
   ASSERT_TRUE(size.has_value());
   EXPECT_EQ(size->body, std::to_string(body.size()));
 
-  const auto start = Clock::now();
   // A resend would queue another 17 MiB behind the first: wait well past the transfer time.
   const auto reply = client.Call("echo", body, seconds(60), seconds(30));
-  const auto elapsed = Clock::now() - start;
   ASSERT_TRUE(reply.has_value());
   EXPECT_EQ(reply->body.size(), body.size());
   EXPECT_TRUE(reply->body == body);
-  std::cout << "17 MiB request, small reply: " << Milliseconds(one_way)
-            << " ms; 17 MiB request + 17 MiB reply: " << Milliseconds(elapsed) << " ms\n";
-  EXPECT_LT(elapsed, seconds(20));
 }
 
 TEST_F(LoopbackTest, EachClientSeesOnlyItsOwnReplies) {

@@ -26,6 +26,12 @@ using std::chrono::seconds;
 using Clock = std::chrono::steady_clock;
 
 constexpr auto kGenerous = seconds(10);  // never reached when things work
+constexpr auto kAges = std::chrono::hours(1);  // a timeout no test run reaches
+
+// No test here bounds how long something takes from above: that would measure the machine.
+// The lower bounds that remain check that a call which reports its timeout (or resends after
+// its interval) let that time pass first, which no slow machine can break. A hang is caught
+// by each wait's own generous timeout and by CTest's.
 
 class RequestReplyTest : public ::testing::Test {
  protected:
@@ -121,12 +127,10 @@ TEST_F(RequestReplyTest, ResendKeepsTheRequestId) {
   const std::string request_id = RandomUuid();
   const auto start = Clock::now();
   const auto reply = client.Call(request_id, "ignore-first", "", kGenerous, milliseconds(200));
-  const auto elapsed = Clock::now() - start;
   ASSERT_TRUE(reply.has_value());
   EXPECT_EQ(reply->request_id, request_id);
   EXPECT_EQ(reply->body, "delivery 2");
-  EXPECT_GE(elapsed, milliseconds(200));
-  EXPECT_LT(elapsed, seconds(5));
+  EXPECT_GE(Clock::now() - start, milliseconds(200));  // the resend waited its interval
 
   // A later call with the same id is one more delivery of the same request to the service.
   const auto again = client.Call(request_id, "ignore-first", "", kGenerous, milliseconds(200));
@@ -138,10 +142,8 @@ TEST_F(RequestReplyTest, CallWithoutServerTimesOut) {
   RequestClient client(participant_, RandomUuid());
   const auto start = Clock::now();
   const auto reply = client.Call("echo", "anyone?", milliseconds(500), milliseconds(100));
-  const auto elapsed = Clock::now() - start;
   EXPECT_FALSE(reply.has_value());
-  EXPECT_GE(elapsed, milliseconds(500));
-  EXPECT_LT(elapsed, seconds(3));
+  EXPECT_GE(Clock::now() - start, milliseconds(500));  // gave up only after its timeout
 }
 
 TEST_F(RequestReplyTest, WaitForServiceFalseWithoutServerTrueWithOne) {
@@ -154,29 +156,30 @@ TEST_F(RequestReplyTest, WaitForServiceFalseWithoutServerTrueWithOne) {
   EXPECT_TRUE(client.WaitForService(kGenerous));
 }
 
-TEST_F(RequestReplyTest, WakeUnblocksWaitForRequestsPromptly) {
+// A wait that is woken returns before its timeout. The waits below have a timeout (kAges)
+// that no test run reaches, so returning at all within kGenerous proves the wake: kGenerous
+// is a hang guard, not a measure of promptness.
+TEST_F(RequestReplyTest, WakeUnblocksWaitForRequests) {
   RequestServer server(participant_);
   auto waiting = std::async(std::launch::async, [&server] {
-    const auto start = Clock::now();
-    const std::vector<RequestMessage> requests = server.WaitForRequests(seconds(30));
-    return std::make_pair(requests.size(), Clock::now() - start);
+    return server.WaitForRequests(kAges).size();
   });
   std::this_thread::sleep_for(milliseconds(100));
   server.Wake();
-  ASSERT_EQ(waiting.wait_for(seconds(5)), std::future_status::ready);
-  const auto [count, elapsed] = waiting.get();
-  EXPECT_EQ(count, 0u);
-  EXPECT_LT(elapsed, seconds(2));
+  ASSERT_EQ(waiting.wait_for(kGenerous), std::future_status::ready);
+  EXPECT_EQ(waiting.get(), 0u);
 
-  // A Wake with no one waiting is kept for the next wait, which returns at once; then the
-  // guard is reset and a wait runs to its timeout.
+  // A Wake with no one waiting is kept for the next wait, which returns without waiting for its
+  // timeout; then the guard is reset and a wait runs to its timeout.
   server.Wake();
-  auto start = Clock::now();
-  EXPECT_TRUE(server.WaitForRequests(seconds(30)).empty());
-  EXPECT_LT(Clock::now() - start, seconds(2));
-  start = Clock::now();
+  auto kept = std::async(std::launch::async, [&server] {
+    return server.WaitForRequests(kAges).size();
+  });
+  ASSERT_EQ(kept.wait_for(kGenerous), std::future_status::ready);
+  EXPECT_EQ(kept.get(), 0u);
+  const auto start = Clock::now();
   EXPECT_TRUE(server.WaitForRequests(milliseconds(200)).empty());
-  EXPECT_GE(Clock::now() - start, milliseconds(200));
+  EXPECT_GE(Clock::now() - start, milliseconds(200));  // the guard was reset: a full wait
 }
 
 TEST_F(RequestReplyTest, SeventeenMebibyteBodiesGoBothWays) {

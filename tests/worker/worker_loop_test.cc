@@ -82,7 +82,11 @@ TEST_F(WorkerLoopTest, DesignJobEqualsRunJob) {
   const json spec = ReadExample("design_alpha_1.0.json");
   const json result = Run(TaskPayload(spec, WholeJobUnit()));
   ASSERT_TRUE(result.contains("output")) << result.dump();
-  EXPECT_GE(result.at("seconds").get<double>(), 0.0);
+  // The unit's time (the worker's clock around RunJob) covers the SDP solve inside it, timed
+  // on the same monotonic clock.
+  const double solver_seconds = result["output"]["result"]["solver"]["seconds"].get<double>();
+  EXPECT_GT(solver_seconds, 0.0);
+  EXPECT_LE(solver_seconds, result.at("seconds").get<double>());
   const json expected = RunJob(ParseJobSpec(spec));
   EXPECT_EQ(result["output"]["status"], "done");
   EXPECT_EQ(WithoutTiming(result["output"]), WithoutTiming(expected));
