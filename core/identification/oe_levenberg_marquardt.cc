@@ -35,6 +35,64 @@ Point Evaluate(DiscreteOeModel model, const Eigen::VectorXd& input,
   return point;
 }
 
+// The model linearized at a point, in parameters scaled to unit sensitivity (column) norm, with
+// the SVD that every damped step at this point reuses.
+struct ScaledLinearization {
+  Eigen::VectorXd scale;
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd;
+  Eigen::ArrayXd singular;
+  Eigen::ArrayXd projected;   // Uᵀ ε
+  double gradient_max = 0.0;  // max |Ψ̃ᵀ ε|
+  double scaled_norm = 0.0;   // ‖scale ∘ θ_free‖
+};
+
+ScaledLinearization Linearize(const Point& current, const std::vector<int>& free) {
+  const Eigen::Index p = static_cast<Eigen::Index>(free.size());
+  const Eigen::MatrixXd sensitivities =
+      OutputErrorSensitivities(current.model, current.prediction, free);
+  ScaledLinearization linear;
+  // A parameter without influence (zero column) keeps scale 1; its singular value is
+  // 0, so it is never moved.
+  linear.scale = sensitivities.colwise().norm().transpose();
+  for (double& value : linear.scale) value = value > 0.0 ? value : 1.0;
+  const Eigen::MatrixXd scaled = sensitivities * linear.scale.cwiseInverse().asDiagonal();
+  const Eigen::VectorXd gradient = scaled.transpose() * current.residual;
+  linear.gradient_max = gradient.cwiseAbs().maxCoeff();
+  linear.svd.compute(scaled, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  linear.singular = linear.svd.singularValues().array();
+  linear.projected = (linear.svd.matrixU().transpose() * current.residual).array();
+  Eigen::VectorXd free_values(p);
+  for (Eigen::Index j = 0; j < p; ++j) free_values[j] = current.theta[free[j]];
+  linear.scaled_norm = linear.scale.cwiseProduct(free_values).norm();
+  return linear;
+}
+
+struct DampedStep {
+  std::vector<double> candidate;    // θ after the step
+  double predicted_decrease = 0.0;  // of the sum of squares, by the linearized model
+  bool small = false;               // below the step tolerance
+};
+
+DampedStep StepWithDamping(const ScaledLinearization& linear, const Point& current,
+                           const std::vector<int>& free, double damping, double step_tolerance) {
+  const Eigen::ArrayXd& singular = linear.singular;
+  const Eigen::ArrayXd shrunk = singular.square() + damping;
+  const Eigen::VectorXd scaled_step =
+      linear.svd.matrixV() * (singular / shrunk * linear.projected).matrix();
+  DampedStep step;
+  // ‖ε‖² − ‖ε − Ψ̃ z‖² of the linearized model, written without cancellation.
+  step.predicted_decrease = (linear.projected.square() * singular.square() *
+                             (singular.square() + 2.0 * damping) / shrunk.square())
+                                .sum();
+  step.small = scaled_step.norm() <= step_tolerance * linear.scaled_norm;
+  step.candidate = current.theta;
+  for (std::size_t j = 0; j < free.size(); ++j) {
+    const auto index = static_cast<Eigen::Index>(j);
+    step.candidate[free[j]] += scaled_step[index] / linear.scale[index];
+  }
+  return step;
+}
+
 }  // namespace
 
 LevenbergMarquardtResult MinimizeOutputErrorLoss(const Eigen::VectorXd& input,
@@ -42,7 +100,6 @@ LevenbergMarquardtResult MinimizeOutputErrorLoss(const Eigen::VectorXd& input,
                                                  const DiscreteOeModel& initial,
                                                  const std::vector<int>& free,
                                                  const IdentificationOptions& options) {
-  const Eigen::Index p = static_cast<Eigen::Index>(free.size());
   const double step_tolerance = std::sqrt(options.tolerance);
   Point current = Evaluate(initial, input, output);
   double damping = kInitialDamping;
@@ -51,42 +108,15 @@ LevenbergMarquardtResult MinimizeOutputErrorLoss(const Eigen::VectorXd& input,
   };
 
   for (int iteration = 1; iteration <= options.max_iterations; ++iteration) {
-    const Eigen::MatrixXd sensitivities =
-        OutputErrorSensitivities(current.model, current.prediction, free);
-    // A parameter without influence (zero column) keeps scale 1; its singular value is
-    // 0, so it is never moved.
-    Eigen::VectorXd scale = sensitivities.colwise().norm().transpose();
-    for (double& value : scale) value = value > 0.0 ? value : 1.0;
-    const Eigen::MatrixXd scaled = sensitivities * scale.cwiseInverse().asDiagonal();
-
+    const ScaledLinearization linear = Linearize(current, free);
     // Every column orthogonal to the residual (cosine below the tolerance): stationary.
-    const Eigen::VectorXd gradient = scaled.transpose() * current.residual;
-    if (gradient.cwiseAbs().maxCoeff() <= options.tolerance * std::sqrt(current.sum_squares)) {
+    if (linear.gradient_max <= options.tolerance * std::sqrt(current.sum_squares)) {
       return finish(iteration, IdentificationStatus::kConverged);
     }
-
-    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(scaled, Eigen::ComputeThinU | Eigen::ComputeThinV);
-    const Eigen::ArrayXd singular = svd.singularValues().array();
-    const Eigen::ArrayXd projected = (svd.matrixU().transpose() * current.residual).array();
-    Eigen::VectorXd free_values(p);
-    for (Eigen::Index j = 0; j < p; ++j) free_values[j] = current.theta[free[j]];
-    const double scaled_norm = scale.cwiseProduct(free_values).norm();
-
     double growth = 2.0;
     while (true) {
-      const Eigen::ArrayXd shrunk = singular.square() + damping;
-      const Eigen::VectorXd scaled_step =
-          svd.matrixV() * (singular / shrunk * projected).matrix();
-      // ‖ε‖² − ‖ε − Ψ̃ z‖² of the linearized model, written without cancellation.
-      const double predicted_decrease =
-          (projected.square() * singular.square() * (singular.square() + 2.0 * damping) /
-           shrunk.square())
-              .sum();
-      const bool small_step = scaled_step.norm() <= step_tolerance * scaled_norm;
-      std::vector<double> candidate = current.theta;
-      for (Eigen::Index j = 0; j < p; ++j) candidate[free[j]] += scaled_step[j] / scale[j];
-
-      DiscreteOeModel trial_model = initial.WithTheta(candidate);
+      const DampedStep step = StepWithDamping(linear, current, free, damping, step_tolerance);
+      DiscreteOeModel trial_model = initial.WithTheta(step.candidate);
       if (IsStableDenominator(trial_model.f)) {
         Point trial = Evaluate(std::move(trial_model), input, output);
         if (trial.sum_squares < current.sum_squares) {
@@ -96,11 +126,12 @@ LevenbergMarquardtResult MinimizeOutputErrorLoss(const Eigen::VectorXd& input,
           // Unlike a fixed ÷10/×10 ladder it settles on an intermediate λ, which matters in
           // the long curved valleys of large-residual OE problems (the ladder alternates
           // between a rejected and a barely damped step and crawls).
-          const double gain = predicted_decrease > 0.0 ? decrease / predicted_decrease : 0.0;
+          const double gain =
+              step.predicted_decrease > 0.0 ? decrease / step.predicted_decrease : 0.0;
           current = std::move(trial);
           damping *= std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * gain - 1.0, 3));
           damping = std::max(damping, kMinDamping);
-          if (relative_decrease < options.tolerance && small_step) {
+          if (relative_decrease < options.tolerance && step.small) {
             return finish(iteration, IdentificationStatus::kConverged);
           }
           break;
@@ -109,7 +140,7 @@ LevenbergMarquardtResult MinimizeOutputErrorLoss(const Eigen::VectorXd& input,
         // a step below the step tolerance: the minimum is resolved as finely as asked.
         // Without this the search would only end by stalling once rounding noise
         // dominates the loss, as it does at an exact (noise-free) fit.
-        if (small_step) return finish(iteration, IdentificationStatus::kConverged);
+        if (step.small) return finish(iteration, IdentificationStatus::kConverged);
       }
       damping *= growth;
       growth *= 2.0;

@@ -89,62 +89,45 @@ void AddTap(std::vector<double>& taps, int depth, double coefficient) {
   taps[depth] += coefficient;
 }
 
-}  // namespace
+// The plant's terms divided by the leading denominator coefficient and grouped by their
+// fractional part γ, with tap depths counted from the leading order's integer part.
+struct GroupedPlant {
+  SplitOrder lead;
+  std::map<double, OperatorGroup> groups;  // keyed by fractional part γ
+};
 
-ContinuousModel ApproximateFractionalPlant(const FractionalTransferFunction& plant_in,
-                                           const OraOptions& options) {
-  const FractionalTransferFunction plant = ValidatedPlant(plant_in);
+GroupedPlant GroupByFractionalPart(const FractionalTransferFunction& plant) {
   const auto leading = std::max_element(
       plant.denominator.begin(), plant.denominator.end(),
       [](const FractionalTerm& l, const FractionalTerm& r) { return l.order < r.order; });
-  const SplitOrder lead = Split(leading->order);
+  GroupedPlant grouped;
+  grouped.lead = Split(leading->order);
   const double lead_coefficient = leading->coefficient;
-
-  std::map<double, OperatorGroup> groups;  // keyed by fractional part γ
   for (const FractionalTerm& term : plant.denominator) {
     if (&term == &*leading) continue;
     const SplitOrder split = Split(term.order);
-    AddTap(groups[split.fractional_part].feedback_taps, lead.integer_part - split.integer_part,
-           term.coefficient / lead_coefficient);
+    AddTap(grouped.groups[split.fractional_part].feedback_taps,
+           grouped.lead.integer_part - split.integer_part, term.coefficient / lead_coefficient);
   }
   for (const FractionalTerm& term : plant.numerator) {
     const SplitOrder split = Split(term.order);
-    AddTap(groups[split.fractional_part].output_taps, lead.integer_part - split.integer_part,
-           term.coefficient / lead_coefficient);
+    AddTap(grouped.groups[split.fractional_part].output_taps,
+           grouped.lead.integer_part - split.integer_part, term.coefficient / lead_coefficient);
   }
+  return grouped;
+}
 
-  // Structure (why: fewest states without expanding polynomials): one chain of
-  // integrators on w, tapped at every depth the leading fractional part needs, and at the
-  // first depth of each other group; that group applies R_γ·R_{γ_L}⁻¹ there (R_{γ_L}⁻¹ is
-  // shared by the groups that start at the same depth) followed by its own tapped chain.
-  OpenLoopBuilder loop;
-  std::vector<Signal> shared_chain{loop.LoopInput()};
-  auto shared_tap = [&](int depth) {
-    while (static_cast<int>(shared_chain.size()) <= depth)
-      shared_chain.push_back(loop.Append(IntegratorChain(1), shared_chain.back()));
-    return shared_chain[depth];
-  };
-  std::map<int, Signal> inverse_leading;  // R_{γ_L}⁻¹ applied at a shared depth
-  auto inverse_leading_at = [&](int depth) {
-    if (lead.fractional_part == 0.0) return shared_tap(depth);
-    auto found = inverse_leading.find(depth);
-    if (found != inverse_leading.end()) return found->second;
-    const Signal tap = shared_tap(depth);
-    const Signal out =
-        loop.Append(Inverse(FractionalPowerApproximation(lead.fractional_part, options)), tap);
-    inverse_leading.emplace(depth, out);
-    return out;
-  };
-  Signal feedback{Eigen::RowVectorXd::Zero(0), 0.0};
-  Signal output{Eigen::RowVectorXd::Zero(0), 0.0};
-  auto accumulate_taps = [&](const OperatorGroup& group, int depth, const Signal& tap) {
-    if (depth < static_cast<int>(group.feedback_taps.size()))
-      loop.Accumulate(feedback, tap, group.feedback_taps[depth]);
-    if (depth < static_cast<int>(group.output_taps.size()))
-      loop.Accumulate(output, tap, group.output_taps[depth]);
-  };
+// Structure (why: fewest states without expanding polynomials): one chain of integrators on w,
+// tapped at every depth the leading fractional part needs, and at the first depth of each other
+// group; that group applies R_γ·R_{γ_L}⁻¹ there (R_{γ_L}⁻¹ is shared by the groups that start
+// at the same depth) followed by its own tapped chain. The taps sum into the feedback D(s)·w
+// and the output N(s)·w.
+class OperatorRealization {
+ public:
+  OperatorRealization(SplitOrder lead, const OraOptions& options)
+      : lead_(lead), options_(options) {}
 
-  for (const auto& [fractional_part, group] : groups) {
+  void AddGroup(double fractional_part, const OperatorGroup& group) {
     const int last = static_cast<int>(std::max(group.feedback_taps.size(),
                                                group.output_taps.size())) - 1;
     auto has_tap = [&](int m) {
@@ -153,33 +136,74 @@ ContinuousModel ApproximateFractionalPlant(const FractionalTransferFunction& pla
     };
     int first = 0;
     while (first < last && !has_tap(first)) ++first;
-    if (fractional_part == lead.fractional_part) {
+    if (fractional_part == lead_.fractional_part) {
       for (int m = first; m <= last; ++m) {
-        if (has_tap(m)) accumulate_taps(group, m, shared_tap(m));
+        if (has_tap(m)) AccumulateTaps(group, m, SharedTap(m));
       }
-      continue;
+      return;
     }
-    Signal tap = inverse_leading_at(first);
-    if (fractional_part > 0.0) tap = loop.Append(FractionalPowerApproximation(fractional_part, options), tap);
+    Signal tap = InverseLeadingAt(first);
+    if (fractional_part > 0.0)
+      tap = loop_.Append(FractionalPowerApproximation(fractional_part, options_), tap);
     for (int m = first; m <= last; ++m) {
-      if (m > first) tap = loop.Append(IntegratorChain(1), tap);
-      accumulate_taps(group, m, tap);
+      if (m > first) tap = loop_.Append(IntegratorChain(1), tap);
+      AccumulateTaps(group, m, tap);
     }
   }
-  feedback = loop.Padded(feedback);
-  output = loop.Padded(output);
 
-  // Close w = u − feedback:  w = (u − C_f x)/(1 + D_f).
-  const double denominator = 1.0 + feedback.d;
-  Require(std::abs(denominator) > 1e-12, "plant.den",
-          "the approximated transfer function is ill-posed (1 + D(∞) = 0)");
+  // Closes w = u − feedback:  w = (u − C_f x)/(1 + D_f).
+  StateSpace CloseLoop() const {
+    const Signal feedback = loop_.Padded(feedback_);
+    const Signal output = loop_.Padded(output_);
+    const double denominator = 1.0 + feedback.d;
+    Require(std::abs(denominator) > 1e-12, "plant.den",
+            "the approximated transfer function is ill-posed (1 + D(∞) = 0)");
+    StateSpace ss;
+    ss.a = loop_.a() - loop_.b() * feedback.c / denominator;
+    ss.b = loop_.b() / denominator;
+    ss.c = output.c - output.d * feedback.c / denominator;
+    ss.d = output.d / denominator;
+    return ss;
+  }
+
+ private:
+  Signal SharedTap(int depth) {
+    while (static_cast<int>(shared_chain_.size()) <= depth)
+      shared_chain_.push_back(loop_.Append(IntegratorChain(1), shared_chain_.back()));
+    return shared_chain_[depth];
+  }
+
+  // R_{γ_L}⁻¹ applied at a shared depth, made once per depth.
+  Signal InverseLeadingAt(int depth) {
+    if (lead_.fractional_part == 0.0) return SharedTap(depth);
+    auto found = inverse_leading_.find(depth);
+    if (found != inverse_leading_.end()) return found->second;
+    const Signal tap = SharedTap(depth);
+    const Signal out = loop_.Append(
+        Inverse(FractionalPowerApproximation(lead_.fractional_part, options_)), tap);
+    inverse_leading_.emplace(depth, out);
+    return out;
+  }
+
+  void AccumulateTaps(const OperatorGroup& group, int depth, const Signal& tap) {
+    if (depth < static_cast<int>(group.feedback_taps.size()))
+      loop_.Accumulate(feedback_, tap, group.feedback_taps[depth]);
+    if (depth < static_cast<int>(group.output_taps.size()))
+      loop_.Accumulate(output_, tap, group.output_taps[depth]);
+  }
+
+  SplitOrder lead_;
+  OraOptions options_;
+  OpenLoopBuilder loop_;
+  std::vector<Signal> shared_chain_{loop_.LoopInput()};
+  std::map<int, Signal> inverse_leading_;
+  Signal feedback_{Eigen::RowVectorXd::Zero(0), 0.0};
+  Signal output_{Eigen::RowVectorXd::Zero(0), 0.0};
+};
+
+// Poles, zeros and the printed polynomials of a realized model.
+ContinuousModel DescribeStateSpace(StateSpace ss) {
   ContinuousModel model;
-  StateSpace& ss = model.state_space;
-  ss.a = loop.a() - loop.b() * feedback.c / denominator;
-  ss.b = loop.b() / denominator;
-  ss.c = output.c - output.d * feedback.c / denominator;
-  ss.d = output.d / denominator;
-
   model.poles = SortedEigenvalues(ss.a);
   model.zeros = TransmissionZeros(ss);
   // Leading numerator coefficient: the first non-zero Markov parameter.
@@ -193,7 +217,19 @@ ContinuousModel ApproximateFractionalPlant(const FractionalTransferFunction& pla
   model.denominator = PolynomialFromRoots(model.poles);
   model.numerator = PolynomialFromRoots(model.zeros);
   for (double& coefficient : model.numerator) coefficient *= numerator_gain;
+  model.state_space = std::move(ss);
   return model;
+}
+
+}  // namespace
+
+ContinuousModel ApproximateFractionalPlant(const FractionalTransferFunction& plant_in,
+                                           const OraOptions& options) {
+  const GroupedPlant grouped = GroupByFractionalPart(ValidatedPlant(plant_in));
+  OperatorRealization realization(grouped.lead, options);
+  for (const auto& [fractional_part, group] : grouped.groups)
+    realization.AddGroup(fractional_part, group);
+  return DescribeStateSpace(realization.CloseLoop());
 }
 
 std::vector<std::complex<double>> TransmissionZeros(const StateSpace& system) {

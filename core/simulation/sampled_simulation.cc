@@ -146,6 +146,54 @@ const char* AccumulateCounters(void* cvode, SimulationDiagnostics& diagnostics, 
   return nullptr;
 }
 
+// A CVODE call that failed: its name and flag (a CVLS code for the linear-solver calls, whose
+// flags have names of their own), or call == nullptr for success.
+struct FailedCall {
+  const char* call = nullptr;
+  int flag = 0;
+  bool linear_solver = false;
+};
+
+// Configures fresh CVODE memory `mem` to integrate `system` from `state`.
+FailedCall ConfigureCvode(void* mem, N_Vector state, SUNLinearSolver linear_solver,
+                          SUNMatrix matrix, HeldInputSystem& system, std::string& last_error,
+                          const SimulationOptions& options) {
+  int flag = 0;
+  if ((flag = CVodeSetErrHandlerFn(mem, CaptureError, &last_error)) < 0) {
+    return {"CVodeSetErrHandlerFn", flag};
+  }
+  if ((flag = CVodeInit(mem, RightHandSide, 0.0, state)) < 0) return {"CVodeInit", flag};
+  if ((flag = CVodeSStolerances(mem, options.relative_tolerance, options.absolute_tolerance)) < 0) {
+    return {"CVodeSStolerances", flag};
+  }
+  if ((flag = CVodeSetUserData(mem, &system)) < 0) return {"CVodeSetUserData", flag};
+  if ((flag = CVodeSetMaxNumSteps(mem, options.max_steps_per_sample)) < 0) {
+    return {"CVodeSetMaxNumSteps", flag};
+  }
+  if ((flag = CVodeSetLinearSolver(mem, linear_solver, matrix)) < 0) {
+    return {"CVodeSetLinearSolver", flag, true};
+  }
+  if ((flag = CVodeSetJacFn(mem, Jacobian)) < 0) return {"CVodeSetJacFn", flag, true};
+  return {};
+}
+
+// Integrates `state` from t_start to t_end with the input held at its current value, and adds
+// the interval's counters to `diagnostics`.
+FailedCall IntegrateSample(void* mem, N_Vector state, double t_start, double t_end,
+                           SimulationDiagnostics& diagnostics) {
+  int flag = 0;
+  // The held input jumps at every sample; restarting there lets CVODE begin with a
+  // fresh low-order step instead of stepping across the discontinuity.
+  if ((flag = CVodeReInit(mem, t_start, state)) < 0) return {"CVodeReInit", flag};
+  // Never evaluate the right-hand side beyond the next sample, where u is different.
+  if ((flag = CVodeSetStopTime(mem, t_end)) < 0) return {"CVodeSetStopTime", flag};
+  sunrealtype t_reached = t_start;
+  const int solve_flag = CVode(mem, t_end, state, &t_reached, CV_NORMAL);
+  if (const char* call = AccumulateCounters(mem, diagnostics, flag)) return {call, flag};
+  if (solve_flag < 0) return {"CVode", solve_flag};
+  return {};
+}
+
 // Fills output[0..] with y(k) = C x(k·Ts) + D u(k); on failure `output` holds the samples
 // reached and diagnostics say which call failed, with which flag, at which sample.
 bool SimulateWithCvode(const StateSpace& plant, const std::vector<double>& input,
@@ -155,12 +203,11 @@ bool SimulateWithCvode(const StateSpace& plant, const std::vector<double>& input
   // Both outlive the CVODE memory that points at them.
   std::string last_error;
   HeldInputSystem system{&plant, 0.0};
-  // Flags of CVodeSetLinearSolver and CVodeSetJacFn are CVLS codes with their own names.
-  const auto failure = [&](const char* call, int flag, const std::string& where,
-                           bool linear_solver_call = false) {
-    char* name =
-        linear_solver_call ? CVodeGetLinReturnFlagName(flag) : CVodeGetReturnFlagName(flag);
-    return Fail(diagnostics, std::string(call) + " returned " + FlagName(name, flag) + " " + where,
+  const auto failure = [&](const FailedCall& failed, const std::string& where) {
+    char* name = failed.linear_solver ? CVodeGetLinReturnFlagName(failed.flag)
+                                      : CVodeGetReturnFlagName(failed.flag);
+    return Fail(diagnostics,
+                std::string(failed.call) + " returned " + FlagName(name, failed.flag) + " " + where,
                 last_error);
   };
   const std::string setup = "during setup";
@@ -178,26 +225,11 @@ bool SimulateWithCvode(const StateSpace& plant, const std::vector<double>& input
   const LinearSolverHandle linear_solver(SUNLinSol_Dense(state.get(), matrix.get(), context.get()));
   const CvodeHandle cvode(CVodeCreate(CV_BDF, context.get()));
   if (!linear_solver || !cvode) return Fail(diagnostics, "CVODE allocation failed " + setup, "");
-  void* mem = cvode.get();
-
-  int flag = CVodeSetErrHandlerFn(mem, CaptureError, &last_error);
-  if (flag < 0) return failure("CVodeSetErrHandlerFn", flag, setup);
-  if ((flag = CVodeInit(mem, RightHandSide, 0.0, state.get())) < 0) {
-    return failure("CVodeInit", flag, setup);
+  if (const FailedCall failed = ConfigureCvode(cvode.get(), state.get(), linear_solver.get(),
+                                               matrix.get(), system, last_error, options);
+      failed.call) {
+    return failure(failed, setup);
   }
-  if ((flag = CVodeSStolerances(mem, options.relative_tolerance, options.absolute_tolerance)) < 0) {
-    return failure("CVodeSStolerances", flag, setup);
-  }
-  if ((flag = CVodeSetUserData(mem, &system)) < 0) {
-    return failure("CVodeSetUserData", flag, setup);
-  }
-  if ((flag = CVodeSetMaxNumSteps(mem, options.max_steps_per_sample)) < 0) {
-    return failure("CVodeSetMaxNumSteps", flag, setup);
-  }
-  if ((flag = CVodeSetLinearSolver(mem, linear_solver.get(), matrix.get())) < 0) {
-    return failure("CVodeSetLinearSolver", flag, setup, true);
-  }
-  if ((flag = CVodeSetJacFn(mem, Jacobian)) < 0) return failure("CVodeSetJacFn", flag, setup, true);
 
   const std::size_t count = input.size();
   for (std::size_t k = 0; k < count; ++k) {
@@ -205,26 +237,13 @@ bool SimulateWithCvode(const StateSpace& plant, const std::vector<double>& input
     if (k + 1 == count) break;
     const double t_start = static_cast<double>(k) * sampling_period_s;
     const double t_end = static_cast<double>(k + 1) * sampling_period_s;
-    const auto where = [&] {
-      return "at sample " + std::to_string(k) + " (t = " + FormatValue(t_start) + " to " +
-             FormatValue(t_end) + " s)";
-    };
-    // The held input jumps at every sample; restarting there lets CVODE begin with a
-    // fresh low-order step instead of stepping across the discontinuity.
     system.held_input = input[k];
-    if ((flag = CVodeReInit(mem, t_start, state.get())) < 0) {
-      return failure("CVodeReInit", flag, where());
+    if (const FailedCall failed = IntegrateSample(cvode.get(), state.get(), t_start, t_end,
+                                                  diagnostics);
+        failed.call) {
+      return failure(failed, "at sample " + std::to_string(k) + " (t = " + FormatValue(t_start) +
+                                 " to " + FormatValue(t_end) + " s)");
     }
-    // Never evaluate the right-hand side beyond the next sample, where u is different.
-    if ((flag = CVodeSetStopTime(mem, t_end)) < 0) {
-      return failure("CVodeSetStopTime", flag, where());
-    }
-    sunrealtype t_reached = t_start;
-    const int solve_flag = CVode(mem, t_end, state.get(), &t_reached, CV_NORMAL);
-    if (const char* call = AccumulateCounters(mem, diagnostics, flag)) {
-      return failure(call, flag, where());
-    }
-    if (solve_flag < 0) return failure("CVode", solve_flag, where());
   }
   return true;
 }
