@@ -1,6 +1,7 @@
 #include "client/query_filter.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 
 #include "core/invalid_argument.h"
@@ -10,7 +11,7 @@ namespace {
 
 struct Condition {
   std::string key;
-  std::string op;  // "=", ">=", "<="
+  std::string op;  // "=", ">=", "<=", ">", "<"
   std::string value;
 };
 
@@ -28,11 +29,10 @@ Condition ParseCondition(const std::string& text) {
   Condition condition;
   condition.key = Trim(text.substr(0, at));
   std::size_t value_at = at + 1;
-  if (text[at] == '=') {
-    condition.op = "=";
-  } else {
-    condition.op = text[at] == '>' ? ">=" : "<=";
-    if (value_at < text.size() && text[value_at] == '=') ++value_at;
+  condition.op = text.substr(at, 1);
+  if (text[at] != '=' && value_at < text.size() && text[value_at] == '=') {
+    condition.op += '=';
+    ++value_at;
   }
   condition.value = Trim(text.substr(value_at));
   Require(!condition.value.empty(), "--where", "the condition \"" + text + "\" has no value");
@@ -44,8 +44,22 @@ double Number(const Condition& condition) {
   const double value = std::strtod(condition.value.c_str(), &end);
   Require(end == condition.value.c_str() + condition.value.size(), "--where",
           condition.key + " takes a number (got \"" + condition.value + "\")");
+  // strtod also reads "nan" and "inf"; JSON carries neither (they would go as null, no bound).
+  Require(std::isfinite(value), "--where",
+          condition.key + " takes a finite number (got \"" + condition.value + "\")");
   return value;
 }
+
+// The bound a range condition puts in the query body, whose bounds are inclusive. x > v is
+// x >= the next double above v, exactly, as x < v is x <= the next one below.
+double InclusiveBound(const Condition& condition) {
+  const double value = Number(condition);
+  if (condition.op == ">") return std::nextafter(value, HUGE_VAL);
+  if (condition.op == "<") return std::nextafter(value, -HUGE_VAL);
+  return value;
+}
+
+bool IsLowerBound(const Condition& condition) { return condition.op[0] == '>'; }
 
 void RequireEquality(const Condition& condition) {
   Require(condition.op == "=", "--where", condition.key + " takes only = (got " + condition.op + ")");
@@ -69,17 +83,21 @@ nlohmann::json QueryBodyFromConditions(const std::vector<std::string>& condition
         body[key] = condition.value;
       } else if (key == "alpha") {
         if (condition.op == "=") body["alpha"] = Number(condition);
-        else body[condition.op == ">=" ? "alpha_min" : "alpha_max"] = Number(condition);
+        else body[IsLowerBound(condition) ? "alpha_min" : "alpha_max"] = InclusiveBound(condition);
       } else if (key == "power_bound" || key == "delta") {
         if (condition.op == "=") {
           body["power_bound_min"] = Number(condition);
           body["power_bound_max"] = Number(condition);
         } else {
-          body[condition.op == ">=" ? "power_bound_min" : "power_bound_max"] = Number(condition);
+          body[IsLowerBound(condition) ? "power_bound_min" : "power_bound_max"] =
+              InclusiveBound(condition);
         }
       } else if (key == "created") {
-        Require(condition.op != "=", "--where", "created takes >= or <= (a time range)");
-        body[condition.op == ">=" ? "created_after" : "created_before"] = condition.value;
+        // The daemon reads the time and compares inclusively; a strict bound on a time given
+        // to the second or less has no exact inclusive twin here, so it is refused, not bent.
+        Require(condition.op == ">=" || condition.op == "<=", "--where",
+                "created takes >= or <= (an inclusive time range; got " + condition.op + ")");
+        body[IsLowerBound(condition) ? "created_after" : "created_before"] = condition.value;
       } else {
         throw InvalidArgument("--where", "unknown key \"" + key +
                                              "\" (known: kind, status, alpha, objective, "

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include "core/invalid_argument.h"
+#include "core/job/job_spec.h"
 #include "core/job/json_reader.h"
 #include "server/job_views.h"
 #include "server/scheduler.h"
@@ -46,10 +47,8 @@ std::optional<store::JobState> ReadState(JsonObjectReader& reader) {
 
 std::optional<std::string> ReadKind(JsonObjectReader& reader) {
   std::optional<std::string> kind = reader.OptionalString("kind");
-  Require(!kind || *kind == "simulate" || *kind == "identify" || *kind == "design" ||
-              *kind == "experiment",
-          "kind", "must be simulate, identify, design or experiment (got \"" +
-                      kind.value_or("") + "\")");
+  Require(!kind || JobKindFromName(*kind), "kind",
+          "must be " + JobKindNames() + " (got \"" + kind.value_or("") + "\")");
   return kind;
 }
 
@@ -227,9 +226,8 @@ RequestHandlers::Outcome RequestHandlers::Query(const transport::RequestMessage&
   if (auto high = reader.OptionalNumber("alpha_max")) filter.alpha_max = *high;
   RequireOrdered(filter.alpha_min, filter.alpha_max, "alpha_min");
   if (auto objective = reader.OptionalString("objective")) {
-    Require(*objective == "min-power" || *objective == "A" || *objective == "D" ||
-                *objective == "E",
-            "objective", "must be min-power, A, D or E (got \"" + *objective + "\")");
+    Require(DesignObjectiveFromName(*objective).has_value(), "objective",
+            "must be " + DesignObjectiveNames() + " (got \"" + *objective + "\")");
     filter.objective = *objective;
   }
   filter.power_bound_min = reader.OptionalNumber("power_bound_min");

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/invalid_argument.h"
+#include "core/job/design_section.h"
 #include "core/job/json_reader.h"
 
 namespace foid {
@@ -60,6 +61,11 @@ OraOptions ReadOra(JsonObjectReader ora, const std::string& field, OraOptions op
             "must be \"oustaloup\" or \"refined\" (got \"" + *method + "\")");
     options.method = *method == "refined" ? OraMethod::kRefinedOustaloup : OraMethod::kOustaloup;
   }
+  // The weights shape only the refined filter; with Oustaloup's they would be ignored.
+  for (const char* weight : {"refined_b", "refined_d"}) {
+    Require(options.method == OraMethod::kRefinedOustaloup || !ora.Has(weight),
+            field + "." + weight, "is for method \"refined\" only");
+  }
   options.refined_b = ora.OptionalNumber("refined_b").value_or(options.refined_b);
   options.refined_d = ora.OptionalNumber("refined_d").value_or(options.refined_d);
   ora.Finish();
@@ -80,13 +86,6 @@ void ReadCommonModel(JsonObjectReader& root, JobSpec& spec) {
     Require(*ts > 0.0, "sampling_time", "must be > 0 seconds (got " + FormatValue(*ts) + ")");
     spec.sampling_period_s = *ts;
   }
-}
-
-std::uint64_t ReadSeed(JsonObjectReader& reader, const std::string& key, std::uint64_t fallback) {
-  const auto seed = reader.OptionalInteger(key);
-  if (!seed) return fallback;
-  Require(*seed >= 0, reader.PathOf(key), "must be a whole number >= 0");
-  return static_cast<std::uint64_t>(*seed);
 }
 
 void ReadFree(JsonObjectReader model, JobSpec& spec) {
@@ -185,83 +184,6 @@ void ReadData(JsonObjectReader data, JobSpec& spec) {
   data.Finish();
 }
 
-void ReadDesign(JsonObjectReader design, JobSpec& spec) {
-  DesignSpec& out = spec.design;
-  const std::string objective = design.OptionalString("objective").value_or("A");
-  Require(objective == "min-power" || objective == "A" || objective == "D" || objective == "E",
-          "design.objective",
-          "must be \"min-power\", \"A\", \"D\" or \"E\" (got \"" + objective + "\")");
-  out.objective = objective == "min-power" ? DesignObjective::kMinPower
-                  : objective == "A"       ? DesignObjective::kAOptimal
-                  : objective == "D"       ? DesignObjective::kDOptimal
-                                           : DesignObjective::kEOptimal;
-  if (auto m = design.OptionalInteger("fir_length")) {
-    Require(*m >= 2 && *m <= 1000, "design.fir_length",
-            "must be an integer from 2 to 1000 (got " + std::to_string(*m) + ")");
-    out.fir_length = static_cast<int>(*m);
-  }
-  out.power_bound = design.OptionalNumber("power_bound");
-  if (out.power_bound) {
-    Require(*out.power_bound > 0.0, "design.power_bound",
-            "must be > 0 (got " + FormatValue(*out.power_bound) + ")");
-  }
-  out.spectrum_bound = design.OptionalNumber("spectrum_bound");
-  if (out.spectrum_bound) {
-    Require(*out.spectrum_bound > 0.0, "design.spectrum_bound",
-            "must be > 0 (got " + FormatValue(*out.spectrum_bound) + ")");
-  }
-  out.signal_seed = ReadSeed(design, "signal_seed", 1);
-  if (auto solver = design.OptionalString("solver")) {
-    Require(*solver == "dsdp" || *solver == "csdp", "design.solver",
-            "must be \"dsdp\" or \"csdp\" (got \"" + *solver + "\")");
-    out.solver = *solver;
-  }
-  if (design.Has("application")) {
-    JsonObjectReader application = design.Object("application");
-    out.has_application = true;
-    out.gamma = application.OptionalNumber("gamma").value_or(100.0);
-    Require(out.gamma > 0.0, "design.application.gamma",
-            "must be > 0 (got " + FormatValue(out.gamma) + ")");
-    out.confidence = application.OptionalNumber("confidence").value_or(0.95);
-    Require(out.confidence > 0.0 && out.confidence < 1.0, "design.application.confidence",
-            "must be in (0, 1) (got " + FormatValue(out.confidence) + ")");
-    const std::string mode = application.OptionalString("mode").value_or("constrain");
-    Require(mode == "constrain" || mode == "check", "design.application.mode",
-            "must be \"constrain\" or \"check\" (got \"" + mode + "\")");
-    out.constrain_application = mode == "constrain";
-    Require(out.constrain_application || out.objective != DesignObjective::kMinPower,
-            "design.application.mode",
-            "a min-power design needs the application set as a constraint");
-    out.criterion = application.OptionalString("criterion").value_or("relative-frequency-error");
-    Require(out.criterion == "relative-frequency-error" || out.criterion == "frequency-error" ||
-                out.criterion == "hessian",
-            "design.application.criterion",
-            "must be \"relative-frequency-error\", \"frequency-error\" or \"hessian\" (got \"" +
-                out.criterion + "\")");
-    if (out.criterion == "hessian") {
-      const nlohmann::json& rows = application.Value("hessian");
-      Require(rows.is_array() && !rows.empty(), "design.application.hessian",
-              "must be a square matrix (a list of rows)");
-      const auto n = static_cast<Eigen::Index>(rows.size());
-      out.hessian.resize(n, n);
-      for (Eigen::Index i = 0; i < n; ++i) {
-        const std::string row_path = "design.application.hessian[" + std::to_string(i) + "]";
-        Require(rows[i].is_array() && static_cast<Eigen::Index>(rows[i].size()) == n, row_path,
-                "must have " + std::to_string(n) + " entries (the matrix must be square)");
-        for (Eigen::Index j = 0; j < n; ++j)
-          out.hessian(i, j) = ReadFiniteNumber(rows[i][j], row_path + "[" + std::to_string(j) + "]");
-      }
-    } else {
-      Require(!application.Has("hessian"), "design.application.hessian",
-              "is only used with criterion \"hessian\"");
-      application.Accept("hessian");
-    }
-    application.Finish();
-  }
-  design.Accept("application");
-  design.Finish();
-}
-
 // How long the daemon lets the job run (foid run ignores it: the user is at the terminal).
 void ReadLimits(JsonObjectReader limits, JobSpec& spec) {
   if (auto time_s = limits.OptionalNumber("time_s")) {
@@ -272,25 +194,135 @@ void ReadLimits(JsonObjectReader limits, JobSpec& spec) {
   limits.Finish();
 }
 
-void ReadExperiment(JsonObjectReader experiment, JobSpec& spec) {
-  ExperimentSpec& out = spec.experiment;
-  if (auto runs = experiment.OptionalInteger("runs")) {
-    Require(*runs >= 1 && *runs <= 1'000'000, "experiment.runs",
-            "must be from 1 to 10^6 (got " + std::to_string(*runs) + ")");
-    out.runs = static_cast<int>(*runs);
+// The enumerators whose names ToString gives; FromName and QuotedNames go through them, so
+// the names themselves are written only in the ToString functions.
+constexpr JobKind kJobKinds[] = {JobKind::kSimulate, JobKind::kIdentify, JobKind::kDesign,
+                                 JobKind::kExperiment};
+constexpr DesignObjective kDesignObjectives[] = {
+    DesignObjective::kMinPower, DesignObjective::kAOptimal, DesignObjective::kDOptimal,
+    DesignObjective::kEOptimal};
+
+template <typename Enum, std::size_t N>
+std::optional<Enum> FromName(const Enum (&values)[N], std::string_view name) {
+  for (const Enum value : values) {
+    if (name == ToString(value)) return value;
   }
-  out.seed = ReadSeed(experiment, "seed", 1);
-  if (experiment.Has("power_bounds")) {
-    out.power_bounds = experiment.NumberArray("power_bounds");
-    Require(!out.power_bounds.empty() && out.power_bounds.size() <= 100,
-            "experiment.power_bounds", "must list 1 to 100 power bounds");
-    for (std::size_t i = 0; i < out.power_bounds.size(); ++i) {
-      Require(out.power_bounds[i] > 0.0, "experiment.power_bounds[" + std::to_string(i) + "]",
-              "must be > 0 (got " + FormatValue(out.power_bounds[i]) + ")");
+  return std::nullopt;
+}
+
+template <typename Enum, std::size_t N>
+std::string QuotedNames(const Enum (&values)[N]) {
+  std::string text;
+  for (std::size_t i = 0; i < N; ++i) {
+    text += i == 0 ? "" : i + 1 == N ? " or " : ", ";
+    text += std::string("\"") + ToString(values[i]) + "\"";
+  }
+  return text;
+}
+
+JobKind ReadKind(JsonObjectReader& root) {
+  const std::string name = root.String("kind");
+  const std::optional<JobKind> kind = JobKindFromName(name);
+  Require(kind.has_value(), "kind", "must be " + QuotedNames(kJobKinds) + " (got \"" + name + "\")");
+  return *kind;
+}
+
+// Top-level fields that only some kinds read. Any other kind rejects them by name, as it
+// rejects an unknown field: a value the runner would ignore must not look accepted.
+void RejectFieldsTheKindIgnores(const JsonObjectReader& root, JobKind kind) {
+  const bool simulates = kind == JobKind::kSimulate || kind == JobKind::kExperiment;
+  const bool identifies = kind == JobKind::kIdentify || kind == JobKind::kExperiment;
+  Require(kind == JobKind::kSimulate || !root.Has("noise_seed"), "noise_seed",
+          "is for simulate jobs (an experiment draws its noise seeds from experiment.seed)");
+  Require(simulates || !root.Has("plant_ora"), "plant_ora",
+          "is for simulate and experiment jobs (the plant they simulate)");
+  Require(identifies || !root.Has("identification"), "identification",
+          "is for identify and experiment jobs (the settings of the estimation)");
+  Require(kind != JobKind::kIdentify || !root.Has("noise_variance"), "noise_variance",
+          "is not for identify jobs (the estimate reports the noise variance of the data)");
+}
+
+void ReadNoise(JsonObjectReader& root, JobSpec& spec) {
+  if (auto variance = root.OptionalNumber("noise_variance")) {
+    Require(*variance >= 0.0, "noise_variance", "must be >= 0 (got " + FormatValue(*variance) + ")");
+    spec.noise_variance = *variance;
+  }
+  spec.noise_seed = ReadSeed(root, "noise_seed", 1);
+  if (spec.kind == JobKind::kDesign || spec.kind == JobKind::kExperiment) {
+    Require(spec.noise_variance > 0.0, "noise_variance",
+            std::string("must be > 0 for ") +
+                (spec.kind == JobKind::kDesign ? "a design" : "an experiment") +
+                " (it sets the Fisher information)");
+  }
+}
+
+// The "design" section of design and experiment jobs, and the "experiment" section of the
+// latter; other kinds reject both.
+void ReadDesignAndExperiment(JsonObjectReader& root, JobSpec& spec) {
+  const std::string kind = ToString(spec.kind);
+  if (spec.kind == JobKind::kDesign || spec.kind == JobKind::kExperiment) {
+    Require(root.Has("design"), "design", "is required for " + kind + " jobs");
+    ReadDesignSection(root.Object("design"), spec);
+  } else {
+    Require(!root.Has("design"), "design", "is for design and experiment jobs");
+  }
+  root.Accept("design");
+  if (spec.kind == JobKind::kExperiment) {
+    if (root.Has("experiment")) ReadExperimentSection(root.Object("experiment"), spec);
+    if (spec.experiment.power_bounds.empty()) {
+      Require(spec.design.power_bound || spec.design.spectrum_bound ||
+                  spec.design.objective == DesignObjective::kMinPower,
+              "experiment.power_bounds", "give power bounds to sweep, or design.power_bound");
     }
+  } else {
+    Require(!root.Has("experiment"), "experiment", "is for experiment jobs");
   }
-  experiment.Accept("power_bounds");
-  experiment.Finish();
+  root.Accept("experiment");
+}
+
+void RequireSampleCount(std::int64_t samples) {
+  Require(samples >= 1 && samples <= kMaximumSamples, "samples",
+          "must be from 1 to 10^7 (got " + std::to_string(samples) + ")");
+}
+
+// Simulate and experiment jobs: the input (simulate only), the integrator and the length.
+void ReadSimulatedSignal(JsonObjectReader& root, JobSpec& spec) {
+  Require(!root.Has("data"), "data", "is for identify jobs");
+  if (root.Has("input")) {
+    Require(spec.kind == JobKind::kSimulate, "input",
+            "is for simulate jobs; an experiment's input is the designed spectrum");
+    ReadInput(root.Object("input"), spec);
+  }
+  root.Accept("input");
+  if (root.Has("simulation")) ReadSimulationOptions(root.Object("simulation"), spec);
+  root.Accept("simulation");
+  const auto samples = root.OptionalInteger("samples");
+  if (spec.input.samples) {
+    spec.samples = static_cast<std::int64_t>(spec.input.samples->size());
+    Require(!samples || *samples == spec.samples, "samples",
+            "must equal the length of input.samples (" + std::to_string(spec.samples) + ")");
+  } else if (samples) {
+    spec.samples = *samples;
+  }
+  RequireSampleCount(spec.samples);
+}
+
+// A design job: only the length N of the experiment it designs for.
+void ReadDesignLength(JsonObjectReader& root, JobSpec& spec) {
+  Require(!root.Has("input") && !root.Has("data") && !root.Has("simulation"), "input",
+          "a design job takes no input, data or simulation settings");
+  if (auto samples = root.OptionalInteger("samples")) spec.samples = *samples;
+  RequireSampleCount(spec.samples);
+}
+
+// An identify job: the measured data; `samples`, if given, must match their length.
+void ReadIdentificationData(JsonObjectReader& root, JobSpec& spec) {
+  Require(!root.Has("input"), "input", "is for simulate jobs; an identify job takes \"data\"");
+  ReadData(root.Object("data"), spec);
+  spec.samples = static_cast<std::int64_t>(spec.data_u.size());
+  Require(!root.Has("samples") || root.Integer("samples") == spec.samples, "samples",
+          "must equal the length of the data (" + std::to_string(spec.samples) + ")");
+  root.Accept("samples");
 }
 
 }  // namespace
@@ -305,89 +337,33 @@ const char* ToString(JobKind kind) {
   return "unknown";
 }
 
+std::optional<JobKind> JobKindFromName(std::string_view name) { return FromName(kJobKinds, name); }
+
+std::optional<DesignObjective> DesignObjectiveFromName(std::string_view name) {
+  return FromName(kDesignObjectives, name);
+}
+
+std::string JobKindNames() { return QuotedNames(kJobKinds); }
+std::string DesignObjectiveNames() { return QuotedNames(kDesignObjectives); }
+
 JobSpec ParseJobSpec(const nlohmann::json& document) {
   JsonObjectReader root(document, "");
   JobSpec spec;
-  const std::string kind = root.String("kind");
-  Require(kind == "simulate" || kind == "identify" || kind == "design" || kind == "experiment",
-          "kind",
-          "must be \"design\", \"experiment\", \"simulate\" or \"identify\" (got \"" + kind +
-              "\")");
-  spec.kind = kind == "simulate"   ? JobKind::kSimulate
-              : kind == "identify" ? JobKind::kIdentify
-              : kind == "design"   ? JobKind::kDesign
-                                   : JobKind::kExperiment;
+  spec.kind = ReadKind(root);
+  RejectFieldsTheKindIgnores(root, spec.kind);
   ReadCommonModel(root, spec);
-  if (auto variance = root.OptionalNumber("noise_variance")) {
-    Require(*variance >= 0.0, "noise_variance", "must be >= 0 (got " + FormatValue(*variance) + ")");
-    spec.noise_variance = *variance;
-  }
-  spec.noise_seed = ReadSeed(root, "noise_seed", 1);
+  ReadNoise(root, spec);
   if (root.Has("model")) ReadFree(root.Object("model"), spec);
   else spec.free_name = "all";
   root.Accept("model");
   if (root.Has("identification")) ReadIdentificationOptions(root.Object("identification"), spec);
   root.Accept("identification");
-
-  const bool designs = spec.kind == JobKind::kDesign || spec.kind == JobKind::kExperiment;
-  if (designs) {
-    Require(root.Has("design"), "design", "is required for " + kind + " jobs");
-    ReadDesign(root.Object("design"), spec);
-  } else {
-    Require(!root.Has("design"), "design", "is for design and experiment jobs");
-  }
-  root.Accept("design");
-  if (spec.kind == JobKind::kExperiment) {
-    if (root.Has("experiment")) ReadExperiment(root.Object("experiment"), spec);
-    if (spec.experiment.power_bounds.empty()) {
-      Require(spec.design.power_bound || spec.design.spectrum_bound ||
-                  spec.design.objective == DesignObjective::kMinPower,
-              "experiment.power_bounds", "give power bounds to sweep, or design.power_bound");
-    }
-    Require(spec.noise_variance > 0.0, "noise_variance",
-            "must be > 0 for an experiment (it sets the Fisher information)");
-  } else {
-    Require(!root.Has("experiment"), "experiment", "is for experiment jobs");
-  }
-  root.Accept("experiment");
-  if (spec.kind == JobKind::kDesign) {
-    Require(spec.noise_variance > 0.0, "noise_variance",
-            "must be > 0 for a design (it sets the Fisher information)");
-  }
-
-  if (spec.kind == JobKind::kSimulate || spec.kind == JobKind::kExperiment) {
-    Require(!root.Has("data"), "data", "is for identify jobs");
-    if (root.Has("input")) {
-      Require(spec.kind == JobKind::kSimulate, "input",
-              "is for simulate jobs; an experiment's input is the designed spectrum");
-      ReadInput(root.Object("input"), spec);
-    }
-    root.Accept("input");
-    if (root.Has("simulation")) ReadSimulationOptions(root.Object("simulation"), spec);
-    root.Accept("simulation");
-    const auto samples = root.OptionalInteger("samples");
-    if (spec.input.samples) {
-      spec.samples = static_cast<std::int64_t>(spec.input.samples->size());
-      Require(!samples || *samples == spec.samples, "samples",
-              "must equal the length of input.samples (" + std::to_string(spec.samples) + ")");
-    } else if (samples) {
-      spec.samples = *samples;
-    }
-    Require(spec.samples >= 1 && spec.samples <= kMaximumSamples, "samples",
-            "must be from 1 to 10^7 (got " + std::to_string(spec.samples) + ")");
-  } else if (spec.kind == JobKind::kDesign) {
-    Require(!root.Has("input") && !root.Has("data") && !root.Has("simulation"), "input",
-            "a design job takes no input, data or simulation settings");
-    if (auto samples = root.OptionalInteger("samples")) spec.samples = *samples;
-    Require(spec.samples >= 1 && spec.samples <= kMaximumSamples, "samples",
-            "must be from 1 to 10^7 (got " + std::to_string(spec.samples) + ")");
-  } else {
-    Require(!root.Has("input"), "input", "is for simulate jobs; an identify job takes \"data\"");
-    ReadData(root.Object("data"), spec);
-    spec.samples = static_cast<std::int64_t>(spec.data_u.size());
-    Require(!root.Has("samples") || root.Integer("samples") == spec.samples, "samples",
-            "must equal the length of the data (" + std::to_string(spec.samples) + ")");
-    root.Accept("samples");
+  ReadDesignAndExperiment(root, spec);
+  switch (spec.kind) {
+    case JobKind::kSimulate:
+    case JobKind::kExperiment: ReadSimulatedSignal(root, spec); break;
+    case JobKind::kDesign: ReadDesignLength(root, spec); break;
+    case JobKind::kIdentify: ReadIdentificationData(root, spec); break;
   }
   if (root.Has("limits")) ReadLimits(root.Object("limits"), spec);
   root.Accept("limits");

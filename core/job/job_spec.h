@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -20,6 +21,17 @@ namespace foid {
 /// What a job computes. Persisted and sent over the wire by name, never by number.
 enum class JobKind { kSimulate, kIdentify, kDesign, kExperiment };
 const char* ToString(JobKind kind);
+
+/// The kind named `name` (one of ToString's names), or nullopt.
+std::optional<JobKind> JobKindFromName(std::string_view name);
+
+/// The objective named `name` (one of ToString(DesignObjective)'s names), or nullopt.
+std::optional<DesignObjective> DesignObjectiveFromName(std::string_view name);
+
+/// The names of every kind, or of every objective, quoted and joined for an error message:
+/// "\"simulate\", \"identify\", \"design\" or \"experiment\"".
+std::string JobKindNames();
+std::string DesignObjectiveNames();
 
 /// The excitation of a `simulate` job: explicit samples, or a generated test signal.
 struct InputSpec {

@@ -205,3 +205,88 @@ TEST(ParseJobSpec, ReadsTheDaemonTimeLimit) {
 
 }  // namespace
 }  // namespace foid
+
+namespace foid {
+namespace {
+
+// A field the runner of a kind never reads is rejected by name, like an unknown field.
+TEST(ParseJobSpec, RejectsFieldsTheKindIgnores) {
+  using nlohmann::json;
+  const json design = json::parse(R"({"kind": "design", "plant": {"alpha": 1.0},
+      "noise_variance": 0.1, "design": {"objective": "A", "power_bound": 1.0}})");
+  json experiment = DesignSpecJson();
+  const auto rejected = [](const json& spec, const std::string& field) {
+    try {
+      ParseJobSpec(spec);
+    } catch (const InvalidArgument& error) {
+      return error.field() == field ? std::string(error.rule()) : "field " + error.field();
+    }
+    return std::string("accepted");
+  };
+  const auto with = [](json spec, const std::string& key, const json& value) {
+    spec[key] = value;
+    return spec;
+  };
+  const json ora = {{"pairs", 4}};
+  const json identification = {{"max_iterations", 10}};
+  // noise_seed: simulate only (an experiment's noise comes from experiment.seed).
+  EXPECT_EQ(rejected(with(design, "noise_seed", 2), "noise_seed"),
+            "is for simulate jobs (an experiment draws its noise seeds from experiment.seed)");
+  EXPECT_NE(rejected(with(IdentifySpec(), "noise_seed", 2), "noise_seed"), "accepted");
+  EXPECT_NE(rejected(with(experiment, "noise_seed", 2), "noise_seed"), "accepted");
+  // plant_ora: simulate and experiment.
+  EXPECT_NE(rejected(with(design, "plant_ora", ora), "plant_ora"), "accepted");
+  EXPECT_NE(rejected(with(IdentifySpec(), "plant_ora", ora), "plant_ora"), "accepted");
+  // identification: identify and experiment.
+  EXPECT_NE(rejected(with(design, "identification", identification), "identification"),
+            "accepted");
+  EXPECT_NE(rejected(with(SimulateSpec(), "identification", identification), "identification"),
+            "accepted");
+  // noise_variance: not identify (the estimate reports it).
+  EXPECT_NE(rejected(with(IdentifySpec(), "noise_variance", 0.1), "noise_variance"), "accepted");
+  for (const json& spec : {with(design, "noise_seed", 2), with(IdentifySpec(), "plant_ora", ora),
+                           with(SimulateSpec(), "identification", identification),
+                           with(IdentifySpec(), "noise_variance", 0.1)}) {
+    EXPECT_THROW(ParseJobSpec(spec), InvalidArgument) << spec.dump();
+  }
+
+  // The refined filter's weights go with method "refined" only.
+  const json oustaloup_weights = {{"pairs", 2}, {"refined_b", 12}};
+  EXPECT_NE(rejected(with(SimulateSpec(), "model_ora", oustaloup_weights), "model_ora.refined_b"),
+            "accepted");
+  const json refined = {{"method", "refined"}, {"refined_b", 12}, {"refined_d", 8}};
+  const JobSpec weighted = ParseJobSpec(with(SimulateSpec(), "model_ora", refined));
+  EXPECT_EQ(weighted.model_ora.refined_b, 12.0);
+  EXPECT_EQ(weighted.model_ora.refined_d, 8.0);
+
+  // Where a kind reads the field, it is taken.
+  EXPECT_EQ(ParseJobSpec(with(SimulateSpec(), "noise_seed", 7)).noise_seed, 7u);
+  EXPECT_EQ(ParseJobSpec(with(SimulateSpec(), "plant_ora", ora)).plant_ora.pairs, 4);
+  experiment["plant_ora"] = ora;
+  experiment["identification"] = identification;
+  const JobSpec parsed = ParseJobSpec(experiment);
+  EXPECT_EQ(parsed.plant_ora.pairs, 4);
+  EXPECT_EQ(parsed.identification.max_iterations, 10);
+  EXPECT_EQ(ParseJobSpec(with(IdentifySpec(), "identification", identification))
+                .identification.max_iterations,
+            10);
+}
+
+TEST(ParseJobSpec, KindAndObjectiveNamesRoundTrip) {
+  for (const JobKind kind :
+       {JobKind::kSimulate, JobKind::kIdentify, JobKind::kDesign, JobKind::kExperiment}) {
+    EXPECT_EQ(JobKindFromName(ToString(kind)), kind);
+  }
+  for (const DesignObjective objective :
+       {DesignObjective::kMinPower, DesignObjective::kAOptimal, DesignObjective::kDOptimal,
+        DesignObjective::kEOptimal}) {
+    EXPECT_EQ(DesignObjectiveFromName(ToString(objective)), objective);
+  }
+  EXPECT_EQ(JobKindFromName("Design"), std::nullopt);
+  EXPECT_EQ(DesignObjectiveFromName("a"), std::nullopt);
+  EXPECT_EQ(JobKindNames(), R"("simulate", "identify", "design" or "experiment")");
+  EXPECT_EQ(DesignObjectiveNames(), R"("min-power", "A", "D" or "E")");
+}
+
+}  // namespace
+}  // namespace foid

@@ -1,0 +1,111 @@
+// The "design" and "experiment" sections of a job spec (split from job_spec.cc to keep each
+// file to one size a reader takes in).
+#include "core/job/design_section.h"
+
+#include "core/invalid_argument.h"
+
+namespace foid {
+
+std::uint64_t ReadSeed(JsonObjectReader& reader, const std::string& key, std::uint64_t fallback) {
+  const auto seed = reader.OptionalInteger(key);
+  if (!seed) return fallback;
+  Require(*seed >= 0, reader.PathOf(key), "must be a whole number >= 0");
+  return static_cast<std::uint64_t>(*seed);
+}
+
+void ReadDesignSection(JsonObjectReader design, JobSpec& spec) {
+  DesignSpec& out = spec.design;
+  const std::string objective = design.OptionalString("objective").value_or("A");
+  const std::optional<DesignObjective> named = DesignObjectiveFromName(objective);
+  Require(named.has_value(), "design.objective",
+          "must be " + DesignObjectiveNames() + " (got \"" + objective + "\")");
+  out.objective = *named;
+  if (auto m = design.OptionalInteger("fir_length")) {
+    Require(*m >= 2 && *m <= 1000, "design.fir_length",
+            "must be an integer from 2 to 1000 (got " + std::to_string(*m) + ")");
+    out.fir_length = static_cast<int>(*m);
+  }
+  out.power_bound = design.OptionalNumber("power_bound");
+  if (out.power_bound) {
+    Require(*out.power_bound > 0.0, "design.power_bound",
+            "must be > 0 (got " + FormatValue(*out.power_bound) + ")");
+  }
+  out.spectrum_bound = design.OptionalNumber("spectrum_bound");
+  if (out.spectrum_bound) {
+    Require(*out.spectrum_bound > 0.0, "design.spectrum_bound",
+            "must be > 0 (got " + FormatValue(*out.spectrum_bound) + ")");
+  }
+  out.signal_seed = ReadSeed(design, "signal_seed", 1);
+  if (auto solver = design.OptionalString("solver")) {
+    Require(*solver == "dsdp" || *solver == "csdp", "design.solver",
+            "must be \"dsdp\" or \"csdp\" (got \"" + *solver + "\")");
+    out.solver = *solver;
+  }
+  if (design.Has("application")) {
+    JsonObjectReader application = design.Object("application");
+    out.has_application = true;
+    out.gamma = application.OptionalNumber("gamma").value_or(100.0);
+    Require(out.gamma > 0.0, "design.application.gamma",
+            "must be > 0 (got " + FormatValue(out.gamma) + ")");
+    out.confidence = application.OptionalNumber("confidence").value_or(0.95);
+    Require(out.confidence > 0.0 && out.confidence < 1.0, "design.application.confidence",
+            "must be in (0, 1) (got " + FormatValue(out.confidence) + ")");
+    const std::string mode = application.OptionalString("mode").value_or("constrain");
+    Require(mode == "constrain" || mode == "check", "design.application.mode",
+            "must be \"constrain\" or \"check\" (got \"" + mode + "\")");
+    out.constrain_application = mode == "constrain";
+    Require(out.constrain_application || out.objective != DesignObjective::kMinPower,
+            "design.application.mode",
+            "a min-power design needs the application set as a constraint");
+    out.criterion = application.OptionalString("criterion").value_or("relative-frequency-error");
+    Require(out.criterion == "relative-frequency-error" || out.criterion == "frequency-error" ||
+                out.criterion == "hessian",
+            "design.application.criterion",
+            "must be \"relative-frequency-error\", \"frequency-error\" or \"hessian\" (got \"" +
+                out.criterion + "\")");
+    if (out.criterion == "hessian") {
+      const nlohmann::json& rows = application.Value("hessian");
+      Require(rows.is_array() && !rows.empty(), "design.application.hessian",
+              "must be a square matrix (a list of rows)");
+      const auto n = static_cast<Eigen::Index>(rows.size());
+      out.hessian.resize(n, n);
+      for (Eigen::Index i = 0; i < n; ++i) {
+        const std::string row_path = "design.application.hessian[" + std::to_string(i) + "]";
+        Require(rows[i].is_array() && static_cast<Eigen::Index>(rows[i].size()) == n, row_path,
+                "must have " + std::to_string(n) + " entries (the matrix must be square)");
+        for (Eigen::Index j = 0; j < n; ++j)
+          out.hessian(i, j) = ReadFiniteNumber(rows[i][j], row_path + "[" + std::to_string(j) + "]");
+      }
+    } else {
+      Require(!application.Has("hessian"), "design.application.hessian",
+              "is only used with criterion \"hessian\"");
+      application.Accept("hessian");
+    }
+    application.Finish();
+  }
+  design.Accept("application");
+  design.Finish();
+}
+
+void ReadExperimentSection(JsonObjectReader experiment, JobSpec& spec) {
+  ExperimentSpec& out = spec.experiment;
+  if (auto runs = experiment.OptionalInteger("runs")) {
+    Require(*runs >= 1 && *runs <= 1'000'000, "experiment.runs",
+            "must be from 1 to 10^6 (got " + std::to_string(*runs) + ")");
+    out.runs = static_cast<int>(*runs);
+  }
+  out.seed = ReadSeed(experiment, "seed", 1);
+  if (experiment.Has("power_bounds")) {
+    out.power_bounds = experiment.NumberArray("power_bounds");
+    Require(!out.power_bounds.empty() && out.power_bounds.size() <= 100,
+            "experiment.power_bounds", "must list 1 to 100 power bounds");
+    for (std::size_t i = 0; i < out.power_bounds.size(); ++i) {
+      Require(out.power_bounds[i] > 0.0, "experiment.power_bounds[" + std::to_string(i) + "]",
+              "must be > 0 (got " + FormatValue(out.power_bounds[i]) + ")");
+    }
+  }
+  experiment.Accept("power_bounds");
+  experiment.Finish();
+}
+
+}  // namespace foid
