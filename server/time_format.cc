@@ -1,7 +1,6 @@
 #include "server/time_format.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
@@ -16,7 +15,7 @@ std::string FormatUtc(double unix_seconds) {
   const int milliseconds = std::min(999, static_cast<int>(std::lround((unix_seconds - whole) * 1000)));
   std::tm utc{};
   gmtime_r(&seconds, &utc);
-  char text[40];
+  char text[96];  // room for every int the format could print (-Wformat-truncation)
   std::snprintf(text, sizeof text, "%04d-%02d-%02dT%02d:%02d:%02d.%03dZ", utc.tm_year + 1900,
                 utc.tm_mon + 1, utc.tm_mday, utc.tm_hour, utc.tm_min, utc.tm_sec, milliseconds);
   return text;
@@ -63,10 +62,6 @@ double ParseUtc(const std::string& text, const std::string& field) {
   utc.tm_year -= 1900;
   utc.tm_mon -= 1;
   return static_cast<double>(timegm(&utc)) + fraction;
-}
-
-double UnixNow() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
 }
 
 }  // namespace foid::server

@@ -1,6 +1,5 @@
 #include "server/store/job_store.h"
 
-#include <chrono>
 #include <cstdint>
 #include <cstdio>
 #include <random>
@@ -10,6 +9,7 @@
 #include "server/store/sqlite_statement.h"
 #include "server/store/store_error.h"
 #include "server/store/transaction.h"
+#include "server/store/unix_time.h"
 
 namespace foid::store {
 namespace {
@@ -23,10 +23,6 @@ constexpr std::string_view kNextQueuedUnit =
     " WHERE state = 0 ORDER BY job_seq, unit_index LIMIT 1";
 
 int State(JobState state) { return static_cast<int>(state); }
-
-double UnixSecondsNow() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
 
 std::string RandomJobId() {
   std::random_device device;
@@ -82,7 +78,7 @@ SubmitOutcome JobStore::Submit(const NewJob& job) {
       .Bind(":client_id", job.client_id)
       .Bind(":kind", job.kind)
       .Bind(":queued", State(JobState::kQueued))
-      .Bind(":created_at", UnixSecondsNow())
+      .Bind(":created_at", UnixNow())
       .Bind(":alpha", job.alpha)
       .Bind(":objective", job.objective)
       .Bind(":power_bound_min", power_low)
@@ -211,7 +207,7 @@ std::optional<UnitRecord> JobStore::ClaimNextUnit() {
       WHERE id = :job_id)sql");
   start.Bind(":running", State(JobState::kRunning))
       .Bind(":queued", State(JobState::kQueued))
-      .Bind(":now", UnixSecondsNow())
+      .Bind(":now", UnixNow())
       .Bind(":job_id", unit.job_id);
   start.Run();
   transaction.Commit();
@@ -299,7 +295,7 @@ void JobStore::FinishInTransaction(const std::string& job_id, JobState final_sta
   finish.Bind(":state", State(final_state))
       .BindTextOrNull(":result", result_json)
       .BindTextOrNull(":error", error_json)
-      .Bind(":now", UnixSecondsNow())
+      .Bind(":now", UnixNow())
       .Bind(":done", State(JobState::kDone))
       .Bind(":job_id", job_id);
   finish.Run();

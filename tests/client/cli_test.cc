@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/support/temp_directory.h"
+
 namespace {
 
 struct Outcome {
@@ -29,10 +31,10 @@ Outcome RunFoid(const std::string& arguments) {
 
 std::string Example(const std::string& name) { return std::string(FOID_EXAMPLES) + "/" + name; }
 
+// A file in this test process's folder (removed when the process ends).
 std::string TempFile(const std::string& name, const std::string& text = "") {
-  const std::string path = (std::filesystem::temp_directory_path() /
-                            ("foid_cli_test_" + std::to_string(::getpid()) + "_" + name))
-                               .string();
+  static const foid::test_support::TempDirectory folder("foid-cli-test");
+  const std::string path = folder.File(name);
   if (!text.empty()) std::ofstream(path) << text;
   return path;
 }

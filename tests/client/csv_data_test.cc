@@ -6,14 +6,15 @@
 #include <gtest/gtest.h>
 
 #include "core/invalid_argument.h"
+#include "tests/support/temp_directory.h"
 
 namespace foid::client {
 namespace {
 
+// A file in this test process's folder (removed when the process ends).
 std::string WriteFile(const std::string& name, const std::string& text) {
-  const std::string path = (std::filesystem::temp_directory_path() /
-                            ("foid_csv_test_" + std::to_string(::getpid()) + "_" + name))
-                               .string();
+  static const test_support::TempDirectory folder("foid-csv-test");
+  const std::string path = folder.File(name);
   std::ofstream(path) << text;
   return path;
 }

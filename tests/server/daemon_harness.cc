@@ -99,18 +99,12 @@ json WithoutTimes(json result) {
   return result;
 }
 
-DaemonProcess::DaemonProcess() : domain_(UseLoopbackDomain()) {
-  char pattern[] = "/tmp/foidd-test-XXXXXX";
-  if (mkdtemp(pattern) == nullptr) throw std::runtime_error("mkdtemp failed");
-  folder_ = pattern;
-}
+DaemonProcess::DaemonProcess() : domain_(UseLoopbackDomain()) {}
 
 DaemonProcess::~DaemonProcess() {
   client_.reset();
   participant_.reset();
   if (pid_ > 0) Kill();
-  std::error_code ignored;
-  std::filesystem::remove_all(folder_, ignored);
 }
 
 void DaemonProcess::Start(const std::vector<std::string>& extra_arguments) {
@@ -124,7 +118,7 @@ void DaemonProcess::Start(const std::vector<std::string>& extra_arguments) {
 #endif
   arguments.insert(arguments.end(), extra_arguments.begin(), extra_arguments.end());
   std::vector<char*> argv = Argv(arguments);
-  const std::string log = (folder_ / "foidd.log").string();
+  const std::string log = folder_.File("foidd.log");
   pid_ = fork();
   if (pid_ == 0) {
     const int log_fd = open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
@@ -187,7 +181,7 @@ DaemonProcess::Reply DaemonProcess::Call(const std::string& method, const std::s
 }
 
 std::string DaemonProcess::Log() const {
-  std::ifstream file(folder_ / "foidd.log");
+  std::ifstream file(folder_.File("foidd.log"));
   std::stringstream text;
   text << file.rdbuf();
   return text.str();

@@ -16,6 +16,7 @@
 
 #include "proto/participant.h"
 #include "proto/request_client.h"
+#include "tests/support/temp_directory.h"
 
 namespace foid::testing {
 
@@ -65,13 +66,13 @@ class DaemonProcess {
              std::chrono::milliseconds timeout = std::chrono::seconds(20));
 
   std::uint32_t domain() const { return domain_; }
-  const std::filesystem::path& folder() const { return folder_; }
-  std::string database() const { return (folder_ / "foid.sqlite").string(); }
+  const std::filesystem::path& folder() const { return folder_.path(); }
+  std::string database() const { return folder_.File("foid.sqlite"); }
   std::string Log() const;
 
  private:
   std::uint32_t domain_;
-  std::filesystem::path folder_;
+  test_support::TempDirectory folder_{"foidd-test"};  // removed after foidd is stopped
   pid_t pid_ = -1;
   std::optional<transport::Participant> participant_;
   std::optional<transport::RequestClient> client_;

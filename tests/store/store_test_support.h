@@ -15,30 +15,11 @@
 #include "server/store/job_records.h"
 #include "server/store/sqlite_database.h"
 #include "server/store/sqlite_statement.h"
+#include "tests/support/temp_directory.h"
 
 namespace foid::store::testing {
 
-/// A fresh directory under the system temp dir (TMPDIR), removed with everything in it.
-class TempDirectory {
- public:
-  TempDirectory() {
-    std::string pattern = (std::filesystem::temp_directory_path() / "foid-store-XXXXXX").string();
-    if (mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp " + pattern);
-    path_ = pattern;
-  }
-  ~TempDirectory() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path_, ignored);
-  }
-  TempDirectory(const TempDirectory&) = delete;
-  TempDirectory& operator=(const TempDirectory&) = delete;
-
-  /// A path inside the directory.
-  std::string File(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  std::filesystem::path path_;
-};
+using test_support::TempDirectory;
 
 /// A forked child process that runs `body(report)` and exits with its return value; `report`
 /// sends text to the parent through a pipe. The parent must not share SQLite connections or

@@ -16,6 +16,7 @@
 #include "core/sdp/csdp_solver.h"
 #include "core/sdp/dsdp_solver.h"
 #include "core/sdp/semidefinite_program.h"
+#include "tests/support/temp_directory.h"
 
 namespace foid {
 namespace {
@@ -295,14 +296,11 @@ TEST(SdpSolvers, DsdpAndCsdpAgreeOnRandomProblems) {
 // CSDP's easy_sdp would read ./param.csdp and print at its printlevel; ours must not.
 TEST(SdpSolvers, CsdpIgnoresParamFileInWorkingDirectory) {
   const std::filesystem::path previous = std::filesystem::current_path();
-  const std::filesystem::path directory =
-      std::filesystem::temp_directory_path() / ("foid_sdp_test_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(directory);
-  std::ofstream(directory / "param.csdp") << "printlevel=3\nmaxiter=1\n";
-  std::filesystem::current_path(directory);
+  const test_support::TempDirectory directory("foid-sdp-test");
+  std::ofstream(directory.File("param.csdp")) << "printlevel=3\nmaxiter=1\n";
+  std::filesystem::current_path(directory.path());
   const SdpSolution solution = SolveSilently(*MakeCsdpSolver(), MixedProblem());
   std::filesystem::current_path(previous);
-  std::filesystem::remove_all(directory);
   EXPECT_EQ(solution.status, SdpStatus::kOptimal) << solution.message;
 }
 
