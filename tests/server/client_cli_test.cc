@@ -1,6 +1,13 @@
 // The service commands of `foid` as a user meets them: exit codes, --json twins, and the
 // message when no daemon answers.
 
+#include <algorithm>
+#include <cmath>
+#include <regex>
+#include <string>
+#include <utility>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include "tests/server/daemon_harness.h"
@@ -47,6 +54,54 @@ TEST(ClientCli, ExitCodesTellWhatHappened) {
   EXPECT_EQ(RunClient({"wait", job}, daemon.domain()).exit_code, 1);
 }
 
+// The numbers printed in `text`, each with half the step of its last printed digit (the most
+// that printing it rounded it by): "0.0312" → (0.0312, 5e-5), "1.5e-03" → (1.5e-3, 5e-5).
+std::vector<std::pair<double, double>> PrintedNumbers(const std::string& text) {
+  static const std::regex number(R"([-+]?[0-9]*\.?[0-9]+([eE][-+]?[0-9]+)?)");
+  std::vector<std::pair<double, double>> numbers;
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), number);
+       it != std::sregex_iterator(); ++it) {
+    const std::string token = it->str();
+    const std::size_t exponent_at = token.find_first_of("eE");
+    const std::string mantissa = token.substr(0, exponent_at);
+    const std::size_t point = mantissa.find('.');
+    const int decimals = point == std::string::npos ? 0 : static_cast<int>(mantissa.size() - point - 1);
+    const int exponent = exponent_at == std::string::npos ? 0 : std::stoi(token.substr(exponent_at + 1));
+    numbers.emplace_back(std::stod(token), 0.5 * std::pow(10.0, exponent - decimals));
+  }
+  return numbers;
+}
+
+// The text output carries the JSON twin's value at each of `numbers` (to the text's rounding)
+// and each of `strings` verbatim.
+void ExpectTextCarries(const std::string& command, const std::string& text, const json& twin,
+                       const std::vector<std::string>& numbers,
+                       const std::vector<std::string>& strings) {
+  const auto printed = PrintedNumbers(text);
+  for (const std::string& pointer : numbers) {
+    const json& value = twin.at(json::json_pointer(pointer));
+    ASSERT_TRUE(value.is_number()) << command << " " << pointer << ": " << value.dump();
+    const double expected = value.get<double>();
+    const bool found = std::any_of(printed.begin(), printed.end(), [&](const auto& number) {
+      return std::abs(number.first - expected) <= number.second * (1 + 1e-9);
+    });
+    EXPECT_TRUE(found) << command << ": the text lacks " << pointer << " = " << expected << "\n"
+                       << text;
+  }
+  for (const std::string& pointer : strings) {
+    const json& value = twin.at(json::json_pointer(pointer));
+    ASSERT_TRUE(value.is_string()) << command << " " << pointer << ": " << value.dump();
+    EXPECT_NE(text.find(value.get<std::string>()), std::string::npos)
+        << command << ": the text lacks " << pointer << " = " << value << "\n" << text;
+  }
+}
+
+struct TwinCheck {
+  std::vector<std::string> command;
+  std::vector<std::string> numbers;  // JSON pointers into the --json output
+  std::vector<std::string> strings;
+};
+
 TEST(ClientCli, EveryCommandHasAJsonTwin) {
   DaemonProcess daemon;
   daemon.Start();
@@ -54,18 +109,37 @@ TEST(ClientCli, EveryCommandHasAJsonTwin) {
   const ProgramRun submitted = RunClient({"submit", spec, "--json"}, daemon.domain());
   const std::string job = json::parse(submitted.out)["job"].get<std::string>();
   EXPECT_EQ(RunClient({"wait", job}, daemon.domain()).exit_code, 0);
-  for (const std::vector<std::string>& command :
-       {std::vector<std::string>{"status", job}, {"result", job}, {"list"}, {"query", "--where", "alpha=1"},
-        {"cancel", job}, {"health"}}) {
-    std::vector<std::string> text_command = command;
-    const ProgramRun text = RunClient(text_command, daemon.domain());
-    std::vector<std::string> json_command = command;
+  const std::vector<std::string> row_numbers = {"/total", "/jobs/0/alpha",
+                                                "/jobs/0/power_bound/min"};
+  const std::vector<std::string> row_strings = {"/jobs/0/job", "/jobs/0/kind", "/jobs/0/state",
+                                                "/jobs/0/objective", "/jobs/0/created_at"};
+  const std::vector<TwinCheck> checks = {
+      {{"status", job},
+       {"/units/done", "/units/total", "/attempts", "/alpha", "/power_bound/min"},
+       {"/job", "/kind", "/state", "/objective", "/created_at", "/finished_at"}},
+      {{"result", job},
+       {"/result/spectrum/power", "/result/spectrum/max", "/result/objective/value",
+        "/result/application/power_needed", "/result/signal/sample_power",
+        "/result/signal/max_instantaneous_power", "/result/spectrum/c/0", "/result/spectrum/c/1"},
+       {"/result/objective/name"}},
+      {{"list"}, row_numbers, row_strings},
+      {{"query", "--where", "alpha=1"}, row_numbers, row_strings},
+      {{"cancel", job}, {}, {"/state"}},
+      {{"health"},
+       {"/workers/total", "/workers/busy", "/jobs/queued", "/jobs/running", "/jobs/done",
+        "/jobs/failed", "/jobs/cancelled", "/daemon/pid"},
+       {"/daemon/version", "/daemon/id", "/daemon/database", "/daemon/started_at"}},
+  };
+  for (const TwinCheck& check : checks) {
+    const std::string& name = check.command[0];
+    const ProgramRun text = RunClient(check.command, daemon.domain());
+    std::vector<std::string> json_command = check.command;
     json_command.push_back("--json");
     const ProgramRun as_json = RunClient(json_command, daemon.domain());
-    EXPECT_EQ(text.exit_code, 0) << command[0];
-    EXPECT_EQ(as_json.exit_code, 0) << command[0];
-    EXPECT_FALSE(text.out.empty()) << command[0];
-    EXPECT_TRUE(json::accept(as_json.out)) << command[0] << ": " << as_json.out;
+    EXPECT_EQ(text.exit_code, 0) << name;
+    ASSERT_EQ(as_json.exit_code, 0) << name;
+    ASSERT_TRUE(json::accept(as_json.out)) << name << ": " << as_json.out;
+    ExpectTextCarries(name, text.out, json::parse(as_json.out), check.numbers, check.strings);
   }
   const json health = json::parse(RunClient({"health", "--json"}, daemon.domain()).out);
   EXPECT_EQ(health["workers"]["total"], 2);

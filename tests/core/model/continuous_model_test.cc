@@ -120,8 +120,11 @@ TEST(ApproximateFractionalPlant, TracksTheExactFractionalResponseInBand) {
   const StateSpace model = ApproximateFractionalPlant(plant, nine).state_space;
   for (double w : {0.1, 0.5, 1.0, 3.0, 10.0}) {
     const Complex exact = FractionalFrequencyResponse(plant, w);
-    // Measured worst relative error on this grid: 0.6 % (the s^0.9 phase error of ≤ 5°
-    // near ω = 0.1 rad/s is diluted by the plant's own phase).
+    // Against the exact response 1/((jω)^0.9 + 1), an independent formula. What bounds the
+    // error: with the approximation s^0.9·(1 + ε), the relative error of the plant is
+    // |ε|·|s^0.9|/|s^0.9 + 1| < |ε| (the angle of s^0.9 is 81°, so |s^0.9 + 1| > |s^0.9|), and
+    // on ω ∈ [0.1, 10] ora_test bounds this nine-pair s^0.9 by 0.05 dB and 1°, so
+    // |ε| < |10^(0.05/20)·e^(j·1°) − 1| = 1.84 % < 2 %. Measured worst on this grid: 0.6 %.
     EXPECT_LT(std::abs(model.FrequencyResponse(w) - exact) / std::abs(exact), 0.02) << w;
   }
 }

@@ -66,8 +66,12 @@ TEST(FractionalPowerApproximation, CascadeEqualsFactoredFilter) {
   }
 }
 
-// Accuracy inside the band, two decades away from its edges. Bounds are the measured
-// worst errors (ω ∈ [0.1, 10] rad/s for a band [1e-3, 1e3]: 0.04 dB, 0.57°) rounded up.
+// Accuracy inside the band, two decades away from its edges. The bounds are not a theorem:
+// they are regression bounds over the measured worst errors (ω ∈ [0.1, 10] rad/s for a band
+// [1e-3, 1e3]: 0.04 dB, 0.57°), set with a margin of about 25 % and 75 % so that a change of
+// the corner-frequency formula (which moves the errors by factors, not percent) fails here.
+// The independent check of the formula itself is the exact-cascade test above and the
+// continuous-model test against the exact fractional response.
 TEST(FractionalPowerApproximation, NinePairsAreAccurateInsideTheBand) {
   OraOptions options{.band_low_rad_s = 1e-3, .band_high_rad_s = 1e3, .pairs = 9};
   for (double gamma : {0.1, 0.5, 0.9}) {
