@@ -1,6 +1,4 @@
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cc)
-# The service bench is a plain program of its own (below), not a Google Benchmark.
-list(FILTER bench_sources EXCLUDE REGEX "/service_bench\\.cc$")
 foreach(source IN LISTS bench_sources)
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
@@ -10,7 +8,8 @@ endforeach()
 # foid_service_bench: foidd's round trips, design-job throughput and experiment time, measured
 # from outside on foidd children of its own (a plain main: multi-process wall-clock times are
 # not what Google Benchmark repeats). bench/run_service_bench.sh runs it beside ddsperf.
-add_executable(foid_service_bench service_bench.cc)
+add_executable(foid_service_bench service_bench/main.cc service_bench/harness.cc
+  service_bench/round_trips.cc service_bench/design_jobs.cc service_bench/experiment.cc)
 target_link_libraries(foid_service_bench PRIVATE foid_transport nlohmann_json::nlohmann_json
                                                  CLI11::CLI11)
 target_compile_definitions(foid_service_bench PRIVATE
