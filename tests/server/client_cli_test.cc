@@ -2,7 +2,9 @@
 // message when no daemon answers.
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <regex>
 #include <string>
 #include <utility>
@@ -54,20 +56,37 @@ TEST(ClientCli, ExitCodesTellWhatHappened) {
   EXPECT_EQ(RunClient({"wait", job}, daemon.domain()).exit_code, 1);
 }
 
-// The numbers printed in `text`, each with half the step of its last printed digit (the most
+// The numbers printed in `text` (standing alone, not inside a word), each with half the step of its last printed digit (the most
 // that printing it rounded it by): "0.0312" → (0.0312, 5e-5), "1.5e-03" → (1.5e-3, 5e-5).
 std::vector<std::pair<double, double>> PrintedNumbers(const std::string& text) {
   static const std::regex number(R"([-+]?[0-9]*\.?[0-9]+([eE][-+]?[0-9]+)?)");
   std::vector<std::pair<double, double>> numbers;
+  const auto in_text = [&](std::ptrdiff_t at) {
+    return at >= 0 && at < static_cast<std::ptrdiff_t>(text.size());
+  };
+  const auto alphanumeric = [&](std::ptrdiff_t at) {
+    return in_text(at) && std::isalnum(static_cast<unsigned char>(text[at]));
+  };
+  // Before a number: a letter, digit or point; after it: a letter or digit, or a point that
+  // goes on with a digit ("0.10.2"); a full stop ending a sentence is fine.
+  const auto word_character = [&](std::ptrdiff_t at, bool before) {
+    if (alphanumeric(at)) return true;
+    if (!in_text(at) || text[at] != '.') return false;
+    return before || alphanumeric(at + 1);
+  };
   for (auto it = std::sregex_iterator(text.begin(), text.end(), number);
        it != std::sregex_iterator(); ++it) {
+    // Digits inside a word are no number: a job id such as 3e88f0… would read as 3·10^88.
+    if (word_character(it->position() - 1, true) ||
+        word_character(it->position() + it->length(), false))
+      continue;
     const std::string token = it->str();
     const std::size_t exponent_at = token.find_first_of("eE");
     const std::string mantissa = token.substr(0, exponent_at);
     const std::size_t point = mantissa.find('.');
     const int decimals = point == std::string::npos ? 0 : static_cast<int>(mantissa.size() - point - 1);
-    const int exponent = exponent_at == std::string::npos ? 0 : std::stoi(token.substr(exponent_at + 1));
-    numbers.emplace_back(std::stod(token), 0.5 * std::pow(10.0, exponent - decimals));
+    const int exponent = exponent_at == std::string::npos ? 0 : static_cast<int>(std::strtol(token.c_str() + exponent_at + 1, nullptr, 10));
+    numbers.emplace_back(std::strtod(token.c_str(), nullptr), 0.5 * std::pow(10.0, exponent - decimals));
   }
   return numbers;
 }
