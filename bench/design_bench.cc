@@ -1,6 +1,8 @@
 // Input-design solve time and iterations against the FIR length m (issue 3), on the
-// paper's α = 1 A-optimal problem (δ = 1, two free parameters), for both backends; and a
-// 100-run Monte-Carlo experiment.
+// paper's α = 1 A-optimal problem (δ = 1, two free parameters), for both backends, through
+// DesignInput's default path (the recovery ladder's first step, issue 16); the cost of a
+// recovery (α = 1, application set constrained, δ = 7.2, where DSDP's first attempt ends in
+// a numerical error); and a 100-run Monte-Carlo experiment.
 #include <benchmark/benchmark.h>
 
 #include "core/model/continuous_model.h"
@@ -24,10 +26,11 @@ void Design(benchmark::State& state, bool csdp) {
   foid::InputDesignProblem problem;
   problem.objective = foid::DesignObjective::kAOptimal;
   problem.power_bound = 1.0;
-  const auto solver = csdp ? foid::MakeCsdpSolver() : foid::MakeDsdpSolver();
+  const foid::DesignSolverOptions options{csdp ? foid::SdpBackend::kCsdp : foid::SdpBackend::kDsdp,
+                                          true};
   int iterations = 0;
   for (auto _ : state) {
-    const foid::InputDesign design = foid::DesignInput(basis, problem, *solver);
+    const foid::InputDesign design = foid::DesignInput(basis, problem, options);
     iterations = design.iterations;
     if (design.status != foid::SdpStatus::kOptimal) state.SkipWithError("not optimal");
   }
@@ -38,6 +41,28 @@ void BM_DesignDsdp(benchmark::State& state) { Design(state, false); }
 void BM_DesignCsdp(benchmark::State& state) { Design(state, true); }
 BENCHMARK(BM_DesignDsdp)->ArgName("m")->Arg(10)->Arg(20)->Arg(40)->Arg(80)->Arg(160)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DesignCsdp)->ArgName("m")->Arg(10)->Arg(20)->Arg(40)->Arg(80)->Arg(160)->Unit(benchmark::kMillisecond);
+
+// The recovery path: DSDP's first attempt fails, the ladder's later steps solve it.
+void BM_DesignRecovery(benchmark::State& state) {
+  const foid::DiscreteOeModel model = foid::OeModelFromStateSpace(foid::DiscretizeZeroOrderHold(
+      foid::ApproximateFractionalPlant(foid::FractionalInertialPlant(1, 1, 1.0), {}).state_space,
+      0.05));
+  const foid::FisherInformationBasis basis = foid::ComputeFisherInformationBasis(model, {0, 1}, 0.1, 20);
+  foid::InputDesignProblem problem;
+  problem.objective = foid::DesignObjective::kAOptimal;
+  problem.power_bound = 7.2;
+  problem.application = foid::ApplicationRequirement{
+      100.0, 0.95,
+      foid::ApplicationHessian(model, {0, 1}, foid::ApplicationCriterion::kRelativeFrequencyError)};
+  std::size_t attempts = 0;
+  for (auto _ : state) {
+    const foid::InputDesign design = foid::DesignInput(basis, problem);
+    attempts = design.attempts.size();
+    if (design.status != foid::SdpStatus::kOptimal) state.SkipWithError("not optimal");
+  }
+  state.counters["attempts"] = static_cast<double>(attempts);
+}
+BENCHMARK(BM_DesignRecovery)->Unit(benchmark::kMillisecond);
 
 void BM_Experiment100Runs(benchmark::State& state) {
   const nlohmann::json spec = {

@@ -1,6 +1,8 @@
 #include "core/design/design_program.h"
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "core/invalid_argument.h"
 
@@ -95,121 +97,148 @@ void AddGeometricMeanTower(SemidefiniteProgram& sdp, std::vector<Expression> val
   builder.Equal(values[0], t, 0.0);
 }
 
-}  // namespace
+// What every block builder needs: the whitened basis, the Gram block and the scale.
+struct Formulation {
+  const FisherInformationBasis& basis;
+  const InputDesignProblem& problem;
+  std::vector<Eigen::MatrixXd> whitened;  // M̃_k
+  Eigen::MatrixXd inverse_factor;         // L⁻¹
+  Eigen::VectorXd white_eigenvalues;      // of M_0
+  Eigen::MatrixXd whitened_requirement;   // κṼ, empty without an application set
+  int m = 0;
+  int n = 0;
+  double sigma = 1.0;
+  int gram = 0;
+};
 
-DesignProgram BuildDesignProgram(const FisherInformationBasis& basis,
-                                 const InputDesignProblem& problem) {
-  const int m = static_cast<int>(basis.terms.size());
-  const int n = static_cast<int>(basis.free.size());
+// The power, spectrum and application constraints (the objective-independent part).
+void AddConstraints(const Formulation& f, SemidefiniteProgram& sdp) {
+  ProgramBuilder builder(sdp);
+  Expression power;
+  AppendSpectrumCoefficient(power, f.gram, f.m, 0, 1.0);
+  if (f.problem.power_bound) {
+    const int slack = sdp.AddBlock(1, true);
+    Expression row = power;
+    Append(row, Element(slack, 0, 0));
+    sdp.AddConstraint(std::move(row), *f.problem.power_bound / f.sigma);
+  }
+  if (f.problem.spectrum_bound) {
+    const int h = sdp.AddBlock(f.m);
+    for (int k = 0; k < f.m; ++k) {
+      Expression row;
+      AppendSpectrumCoefficient(row, f.gram, f.m, k, 1.0);
+      AppendSpectrumCoefficient(row, h, f.m, k, 1.0);
+      sdp.AddConstraint(std::move(row), k == 0 ? *f.problem.spectrum_bound / f.sigma : 0.0);
+    }
+  }
+  if (f.problem.application) {
+    // S = N M̃(c) − κṼ/σ  ⇔  S(p,q) − N M̃(c)(p,q) = −κṼ(p,q)/σ.
+    const int s = sdp.AddBlock(f.n);
+    builder.MatrixEqual(s, 0, f.whitened, f.gram, static_cast<double>(f.problem.samples),
+                        -f.whitened_requirement / f.sigma);
+  }
+}
+
+void AddAOptimalObjective(const Formulation& f, SemidefiniteProgram& sdp) {
+  // Q = L⁻¹/‖L⁻¹‖: the argmin is unchanged and tr W becomes O(1), which CSDP's relative
+  // stopping tests need (unscaled, it stops at "reduced accuracy" 0.3 % off).
+  const Eigen::MatrixXd q_matrix = f.inverse_factor / f.inverse_factor.norm();
+  const int n = f.n;
+  const int z = sdp.AddBlock(2 * n);
+  for (int p = 0; p < n; ++p) {
+    for (int q = 0; q < n; ++q) sdp.AddConstraint(Element(z, q, n + p), q_matrix(p, q));
+  }
+  ProgramBuilder(sdp).MatrixEqual(z, n, f.whitened, f.gram, 1.0, Eigen::MatrixXd::Zero(n, n));
+  for (int p = 0; p < n; ++p) Append(sdp.objective, Element(z, p, p));
+}
+
+void AddDOptimalObjective(const Formulation& f, SemidefiniteProgram& sdp) {
+  ProgramBuilder builder(sdp);
+  const int n = f.n;
+  const int b = sdp.AddBlock(2 * n);
+  builder.MatrixEqual(b, 0, f.whitened, f.gram, 1.0, Eigen::MatrixXd::Zero(n, n));
+  std::vector<Expression> diagonal;
+  for (int p = 0; p < n; ++p) {
+    for (int q = p + 1; q < n; ++q) {
+      sdp.AddConstraint(Element(b, p, n + q), 0.0);      // Δ lower triangular
+      sdp.AddConstraint(Element(b, n + p, n + q), 0.0);  // diag Δ block
+    }
+    builder.Equal(Element(b, n + p, n + p), Element(b, p, n + p), 0.0);
+    diagonal.push_back(Element(b, p, n + p));
+  }
+  const int t = sdp.AddBlock(1, true);
+  AddGeometricMeanTower(sdp, diagonal, Element(t, 0, 0));
+  Append(sdp.objective, Element(t, 0, 0), -1.0);
+}
+
+void AddEOptimalObjective(const Formulation& f, SemidefiniteProgram& sdp) {
+  // By λ_max(M_0); normalizing by λ_min or √(λ_min λ_max) instead makes t = O(1) but
+  // DSDP's recovered point then misses the constraints by 2e-4 to 4e-4 (α = 1.1).
+  const double norm = f.white_eigenvalues.maxCoeff();
+  std::vector<Eigen::MatrixXd> normalized;
+  for (const Eigen::MatrixXd& term : f.basis.terms) normalized.push_back(term / norm);
+  const int s = sdp.AddBlock(f.n);
+  const int t = sdp.AddBlock(1, true);
+  for (int p = 0; p < f.n; ++p) {
+    for (int q = p; q < f.n; ++q) {
+      // S_E(p,q) + t δ_pq − M(c)(p,q)/‖M_0‖ = 0
+      Expression row = Element(s, p, q);
+      if (p == q) Append(row, Element(t, 0, 0));
+      Append(row, InformationEntry(normalized, f.gram, p, q), -1.0);
+      sdp.AddConstraint(std::move(row), 0.0);
+    }
+  }
+  Append(sdp.objective, Element(t, 0, 0), -1.0);
+}
+
+Formulation Whiten(const FisherInformationBasis& basis, const InputDesignProblem& problem) {
+  Formulation f{basis, problem, {}, {}, {}, {}};
+  f.m = static_cast<int>(basis.terms.size());
+  f.n = static_cast<int>(basis.free.size());
   const Eigen::MatrixXd& white = basis.terms[0];
   const Eigen::LLT<Eigen::MatrixXd> cholesky(white);
   Require(cholesky.info() == Eigen::Success, "model.free",
           "the free parameters are not identifiable (the white-input Fisher information is "
           "singular)");
-  const Eigen::MatrixXd inverse_factor =
-      cholesky.matrixL().solve(Eigen::MatrixXd::Identity(n, n));  // L⁻¹
-  const std::vector<Eigen::MatrixXd> whitened = Whitened(basis.terms, inverse_factor);
-  const Eigen::VectorXd white_eigenvalues =
+  f.inverse_factor = cholesky.matrixL().solve(Eigen::MatrixXd::Identity(f.n, f.n));  // L⁻¹
+  f.whitened = Whitened(basis.terms, f.inverse_factor);
+  f.white_eigenvalues =
       Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(white, Eigen::EigenvaluesOnly).eigenvalues();
-
-  DesignProgram program;
-  program.fir_length = m;
-  program.condition_number = white_eigenvalues.maxCoeff() / white_eigenvalues.minCoeff();
-  const double samples = static_cast<double>(problem.samples);
-
-  Eigen::MatrixXd whitened_requirement;
   if (problem.application) {
-    whitened_requirement = ApplicationScale(*problem.application, n) * inverse_factor *
-                           problem.application->hessian * inverse_factor.transpose();
-    whitened_requirement = 0.5 * (whitened_requirement + whitened_requirement.transpose());
+    const Eigen::MatrixXd requirement = ApplicationScale(*problem.application, f.n) *
+                                        f.inverse_factor * problem.application->hessian *
+                                        f.inverse_factor.transpose();
+    f.whitened_requirement = 0.5 * (requirement + requirement.transpose());
   }
+  return f;
+}
+
+}  // namespace
+
+DesignProgram BuildDesignProgram(const FisherInformationBasis& basis,
+                                 const InputDesignProblem& problem, double scale_factor) {
+  Formulation f = Whiten(basis, problem);
+  DesignProgram program;
+  program.fir_length = f.m;
+  program.condition_number = f.white_eigenvalues.maxCoeff() / f.white_eigenvalues.minCoeff();
   // σ: after division the binding bound is 1 (homogeneity makes the rescaling exact).
   if (problem.power_bound) program.scale = *problem.power_bound;
   else if (problem.spectrum_bound) program.scale = *problem.spectrum_bound;
-  else program.scale = std::max(whitened_requirement.norm(), 1e-300) / samples;
-  const double sigma = program.scale;
+  else program.scale = std::max(f.whitened_requirement.norm(), 1e-300) / problem.samples;
+  program.scale *= scale_factor;
+  f.sigma = program.scale;
 
   SemidefiniteProgram& sdp = program.sdp;
-  ProgramBuilder builder(sdp);
-  program.gram_block = sdp.AddBlock(m);
-  const int g = program.gram_block;
-  Expression power;
-  AppendSpectrumCoefficient(power, g, m, 0, 1.0);
-
-  if (problem.power_bound) {
-    const int slack = sdp.AddBlock(1, true);
-    Expression row = power;
-    Append(row, Element(slack, 0, 0));
-    sdp.AddConstraint(std::move(row), *problem.power_bound / sigma);
-  }
-  if (problem.spectrum_bound) {
-    const int h = sdp.AddBlock(m);
-    for (int k = 0; k < m; ++k) {
-      Expression row;
-      AppendSpectrumCoefficient(row, g, m, k, 1.0);
-      AppendSpectrumCoefficient(row, h, m, k, 1.0);
-      sdp.AddConstraint(std::move(row), k == 0 ? *problem.spectrum_bound / sigma : 0.0);
-    }
-  }
-  if (problem.application) {
-    // S = N M̃(c) − κṼ/σ  ⇔  S(p,q) − N M̃(c)(p,q) = −κṼ(p,q)/σ.
-    const int s = sdp.AddBlock(n);
-    builder.MatrixEqual(s, 0, whitened, g, samples, -whitened_requirement / sigma);
-  }
-
+  program.gram_block = sdp.AddBlock(f.m);
+  f.gram = program.gram_block;
+  AddConstraints(f, sdp);
   switch (problem.objective) {
     case DesignObjective::kMinPower:
-      sdp.objective = power;
+      AppendSpectrumCoefficient(sdp.objective, f.gram, f.m, 0, 1.0);
       break;
-    case DesignObjective::kAOptimal: {
-      // Q = L⁻¹/‖L⁻¹‖: the argmin is unchanged and tr W becomes O(1), which CSDP's
-      // relative stopping tests need (unscaled, it stops at "reduced accuracy" 0.3 % off).
-      const Eigen::MatrixXd q_matrix = inverse_factor / inverse_factor.norm();
-      const int z = sdp.AddBlock(2 * n);
-      for (int p = 0; p < n; ++p) {
-        for (int q = 0; q < n; ++q) sdp.AddConstraint(Element(z, q, n + p), q_matrix(p, q));
-      }
-      builder.MatrixEqual(z, n, whitened, g, 1.0, Eigen::MatrixXd::Zero(n, n));
-      for (int p = 0; p < n; ++p) Append(sdp.objective, Element(z, p, p));
-      break;
-    }
-    case DesignObjective::kDOptimal: {
-      const int b = sdp.AddBlock(2 * n);
-      builder.MatrixEqual(b, 0, whitened, g, 1.0, Eigen::MatrixXd::Zero(n, n));
-      std::vector<Expression> diagonal;
-      for (int p = 0; p < n; ++p) {
-        for (int q = p + 1; q < n; ++q) {
-          sdp.AddConstraint(Element(b, p, n + q), 0.0);      // Δ lower triangular
-          sdp.AddConstraint(Element(b, n + p, n + q), 0.0);  // diag Δ block
-        }
-        builder.Equal(Element(b, n + p, n + p), Element(b, p, n + p), 0.0);
-        diagonal.push_back(Element(b, p, n + p));
-      }
-      const int t = sdp.AddBlock(1, true);
-      AddGeometricMeanTower(sdp, diagonal, Element(t, 0, 0));
-      Append(sdp.objective, Element(t, 0, 0), -1.0);
-      break;
-    }
-    case DesignObjective::kEOptimal: {
-      // By λ_max(M_0); normalizing by λ_min or √(λ_min λ_max) instead makes t = O(1) but
-      // DSDP's recovered point then misses the constraints by 2e-4 to 4e-4 (α = 1.1).
-      const double norm = white_eigenvalues.maxCoeff();
-      std::vector<Eigen::MatrixXd> normalized;
-      for (const Eigen::MatrixXd& term : basis.terms) normalized.push_back(term / norm);
-      const int s = sdp.AddBlock(n);
-      const int t = sdp.AddBlock(1, true);
-      for (int p = 0; p < n; ++p) {
-        for (int q = p; q < n; ++q) {
-          // S_E(p,q) + t δ_pq − M(c)(p,q)/‖M_0‖ = 0
-          Expression row = Element(s, p, q);
-          if (p == q) Append(row, Element(t, 0, 0));
-          Append(row, InformationEntry(normalized, g, p, q), -1.0);
-          sdp.AddConstraint(std::move(row), 0.0);
-        }
-      }
-      Append(sdp.objective, Element(t, 0, 0), -1.0);
-      break;
-    }
+    case DesignObjective::kAOptimal: AddAOptimalObjective(f, sdp); break;
+    case DesignObjective::kDOptimal: AddDOptimalObjective(f, sdp); break;
+    case DesignObjective::kEOptimal: AddEOptimalObjective(f, sdp); break;
   }
   return program;
 }

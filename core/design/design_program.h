@@ -28,8 +28,27 @@ struct DesignProgram {
 ///   E: M(c)/‖M_0‖ − S_E = t I, maximize t (E is not whitening-invariant);
 ///   min-power: minimize tr X_g.
 /// M̃_k = L⁻¹ M_k L⁻ᵀ with L Lᵀ = M_0; Ṽ = L⁻¹ V'' L⁻ᵀ.
+/// σ is the natural scale (the power bound, else the spectrum bound, else ‖κṼ‖/N) times
+/// `scale_factor`; a factor ≠ 1 gives the same design in other numbers (the recovery
+/// ladder's "rescaled program": the bounds' right-hand sides become 1/scale_factor while
+/// the objective blocks keep theirs).
 DesignProgram BuildDesignProgram(const FisherInformationBasis& basis,
-                                 const InputDesignProblem& problem);
+                                 const InputDesignProblem& problem, double scale_factor = 1.0);
+
+/// Internal to DesignInput (defined in input_design.cc): the caller checks of the problem.
+void ValidateDesignProblem(const FisherInformationBasis& basis, const InputDesignProblem& problem);
+
+/// Internal to DesignInput: the design-level check of a returned point. A point reported
+/// optimal or inaccurate whose relative primal residual exceeds 1e-6 (seen with DSDP on
+/// infeasible designs: "converged" far outside the constraints) becomes a claim of
+/// kPrimalInfeasible, with the residual in the message.
+void CheckDesignPoint(SdpSolution& solution);
+
+/// Internal to DesignInput: the design of an accepted point (c mapped back, every reported
+/// number recomputed from c); status, reason and solver fields are the caller's.
+InputDesign DesignFromSolution(const FisherInformationBasis& basis,
+                               const InputDesignProblem& problem, const DesignProgram& program,
+                               const SdpSolution& solution);
 
 /// c_k = σ Σ_i X_g(i, i+k), k = 0 … m−1.
 std::vector<double> ExtractSpectrum(const DesignProgram& program, const SdpSolution& solution);

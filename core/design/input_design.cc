@@ -1,5 +1,6 @@
 #include "core/design/input_design.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -18,7 +19,9 @@ double MinEigenvalue(const Eigen::MatrixXd& symmetric) {
       .eigenvalues()(0);
 }
 
-void ValidateProblem(const FisherInformationBasis& basis, const InputDesignProblem& problem) {
+}  // namespace
+
+void ValidateDesignProblem(const FisherInformationBasis& basis, const InputDesignProblem& problem) {
   Require(problem.samples >= 1 && problem.samples <= 10'000'000, "samples",
           "must be from 1 to 10^7 (got " + std::to_string(problem.samples) + ")");
   if (problem.power_bound) {
@@ -60,7 +63,9 @@ void ValidateProblem(const FisherInformationBasis& basis, const InputDesignProbl
   }
 }
 
-}  // namespace
+const char* ToString(SdpBackend backend) {
+  return backend == SdpBackend::kCsdp ? "csdp" : "dsdp";
+}
 
 const char* ToString(DesignObjective objective) {
   switch (objective) {
@@ -104,35 +109,21 @@ ApplicationCheck CheckApplication(const FisherInformationBasis& basis, const std
   return check;
 }
 
-InputDesign DesignInput(const FisherInformationBasis& basis, const InputDesignProblem& problem,
-                        const SdpSolver& solver) {
-  ValidateProblem(basis, problem);
-  const DesignProgram program = BuildDesignProgram(basis, problem);
-  SdpSolution solution = solver.Solve(program.sdp);
+void CheckDesignPoint(SdpSolution& solution) {
   if ((solution.status == SdpStatus::kOptimal || solution.status == SdpStatus::kInaccurate) &&
       solution.primal_residual > kPrimalTolerance) {
-    // Seen with DSDP on infeasible designs: "converged" with a point far outside the
-    // constraints. The residual Solve recomputed decides, at the design's tighter bound.
+    // The residual Solve recomputed decides, at the design's tighter bound.
     solution.message += "; its point violates the constraints (residual " +
                         FormatValue(solution.primal_residual) + ")";
     solution.status = SdpStatus::kPrimalInfeasible;
   }
+}
 
+InputDesign DesignFromSolution(const FisherInformationBasis& basis,
+                               const InputDesignProblem& problem, const DesignProgram& program,
+                               const SdpSolution& solution) {
   InputDesign design;
-  design.status = solution.status;
-  design.reason = solution.message;
-  design.solver = solver.name();
-  design.iterations = solution.iterations;
-  design.solver_seconds = solution.seconds;
   design.whitened_condition_number = program.condition_number;
-  if (solution.status != SdpStatus::kOptimal && solution.status != SdpStatus::kInaccurate) {
-    if (solution.status == SdpStatus::kPrimalInfeasible) {
-      design.reason = "no input spectrum satisfies the constraints together (e.g. the "
-                      "application set needs more power than the bounds allow) [" +
-                      solution.message + "]";
-    }
-    return design;
-  }
   design.c = ExtractSpectrum(program, solution);
   design.power = design.c[0];
   design.fim = FisherInformation(basis, design.c);
@@ -150,6 +141,30 @@ InputDesign DesignInput(const FisherInformationBasis& basis, const InputDesignPr
   }
   if (problem.application) {
     design.application = CheckApplication(basis, design.c, problem.samples, *problem.application);
+  }
+  return design;
+}
+
+InputDesign DesignInput(const FisherInformationBasis& basis, const InputDesignProblem& problem,
+                        const SdpSolver& solver) {
+  ValidateDesignProblem(basis, problem);
+  const DesignProgram program = BuildDesignProgram(basis, problem);
+  SdpSolution solution = solver.Solve(program.sdp);
+  CheckDesignPoint(solution);
+  const bool usable =
+      solution.status == SdpStatus::kOptimal || solution.status == SdpStatus::kInaccurate;
+  InputDesign design = usable ? DesignFromSolution(basis, problem, program, solution) : InputDesign{};
+  design.status = solution.status;
+  design.reason = solution.message;
+  design.solver = solver.name();
+  design.iterations = solution.iterations;
+  design.solver_seconds = solution.seconds;
+  design.whitened_condition_number = program.condition_number;
+  design.attempts.push_back({solver.name(), "as built", solution.status, solution.iterations,
+                             solution.seconds, solution.message});
+  if (solution.status == SdpStatus::kPrimalInfeasible) {
+    design.reason = "the backend reports that no input spectrum satisfies the constraints "
+                    "(not certified: one attempt, no recovery) [" + solution.message + "]";
   }
   return design;
 }

@@ -56,9 +56,34 @@ struct InputDesignProblem {
   std::optional<ApplicationRequirement> application;
 };
 
+/// One solve of the design SDP by one backend (a step of the recovery ladder).
+struct SolverAttempt {
+  std::string name;     ///< Backend: "dsdp" or "csdp".
+  std::string variant;  ///< The ladder step: "as built", "other backend", "rescaled ×10" …
+  SdpStatus status = SdpStatus::kNumericalError;  ///< After foid's own checks.
+  int iterations = 0;   ///< The backend's own count.
+  double seconds = 0.0;  ///< Wall time (a diagnostic, never an input to the numerics).
+  std::string message;  ///< The backend's stop reason and foid's verdict on the point.
+};
+
+/// The SDP backends foid ships.
+enum class SdpBackend { kDsdp = 0, kCsdp = 1 };
+const char* ToString(SdpBackend backend);
+
+/// How DesignInput solves: which backend first, and whether to climb the recovery ladder.
+struct DesignSolverOptions {
+  SdpBackend backend = SdpBackend::kDsdp;
+  /// false: one attempt and the backend's verdict as it is (foid before issue 16; the
+  /// design sweep uses it to measure first-try failure rates).
+  bool recover = true;
+};
+
 struct InputDesign {
   SdpStatus status = SdpStatus::kNumericalError;
   std::string reason;                ///< Why a design is not optimal, in words.
+  /// The spec field an unsuccessful outcome is blamed on: "design.power_bound" when the
+  /// least-costly power shows the bound is too small, else "design".
+  std::string field = "design";
   std::vector<double> c;             ///< Φu(ω) = c_0 + 2 Σ c_k cos kω
   double power = 0.0;                ///< c_0
   Eigen::MatrixXd fim;               ///< Per-sample M(c).
@@ -66,9 +91,16 @@ struct InputDesign {
   double objective_value = 0.0;      ///< c_0, tr M⁻¹/N, log det M or λ_min M, from c.
   std::optional<ApplicationCheck> application;
   double whitened_condition_number = 0.0;  ///< cond(M_0) before whitening.
-  std::string solver;
-  int iterations = 0;
-  double solver_seconds = 0.0;
+  std::string solver;                ///< Backend of the accepted attempt (else the first).
+  int iterations = 0;                ///< Of that attempt.
+  double solver_seconds = 0.0;       ///< Sum over all attempts.
+  std::vector<SolverAttempt> attempts;  ///< Every solve, in order, including certification.
+  /// The least-costly power (min c_0 subject to the application set, (input units)²), when
+  /// it was computed to certify or refute an infeasibility claim.
+  std::optional<double> least_costly_power;
+  /// How an infeasible outcome was certified: "least-costly power" or "Farkas certificate";
+  /// empty otherwise.
+  std::string certificate;
 };
 
 /// Solves the input design SDP. The spectrum is parameterized by its Gram matrix X ⪰ 0
@@ -81,6 +113,29 @@ struct InputDesign {
 /// from c. Throws InvalidArgument on combinations that are not a well-posed design
 /// ("design.power_bound", "design.spectrum_bound", "design.application"); infeasibility
 /// and solver trouble are returned in `status`.
+///
+/// Recovery ladder (options.recover): a solve whose point is not accepted (status optimal
+/// and relative primal residual ≤ 1e-6, the checks of SdpSolver::Solve and of the design) is
+/// retried in this order, stopping at the first accepted point:
+///   1. the chosen backend on the program as built (the default path: one solve);
+///   2. the other backend on the same program;
+///   3-4. both backends on the program rescaled by σ×10 (bounds' right-hand sides 0.1);
+///   5-6. both on the program rescaled by σ×0.1;
+///   7-8. both from another starting point (initial_point_scale 100) with a looser gap
+///        tolerance (1e-7; the acceptance checks stay at 1e-5 / 1e-6).
+/// A claim of primal infeasibility (or a "converged" point that violates the constraints)
+/// is trusted only when certified: with an application set and a power bound (no spectrum
+/// bound) by the least-costly power P* (the min-power design, solved by this same ladder):
+/// P* > δ(1 + 1e-6) certifies it and the reason names P*; P* ≤ δ refutes it and the ladder
+/// goes on. Otherwise by a Farkas ray y checked by foid (InfeasibilityTraceBound ≥ 1e6 in
+/// the scaled program: no feasible point with trace below 10^6 times its data's scale).
+/// An uncertified claim is never reported as infeasible: if no step is accepted the status
+/// is the last inaccurate point's (kInaccurate) or kNumericalError.
+InputDesign DesignInput(const FisherInformationBasis& basis, const InputDesignProblem& problem,
+                        const DesignSolverOptions& options = {});
+
+/// One solve with `solver`, no ladder and no certification (the backend's verdict as it
+/// is): for comparing backends and for measuring them.
 InputDesign DesignInput(const FisherInformationBasis& basis, const InputDesignProblem& problem,
                         const SdpSolver& solver);
 

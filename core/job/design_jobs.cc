@@ -1,7 +1,6 @@
 #include "core/job/design_jobs.h"
 
 #include <algorithm>
-#include <memory>
 #include <string>
 
 #include "core/design/input_design.h"
@@ -11,8 +10,6 @@
 #include "core/job/json_matrix.h"
 #include "core/job/monte_carlo_json.h"
 #include "core/experiment/monte_carlo.h"
-#include "core/sdp/csdp_solver.h"
-#include "core/sdp/dsdp_solver.h"
 
 namespace foid {
 namespace {
@@ -20,8 +17,10 @@ namespace {
 using nlohmann::json;
 
 
-std::unique_ptr<SdpSolver> MakeSolver(const std::string& name) {
-  return name == "csdp" ? MakeCsdpSolver() : MakeDsdpSolver();
+DesignSolverOptions SolverOptions(const JobSpec& spec) {
+  DesignSolverOptions options;
+  options.backend = spec.design.solver == "csdp" ? SdpBackend::kCsdp : SdpBackend::kDsdp;
+  return options;
 }
 
 Eigen::MatrixXd ApplicationHessianOf(const JobSpec& spec, const PlantModel& model,
@@ -64,6 +63,28 @@ json ApplicationJson(const std::optional<ApplicationCheck>& check) {
           {"lmi_min_eigenvalue", check->lmi_min_eigenvalue}};
 }
 
+// Every solve of the recovery ladder, in order; seconds are the sum over them.
+json SolverJson(const InputDesign& design) {
+  json attempts = json::array();
+  for (const SolverAttempt& attempt : design.attempts) {
+    attempts.push_back({{"name", attempt.name},
+                        {"variant", attempt.variant},
+                        {"status", ToString(attempt.status)},
+                        {"iterations", attempt.iterations},
+                        {"seconds", attempt.seconds},
+                        {"message", attempt.message}});
+  }
+  return {{"name", design.solver},
+          {"status", ToString(design.status)},
+          {"iterations", design.iterations},
+          {"seconds", design.solver_seconds},
+          {"message", design.reason},
+          {"attempts", std::move(attempts)},
+          {"least_costly_power",
+           design.least_costly_power ? json(*design.least_costly_power) : json(nullptr)},
+          {"certificate", design.certificate.empty() ? json(nullptr) : json(design.certificate)}};
+}
+
 json DesignJson(const InputDesign& design, const DesignObjective objective) {
   const bool solved = !design.c.empty();
   return {{"spectrum",
@@ -75,12 +96,7 @@ json DesignJson(const InputDesign& design, const DesignObjective objective) {
           {"objective", {{"name", ToString(objective)}, {"value", design.objective_value}}},
           {"application", ApplicationJson(design.application)},
           {"condition_number", design.whitened_condition_number},
-          {"solver",
-           {{"name", design.solver},
-            {"status", ToString(design.status)},
-            {"iterations", design.iterations},
-            {"seconds", design.solver_seconds},
-            {"message", design.reason}}}};
+          {"solver", SolverJson(design)}};
 }
 
 bool Solved(const InputDesign& design) { return !design.c.empty(); }
@@ -110,7 +126,8 @@ json Envelope(const char* kind, bool done, const json& error, json result) {
 }
 
 json SolverError(const InputDesign& design) {
-  return {{"field", "design"},
+  if (design.field != "design") return {{"field", design.field}, {"rule", design.reason}};
+  return {{"field", design.field},
           {"rule", std::string("the design SDP ended ") + ToString(design.status) +
                        (design.reason.empty() ? "" : ": " + design.reason)}};
 }
@@ -124,7 +141,7 @@ json RunDesignJob(const JobSpec& spec, const PlantModel& model, const std::vecto
                                       ? ApplicationHessianOf(spec, model, free)
                                       : Eigen::MatrixXd();
   InputDesign design =
-      DesignInput(basis, DesignProblemOf(spec, hessian), *MakeSolver(spec.design.solver));
+      DesignInput(basis, DesignProblemOf(spec, hessian), SolverOptions(spec));
   CheckIfUnconstrained(spec, basis, hessian, design);
   json result = DesignJson(design, spec.design.objective);
   if (spec.design.has_application) result["application_hessian"] = MatrixJson(hessian);
@@ -167,7 +184,7 @@ json RunExperimentBound(const JobSpec& spec, const PlantModel& model, const std:
   // to the runs, and it keeps units independent of each other.
   InputDesignProblem problem = DesignProblemOf(spec, hessian);
   problem.power_bound = bound;
-  InputDesign design = DesignInput(basis, problem, *MakeSolver(spec.design.solver));
+  InputDesign design = DesignInput(basis, problem, SolverOptions(spec));
   CheckIfUnconstrained(spec, basis, hessian, design);
   json row = {{"power_bound", bound ? json(*bound) : json(nullptr)},
               {"design", DesignJson(design, spec.design.objective)}};

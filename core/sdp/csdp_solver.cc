@@ -181,6 +181,152 @@ const char* ReturnCodeName(int code) {
   }
 }
 
+// CSDP's documented defaults (its user's guide, param.csdp), with our tolerance and cap.
+paramstruc Parameters(const SdpSolverOptions& options) {
+  paramstruc parameters{};
+  parameters.axtol = 1e-8;
+  parameters.atytol = 1e-8;
+  parameters.objtol = options.gap_tolerance;
+  parameters.pinftol = 1e8;
+  parameters.dinftol = 1e8;
+  parameters.maxiter = options.max_iterations;
+  parameters.minstepfrac = 0.90;
+  parameters.maxstepfrac = 0.97;
+  parameters.minstepp = 1e-8;
+  parameters.minstepd = 1e-8;
+  parameters.usexzgap = 1;
+  parameters.tweakgap = 0;
+  parameters.affine = 0;
+  parameters.perturbobj = 1;
+  parameters.fastmode = 0;
+  return parameters;
+}
+
+// Multiplies a CSDP block matrix in place (initsoln's X0 = αI, Z0 = βI; both diagonal or
+// dense blocks).
+void Scale(const blockmatrix& matrix, double factor) {
+  for (int j = 1; j <= matrix.nblocks; ++j) {
+    blockrec& block = matrix.blocks[j];
+    const auto size = static_cast<std::size_t>(block.blocksize);
+    if (block.blockcategory == DIAG) {
+      for (std::size_t i = 1; i <= size; ++i) block.data.vec[i] *= factor;
+    } else {
+      for (std::size_t i = 0; i < size * size; ++i) block.data.mat[i] *= factor;
+    }
+  }
+}
+
+// CSDP's sdp() keeps its iteration count in a local variable, but it calls user_exit() at
+// the top of every iteration with the current X (and once more per iteration, during its
+// affine-step test, with a trial matrix). foid defines user_exit below, which the dynamic
+// linker binds in place of libsdp's (it is called through the PLT), and counts the calls
+// made with the solve's own X. The counter is per thread and set only for the duration of
+// one sdp() call; CSDP is not thread-safe anyway (SdpSolver).
+struct IterationCounter {
+  const blockrec* iterate = nullptr;  // X.blocks of the solve being counted
+  int iterations = 0;
+};
+thread_local IterationCounter* active_counter = nullptr;
+
+class CountIterations {
+ public:
+  explicit CountIterations(IterationCounter& counter) : previous_(active_counter) {
+    active_counter = &counter;
+  }
+  ~CountIterations() { active_counter = previous_; }
+  CountIterations(const CountIterations&) = delete;
+  CountIterations& operator=(const CountIterations&) = delete;
+
+ private:
+  IterationCounter* previous_;
+};
+
+// The workspace sdp() needs besides the problem: what easy_sdp allocates.
+struct CsdpWorkspace {
+  explicit CsdpWorkspace(const CsdpProblem& csdp)
+      : work1(csdp.c, false), work2(csdp.c, false), work3(csdp.c, false),
+        best_x(csdp.c, true), best_z(csdp.c, true), chol_x_inv(csdp.c, true),
+        chol_z_inv(csdp.c, true), z_inverse(csdp.c, false), dz(csdp.c, false),
+        dx(csdp.c, false),
+        vector_size(static_cast<std::size_t>(std::max(csdp.n, csdp.k)) + 1),
+        work_vectors(8, std::vector<double>(vector_size)), diag_o(vector_size),
+        best_y(static_cast<std::size_t>(csdp.k) + 1), rhs(best_y.size()), dy(best_y.size()),
+        dy1(best_y.size()), fp(best_y.size()),
+        // as easy_sdp: an odd stride, for the cache
+        ldam(csdp.k % 2 == 0 ? csdp.k + 1 : csdp.k),
+        o(static_cast<std::size_t>(ldam) * static_cast<std::size_t>(ldam)) {}
+
+  WorkMatrix work1, work2, work3, best_x, best_z, chol_x_inv, chol_z_inv, z_inverse, dz, dx;
+  std::size_t vector_size;
+  std::vector<std::vector<double>> work_vectors;
+  std::vector<double> diag_o, best_y, rhs, dy, dy1, fp;
+  int ldam;
+  std::vector<double> o;
+};
+
+constexpr int kPrintLevel = 0;
+
+// What easy_sdp does before sdp(), minus initparams (reads ./param.csdp, prints) and
+// checkc/checkconstraints (exit() on bad input; Solve has validated already). Returns the
+// constraint blocks linked by block, which sdp() takes as `byblocks`.
+std::vector<sparseblock*> LinkByBlocks(const CsdpProblem& csdp) {
+  std::vector<sparseblock*> by_blocks(static_cast<std::size_t>(csdp.c.nblocks) + 1, nullptr);
+  std::vector<sparseblock*> last(by_blocks.size(), nullptr);
+  for (int i = 1; i <= csdp.k; ++i) {
+    for (sparseblock* p = csdp.constraints[i].blocks; p != nullptr; p = p->next) {
+      const auto block = static_cast<std::size_t>(p->blocknum);
+      p->nextbyblock = nullptr;
+      if (last[block] != nullptr) last[block]->nextbyblock = p; else by_blocks[block] = p;
+      last[block] = p;
+    }
+  }
+  return by_blocks;
+}
+
+// Runs sdp() from initsoln's start (scaled), and returns its code and iteration count.
+int RunSdp(CsdpProblem& csdp, const SdpSolverOptions& options, int& iterations) {
+  std::vector<sparseblock*> by_blocks = LinkByBlocks(csdp);
+  CsdpWorkspace w(csdp);
+  Fill fill;
+  makefill(csdp.k, csdp.c, csdp.constraints, &fill.structure, w.work1.get(), kPrintLevel);
+  sort_entries(csdp.k, csdp.c, csdp.constraints);
+  initsoln(csdp.n, csdp.k, csdp.c, csdp.a, csdp.constraints, &csdp.x, &csdp.y, &csdp.z);
+  if (options.initial_point_scale != 1.0) {
+    Scale(csdp.x, options.initial_point_scale);
+    Scale(csdp.z, options.initial_point_scale);
+  }
+  IterationCounter counter{csdp.x.blocks, 0};
+  const CountIterations scope(counter);
+  double primal_objective = 0.0;
+  double dual_objective = 0.0;
+  std::vector<std::vector<double>>& v = w.work_vectors;
+  const int code = sdp(csdp.n, csdp.k, csdp.c, csdp.a, 0.0, csdp.constraints, by_blocks.data(),
+                       fill.structure, csdp.x, csdp.y, csdp.z, w.chol_x_inv.get(),
+                       w.chol_z_inv.get(), &primal_objective, &dual_objective, w.work1.get(),
+                       w.work2.get(), w.work3.get(), v[0].data(), v[1].data(), v[2].data(),
+                       v[3].data(), v[4].data(), v[5].data(), v[6].data(), v[7].data(),
+                       w.diag_o.data(), w.best_x.get(), w.best_y.data(), w.best_z.get(),
+                       w.z_inverse.get(), w.o.data(), w.rhs.data(), w.dz.get(), w.dx.get(),
+                       w.dy.data(), w.dy1.data(), w.fp.data(), kPrintLevel,
+                       Parameters(options));
+  iterations = counter.iterations;
+  return code;
+}
+
+// X (CSDP's own) and y = −y' of the returned point.
+void ReadPoint(const CsdpProblem& csdp, SdpSolution& solution) {
+  for (int j = 1; j <= csdp.x.nblocks; ++j) {
+    const blockrec& block = csdp.x.blocks[j];
+    const int size = block.blocksize;
+    if (block.blockcategory == DIAG) {
+      solution.x.emplace_back(Eigen::Map<const Eigen::VectorXd>(block.data.vec + 1, size));
+    } else {  // column-major with leading dimension `size`, exactly Eigen's default
+      solution.x.emplace_back(Eigen::Map<const Eigen::MatrixXd>(block.data.mat, size, size));
+    }
+  }
+  solution.y = -Eigen::Map<const Eigen::VectorXd>(csdp.y + 1, csdp.k);  // y = −y'
+}
+
 class CsdpSolver final : public SdpSolver {
  public:
   explicit CsdpSolver(const SdpSolverOptions& options) : options_(options) {}
@@ -198,84 +344,12 @@ SdpSolution CsdpSolver::DoSolve(const SemidefiniteProgram& problem) const {
   const auto start = std::chrono::steady_clock::now();
   CsdpProblem csdp;
   BuildProblem(problem, csdp);
-  const int n = csdp.n;
-  const int k = csdp.k;
-  const blockmatrix& c = csdp.c;
-
-  // What easy_sdp does before sdp(), minus initparams (reads ./param.csdp, prints) and
-  // checkc/checkconstraints (exit() on bad input; Solve has validated already).
-  std::vector<sparseblock*> by_blocks(static_cast<std::size_t>(c.nblocks) + 1, nullptr);
-  std::vector<sparseblock*> last(static_cast<std::size_t>(c.nblocks) + 1, nullptr);
-  for (int i = 1; i <= k; ++i) {
-    for (sparseblock* p = csdp.constraints[i].blocks; p != nullptr; p = p->next) {
-      const auto block = static_cast<std::size_t>(p->blocknum);
-      p->nextbyblock = nullptr;
-      if (last[block] != nullptr) last[block]->nextbyblock = p; else by_blocks[block] = p;
-      last[block] = p;
-    }
-  }
-  const WorkMatrix work1(c, false), work2(c, false), work3(c, false);
-  const WorkMatrix best_x(c, true), best_z(c, true), chol_x_inv(c, true), chol_z_inv(c, true);
-  const WorkMatrix z_inverse(c, false), dz(c, false), dx(c, false);
-  constexpr int kPrintLevel = 0;
-  Fill fill;
-  makefill(k, c, csdp.constraints, &fill.structure, work1.get(), kPrintLevel);
-  sort_entries(k, c, csdp.constraints);
-  initsoln(n, k, c, csdp.a, csdp.constraints, &csdp.x, &csdp.y, &csdp.z);
-
-  const auto vector_size = static_cast<std::size_t>(std::max(n, k)) + 1;
-  std::vector<std::vector<double>> work_vectors(8, std::vector<double>(vector_size));
-  std::vector<double> diag_o(vector_size), best_y(static_cast<std::size_t>(k) + 1);
-  std::vector<double> rhs(best_y.size()), dy(best_y.size()), dy1(best_y.size()),
-      fp(best_y.size());
-  const int ldam = k % 2 == 0 ? k + 1 : k;  // as easy_sdp: an odd stride, for the cache
-  std::vector<double> o(static_cast<std::size_t>(ldam) * static_cast<std::size_t>(ldam));
-
-  // CSDP's documented defaults (its user's guide, param.csdp), with our tolerance and cap.
-  paramstruc parameters{};
-  parameters.axtol = 1e-8;
-  parameters.atytol = 1e-8;
-  parameters.objtol = options_.gap_tolerance;
-  parameters.pinftol = 1e8;
-  parameters.dinftol = 1e8;
-  parameters.maxiter = options_.max_iterations;
-  parameters.minstepfrac = 0.90;
-  parameters.maxstepfrac = 0.97;
-  parameters.minstepp = 1e-8;
-  parameters.minstepd = 1e-8;
-  parameters.usexzgap = 1;
-  parameters.tweakgap = 0;
-  parameters.affine = 0;
-  parameters.perturbobj = 1;
-  parameters.fastmode = 0;
-
-  double primal_objective = 0.0;
-  double dual_objective = 0.0;
-  const int code =
-      sdp(n, k, c, csdp.a, 0.0, csdp.constraints, by_blocks.data(), fill.structure, csdp.x,
-          csdp.y, csdp.z, chol_x_inv.get(), chol_z_inv.get(), &primal_objective,
-          &dual_objective, work1.get(), work2.get(), work3.get(), work_vectors[0].data(),
-          work_vectors[1].data(), work_vectors[2].data(), work_vectors[3].data(),
-          work_vectors[4].data(), work_vectors[5].data(), work_vectors[6].data(),
-          work_vectors[7].data(), diag_o.data(), best_x.get(), best_y.data(), best_z.get(),
-          z_inverse.get(), o.data(), rhs.data(), dz.get(), dx.get(), dy.data(), dy1.data(),
-          fp.data(), kPrintLevel, parameters);
-
   SdpSolution solution;
+  const int code = RunSdp(csdp, options_, solution.iterations);
   solution.status = MapReturnCode(code);
   solution.message = "CSDP: " + std::string(ReturnCodeName(code)) + " (return code " +
                      std::to_string(code) + ")";
-  solution.iterations = 0;  // sdp() keeps its iteration count to itself
-  for (int j = 1; j <= csdp.x.nblocks; ++j) {
-    const blockrec& block = csdp.x.blocks[j];
-    const int size = block.blocksize;
-    if (block.blockcategory == DIAG) {
-      solution.x.emplace_back(Eigen::Map<const Eigen::VectorXd>(block.data.vec + 1, size));
-    } else {  // column-major with leading dimension `size`, exactly Eigen's default
-      solution.x.emplace_back(Eigen::Map<const Eigen::MatrixXd>(block.data.mat, size, size));
-    }
-  }
-  solution.y = -Eigen::Map<const Eigen::VectorXd>(csdp.y + 1, k);  // y = −y'
+  ReadPoint(csdp, solution);
   solution.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return solution;
@@ -289,3 +363,15 @@ std::unique_ptr<SdpSolver> MakeCsdpSolver(const SdpSolverOptions& options) {
 }
 
 }  // namespace foid
+
+// CSDP's per-iteration hook (declared in csdp/declarations.h), defined here to count
+// iterations (see IterationCounter). Returning 0 lets CSDP continue, as its default does.
+extern "C" int user_exit(int /*n*/, int /*k*/, struct blockmatrix /*C*/, double* /*a*/,
+                         double /*dobj*/, double /*pobj*/, double /*constant_offset*/,
+                         struct constraintmatrix* /*constraints*/, struct blockmatrix X,
+                         double* /*y*/, struct blockmatrix /*Z*/,
+                         struct paramstruc /*params*/) {
+  foid::IterationCounter* counter = foid::active_counter;
+  if (counter != nullptr && X.blocks == counter->iterate) ++counter->iterations;
+  return 0;
+}

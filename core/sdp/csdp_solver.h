@@ -17,7 +17,9 @@ namespace foid {
 /// The backend calls CSDP's sdp() directly with its documented default parameters
 /// (objtol = options.gap_tolerance, maxiter = options.max_iterations) and printlevel 0:
 /// unlike easy_sdp() it never reads param.csdp from the working directory and prints
-/// nothing. sdp() does not report its iteration count, so SdpSolution::iterations is 0.
+/// nothing. sdp() does not return its iteration count; foid counts its calls of CSDP's
+/// per-iteration hook user_exit() (defined in this backend), so SdpSolution::iterations is
+/// CSDP's own count. options.initial_point_scale multiplies initsoln's X0 and Z0.
 /// On kPrimalInfeasible, y is CSDP's Farkas certificate (bᵀy = 1, −Σ y_i A_i ⪰ 0).
 ///
 /// Throws InvalidArgument unless options.gap_tolerance is finite and > 0 and

@@ -1,6 +1,7 @@
 #include "core/sdp/dsdp_solver.h"
 
 #include <chrono>
+#include <cmath>
 #include <cstddef>
 #include <map>
 #include <memory>
@@ -204,74 +205,97 @@ class DsdpSolver final : public SdpSolver {
   SdpSolverOptions options_;
 };
 
+// Hands the translated data to DSDP: dual objective b, one SDP cone for the dense blocks,
+// one LP cone for the diagonal ones. Returns false (a numerical error in `solution`) if a
+// call fails.
+bool SetData(const SemidefiniteProgram& problem, const DsdpData& data, DSDP raw,
+             SDPCone& sdp_cone, LPCone& lp_cone, SdpSolution& solution) {
+  const int m = static_cast<int>(problem.constraints.size());
+  for (int i = 0; i < m; ++i) {
+    if (!Succeeded(DSDPSetDualObjective(raw, i + 1, problem.rhs[static_cast<std::size_t>(i)]),
+                   "DSDPSetDualObjective", solution)) {
+      return false;
+    }
+  }
+  const int cone_blocks = static_cast<int>(data.cone_block_sizes.size());
+  if (cone_blocks > 0 &&
+      !Succeeded(DSDPCreateSDPCone(raw, cone_blocks, &sdp_cone), "DSDPCreateSDPCone", solution)) {
+    return false;
+  }
+  for (int k = 0; k < cone_blocks; ++k) {
+    const int size = data.cone_block_sizes[static_cast<std::size_t>(k)];
+    if (!Succeeded(SDPConeSetBlockSize(sdp_cone, k, size), "SDPConeSetBlockSize", solution)) {
+      return false;
+    }
+    for (int v = 0; v <= m; ++v) {
+      const PackedMatrix& matrix =
+          data.matrices[static_cast<std::size_t>(k)][static_cast<std::size_t>(v)];
+      if (matrix.indices.empty()) continue;  // DSDP's default data matrix is zero
+      if (!Succeeded(SDPConeSetASparseVecMat(sdp_cone, k, v, size, 1.0, 0, matrix.indices.data(),
+                                             matrix.values.data(),
+                                             static_cast<int>(matrix.indices.size())),
+                     "SDPConeSetASparseVecMat", solution)) {
+        return false;
+      }
+    }
+  }
+  if (data.lp_size == 0) return true;
+  return Succeeded(DSDPCreateLPCone(raw, &lp_cone), "DSDPCreateLPCone", solution) &&
+         Succeeded(LPConeSetData(lp_cone, data.lp_size, data.lp_column_starts.data(),
+                                 data.lp_rows.data(), data.lp_values.data()),
+                   "LPConeSetData", solution);
+}
+
+// ‖C‖_F over the stored upper triangle (an off-diagonal entry stands for two).
+double ObjectiveNorm(const SemidefiniteProgram& problem) {
+  double sum = 0.0;
+  for (const SdpEntry& entry : problem.objective) {
+    sum += (entry.row == entry.column ? 1.0 : 2.0) * entry.value * entry.value;
+  }
+  return std::sqrt(sum);
+}
+
+bool SetOptions(const SemidefiniteProgram& problem, const SdpSolverOptions& options, DSDP raw,
+                SdpSolution& solution) {
+  if (!Succeeded(DSDPSetGapTolerance(raw, options.gap_tolerance), "DSDPSetGapTolerance",
+                 solution) ||
+      !Succeeded(DSDPSetMaxIts(raw, options.max_iterations), "DSDPSetMaxIts", solution) ||
+      !Succeeded(DSDPSetStandardMonitor(raw, 0), "DSDPSetStandardMonitor", solution)) {
+    return false;
+  }
+  if (options.initial_point_scale == 1.0) return true;
+  // Another start: y = 0 with r0 = scale·(1 + ‖C‖_F) ≥ ‖C‖₂, so that S = C + r0 I ≻ 0
+  // whenever scale ≥ 1 (DSDP's own choice is the first power of 100 that makes S ≻ 0).
+  return Succeeded(DSDPSetR0(raw, options.initial_point_scale * (1.0 + ObjectiveNorm(problem))),
+                   "DSDPSetR0", solution);
+}
+
 SdpSolution DsdpSolver::DoSolve(const SemidefiniteProgram& problem) const {
   SdpSolution solution;
   // Declared before the handle so that it is destroyed after it (DSDP holds pointers).
   const DsdpData data = Translate(problem);
-  const int m = static_cast<int>(problem.constraints.size());
   DSDP raw = nullptr;
-  if (!Succeeded(DSDPCreate(m, &raw), "DSDPCreate", solution)) return solution;
-  const DsdpHandle dsdp(raw);
-  for (int i = 0; i < m; ++i) {
-    if (!Succeeded(DSDPSetDualObjective(raw, i + 1, problem.rhs[static_cast<std::size_t>(i)]),
-                   "DSDPSetDualObjective", solution)) {
-      return solution;
-    }
-  }
-  SDPCone sdp_cone = nullptr;  // owned by the DSDP handle
-  const int cone_blocks = static_cast<int>(data.cone_block_sizes.size());
-  if (cone_blocks > 0) {
-    if (!Succeeded(DSDPCreateSDPCone(raw, cone_blocks, &sdp_cone), "DSDPCreateSDPCone",
-                   solution)) {
-      return solution;
-    }
-    for (int k = 0; k < cone_blocks; ++k) {
-      const int size = data.cone_block_sizes[static_cast<std::size_t>(k)];
-      if (!Succeeded(SDPConeSetBlockSize(sdp_cone, k, size), "SDPConeSetBlockSize", solution)) {
-        return solution;
-      }
-      for (int v = 0; v <= m; ++v) {
-        const PackedMatrix& matrix =
-            data.matrices[static_cast<std::size_t>(k)][static_cast<std::size_t>(v)];
-        if (matrix.indices.empty()) continue;  // DSDP's default data matrix is zero
-        if (!Succeeded(SDPConeSetASparseVecMat(sdp_cone, k, v, size, 1.0, 0,
-                                               matrix.indices.data(), matrix.values.data(),
-                                               static_cast<int>(matrix.indices.size())),
-                       "SDPConeSetASparseVecMat", solution)) {
-          return solution;
-        }
-      }
-    }
-  }
-  LPCone lp_cone = nullptr;  // owned by the DSDP handle
-  if (data.lp_size > 0) {
-    if (!Succeeded(DSDPCreateLPCone(raw, &lp_cone), "DSDPCreateLPCone", solution) ||
-        !Succeeded(LPConeSetData(lp_cone, data.lp_size, data.lp_column_starts.data(),
-                                 data.lp_rows.data(), data.lp_values.data()),
-                   "LPConeSetData", solution)) {
-      return solution;
-    }
-  }
-  if (!Succeeded(DSDPSetGapTolerance(raw, options_.gap_tolerance), "DSDPSetGapTolerance",
-                 solution) ||
-      !Succeeded(DSDPSetMaxIts(raw, options_.max_iterations), "DSDPSetMaxIts", solution) ||
-      !Succeeded(DSDPSetStandardMonitor(raw, 0), "DSDPSetStandardMonitor", solution)) {
+  if (!Succeeded(DSDPCreate(static_cast<int>(problem.constraints.size()), &raw), "DSDPCreate",
+                 solution)) {
     return solution;
   }
-
+  const DsdpHandle dsdp(raw);
+  SDPCone sdp_cone = nullptr;  // both cones are owned by the DSDP handle
+  LPCone lp_cone = nullptr;
+  if (!SetData(problem, data, raw, sdp_cone, lp_cone, solution) ||
+      !SetOptions(problem, options_, raw, solution)) {
+    return solution;
+  }
   // The one clock in core/: solve time is a diagnostic the report must carry, and it never
   // feeds back into the numerics.
   const auto start = std::chrono::steady_clock::now();
   const auto elapsed = [&start] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
-  if (!Succeeded(DSDPSetup(raw), "DSDPSetup", solution) ||
-      !Succeeded(DSDPSolve(raw), "DSDPSolve", solution)) {
-    solution.seconds = elapsed();
-    return solution;
-  }
   DSDPTerminationReason reason = CONTINUE_ITERATING;
-  if (!Succeeded(DSDPStopReason(raw, &reason), "DSDPStopReason", solution) ||
+  if (!Succeeded(DSDPSetup(raw), "DSDPSetup", solution) ||
+      !Succeeded(DSDPSolve(raw), "DSDPSolve", solution) ||
+      !Succeeded(DSDPStopReason(raw, &reason), "DSDPStopReason", solution) ||
       !Succeeded(DSDPGetIts(raw, &solution.iterations), "DSDPGetIts", solution)) {
     solution.seconds = elapsed();
     return solution;

@@ -4,8 +4,11 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdlib>
+#include <limits>
 #include <string>
 #include <utility>
+
+#include <Eigen/Eigenvalues>
 
 #include "core/invalid_argument.h"
 
@@ -177,7 +180,39 @@ SdpSolution SdpSolver::Solve(const SemidefiniteProgram& problem) const {
   return solution;
 }
 
+double InfeasibilityTraceBound(const SemidefiniteProgram& problem, const Eigen::VectorXd& y) {
+  if (y.size() != static_cast<Eigen::Index>(problem.constraints.size())) return 0.0;
+  double evidence = 0.0;  // bᵀy
+  std::vector<Eigen::MatrixXd> combination;  // Σ y_i A_i
+  for (std::size_t j = 0; j < problem.block_sizes.size(); ++j) {
+    const int size = problem.block_sizes[j];
+    combination.push_back(Eigen::MatrixXd::Zero(size, problem.diagonal_blocks[j] ? 1 : size));
+  }
+  for (std::size_t i = 0; i < problem.constraints.size(); ++i) {
+    const double weight = y(static_cast<Eigen::Index>(i));
+    evidence += problem.rhs[i] * weight;
+    AddScaled(problem, problem.constraints[i], weight, combination);
+  }
+  if (!(evidence > 0.0) || !std::isfinite(evidence)) return 0.0;
+  double largest = 0.0;
+  for (std::size_t j = 0; j < combination.size(); ++j) {
+    const double block_largest =
+        problem.diagonal_blocks[j]
+            ? combination[j].maxCoeff()
+            : Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(combination[j],
+                                                             Eigen::EigenvaluesOnly)
+                  .eigenvalues()
+                  .maxCoeff();
+    largest = std::max(largest, block_largest);
+  }
+  if (!std::isfinite(largest)) return 0.0;
+  return largest > 0.0 ? evidence / largest : std::numeric_limits<double>::infinity();
+}
+
 void ValidateSdpSolverOptions(const SdpSolverOptions& options) {
+  RequireFinite(options.initial_point_scale, "solver.initial_point_scale");
+  Require(options.initial_point_scale > 0.0, "solver.initial_point_scale",
+          "must be > 0 (got " + FormatValue(options.initial_point_scale) + ")");
   RequireFinite(options.gap_tolerance, "solver.gap_tolerance");
   Require(options.gap_tolerance > 0.0, "solver.gap_tolerance",
           "must be > 0 (got " + FormatValue(options.gap_tolerance) + ")");

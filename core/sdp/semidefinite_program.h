@@ -72,10 +72,16 @@ struct SdpSolution {
 struct SdpSolverOptions {
   double gap_tolerance = 1e-9;   ///< Relative duality gap at which to stop.
   int max_iterations = 500;
+  /// Another starting point for a retry: > 1 starts the interior-point method further
+  /// inside the cone. CSDP multiplies its initial X and Z (initsoln's αI, βI) by it; DSDP
+  /// multiplies the initial infeasibility variable r0 it would choose by it. 1 = the
+  /// backend's own start.
+  double initial_point_scale = 1.0;
 };
 
-/// Throws InvalidArgument ("solver.gap_tolerance", "solver.max_iterations") unless the
-/// tolerance is finite and positive and the iteration limit positive.
+/// Throws InvalidArgument ("solver.gap_tolerance", "solver.max_iterations",
+/// "solver.initial_point_scale") unless the tolerance and the scale are finite and positive
+/// and the iteration limit positive.
 void ValidateSdpSolverOptions(const SdpSolverOptions& options);
 
 /// A backend. The public entry validates the problem (structure only: indices in range,
@@ -86,6 +92,13 @@ void ValidateSdpSolverOptions(const SdpSolverOptions& options);
 /// max_i |⟨A_i, X⟩ − b_i| / (1 + |b_i|) exceeds 1e-5 is reported as kInaccurate.
 /// Backends are NOT thread-safe (DSDP and CSDP keep global state); the daemon isolates
 /// them in worker processes.
+/// Checks a claim of primal infeasibility independently of the backend (Farkas' lemma):
+/// for any y, every X ⪰ 0 with ⟨A_i, X⟩ = b_i satisfies bᵀy = ⟨Σ y_i A_i, X⟩ ≤
+/// λ⁺_max(Σ y_i A_i) · tr X. So a y with bᵀy > 0 proves that no feasible X has
+/// tr X < bᵀy / λ⁺_max(Σ y_i A_i). Returns that trace bound: +∞ for an exact certificate
+/// (Σ y_i A_i ⪯ 0), 0 when bᵀy ≤ 0 or y has the wrong length (no evidence at all).
+double InfeasibilityTraceBound(const SemidefiniteProgram& problem, const Eigen::VectorXd& y);
+
 class SdpSolver {
  public:
   virtual ~SdpSolver() = default;

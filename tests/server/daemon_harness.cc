@@ -92,9 +92,14 @@ json WithoutTimes(json result) {
   result.erase("job");
   result.erase("timing");
   json& body = result["result"];
-  if (body.is_object() && body.contains("solver")) body["solver"].erase("seconds");
+  // The solver's time, in total and per attempt of the recovery ladder.
+  const auto erase_seconds = [](json& solver) {
+    solver.erase("seconds");
+    for (json& attempt : solver["attempts"]) attempt.erase("seconds");
+  };
+  if (body.is_object() && body.contains("solver")) erase_seconds(body["solver"]);
   if (body.is_object() && body.contains("monte_carlo")) {
-    for (json& row : body["monte_carlo"]["table"]) row["design"]["solver"].erase("seconds");
+    for (json& row : body["monte_carlo"]["table"]) erase_seconds(row["design"]["solver"]);
   }
   return result;
 }

@@ -26,7 +26,11 @@ json Experiment(const json& bounds, int runs) {
 
 // Everything but the solver's own wall-clock time, which differs between any two solves.
 json WithoutSolverSeconds(json result) {
-  for (json& row : result["result"]["monte_carlo"]["table"]) row["design"]["solver"].erase("seconds");
+  for (json& row : result["result"]["monte_carlo"]["table"]) {
+    json& solver = row["design"]["solver"];
+    solver.erase("seconds");
+    for (json& attempt : solver["attempts"]) attempt.erase("seconds");  // one per solve
+  }
   return result;
 }
 

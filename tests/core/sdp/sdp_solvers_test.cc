@@ -257,6 +257,41 @@ TYPED_TEST(SdpSolversTest, IterationCapIsAnOutcome) {
       SolveSilently(*TypeParam::Make({.gap_tolerance = 1e-9, .max_iterations = 2}),
                     RandomProblem(7));
   EXPECT_EQ(solution.status, SdpStatus::kMaxIterations) << solution.message;
+  // The backend's own count: both stop when it reaches the cap (DSDP counts the iteration
+  // it stops in, CSDP the iterations it started).
+  EXPECT_GE(solution.iterations, 2) << solution.message;
+  EXPECT_LE(solution.iterations, 3) << solution.message;
+}
+
+TYPED_TEST(SdpSolversTest, ReportsTheBackendsIterationCount) {
+  // A converged solve takes some iterations, fewer than the cap, and a tighter tolerance
+  // takes at least as many: the count is the backend's, not a constant.
+  const SemidefiniteProgram problem = RandomProblem(20240611);
+  const SdpSolution loose = SolveSilently(*TypeParam::Make({.gap_tolerance = 1e-3}), problem);
+  const SdpSolution tight = SolveSilently(*TypeParam::Make({.gap_tolerance = 1e-9}), problem);
+  EXPECT_GT(loose.iterations, 0);
+  EXPECT_LT(tight.iterations, 500);
+  EXPECT_GE(tight.iterations, loose.iterations);
+}
+
+TYPED_TEST(SdpSolversTest, AnotherStartingPointReachesTheSameOptimum) {
+  const SemidefiniteProgram problem = RandomProblem(20240611);
+  const SdpSolution own = SolveSilently(*TypeParam::Make(), problem);
+  const SdpSolution other = SolveSilently(*TypeParam::Make({.initial_point_scale = 100.0}), problem);
+  ASSERT_EQ(other.status, SdpStatus::kOptimal) << other.message;
+  EXPECT_NEAR(other.primal_objective, own.primal_objective,
+              1e-7 * (1.0 + std::abs(own.primal_objective)));
+  ExpectFeasiblePoint(problem, other);
+}
+
+TYPED_TEST(SdpSolversTest, AnInfeasibilityClaimCarriesACheckableRay) {
+  SemidefiniteProgram problem;  // tr X = −1 has no X ⪰ 0; y = −1 is an exact ray
+  const int block = problem.AddBlock(3);
+  AppendSymmetric(block, Eigen::Matrix3d::Identity(), problem.objective);
+  problem.AddConstraint({{block, 0, 0, 1.0}, {block, 1, 1, 1.0}, {block, 2, 2, 1.0}}, -1.0);
+  const SdpSolution solution = SolveSilently(*TypeParam::Make(), problem);
+  ASSERT_EQ(solution.status, SdpStatus::kPrimalInfeasible) << solution.message;
+  EXPECT_GE(InfeasibilityTraceBound(problem, solution.y), 1e6) << solution.y;
 }
 
 TYPED_TEST(SdpSolversTest, RandomProblemIsSolvedFeasibly) {
@@ -272,6 +307,7 @@ TYPED_TEST(SdpSolversTest, RejectsBadOptions) {
   EXPECT_THROW(TypeParam::Make({.gap_tolerance = 0.0}), InvalidArgument);
   EXPECT_THROW(TypeParam::Make({.gap_tolerance = NAN}), InvalidArgument);
   EXPECT_THROW(TypeParam::Make({.max_iterations = 0}), InvalidArgument);
+  EXPECT_THROW(TypeParam::Make({.initial_point_scale = 0.0}), InvalidArgument);
 }
 
 // (d) The two backends agree on random feasible problems.
@@ -304,6 +340,25 @@ TEST(SdpSolvers, CsdpIgnoresParamFileInWorkingDirectory) {
   std::filesystem::current_path(previous);
   std::filesystem::remove_all(directory);
   EXPECT_EQ(solution.status, SdpStatus::kOptimal) << solution.message;
+}
+
+TEST(SdpSolvers, TheFarkasCheckBoundsTheTraceOfEveryFeasiblePoint) {
+  // ⟨I, X⟩ = 1, X ⪰ 0 (3×3) is feasible; y = 1 gives bᵀy = 1, Σ y A = I, λ_max = 1: every
+  // feasible X has tr X ≥ 1 (true: tr X = 1). Not a certificate of infeasibility.
+  SemidefiniteProgram problem;
+  const int block = problem.AddBlock(3);
+  problem.AddConstraint({{block, 0, 0, 1.0}, {block, 1, 1, 1.0}, {block, 2, 2, 1.0}}, 1.0);
+  EXPECT_DOUBLE_EQ(InfeasibilityTraceBound(problem, Eigen::VectorXd::Constant(1, 1.0)), 1.0);
+  EXPECT_EQ(InfeasibilityTraceBound(problem, Eigen::VectorXd::Constant(1, -1.0)), 0.0);  // bᵀy < 0
+  EXPECT_EQ(InfeasibilityTraceBound(problem, Eigen::VectorXd()), 0.0);  // wrong length
+  // X11 = 1 and X11 = 2: y = (1, −1) gives Σ y A = 0 and bᵀy = −1; y = (−1, 1): bᵀy = 1
+  // with Σ y A = 0, an exact certificate (+∞).
+  SemidefiniteProgram contradiction;
+  const int b = contradiction.AddBlock(2);
+  contradiction.AddConstraint({{b, 0, 0, 1.0}}, 1.0);
+  contradiction.AddConstraint({{b, 0, 0, 1.0}}, 2.0);
+  EXPECT_EQ(InfeasibilityTraceBound(contradiction, Eigen::Vector2d(1.0, -1.0)), 0.0);
+  EXPECT_TRUE(std::isinf(InfeasibilityTraceBound(contradiction, Eigen::Vector2d(-1.0, 1.0))));
 }
 
 TEST(SdpSolvers, StatusNames) {

@@ -1,0 +1,233 @@
+// DesignInput with the recovery ladder and certified infeasibility (issue 16). The ladder
+// and the certification rules are documented on DesignInput in input_design.h.
+#include <cmath>
+#include <cstddef>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/design/design_program.h"
+#include "core/design/input_design.h"
+#include "core/invalid_argument.h"
+#include "core/sdp/csdp_solver.h"
+#include "core/sdp/dsdp_solver.h"
+
+namespace foid {
+namespace {
+
+struct LadderStep {
+  bool other_backend = false;
+  double scale_factor = 1.0;         // σ multiplier (BuildDesignProgram)
+  double gap_tolerance = 1e-9;       // SdpSolverOptions::gap_tolerance
+  double initial_point_scale = 1.0;  // SdpSolverOptions::initial_point_scale
+  const char* variant = "";
+};
+
+// Step 1 is today's single solve; every later step changes one thing the backends are
+// sensitive to (the algorithm, the numbers' scale, the start and the stopping rule).
+constexpr LadderStep kLadder[] = {
+    {false, 1.0, 1e-9, 1.0, "as built"},
+    {true, 1.0, 1e-9, 1.0, "other backend"},
+    {false, 10.0, 1e-9, 1.0, "rescaled sigma x10"},
+    {true, 10.0, 1e-9, 1.0, "rescaled sigma x10"},
+    {false, 0.1, 1e-9, 1.0, "rescaled sigma x0.1"},
+    {true, 0.1, 1e-9, 1.0, "rescaled sigma x0.1"},
+    {false, 1.0, 1e-7, 100.0, "start x100, gap 1e-7"},
+    {true, 1.0, 1e-7, 100.0, "start x100, gap 1e-7"},
+};
+
+// A Farkas ray is accepted when it rules out every feasible point of trace below this, in
+// the scaled program (its right-hand sides and feasible points are O(1): tr X_g ≤ 1).
+constexpr double kCertifiedTrace = 1e6;
+// The least-costly power decides only outside this relative band around the bound.
+constexpr double kPowerCertificateTolerance = 1e-6;
+
+std::unique_ptr<SdpSolver> MakeBackend(SdpBackend backend, const LadderStep& step) {
+  SdpSolverOptions options;
+  options.gap_tolerance = step.gap_tolerance;
+  options.initial_point_scale = step.initial_point_scale;
+  return backend == SdpBackend::kCsdp ? MakeCsdpSolver(options) : MakeDsdpSolver(options);
+}
+
+SdpBackend Other(SdpBackend backend) {
+  return backend == SdpBackend::kCsdp ? SdpBackend::kDsdp : SdpBackend::kCsdp;
+}
+
+bool Accepted(const SdpSolution& solution) { return solution.status == SdpStatus::kOptimal; }
+bool Usable(const SdpSolution& solution) { return solution.status == SdpStatus::kInaccurate; }
+
+enum class Verdict { kUnknown, kCertified, kRefuted };
+
+class Ladder {
+ public:
+  Ladder(const FisherInformationBasis& basis, const InputDesignProblem& problem,
+         const DesignSolverOptions& options)
+      : basis_(basis), problem_(problem), options_(options) {}
+
+  InputDesign Run();
+
+ private:
+  const DesignProgram& Program(double scale_factor);
+  SdpSolution Attempt(const LadderStep& step);
+  Verdict Certify(const DesignProgram& program, const SdpSolution& solution);
+  Verdict CertifyByLeastCostlyPower();
+  InputDesign Finish(InputDesign design) const;
+
+  const FisherInformationBasis& basis_;
+  const InputDesignProblem& problem_;
+  DesignSolverOptions options_;
+  std::map<double, DesignProgram> programs_;  // by scale factor, built once each
+  std::vector<SolverAttempt> attempts_;
+  double seconds_ = 0.0;
+  std::optional<double> least_costly_power_;
+  std::string certificate_;
+  std::string reason_;  // of a certified infeasibility
+  bool least_costly_tried_ = false;
+};
+
+const DesignProgram& Ladder::Program(double scale_factor) {
+  auto found = programs_.find(scale_factor);
+  if (found == programs_.end()) {
+    found = programs_.emplace(scale_factor, BuildDesignProgram(basis_, problem_, scale_factor))
+                .first;
+  }
+  return found->second;
+}
+
+SdpSolution Ladder::Attempt(const LadderStep& step) {
+  const SdpBackend backend = step.other_backend ? Other(options_.backend) : options_.backend;
+  const std::unique_ptr<SdpSolver> solver = MakeBackend(backend, step);
+  SdpSolution solution = solver->Solve(Program(step.scale_factor).sdp);
+  CheckDesignPoint(solution);
+  attempts_.push_back({solver->name(), step.variant, solution.status, solution.iterations,
+                       solution.seconds, solution.message});
+  seconds_ += solution.seconds;
+  return solution;
+}
+
+// P* = min c_0 subject to the application set alone, by this same ladder. The feasible set
+// of N M(c) ⪰ κV'' is closed under c → s·c for s ≥ 1, so a bound δ is feasible exactly when
+// δ ≥ P* (with no spectrum bound).
+Verdict Ladder::CertifyByLeastCostlyPower() {
+  if (!least_costly_tried_) {
+    least_costly_tried_ = true;
+    InputDesignProblem least_costly;
+    least_costly.objective = DesignObjective::kMinPower;
+    least_costly.samples = problem_.samples;
+    least_costly.application = problem_.application;
+    const InputDesign design = Ladder(basis_, least_costly, options_).Run();
+    for (SolverAttempt attempt : design.attempts) {
+      attempt.variant = "least-costly power: " + attempt.variant;
+      attempts_.push_back(std::move(attempt));
+      seconds_ += attempts_.back().seconds;
+    }
+    if (design.status == SdpStatus::kOptimal) least_costly_power_ = design.power;
+  }
+  if (!least_costly_power_) return Verdict::kUnknown;
+  const double bound = *problem_.power_bound;
+  const double power = *least_costly_power_;
+  if (power > bound * (1.0 + kPowerCertificateTolerance)) {
+    certificate_ = "least-costly power";
+    reason_ = FormatValue(bound) + " is below the least-costly power " + FormatValue(power) +
+              " (input units)² that the application set needs";
+    return Verdict::kCertified;
+  }
+  return Verdict::kRefuted;
+}
+
+Verdict Ladder::Certify(const DesignProgram& program, const SdpSolution& solution) {
+  if (problem_.application && problem_.power_bound && !problem_.spectrum_bound) {
+    const Verdict verdict = CertifyByLeastCostlyPower();
+    if (verdict != Verdict::kUnknown) return verdict;
+  }
+  const double trace = InfeasibilityTraceBound(program.sdp, solution.y);
+  if (trace >= kCertifiedTrace) {
+    certificate_ = "Farkas certificate";
+    reason_ = "no input spectrum satisfies the constraints together (a Farkas certificate, "
+              "checked by foid: no feasible point of trace below " + FormatValue(trace) +
+              " in the scaled program) [" + solution.message + "]";
+    return Verdict::kCertified;
+  }
+  return Verdict::kUnknown;
+}
+
+InputDesign Ladder::Finish(InputDesign design) const {
+  design.attempts = attempts_;
+  design.solver_seconds = seconds_;
+  design.least_costly_power = least_costly_power_;
+  design.certificate = certificate_;
+  if (design.solver.empty() && !attempts_.empty()) design.solver = attempts_.front().name;
+  return design;
+}
+
+InputDesign Ladder::Run() {
+  const int steps = options_.recover ? static_cast<int>(std::size(kLadder)) : 1;
+  std::optional<std::pair<LadderStep, SdpSolution>> fallback;  // the first inaccurate point
+  std::string last_message;
+  bool refuted = false;
+  for (int s = 0; s < steps; ++s) {
+    const LadderStep& step = kLadder[s];
+    SdpSolution solution = Attempt(step);
+    last_message = solution.message;
+    if (Accepted(solution) || (!options_.recover && Usable(solution))) {
+      InputDesign design =
+          DesignFromSolution(basis_, problem_, Program(step.scale_factor), solution);
+      design.status = solution.status;
+      design.reason = solution.message;
+      design.solver = attempts_.back().name;
+      design.iterations = solution.iterations;
+      return Finish(std::move(design));
+    }
+    if (Usable(solution) && !fallback) fallback.emplace(step, std::move(solution));
+    else if (solution.status == SdpStatus::kPrimalInfeasible && options_.recover && !refuted) {
+      const Verdict verdict = Certify(Program(step.scale_factor), solution);
+      if (verdict == Verdict::kCertified) {
+        InputDesign design;
+        design.status = SdpStatus::kPrimalInfeasible;
+        design.reason = reason_;
+        if (certificate_ == "least-costly power") design.field = "design.power_bound";
+        design.whitened_condition_number = Program(1.0).condition_number;
+        return Finish(std::move(design));
+      }
+      refuted = verdict == Verdict::kRefuted;
+    } else if (!options_.recover) {
+      InputDesign design;
+      design.status = solution.status;
+      design.reason = solution.message;
+      design.whitened_condition_number = Program(1.0).condition_number;
+      return Finish(std::move(design));
+    }
+  }
+  if (fallback) {
+    InputDesign design = DesignFromSolution(basis_, problem_,
+                                            Program(fallback->first.scale_factor),
+                                            fallback->second);
+    design.status = SdpStatus::kInaccurate;
+    design.reason = "no attempt reached full accuracy; the first inaccurate point is kept [" +
+                    fallback->second.message + "]";
+    design.iterations = fallback->second.iterations;
+    return Finish(std::move(design));
+  }
+  InputDesign design;
+  design.status = SdpStatus::kNumericalError;
+  design.whitened_condition_number = Program(1.0).condition_number;
+  design.reason = std::to_string(attempts_.size()) + " attempts found no accepted point" +
+                  std::string(refuted ? " (an infeasibility claim was refuted: the "
+                                        "least-costly power is within the bound)"
+                                      : "") +
+                  "; last: " + last_message;
+  return Finish(std::move(design));
+}
+
+}  // namespace
+
+InputDesign DesignInput(const FisherInformationBasis& basis, const InputDesignProblem& problem,
+                        const DesignSolverOptions& options) {
+  ValidateDesignProblem(basis, problem);
+  return Ladder(basis, problem, options).Run();
+}
+
+}  // namespace foid

@@ -1,0 +1,280 @@
+// Sweeps of the input design over power bounds (issue 16): the paper's three models and two
+// more plants, objectives A, D, E and min-power, FIR lengths m, the application set
+// constrained and only checked, both backends. For every design:
+//   - a feasible one ends optimal (check mode: every bound; constrained: δ above the
+//     least-costly power P*);
+//   - a bound below P* ends primal-infeasible, certified, and none above does;
+//   - DSDP and CSDP, each with its own ladder, agree to 1e-6 relative on the objective.
+// It also counts what the first attempt alone (foid before the recovery ladder) would have
+// reported, per backend, and prints both failure rates.
+//
+// CI runs a coarse grid (12 bounds per combination, m = 80 skipped under AddressSanitizer);
+// the full grid (200 bounds, m ∈ {10, 20, 40, 80}) runs with
+//   FOID_DESIGN_SWEEP=full build/tests/design_sweep_test
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "core/design/input_design.h"
+#include "core/model/continuous_model.h"
+#include "core/model/zero_order_hold.h"
+
+namespace foid {
+namespace {
+
+struct SweepModel {
+  std::string name;
+  DiscreteOeModel model;
+  std::vector<int> free;
+  double gamma = 100.0;
+};
+
+DiscreteOeModel Discretize(const FractionalTransferFunction& plant, int pairs) {
+  OraOptions ora;
+  ora.pairs = pairs;
+  return OeModelFromStateSpace(
+      DiscretizeZeroOrderHold(ApproximateFractionalPlant(plant, ora).state_space, 0.05));
+}
+
+std::vector<int> Numerator(const DiscreteOeModel& model) {
+  std::vector<int> free;
+  for (int i = 0; i < model.numerator_terms(); ++i) free.push_back(i);
+  return free;
+}
+
+std::vector<int> All(const DiscreteOeModel& model) {
+  std::vector<int> free;
+  for (int i = 0; i < model.parameters(); ++i) free.push_back(i);
+  return free;
+}
+
+// The paper's models as examples/paper_experiment_alpha_{1.0,0.9,1.1}.json define them
+// (k = 1, T = 1 s, one pair on [0.1, 100] rad/s, Ts = 0.05 s); 1/(s^1.2 + 1) with every
+// parameter free and γ = 2 (issue 16's false-infeasible case); and 1/(s^0.5 + 1) with two
+// pairs, numerator free.
+std::vector<SweepModel> Models() {
+  std::vector<SweepModel> models;
+  for (const auto& [alpha, numerator_only] :
+       std::vector<std::pair<double, bool>>{{1.0, false}, {0.9, true}, {1.1, false}}) {
+    const DiscreteOeModel model = Discretize(FractionalInertialPlant(1.0, 1.0, alpha), 1);
+    models.push_back({"alpha " + std::to_string(alpha).substr(0, 3), model,
+                      numerator_only ? Numerator(model) : All(model), 100.0});
+  }
+  const DiscreteOeModel s12 = Discretize({{{1.0, 0.0}}, {{1.0, 1.2}, {1.0, 0.0}}}, 1);
+  models.push_back({"1/(s^1.2+1)", s12, All(s12), 2.0});
+  const DiscreteOeModel half = Discretize(FractionalInertialPlant(1.0, 1.0, 0.5), 2);
+  models.push_back({"1/(s^0.5+1), 2 pairs", half, Numerator(half), 100.0});
+  return models;
+}
+
+bool FullSweep() {
+  const char* value = std::getenv("FOID_DESIGN_SWEEP");
+  return value != nullptr && std::string(value) == "full";
+}
+
+std::vector<int> FirLengths() {
+#if defined(__SANITIZE_ADDRESS__)
+  if (!FullSweep()) return {10, 20, 40};  // m = 80 is the slow part; the normal build runs it
+#endif
+  return {10, 20, 40, 80};
+}
+
+// A geometric grid from 0.1 to 2000 (the issue's), plus, in CI, the bounds the issue names.
+std::vector<double> PowerBounds() {
+  const int count = FullSweep() ? 200 : 12;
+  std::vector<double> bounds;
+  for (int i = 0; i < count; ++i) bounds.push_back(0.1 * std::pow(2e4, i / (count - 1.0)));
+  if (!FullSweep()) bounds.insert(bounds.end(), {0.11, 0.6, 7.2, 268.0, 343.0, 1532.0});
+  return bounds;
+}
+
+ApplicationRequirement Requirement(const SweepModel& model) {
+  return {model.gamma, 0.95,
+          ApplicationHessian(model.model, model.free, ApplicationCriterion::kRelativeFrequencyError)};
+}
+
+constexpr SdpBackend kBackends[] = {SdpBackend::kDsdp, SdpBackend::kCsdp};
+
+// Failure counts per backend: first attempt alone, and with the ladder.
+struct Tally {
+  int designs = 0;
+  int first_try_failures = 0;
+  int failures = 0;
+};
+
+bool FirstTryRight(const InputDesign& design, bool feasible) {
+  const SdpStatus first = design.attempts.front().status;
+  if (feasible) return first == SdpStatus::kOptimal || first == SdpStatus::kInaccurate;
+  return first == SdpStatus::kPrimalInfeasible;
+}
+
+// The relative gap within which the least-costly power P* does not decide a bound.
+constexpr double kBoundaryBand = 1e-3;
+
+class DesignSweep : public ::testing::Test {
+ protected:
+  static void TearDownTestSuite() {
+    std::printf("design sweep (%s grid): failures per backend, first attempt -> ladder\n",
+                FullSweep() ? "full" : "coarse");
+    for (const auto& [key, tally] : tallies_) {
+      std::printf("  %-26s %-5s designs %5d  first try %4d (%.2f %%)  ladder %4d\n",
+                  key.first.c_str(), key.second.c_str(), tally.designs,
+                  tally.first_try_failures, 100.0 * tally.first_try_failures / tally.designs,
+                  tally.failures);
+    }
+  }
+
+  void Count(const std::string& group, SdpBackend backend, const InputDesign& design,
+             bool feasible) {
+    Tally& tally = tallies_[{group, ToString(backend)}];
+    ++tally.designs;
+    if (!FirstTryRight(design, feasible)) ++tally.first_try_failures;
+    const bool right = feasible ? design.status == SdpStatus::kOptimal
+                                : design.status == SdpStatus::kPrimalInfeasible &&
+                                      !design.certificate.empty();
+    if (!right) ++tally.failures;
+  }
+
+  static std::map<std::pair<std::string, std::string>, Tally> tallies_;
+};
+std::map<std::pair<std::string, std::string>, Tally> DesignSweep::tallies_;
+
+double LeastCostlyPower(const FisherInformationBasis& basis, const ApplicationRequirement& app,
+                        const std::string& label) {
+  InputDesignProblem problem;
+  problem.objective = DesignObjective::kMinPower;
+  problem.application = app;
+  double powers[2] = {0.0, 0.0};
+  for (int b = 0; b < 2; ++b) {
+    const InputDesign design = DesignInput(basis, problem, {kBackends[b], true});
+    EXPECT_EQ(design.status, SdpStatus::kOptimal) << label << " " << design.reason;
+    powers[b] = design.power;
+  }
+  EXPECT_NEAR(powers[0], powers[1], 1e-6 * powers[0]) << label << " least-costly power";
+  return powers[0];
+}
+
+TEST_F(DesignSweep, EveryFeasibleDesignIsOptimalAndEveryInfeasibleOneCertified) {
+  const std::vector<double> bounds = PowerBounds();
+  for (const SweepModel& model : Models()) {
+    for (const int m : FirLengths()) {
+      const FisherInformationBasis basis = ComputeFisherInformationBasis(model.model, model.free, 0.1, m);
+      const ApplicationRequirement app = Requirement(model);
+      const std::string where = model.name + ", m = " + std::to_string(m);
+      const double least_costly = LeastCostlyPower(basis, app, where);
+      for (const DesignObjective objective :
+           {DesignObjective::kAOptimal, DesignObjective::kDOptimal, DesignObjective::kEOptimal}) {
+        for (const bool constrained : {true, false}) {
+          const std::string group = model.name + " " + ToString(objective) +
+                                    (constrained ? " constrain" : " check");
+          for (const double bound : bounds) {
+            const double relative = bound / least_costly - 1.0;
+            if (constrained && std::abs(relative) < kBoundaryBand) continue;
+            const bool feasible = !constrained || relative > 0.0;
+            InputDesignProblem problem;
+            problem.objective = objective;
+            problem.power_bound = bound;
+            if (constrained) problem.application = app;
+            InputDesign designs[2];
+            for (int b = 0; b < 2; ++b) {
+              designs[b] = DesignInput(basis, problem, {kBackends[b], true});
+              Count(group, kBackends[b], designs[b], feasible);
+              const InputDesign& design = designs[b];
+              const std::string label = where + ", " + group + ", δ = " + std::to_string(bound) +
+                                        ", " + ToString(kBackends[b]) + ": " + design.reason;
+              if (feasible) {
+                EXPECT_EQ(design.status, SdpStatus::kOptimal) << label;
+              } else {
+                EXPECT_EQ(design.status, SdpStatus::kPrimalInfeasible) << label;
+                EXPECT_EQ(design.certificate, "least-costly power") << label;
+              }
+            }
+            if (designs[0].status == SdpStatus::kOptimal && designs[1].status == SdpStatus::kOptimal) {
+              const double a = designs[0].objective_value;
+              const double c = designs[1].objective_value;
+              // log det M can be near 0: relative to 1 + |value| there.
+              const double scale = objective == DesignObjective::kDOptimal ? 1.0 + std::abs(a)
+                                                                           : std::abs(a);
+              EXPECT_NEAR(a, c, 1e-6 * scale) << where << ", " << group << ", δ = " << bound;
+            }
+          }
+        }
+      }
+    }
+  }
+}
+
+// The cases issue 16 names, one by one.
+TEST(DesignSweepCases, TheIssuesFailingBoundsNowSolve) {
+  const std::vector<SweepModel> models = Models();
+  struct Case {
+    int model;
+    int m;
+    double bound;
+  };
+  // α = 1.0 at δ = 7.2 (DSDP: numerical error), α = 0.9 just above P* = 266, 1/(s^1.2+1)
+  // at m = 15: δ = 1532 (DSDP said infeasible), 0.6 (CSDP said infeasible). (α = 1.0 at
+  // δ = 0.11, the issue's other DSDP failure, lies below P* ≈ 0.865: the next test.)
+  for (const Case& c : {Case{0, 20, 7.2}, Case{1, 20, 268.0},
+                        Case{1, 20, 327.0}, Case{1, 20, 343.0}, Case{3, 15, 1532.0},
+                        Case{3, 15, 0.6}}) {
+    const SweepModel& model = models[static_cast<std::size_t>(c.model)];
+    const FisherInformationBasis basis = ComputeFisherInformationBasis(model.model, model.free, 0.1, c.m);
+    InputDesignProblem problem;
+    problem.objective = DesignObjective::kAOptimal;
+    problem.power_bound = c.bound;
+    problem.application = Requirement(model);
+    for (const SdpBackend backend : kBackends) {
+      const InputDesign design = DesignInput(basis, problem, {backend, true});
+      EXPECT_EQ(design.status, SdpStatus::kOptimal)
+          << model.name << " δ = " << c.bound << " " << ToString(backend) << ": " << design.reason;
+      ASSERT_TRUE(design.application.has_value());
+      EXPECT_GE(design.application->margin, -1e-6);
+    }
+  }
+}
+
+TEST(DesignSweepCases, TheIssuesBoundBelowTheLeastCostlyPowerIsCertified) {
+  // α = 1.0, m = 20, δ = 0.11: DSDP's first attempt "converged" far outside the constraints
+  // (residual 3.4), which foid used to report as infeasible without proof.
+  const SweepModel model = Models()[0];
+  const FisherInformationBasis basis = ComputeFisherInformationBasis(model.model, model.free, 0.1, 20);
+  InputDesignProblem problem;
+  problem.objective = DesignObjective::kAOptimal;
+  problem.power_bound = 0.11;
+  problem.application = Requirement(model);
+  for (const SdpBackend backend : kBackends) {
+    const InputDesign design = DesignInput(basis, problem, {backend, true});
+    EXPECT_EQ(design.status, SdpStatus::kPrimalInfeasible) << design.reason;
+    EXPECT_EQ(design.certificate, "least-costly power");
+    ASSERT_TRUE(design.least_costly_power.has_value());
+    EXPECT_GT(*design.least_costly_power, 0.11);
+  }
+}
+
+TEST(DesignSweepCases, ABoundBelowTheLeastCostlyPowerNamesIt) {
+  const SweepModel model = Models()[3];  // 1/(s^1.2+1), γ = 2, m = 15: P* ≈ 0.559
+  const FisherInformationBasis basis = ComputeFisherInformationBasis(model.model, model.free, 0.1, 15);
+  InputDesignProblem problem;
+  problem.objective = DesignObjective::kAOptimal;
+  problem.power_bound = 0.5;
+  problem.application = Requirement(model);
+  for (const SdpBackend backend : kBackends) {
+    const InputDesign design = DesignInput(basis, problem, {backend, true});
+    EXPECT_EQ(design.status, SdpStatus::kPrimalInfeasible) << design.reason;
+    EXPECT_EQ(design.field, "design.power_bound");
+    ASSERT_TRUE(design.least_costly_power.has_value());
+    EXPECT_GT(*design.least_costly_power, 0.5);
+    EXPECT_NE(design.reason.find("is below the least-costly power"), std::string::npos)
+        << design.reason;
+    EXPECT_TRUE(design.c.empty());
+  }
+}
+
+}  // namespace
+}  // namespace foid
