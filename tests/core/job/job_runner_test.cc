@@ -153,7 +153,10 @@ TEST(RunJob, DesignReportsSpectrumApplicationSolverAndSignal) {
   const nlohmann::json infeasible = RunJob(ParseJobSpec(constrained));
   EXPECT_EQ(infeasible["status"], "failed");
   EXPECT_EQ(infeasible["result"]["solver"]["status"], "primal-infeasible");
-  EXPECT_NE(infeasible["error"]["rule"].get<std::string>().find("no input spectrum"), std::string::npos);
+  // Certified by the least-costly power (≈ 266 for α = 0.9), which the error names.
+  EXPECT_EQ(infeasible["error"]["field"], "design.power_bound");
+  EXPECT_NE(infeasible["error"]["rule"].get<std::string>().find("least-costly power"), std::string::npos);
+  EXPECT_GT(infeasible["result"]["solver"]["least_costly_power"].get<double>(), 1.0);
 }
 
 }  // namespace
