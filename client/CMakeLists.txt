@@ -1,5 +1,5 @@
 add_library(foid_client_lib csv_data.cc spec_file.cc text_report.cc progress_bar.cc query_filter.cc
-  service_commands.cc service_connection.cc service_report.cc)
+  result_fetch.cc service_commands.cc service_connection.cc service_report.cc)
 target_link_libraries(foid_client_lib PUBLIC foid_job foid_transport)
 
 add_executable(foid main.cc)

@@ -6,6 +6,7 @@
 #include "client/exit_codes.h"
 #include "client/progress_bar.h"
 #include "client/query_filter.h"
+#include "client/result_fetch.h"
 #include "client/service_report.h"
 #include "client/spec_file.h"
 #include "client/text_report.h"
@@ -55,7 +56,7 @@ bool IsTerminal(const std::string& state) {
 // A finished job's result, printed as `foid run` prints it.
 int PrintResult(const ServiceCommandOptions& options, ServiceConnection& connection,
                 const std::string& job_id) {
-  const ServiceReply reply = connection.Call("result", {{"job", job_id}});
+  const ServiceReply reply = FetchResult(connection, job_id);
   if (reply.status != ReplyStatus::kOk && reply.status != ReplyStatus::kJobFailed)
     return ReportFailure(options, reply);
   if (options.json_output) std::cout << reply.body.dump(2) << "\n";

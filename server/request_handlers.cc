@@ -6,6 +6,7 @@
 #include "core/invalid_argument.h"
 #include "core/job/json_reader.h"
 #include "server/job_views.h"
+#include "server/result_pages.h"
 #include "server/scheduler.h"
 #include "server/store/job_state.h"
 #include "server/time_format.h"
@@ -180,15 +181,21 @@ RequestHandlers::Outcome RequestHandlers::Submit(const transport::RequestMessage
 RequestHandlers::Outcome RequestHandlers::Status(const transport::RequestMessage&,
                                                  const json& body) {
   const std::string job_id = ReadJobId(body);
-  const std::optional<store::JobRecord> job = store_.Find(job_id);
+  const std::optional<store::JobRecord> job = store_.FindStatus(job_id);
   if (!job) return {ReplyStatus::kNotFound, ErrorBody("job", "no job has the id " + job_id)};
   return {ReplyStatus::kOk, JobStatusJson(*job)};
 }
 
 RequestHandlers::Outcome RequestHandlers::Result(const transport::RequestMessage&,
                                                  const json& body) {
-  const std::string job_id = ReadJobId(body);
-  const std::optional<store::JobRecord> job = store_.Find(job_id);
+  // {"job": ID} or {"job": ID, "offset": B}: one page of a large result (result_pages.h).
+  RequireObject(body, "body");
+  JsonObjectReader reader(body, "");
+  const std::string job_id = reader.String("job");
+  const std::optional<std::int64_t> offset = reader.OptionalInteger("offset");
+  reader.Finish();
+  Require(!job_id.empty(), "job", "must be a job id");
+  const std::optional<store::JobRecord> job = store_.FindStatus(job_id);
   if (!job) return {ReplyStatus::kNotFound, ErrorBody("job", "no job has the id " + job_id)};
   if (!store::IsTerminal(job->state)) {
     json pending = ErrorBody("job", std::string("has not finished (it is ") +
@@ -197,7 +204,7 @@ RequestHandlers::Outcome RequestHandlers::Result(const transport::RequestMessage
     return {ReplyStatus::kUnavailable, pending};
   }
   return {job->state == store::JobState::kDone ? ReplyStatus::kOk : ReplyStatus::kJobFailed,
-          JobResultJson(*job)};
+          ResultReplyBody(store_, *job, offset)};
 }
 
 RequestHandlers::Outcome RequestHandlers::List(const transport::RequestMessage&,
@@ -253,7 +260,7 @@ RequestHandlers::Outcome RequestHandlers::Query(const transport::RequestMessage&
 RequestHandlers::Outcome RequestHandlers::Cancel(const transport::RequestMessage&,
                                                  const json& body) {
   const std::string job_id = ReadJobId(body);
-  const std::optional<store::JobRecord> before = store_.Find(job_id);
+  const std::optional<store::JobRecord> before = store_.FindStatus(job_id);
   if (!before) return {ReplyStatus::kNotFound, ErrorBody("job", "no job has the id " + job_id)};
   const std::optional<store::JobState> after = store_.Cancel(job_id);
   const bool cancelled_now = !store::IsTerminal(before->state) && after == store::JobState::kCancelled;

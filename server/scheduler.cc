@@ -145,7 +145,7 @@ void Scheduler::Handle(const TaskOutcome& outcome) {
       HandleWorkerResult(outcome);
       break;
     case TaskOutcomeKind::kTimedOut: {
-      const std::optional<store::JobRecord> job = store_.Find(job_id);
+      const std::optional<store::JobRecord> job = store_.FindStatus(job_id);
       Fail(job_id, Error("limits.time_s", "the job ran longer than its limit of " +
                                               FormatSeconds(job ? job->time_limit_s : 0) + " s"));
       break;
@@ -224,7 +224,7 @@ void Scheduler::FinishFromUnits(const std::string& job_id) {
 
 void Scheduler::Fail(const std::string& job_id, const json& error) {
   pool_.CancelJob(job_id);  // its other units, if any are running
-  const std::optional<store::JobRecord> job = store_.Find(job_id);
+  const std::optional<store::JobRecord> job = store_.FindStatus(job_id);
   if (!job) return;
   const json result = {{"job", job_id},
                        {"kind", job->kind},
@@ -238,7 +238,7 @@ void Scheduler::Fail(const std::string& job_id, const json& error) {
 }
 
 void Scheduler::Publish(const std::string& job_id) {
-  const std::optional<store::JobRecord> job = store_.Find(job_id);
+  const std::optional<store::JobRecord> job = store_.FindStatus(job_id);
   if (!job || !events_) return;
   std::string message = job->message;
   if (message.empty() && job->state == store::JobState::kRunning) {

@@ -11,5 +11,7 @@ ctest --test-dir build --output-on-failure -j "$(nproc)"
 
 bash .ci/build.sh build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFOID_SANITIZE=ON -DFOID_BUILD_TESTS=ON \
   -DFOID_BUILD_BENCHMARKS=OFF
+# The large-result test at a size that still spans several frames and pages (ASan is slow).
+FOID_LARGE_RESULT_SAMPLES=300000 \
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-sanitize --output-on-failure -j "$(nproc)"

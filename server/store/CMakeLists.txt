@@ -2,6 +2,7 @@
 # migrations, the job/unit store and the one-daemon-per-database lock.
 add_library(foid_store
   database_lock.cc
+  document_pieces.cc
   job_filter.cc
   job_rows.cc
   job_state.cc

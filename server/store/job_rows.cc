@@ -13,7 +13,7 @@ std::string JobColumns(bool with_documents) {
       "id, request_id, client_id, kind, state, message, progress, created_at, started_at, "
       "finished_at, attempts, alpha, objective, power_bound_min, power_bound_max, time_limit_s, "
       "units_total, units_done, error";
-  if (with_documents) columns += ", spec, result";
+  if (with_documents) columns += ", spec";
   return columns;
 }
 
@@ -45,10 +45,8 @@ JobRecord RecordFromRow(const Statement& row, bool with_documents) {
   job.units_total = row.ColumnInt(16);
   job.units_done = row.ColumnInt(17);
   job.error_json = row.ColumnText(18);
-  if (with_documents) {
-    job.spec_json = row.ColumnText(19);
-    job.result_json = row.ColumnText(20);
-  }
+  // result_json lives in document_pieces: the store reads it separately.
+  if (with_documents) job.spec_json = row.ColumnText(19);
   return job;
 }
 

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <random>
 
+#include "server/store/document_pieces.h"
 #include "server/store/job_rows.h"
 #include "server/store/schema.h"
 #include "server/store/sqlite_statement.h"
@@ -111,7 +112,25 @@ std::optional<JobRecord> JobStore::Find(const std::string& job_id) {
   Statement select(database_, "SELECT " + JobColumns(true) + " FROM jobs WHERE id = :id");
   select.Bind(":id", job_id);
   if (!select.Step()) return std::nullopt;
-  return RecordFromRow(select, /*with_documents=*/true);
+  JobRecord job = RecordFromRow(select, /*with_documents=*/true);
+  job.result_json = ReadDocument(database_, job_id, kJobResultDocument);
+  return job;
+}
+
+std::optional<JobRecord> JobStore::FindStatus(const std::string& job_id) {
+  Statement select(database_, "SELECT " + JobColumns(false) + " FROM jobs WHERE id = :id");
+  select.Bind(":id", job_id);
+  if (!select.Step()) return std::nullopt;
+  return RecordFromRow(select, /*with_documents=*/false);
+}
+
+std::int64_t JobStore::ResultBytes(const std::string& job_id) {
+  return DocumentBytes(database_, job_id, kJobResultDocument);
+}
+
+std::string JobStore::ReadResultRange(const std::string& job_id, std::int64_t offset,
+                                      std::size_t max_bytes) {
+  return ReadDocumentRange(database_, job_id, kJobResultDocument, offset, max_bytes);
 }
 
 std::optional<JobRecord> JobStore::FindByRequestId(const std::string& request_id) {
@@ -119,7 +138,7 @@ std::optional<JobRecord> JobStore::FindByRequestId(const std::string& request_id
                    "SELECT " + JobColumns(true) + " FROM jobs WHERE request_id = :request_id");
   select.Bind(":request_id", request_id);
   if (!select.Step()) return std::nullopt;
-  return RecordFromRow(select, /*with_documents=*/true);
+  return RecordFromRow(select, /*with_documents=*/true);  // the result is not needed here
 }
 
 std::vector<JobRecord> JobStore::Query(const JobFilter& filter) {
@@ -127,6 +146,9 @@ std::vector<JobRecord> JobStore::Query(const JobFilter& filter) {
   BindJobFilter(select, filter, /*with_paging=*/true);
   std::vector<JobRecord> jobs;
   while (select.Step()) jobs.push_back(RecordFromRow(select, filter.include_documents));
+  if (filter.include_documents) {
+    for (JobRecord& job : jobs) job.result_json = ReadDocument(database_, job.id, kJobResultDocument);
+  }
   return jobs;
 }
 
@@ -229,10 +251,9 @@ void JobStore::RequireUnit(const std::string& job_id, int index) {
 bool JobStore::CompleteUnit(const std::string& job_id, int index, const std::string& result_json) {
   Transaction transaction(database_);
   Statement complete(database_, R"sql(
-      UPDATE job_units SET state = :done, result = :result
+      UPDATE job_units SET state = :done
       WHERE job_id = :job_id AND unit_index = :unit_index AND state = :running)sql");
   complete.Bind(":done", State(JobState::kDone))
-      .BindTextOrNull(":result", result_json)
       .Bind(":job_id", job_id)
       .Bind(":unit_index", index)
       .Bind(":running", State(JobState::kRunning));
@@ -241,6 +262,7 @@ bool JobStore::CompleteUnit(const std::string& job_id, int index, const std::str
     RequireUnit(job_id, index);
     return false;
   }
+  WriteDocument(database_, job_id, index, result_json);
   Statement count(database_, R"sql(
       UPDATE jobs SET units_done = units_done + 1,
                       progress = CAST(units_done + 1 AS REAL) / units_total
@@ -268,7 +290,7 @@ void JobStore::RequeueUnit(const std::string& job_id, int index) {
 
 std::vector<UnitRecord> JobStore::Units(const std::string& job_id) {
   Statement select(database_, R"sql(
-      SELECT unit_index, payload, state, result, attempts FROM job_units
+      SELECT unit_index, payload, state, attempts FROM job_units
       WHERE job_id = :job_id ORDER BY unit_index)sql");
   select.Bind(":job_id", job_id);
   std::vector<UnitRecord> units;
@@ -277,9 +299,10 @@ std::vector<UnitRecord> JobStore::Units(const std::string& job_id) {
                      .index = select.ColumnInt(0),
                      .payload_json = select.ColumnText(1),
                      .state = StoredState(select, 2),
-                     .result_json = select.ColumnText(3),
-                     .attempts = select.ColumnInt(4)});
+                     .result_json = {},
+                     .attempts = select.ColumnInt(3)});
   }
+  for (UnitRecord& unit : units) unit.result_json = ReadDocument(database_, job_id, unit.index);
   return units;
 }
 
@@ -293,16 +316,16 @@ std::optional<JobState> JobStore::ReadState(const std::string& job_id) {
 void JobStore::FinishInTransaction(const std::string& job_id, JobState final_state,
                                    const std::string& result_json, const std::string& error_json) {
   Statement finish(database_, R"sql(
-      UPDATE jobs SET state = :state, result = :result, error = :error, finished_at = :now,
+      UPDATE jobs SET state = :state, error = :error, finished_at = :now,
                       progress = CASE WHEN :state = :done THEN 1.0 ELSE progress END
       WHERE id = :job_id)sql");
   finish.Bind(":state", State(final_state))
-      .BindTextOrNull(":result", result_json)
       .BindTextOrNull(":error", error_json)
       .Bind(":now", UnixSecondsNow())
       .Bind(":done", State(JobState::kDone))
       .Bind(":job_id", job_id);
   finish.Run();
+  WriteDocument(database_, job_id, kJobResultDocument, result_json);
   Statement cancel_units(database_, R"sql(
       UPDATE job_units SET state = :cancelled
       WHERE job_id = :job_id AND state IN (:queued, :running))sql");

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -37,8 +39,19 @@ class JobStore {
   /// duplicate = true and writes nothing, whatever the rest of `job` says.
   SubmitOutcome Submit(const NewJob& job);
 
-  /// The job with every field, documents included; nullopt if there is none.
+  /// The job with every field, documents included; nullopt if there is none. The result is
+  /// read whole: for state alone use FindStatus.
   std::optional<JobRecord> Find(const std::string& job_id);
+
+  /// The job without its spec and result (cheap whatever their size); nullopt if none.
+  std::optional<JobRecord> FindStatus(const std::string& job_id);
+
+  /// Length in bytes of the job's result document (0 while it has none).
+  std::int64_t ResultBytes(const std::string& job_id);
+
+  /// Bytes [offset, offset + max_bytes) of the result document (shorter at its end).
+  std::string ReadResultRange(const std::string& job_id, std::int64_t offset,
+                              std::size_t max_bytes);
 
   /// Jobs matching `filter`, newest first, paged by its limit and offset. spec_json and
   /// result_json are filled only with filter.include_documents.

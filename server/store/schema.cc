@@ -3,6 +3,7 @@
 #include <array>
 #include <string>
 
+#include "server/store/document_pieces.h"
 #include "server/store/sqlite_statement.h"
 #include "server/store/store_error.h"
 #include "server/store/transaction.h"
@@ -75,7 +76,35 @@ CREATE INDEX jobs_by_alpha     ON jobs (alpha);
 CREATE INDEX job_units_queued ON job_units (job_seq, unit_index) WHERE state = 0;
 )sql";
 
-constexpr std::array<std::string_view, 1> kMigrations = {kCreateStore};
+// Version 1 → 2: results and unit outputs move into document_pieces (document_pieces.h), cut
+// into BLOB pieces of kStoredPieceBytes, so that no row holds an unbounded value; the old
+// columns go. Byte offsets on BLOBs make the cut exact whatever the text's encoding.
+static_assert(kStoredPieceBytes == 1048576, "the migration below cuts at 1048576 bytes");
+static_assert(kJobResultDocument == -1, "the migration below stores results as document -1");
+constexpr std::string_view kDocumentPieces = R"sql(
+CREATE TABLE document_pieces (
+  job_id   TEXT NOT NULL REFERENCES jobs (id),
+  document INTEGER NOT NULL CHECK (document >= -1),  -- -1 the job's result, k >= 0 unit k's output
+  piece    INTEGER NOT NULL CHECK (piece >= 0),      -- 0, 1, ...: concatenated in this order
+  bytes    BLOB NOT NULL,                            -- at most 1 MiB (kStoredPieceBytes)
+  PRIMARY KEY (job_id, document, piece)
+);
+
+WITH RECURSIVE cut (job_id, document, piece, bytes) AS (
+  SELECT id, -1, 0, CAST(result AS BLOB) FROM jobs WHERE length(result) > 0
+  UNION ALL
+  SELECT job_id, unit_index, 0, CAST(result AS BLOB) FROM job_units WHERE length(result) > 0
+  UNION ALL
+  SELECT job_id, document, piece + 1, bytes FROM cut WHERE (piece + 1) * 1048576 < length(bytes)
+)
+INSERT INTO document_pieces (job_id, document, piece, bytes)
+  SELECT job_id, document, piece, substr(bytes, piece * 1048576 + 1, 1048576) FROM cut;
+
+ALTER TABLE jobs DROP COLUMN result;
+ALTER TABLE job_units DROP COLUMN result;
+)sql";
+
+constexpr std::array<std::string_view, 2> kMigrations = {kCreateStore, kDocumentPieces};
 
 int ReadPragmaInt(SqliteDatabase& database, std::string_view pragma) {
   Statement statement(database, "PRAGMA " + std::string(pragma));

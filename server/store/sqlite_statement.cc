@@ -56,6 +56,13 @@ Statement& Statement::Bind(std::string_view name, std::string_view value) {
   return *this;
 }
 
+Statement& Statement::BindBlob(std::string_view name, std::string_view bytes) {
+  CheckBind(sqlite3_bind_blob64(statement_.get(), ParameterIndex(name), bytes.data(),
+                                bytes.size(), SQLITE_TRANSIENT),
+            name);
+  return *this;
+}
+
 Statement& Statement::Bind(std::string_view name, double value) {
   CheckBind(sqlite3_bind_double(statement_.get(), ParameterIndex(name), value), name);
   return *this;
@@ -114,6 +121,13 @@ std::string Statement::ColumnText(int column) const {
   if (text == nullptr) return {};
   return std::string(reinterpret_cast<const char*>(text),
                      static_cast<std::size_t>(sqlite3_column_bytes(statement_.get(), column)));
+}
+
+void Statement::AppendColumnBytes(int column, std::string& out) const {
+  const void* bytes = sqlite3_column_blob(statement_.get(), column);
+  if (bytes == nullptr) return;
+  out.append(static_cast<const char*>(bytes),
+             static_cast<std::size_t>(sqlite3_column_bytes(statement_.get(), column)));
 }
 
 std::optional<double> Statement::ColumnOptionalDouble(int column) const {

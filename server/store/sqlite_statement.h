@@ -37,6 +37,9 @@ class Statement {
   Statement& Bind(std::string_view name, const std::optional<double>& value);
   /// An empty string binds SQL NULL (documents that are "not set yet").
   Statement& BindTextOrNull(std::string_view name, std::string_view value);
+  /// Binds the bytes as a BLOB (no text encoding is assumed: a piece may end inside a UTF-8
+  /// sequence).
+  Statement& BindBlob(std::string_view name, std::string_view bytes);
 
   /// Advances: true when a row is available, false when the statement has finished.
   bool Step();
@@ -53,6 +56,8 @@ class Statement {
   /// NULL reads as "".
   std::string ColumnText(int column) const;
   std::optional<double> ColumnOptionalDouble(int column) const;
+  /// Appends the column's bytes (a BLOB, or text as stored) to `out`.
+  void AppendColumnBytes(int column, std::string& out) const;
 
  private:
   struct Finalizer {

@@ -121,27 +121,37 @@ FrameWait ReadAll(int fd, char* out, std::size_t size, FrameDeadline deadline, i
   return FrameWait::kDone;
 }
 
-void RequireFrameSize(std::size_t size) {
-  if (size > kMaxFramePayloadBytes)
-    throw std::invalid_argument("frame: payload of " + std::to_string(size) +
+void RequireMessageSize(std::size_t size) {
+  if (size > kMaxMessageBytes)
+    throw std::invalid_argument("frame: message of " + std::to_string(size) +
                                 " bytes exceeds the maximum of " +
-                                std::to_string(kMaxFramePayloadBytes));
+                                std::to_string(kMaxMessageBytes));
+}
+
+std::array<char, kHeaderBytes> Header(std::uint32_t word) {
+  return {static_cast<char>(word & 0xffu), static_cast<char>((word >> 8) & 0xffu),
+          static_cast<char>((word >> 16) & 0xffu), static_cast<char>((word >> 24) & 0xffu)};
 }
 
 }  // namespace
 
 FrameWait WriteFrameUntil(int fd, std::string_view payload, FrameDeadline deadline,
                           int wake_fd) {
-  RequireFrameSize(payload.size());
-  const auto size = static_cast<std::uint32_t>(payload.size());
-  const std::array<char, kHeaderBytes> header{
-      static_cast<char>(size & 0xffu), static_cast<char>((size >> 8) & 0xffu),
-      static_cast<char>((size >> 16) & 0xffu), static_cast<char>((size >> 24) & 0xffu)};
+  RequireMessageSize(payload.size());
   SigpipeSuppressor sigpipe;
-  const FrameWait wait = WriteAll(fd, std::string_view(header.data(), header.size()), deadline,
-                                  wake_fd, sigpipe);
-  if (wait != FrameWait::kDone) return wait;
-  return WriteAll(fd, payload, deadline, wake_fd, sigpipe);
+  // An empty message is one empty frame; otherwise frames of at most the maximum.
+  do {
+    const std::string_view piece = payload.substr(0, kMaxFramePayloadBytes);
+    payload.remove_prefix(piece.size());
+    const auto word = static_cast<std::uint32_t>(piece.size()) |
+                      (payload.empty() ? std::uint32_t{0} : kFrameContinues);
+    const std::array<char, kHeaderBytes> header = Header(word);
+    FrameWait wait = WriteAll(fd, std::string_view(header.data(), header.size()), deadline,
+                              wake_fd, sigpipe);
+    if (wait == FrameWait::kDone) wait = WriteAll(fd, piece, deadline, wake_fd, sigpipe);
+    if (wait != FrameWait::kDone) return wait;
+  } while (!payload.empty());
+  return FrameWait::kDone;
 }
 
 void WriteFrame(int fd, std::string_view payload) {
@@ -150,19 +160,30 @@ void WriteFrame(int fd, std::string_view payload) {
 }
 
 FrameReadResult ReadFrameUntil(int fd, FrameDeadline deadline, int wake_fd) {
-  std::array<unsigned char, kHeaderBytes> header{};
   FrameReadResult result;
-  result.wait = ReadAll(fd, reinterpret_cast<char*>(header.data()), header.size(), deadline,
-                        wake_fd, true);
-  if (result.wait != FrameWait::kDone) return result;
-  const std::size_t size = std::size_t{header[0]} | (std::size_t{header[1]} << 8) |
-                           (std::size_t{header[2]} << 16) | (std::size_t{header[3]} << 24);
-  if (size > kMaxFramePayloadBytes)
-    throw FrameProtocolError("frame: announced length " + std::to_string(size) +
-                             " exceeds the maximum of " +
-                             std::to_string(kMaxFramePayloadBytes) + " bytes");
-  result.payload.resize(size);
-  result.wait = ReadAll(fd, result.payload.data(), size, deadline, wake_fd, false);
+  bool continues = true;
+  for (bool first = true; continues; first = false) {
+    std::array<unsigned char, kHeaderBytes> header{};
+    result.wait = ReadAll(fd, reinterpret_cast<char*>(header.data()), header.size(), deadline,
+                          wake_fd, first);
+    if (result.wait != FrameWait::kDone) break;
+    const std::uint32_t word = std::uint32_t{header[0]} | (std::uint32_t{header[1]} << 8) |
+                               (std::uint32_t{header[2]} << 16) |
+                               (std::uint32_t{header[3]} << 24);
+    continues = (word & kFrameContinues) != 0;
+    const std::size_t size = word & ~kFrameContinues;
+    if (size > kMaxFramePayloadBytes)
+      throw FrameProtocolError("frame: announced length " + std::to_string(size) +
+                               " exceeds the maximum of " +
+                               std::to_string(kMaxFramePayloadBytes) + " bytes");
+    const std::size_t before = result.payload.size();
+    if (before + size > kMaxMessageBytes)
+      throw FrameProtocolError("frame: the message grew past the maximum of " +
+                               std::to_string(kMaxMessageBytes) + " bytes");
+    result.payload.resize(before + size);
+    result.wait = ReadAll(fd, result.payload.data() + before, size, deadline, wake_fd, false);
+    if (result.wait != FrameWait::kDone) break;
+  }
   if (result.wait != FrameWait::kDone) result.payload.clear();
   return result;
 }

@@ -116,9 +116,9 @@ bool WorkerPool::WaitForIdleSlot(std::chrono::milliseconds timeout) {
 }
 
 void WorkerPool::Start(WorkerTask task) {
-  if (task.payload_json.size() > kMaxFramePayloadBytes)
+  if (task.payload_json.size() > kMaxMessageBytes)
     throw std::invalid_argument("payload_json: " + std::to_string(task.payload_json.size()) +
-                                " bytes exceed the frame maximum");
+                                " bytes exceed the message maximum");
   {
     std::lock_guard lock(mutex_);
     if (stopping_) throw std::logic_error("WorkerPool::Start after Shutdown");

@@ -61,7 +61,7 @@ class WorkerPool {
   bool WaitForIdleSlot(std::chrono::milliseconds timeout);
 
   /// Hands `task` to an idle slot. Throws std::logic_error if none is idle or the pool is
-  /// shut down, std::invalid_argument if the payload exceeds the frame maximum.
+  /// shut down, std::invalid_argument if the payload exceeds the message maximum.
   void Start(WorkerTask task);
 
   /// Kills the workers running (or about to run) units of `job_id`; those tasks end as

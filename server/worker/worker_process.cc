@@ -235,9 +235,9 @@ void WorkerProcess::Start() {
 }
 
 TaskRun WorkerProcess::RunTask(std::string_view task_json, FrameDeadline deadline) {
-  if (task_json.size() > kMaxFramePayloadBytes)
+  if (task_json.size() > kMaxMessageBytes)
     throw std::invalid_argument("task of " + std::to_string(task_json.size()) +
-                                " bytes exceeds the frame maximum");
+                                " bytes exceeds the message maximum");
   const auto start = Clock::now();
   TaskRun run;
   const auto end = [&](TaskEnd how, std::string detail) {

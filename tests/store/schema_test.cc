@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "server/store/document_pieces.h"
 #include "server/store/job_store.h"
 #include "server/store/sqlite_statement.h"
 #include "server/store/store_error.h"
@@ -35,26 +36,26 @@ TEST(Schema, FreshDatabaseIsAtTheCurrentVersion) {
   const std::string path = directory.File("jobs.sqlite");
   JobStore::Open(path);
   SqliteDatabase database = SqliteDatabase::Open(path);
-  EXPECT_EQ(CurrentSchemaVersion(), 1);
+  EXPECT_EQ(CurrentSchemaVersion(), 2);
   EXPECT_EQ(SchemaVersion(database), CurrentSchemaVersion());
   EXPECT_EQ(PragmaInt(database, "application_id"), kApplicationId);
   EXPECT_EQ(SchemaObjects(database),
             (std::vector<std::string>{"index job_units_queued", "index jobs_by_alpha",
                                       "index jobs_by_created", "index jobs_by_kind",
                                       "index jobs_by_objective", "index jobs_by_state",
-                                      "table job_units", "table jobs"}));
+                                      "table document_pieces", "table job_units", "table jobs"}));
 }
 
-TEST(Schema, MigratesVersionZeroToOne) {
+TEST(Schema, MigratesVersionZeroToTheCurrentVersion) {
   TempDirectory directory;
   SqliteDatabase database = SqliteDatabase::Open(directory.File("jobs.sqlite"));
   ASSERT_EQ(SchemaVersion(database), 0);
   MigrateSchema(database);
-  EXPECT_EQ(SchemaVersion(database), 1);
-  EXPECT_EQ(SchemaObjects(database).size(), 8u);
+  EXPECT_EQ(SchemaVersion(database), 2);
+  EXPECT_EQ(SchemaObjects(database).size(), 9u);
   // A second run finds nothing to do.
   MigrateSchema(database);
-  EXPECT_EQ(SchemaVersion(database), 1);
+  EXPECT_EQ(SchemaVersion(database), 2);
 }
 
 TEST(Schema, RefusesADatabaseFromANewerFoidd) {
@@ -66,7 +67,7 @@ TEST(Schema, RefusesADatabaseFromANewerFoidd) {
     JobStore::Open(path);
     FAIL() << "opened a version 7 database";
   } catch (const StoreError& error) {
-    EXPECT_STREQ(error.what(), "database schema version 7 is newer than this foidd (1)");
+    EXPECT_STREQ(error.what(), "database schema version 7 is newer than this foidd (2)");
   }
   // Refusing changed nothing.
   SqliteDatabase database = SqliteDatabase::Open(path);
@@ -134,6 +135,101 @@ TEST(Schema, OlderCodeRefusesAMigratedFile) {
   } catch (const StoreError& error) {
     EXPECT_STREQ(error.what(), "database schema version 2 is newer than this foidd (1)");
   }
+}
+
+// The 1 → 2 step of the real history: results and unit outputs move from their columns into
+// document_pieces, byte for byte, on a file written by the version 1 schema.
+// A document longer than two pieces whose piece boundaries fall inside multibyte UTF-8
+// characters ("δ" is 2 bytes, "≥" 3): the cut is by bytes and must be undone exactly.
+std::string LongDocument() {
+  std::string text = R"({"result":")";
+  while (text.size() < 2 * kStoredPieceBytes + 1000) text += "δ≥0.125,";
+  return text + R"("})";
+}
+
+// Writes a version 1 file: one done job with a result and two units with outputs, one queued
+// job without either.
+void WriteVersionOneFile(const std::string& path, const std::string& long_result) {
+  SqliteDatabase database = SqliteDatabase::Open(path);
+  ApplyMigrations(database, Migrations().first(1));
+  ASSERT_EQ(SchemaVersion(database), 1);
+  Statement job(database, R"sql(
+      INSERT INTO jobs (id, seq, request_id, client_id, kind, state, created_at, units_total,
+                        units_done, spec, result)
+      VALUES (:id, :seq, :request, 'c', 'experiment', :state, 1.0, 2, :done, '{}', :result))sql");
+  job.Bind(":id", "00000000000000aa").Bind(":seq", 1).Bind(":request", "r1").Bind(":state", 2)
+      .Bind(":done", 2).Bind(":result", long_result).Run();
+  job.Reset();
+  job.Bind(":id", "00000000000000bb").Bind(":seq", 2).Bind(":request", "r2").Bind(":state", 0)
+      .Bind(":done", 0).BindTextOrNull(":result", "").Run();
+  Statement unit(database, R"sql(
+      INSERT INTO job_units (job_id, unit_index, job_seq, state, payload, result)
+      VALUES (:job, :index, :seq, :state, '{}', :result))sql");
+  for (int index = 0; index < 2; ++index) {
+    unit.Reset();
+    unit.Bind(":job", "00000000000000aa").Bind(":index", index).Bind(":seq", 1).Bind(":state", 2)
+        .Bind(":result", index == 0 ? long_result : std::string(R"({"unit":1})")).Run();
+  }
+  for (int index = 0; index < 2; ++index) {
+    unit.Reset();
+    unit.Bind(":job", "00000000000000bb").Bind(":index", index).Bind(":seq", 2).Bind(":state", 0)
+        .BindTextOrNull(":result", "").Run();
+  }
+}
+
+TEST(SchemaVersionTwo, MovesResultsIntoPiecesByteForByte) {
+  TempDirectory directory;
+  const std::string path = directory.File("v1.sqlite");
+  const std::string long_result = LongDocument();
+  WriteVersionOneFile(path, long_result);
+
+  JobStore store = JobStore::Open(path);  // migrates 1 → 2
+  const std::optional<JobRecord> done = store.Find("00000000000000aa");
+  ASSERT_TRUE(done.has_value());
+  EXPECT_EQ(done->result_json, long_result);
+  EXPECT_EQ(store.ResultBytes("00000000000000aa"), static_cast<std::int64_t>(long_result.size()));
+  const std::vector<UnitRecord> units = store.Units("00000000000000aa");
+  ASSERT_EQ(units.size(), 2u);
+  EXPECT_EQ(units[0].result_json, long_result);
+  EXPECT_EQ(units[1].result_json, R"({"unit":1})");
+  EXPECT_EQ(store.Find("00000000000000bb")->result_json, "");
+  EXPECT_EQ(store.Units("00000000000000bb")[0].result_json, "");
+
+  SqliteDatabase database = SqliteDatabase::Open(path);
+  EXPECT_EQ(SchemaVersion(database), 2);
+  // 2 MiB + 1000 bytes and more: three pieces, the first two exactly one piece long.
+  Statement pieces(database, R"sql(
+      SELECT count(*), min(length(bytes)), max(length(bytes)) FROM document_pieces
+      WHERE job_id = '00000000000000aa' AND document = -1)sql");
+  ASSERT_TRUE(pieces.Step());
+  EXPECT_EQ(pieces.ColumnInt(0), 3);
+  EXPECT_EQ(pieces.ColumnInt64(2), static_cast<std::int64_t>(kStoredPieceBytes));
+  // The old columns are gone.
+  Statement columns(database, R"sql(
+      SELECT count(*) FROM pragma_table_info('jobs') WHERE name = 'result')sql");
+  ASSERT_TRUE(columns.Step());
+  EXPECT_EQ(columns.ColumnInt(0), 0);
+  Statement integrity(database, "PRAGMA integrity_check");
+  ASSERT_TRUE(integrity.Step());
+  EXPECT_EQ(integrity.ColumnText(0), "ok");
+}
+
+TEST(SchemaVersionTwo, AMigratedJobStillRunsToItsEnd) {
+  TempDirectory directory;
+  const std::string path = directory.File("v1.sqlite");
+  WriteVersionOneFile(path, R"({"r":0})");
+  JobStore store = JobStore::Open(path);
+  // The queued job's units are claimed and completed through the version 2 code paths.
+  for (int index = 0; index < 2; ++index) {
+    const std::optional<UnitRecord> unit = store.ClaimNextUnit();
+    ASSERT_TRUE(unit.has_value());
+    EXPECT_EQ(unit->job_id, "00000000000000bb");
+    EXPECT_EQ(store.CompleteUnit(unit->job_id, unit->index, R"({"u":)" + std::to_string(index) + "}"),
+              index == 1);
+  }
+  ASSERT_TRUE(store.Finish("00000000000000bb", JobState::kDone, R"({"all":2})", ""));
+  EXPECT_EQ(store.Find("00000000000000bb")->result_json, R"({"all":2})");
+  EXPECT_EQ(store.Units("00000000000000bb")[1].result_json, R"({"u":1})");
 }
 
 }  // namespace

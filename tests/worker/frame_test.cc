@@ -102,9 +102,53 @@ TEST_F(FrameTest, MaximumLengthIsAcceptedAsALength) {
   }
 }
 
-TEST_F(FrameTest, WritingAnOversizePayloadThrows) {
-  const std::string too_long(kMaxFramePayloadBytes + 1, 'x');
-  EXPECT_THROW(WriteFrame(write_fd(), too_long), std::invalid_argument);
+TEST_F(FrameTest, AMessageLongerThanAFrameCrossesAsSeveralFrames) {
+  // 2.5 frames: two full frames with the continuation bit, then a half one without it. A
+  // reader thread drains the pipe while the writer blocks on it.
+  std::string message(kMaxFramePayloadBytes * 5 / 2, '\0');
+  for (std::size_t i = 0; i < message.size(); ++i) message[i] = static_cast<char>(i * 31 / 7);
+  std::vector<std::uint32_t> headers;
+  std::string reassembled;
+  std::thread reader([&] {
+    while (true) {
+      std::array<unsigned char, 4> header{};
+      if (read(read_fd(), header.data(), 1) != 1) return;
+      std::size_t got = 1;
+      while (got < 4) got += static_cast<std::size_t>(read(read_fd(), header.data() + got, 4 - got));
+      const std::uint32_t word = header[0] | (header[1] << 8) | (header[2] << 16) |
+                                 (std::uint32_t{header[3]} << 24);
+      headers.push_back(word);
+      std::string payload(word & ~kFrameContinues, '\0');
+      std::size_t done = 0;
+      while (done < payload.size())
+        done += static_cast<std::size_t>(read(read_fd(), payload.data() + done, payload.size() - done));
+      reassembled += payload;
+      if ((word & kFrameContinues) == 0) return;
+    }
+  });
+  WriteFrame(write_fd(), message);
+  reader.join();
+  const auto full = static_cast<std::uint32_t>(kMaxFramePayloadBytes);
+  EXPECT_EQ(headers, (std::vector<std::uint32_t>{full | kFrameContinues, full | kFrameContinues,
+                                                  full / 2}));
+  EXPECT_TRUE(reassembled == message);
+}
+
+TEST_F(FrameTest, ReadReassemblesAMultiFrameMessage) {
+  std::string message(kMaxFramePayloadBytes * 2 + 3, 'm');
+  message.back() = 'z';
+  std::thread writer([&] { WriteFrame(write_fd(), message); });
+  const std::optional<std::string> read_back = ReadFrame(read_fd());
+  writer.join();
+  ASSERT_TRUE(read_back.has_value());
+  EXPECT_TRUE(*read_back == message);
+}
+
+TEST_F(FrameTest, EndOfFileBetweenFramesOfAMessageIsAProtocolError) {
+  // One frame that announces another, then EOF.
+  WriteRaw({2, 0, 0, 0x80, 'a', 'b'});
+  CloseWrite();
+  EXPECT_THROW(ReadFrame(read_fd()), FrameProtocolError);
 }
 
 TEST_F(FrameTest, EndOfFileInsideAFrameIsAProtocolError) {

@@ -1,0 +1,102 @@
+// The limits agree end to end: a simulate job whose result is far larger than one worker
+// frame (4 MiB), one stored piece (1 MiB) and one reply (4 MiB) runs through foidd and comes
+// back whole. The default size, 1.2·10^6 samples (~83 MB of JSON), is above the 64 MiB single
+// frame that used to fail; FOID_LARGE_RESULT_SAMPLES=10000000 runs the largest simulate the
+// parser accepts (README "Limits").
+
+#include <cstdlib>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "tests/server/daemon_harness.h"
+
+namespace foid::testing {
+namespace {
+
+using nlohmann::json;
+
+long long SampleCount() {
+  const char* text = std::getenv("FOID_LARGE_RESULT_SAMPLES");
+  return text != nullptr && *text != '\0' ? std::atoll(text) : 1'200'000;
+}
+
+json LargeSimulation() {
+  json spec = ReadExample("simulate_alpha_0.9.json");
+  spec["samples"] = SampleCount();
+  spec["simulation"] = {{"method", "exact"}};  // the exact recursion: the size is the point
+  return spec;
+}
+
+TEST(DaemonLargeResult, ResultThroughFoiddEqualsFoidRun) {
+  DaemonProcess daemon;
+  daemon.Start();
+  const std::string spec = WriteSpec(daemon.folder(), "large.json", LargeSimulation());
+
+  const ProgramRun submitted = RunClient({"submit", spec, "--json"}, daemon.domain());
+  ASSERT_EQ(submitted.exit_code, 0) << submitted.out << daemon.Log();
+  const std::string job = json::parse(submitted.out)["job"].get<std::string>();
+  const ProgramRun waited = RunClient({"wait", job, "--json"}, daemon.domain());
+  ASSERT_EQ(waited.exit_code, 0) << daemon.Log();
+  const ProgramRun fetched = RunClient({"result", job, "--json"}, daemon.domain());
+  ASSERT_EQ(fetched.exit_code, 0) << daemon.Log();
+  const ProgramRun local = RunProgram({FOID_CLI, "run", spec, "--json"});
+  ASSERT_EQ(local.exit_code, 0);
+
+  const json served = json::parse(fetched.out);
+  EXPECT_EQ(served["job"], job);
+  EXPECT_EQ(served["result"]["simulation"]["y"].size(), static_cast<std::size_t>(SampleCount()));
+  // Compared as documents and as the text each prints (the same dump of the same numbers).
+  const json in_process = json::parse(local.out);
+  EXPECT_TRUE(WithoutTimes(served) == WithoutTimes(in_process));
+  EXPECT_TRUE(WithoutTimes(json::parse(waited.out)) == WithoutTimes(in_process));
+}
+
+TEST(DaemonLargeResult, EveryResultReplyIsOnePageOfAtMostFourMebibytes) {
+  DaemonProcess daemon;
+  daemon.Start();
+  json spec = LargeSimulation();
+  spec["samples"] = 200'000;  // ~14 MB: a few pages suffice to check the page protocol
+  const std::string path = WriteSpec(daemon.folder(), "paged.json", spec);
+  const ProgramRun submitted = RunClient({"submit", path, "--wait", "--json"}, daemon.domain());
+  ASSERT_EQ(submitted.exit_code, 0) << daemon.Log();
+  const std::string job = json::parse(submitted.out)["job"].get<std::string>();
+
+  constexpr std::size_t kReplyBound = std::size_t{4} << 20;
+  std::string text;
+  std::int64_t offset = 0;
+  int pages = 0;
+  while (true) {
+    const json body = pages == 0 ? json{{"job", job}} : json{{"job", job}, {"offset", offset}};
+    const DaemonProcess::Reply reply = daemon.Call("result", body.dump());
+    ASSERT_EQ(reply.status, 0) << reply.error;
+    EXPECT_LE(reply.body.dump().size(), kReplyBound);
+    const json& page = reply.body.at("page");
+    EXPECT_EQ(page["offset"], offset);
+    text += page["text"].get<std::string>();
+    offset = page["next_offset"].get<std::int64_t>();
+    ++pages;
+    if (offset == page["bytes"].get<std::int64_t>()) break;
+    ASSERT_LT(pages, 100);
+  }
+  EXPECT_GE(pages, 4);
+  EXPECT_EQ(json::parse(text)["result"]["simulation"]["u"].size(), 200'000u);
+
+  // An offset past the end, or inside a character, names the field.
+  const DaemonProcess::Reply beyond =
+      daemon.Call("result", json{{"job", job}, {"offset", offset + 1}}.dump());
+  EXPECT_EQ(beyond.status, 2);
+  EXPECT_EQ(beyond.body["error"]["field"], "offset");
+  // A small result is still sent whole, in the reply itself.
+  const std::string small = WriteSpec(daemon.folder(), "small.json", ReadExample("simulate_alpha_0.9.json"));
+  const ProgramRun small_run = RunClient({"submit", small, "--wait", "--json"}, daemon.domain());
+  ASSERT_EQ(small_run.exit_code, 0);
+  const DaemonProcess::Reply whole = daemon.Call(
+      "result", json{{"job", json::parse(small_run.out)["job"]}}.dump());
+  EXPECT_EQ(whole.status, 0);
+  EXPECT_FALSE(whole.body.contains("page"));
+  EXPECT_EQ(whole.body["status"], "done");
+}
+
+}  // namespace
+}  // namespace foid::testing
