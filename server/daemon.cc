@@ -1,6 +1,8 @@
 #include "server/daemon.h"
 
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "proto/participant.h"
 #include "proto/request_server.h"
@@ -12,6 +14,19 @@
 #include "server/time_format.h"
 
 namespace foid::server {
+namespace {
+
+// Jobs a crash left running go back to the queue; one whose row cannot be written is left
+// as it is (and named), so that it cannot keep the daemon from starting.
+int RequeueAtStart(store::JobStore& store) {
+  std::vector<std::string> refused;
+  const int requeued = store.RequeueInterrupted(&refused);
+  for (const std::string& job : refused)
+    std::cerr << "foidd: could not re-queue the interrupted job " << job << "\n";
+  return requeued;
+}
+
+}  // namespace
 
 // Declaration order is construction order: the lock before any connection, the participant
 // before the entities below it, the scheduler (and its workers) before the handlers that use it.
@@ -19,7 +34,7 @@ struct Daemon::Parts {
   explicit Parts(const DaemonOptions& options)
       : lock(options.database_path),
         store(store::JobStore::Open(options.database_path)),
-        requeued(store.RequeueInterrupted()),
+        requeued(RequeueAtStart(store)),
         participant(options.domain_id ? transport::Participant(*options.domain_id)
                                       : transport::Participant()),
         server(participant),
@@ -83,7 +98,12 @@ void Daemon::Serve() {
 
 void Daemon::Stop() {
   stop_requested_.store(true);
-  parts_->server.Wake();
+  try {
+    parts_->server.Wake();
+  } catch (const std::exception& error) {
+    // Serve sees the flag within its 500 ms wait anyway.
+    std::cerr << "foidd: could not wake the request loop: " << error.what() << "\n";
+  }
 }
 
 }  // namespace foid::server

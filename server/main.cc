@@ -2,10 +2,16 @@
 // processes, keeps every job and result in SQLite. SIGTERM or SIGINT stops it cleanly: the
 // request loop ends, running units are killed and re-queued, the database is closed.
 //
-// Exit codes: 0 clean stop, 2 invalid command line, 3 could not start (database in use or
-// newer than this foidd, DDS failure, no worker executable).
+// Exit codes (README "The daemon"): 0 clean stop, 2 invalid command line, 3 could not start
+// (database in use, unreadable or newer than this foidd, DDS failure, no worker executable),
+// 4 a fatal error while serving (DDS failed under the request loop). Each is printed as one
+// line "foidd: ..." on stderr; nothing ends in std::terminate.
 
 #include <csignal>
+#include <cstdlib>
+#include <exception>
+#include <optional>
+#include <string>
 #include <cstring>
 #include <filesystem>
 #include <iostream>
@@ -18,6 +24,22 @@
 #include "server/daemon.h"
 
 namespace {
+
+constexpr int kExitCannotStart = 3;
+constexpr int kExitFatal = 4;
+
+// What the exception in flight says, for the one line foidd prints before it exits.
+std::string CurrentExceptionText() {
+  const std::exception_ptr current = std::current_exception();
+  if (!current) return "terminate called without an exception";
+  try {
+    std::rethrow_exception(current);
+  } catch (const std::exception& error) {
+    return error.what();
+  } catch (...) {
+    return "an exception that is not a std::exception";
+  }
+}
 
 // The path of this executable, to find foid-worker beside it.
 std::filesystem::path SelfDirectory() {
@@ -42,7 +64,8 @@ int main(int argc, char** argv) {
                                        "DDS domain id (default: CYCLONEDDS_URI's, else 0)")
                             ->check(CLI::Range(0, 232));
   app.add_option("--worker-executable", options.worker_executable,
-                 "path of foid-worker (default: beside foidd)");
+                 "path of foid-worker (default: beside foidd)")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);  // a wrapper may override it
   app.add_option("--worker-memory-mib", options.worker_memory_limit_mib,
                  "address-space limit of each worker in MiB, 0 for none")
       ->capture_default_str();
@@ -74,20 +97,44 @@ int main(int argc, char** argv) {
   pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
   std::signal(SIGPIPE, SIG_IGN);
 
+  // The last resort: an exception that escapes a thread ends the process with a message and
+  // the fatal exit code instead of "terminate called without an active exception".
+  std::set_terminate([] {
+    std::cerr << "foidd: fatal: " << CurrentExceptionText() << "\n";
+    std::_Exit(kExitFatal);
+  });
+
+  std::optional<foid::server::Daemon> daemon;
   try {
-    foid::server::Daemon daemon(options);
-    std::thread signal_waiter([&daemon, stop_signals] {
-      int received = 0;
-      sigwait(&stop_signals, &received);
-      std::cerr << "foidd: " << strsignal(received) << ", stopping\n";
-      daemon.Stop();
-    });
-    daemon.Serve();
-    // Serve returns only after a stop signal, so the waiter has already returned.
-    signal_waiter.join();
-  } catch (const std::exception& error) {
-    std::cerr << "foidd: cannot start: " << error.what() << "\n";
-    return 3;
+    daemon.emplace(options);
+  } catch (...) {
+    std::cerr << "foidd: cannot start: " << CurrentExceptionText() << "\n";
+    return kExitCannotStart;
   }
-  return 0;
+  std::thread signal_waiter([&daemon, stop_signals] {
+    int received = 0;
+    sigwait(&stop_signals, &received);
+    std::cerr << "foidd: " << strsignal(received) << ", stopping\n";
+    daemon->Stop();
+  });
+  int code = 0;
+  try {
+    daemon->Serve();
+  } catch (...) {
+    std::cerr << "foidd: fatal: " << CurrentExceptionText() << "\n";
+    code = kExitFatal;
+  }
+  if (code != 0) {
+    // The waiter still waits for a signal: send it one, so that it can be joined.
+    daemon->Stop();
+    pthread_kill(signal_waiter.native_handle(), SIGTERM);
+  }
+  signal_waiter.join();
+  try {
+    daemon.reset();  // stops the scheduler and closes the store
+  } catch (...) {
+    std::cerr << "foidd: fatal while stopping: " << CurrentExceptionText() << "\n";
+    return kExitFatal;
+  }
+  return code;
 }

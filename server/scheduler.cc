@@ -8,6 +8,7 @@
 #include "core/job/experiment_units.h"
 #include "core/job/job_spec.h"
 #include "server/store/job_state.h"
+#include "server/store/store_error.h"
 #include "server/time_format.h"
 
 namespace foid::server {
@@ -49,8 +50,70 @@ Scheduler::~Scheduler() { Stop(); }
 
 void Scheduler::Start() {
   // The daemon died after the last unit of these jobs and before their result was written.
-  for (const std::string& job_id : store_.JobsAwaitingFinish()) FinishFromUnits(job_id);
+  // Finishing them is retried by the scheduler thread until it succeeds: one job whose row
+  // cannot be written (a corrupt or locked file) must not keep the daemon from starting.
+  try {
+    for (const std::string& job_id : store_.JobsAwaitingFinish()) awaiting_finish_.insert(job_id);
+  } catch (const std::exception& error) {
+    Complain("start", std::string("could not list the jobs awaiting their result: ") +
+                          error.what() + " (they are finished at the next start)");
+  }
+  FinishAwaitingJobs();
   thread_ = std::thread([this] { Run(); });
+}
+
+void Scheduler::Complain(const std::string& what, const std::string& message) {
+  // A failure that persists (a read-only or locked store) is retried at every wake-up; say so
+  // once, and again only when the reason changes.
+  std::string& last = complaints_[what];
+  if (last == message) return;
+  last = message;
+  std::cerr << "foidd: scheduler: " << message << "\n";
+}
+
+void Scheduler::FinishAwaitingJobs() {
+  for (auto job = awaiting_finish_.begin(); job != awaiting_finish_.end();) {
+    try {
+      FinishFromUnits(*job);
+      job = awaiting_finish_.erase(job);
+    } catch (const std::exception& error) {
+      Complain("finish " + *job, "could not finish job " + *job + ": " + error.what() +
+                                     " (retried)");
+      ++job;
+    }
+  }
+}
+
+void Scheduler::RecordOutcomes() {
+  while (!unrecorded_.empty()) {
+    const TaskOutcome& outcome = unrecorded_.front();
+    try {
+      Handle(outcome);
+    } catch (const std::exception& error) {
+      // The store refused (locked past its busy timeout, disk full, I/O error). The unit is
+      // still running in the store while its worker is free: keep the outcome, in order, and
+      // record it at the next wake-up, so that the unit is neither lost nor left running.
+      Complain("record", "could not record the end of unit " +
+                             std::to_string(outcome.task.unit_index) + " of job " +
+                             outcome.task.job_id + ": " + error.what() + " (retried)");
+      return;
+    }
+    complaints_.erase("record");
+    unrecorded_.pop_front();
+  }
+}
+
+void Scheduler::RequeueStranded() {
+  for (auto unit = stranded_.begin(); unit != stranded_.end();) {
+    try {
+      store_.RequeueUnit(unit->first, unit->second);
+      unit = stranded_.erase(unit);
+    } catch (const std::exception& error) {
+      Complain("requeue", "could not re-queue unit " + std::to_string(unit->second) +
+                              " of job " + unit->first + ": " + error.what() + " (retried)");
+      ++unit;
+    }
+  }
 }
 
 void Scheduler::Notify() {
@@ -93,13 +156,17 @@ void Scheduler::Run() {
       outcomes.swap(outcomes_);
       notified_ = false;
     }
+    for (TaskOutcome& outcome : outcomes) unrecorded_.push_back(std::move(outcome));
+    RecordOutcomes();
+    RequeueStranded();
+    FinishAwaitingJobs();
     try {
-      for (const TaskOutcome& outcome : outcomes) Handle(outcome);
       DispatchQueuedUnits();
+      complaints_.erase("dispatch");
     } catch (const std::exception& error) {
       // A store failure (disk full, I/O error) must not end the daemon: the work stays in the
       // database and is retried at the next wake-up.
-      std::cerr << "foidd: scheduler: " << error.what() << "\n";
+      Complain("dispatch", error.what());
     }
   }
 }
@@ -108,7 +175,24 @@ void Scheduler::DispatchQueuedUnits() {
   while (pool_.WaitForIdleSlot(std::chrono::milliseconds(0))) {
     const std::optional<store::UnitRecord> unit = store_.ClaimNextUnit();
     if (!unit) return;
-    Dispatch(*unit);
+    try {
+      Dispatch(*unit);
+    } catch (const store::StoreError& error) {
+      // The store hiccupped between the claim and the start: the unit goes back to the queue
+      // (now, or by RequeueStranded once the store takes writes again), never left running.
+      Complain("dispatch", "could not start unit " + std::to_string(unit->index) + " of job " +
+                               unit->job_id + ": " + error.what() + " (re-queued)");
+      stranded_.emplace_back(unit->job_id, unit->index);
+      RequeueStranded();
+    } catch (const std::exception& error) {
+      // Anything else (a task the pool refuses) would fail again: the job fails, saying why.
+      try {
+        Fail(unit->job_id, Error("daemon", "could not start unit " + std::to_string(unit->index) +
+                                               ": " + error.what()));
+      } catch (const std::exception&) {
+        stranded_.emplace_back(unit->job_id, unit->index);
+      }
+    }
   }
 }
 
@@ -169,7 +253,12 @@ void Scheduler::HandleWorkerResult(const TaskOutcome& outcome) {
     Fail(job_id, frame["error"]);
     return;
   }
-  if (store_.CompleteUnit(job_id, outcome.task.unit_index, frame.at("output").dump())) {
+  store_.CompleteUnit(job_id, outcome.task.unit_index, frame.at("output").dump());
+  // Asked of the store rather than taken from CompleteUnit's answer: if the result could not
+  // be assembled or written last time, this outcome is being recorded again, and the unit is
+  // done already.
+  const std::optional<store::JobRecord> job = store_.FindStatus(job_id);
+  if (job && !store::IsTerminal(job->state) && job->units_done == job->units_total) {
     FinishFromUnits(job_id);
   } else {
     Publish(job_id);

@@ -6,8 +6,11 @@
 #include <functional>
 #include <map>
 #include <mutex>
+#include <set>
 #include <string>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -54,6 +57,12 @@ class Scheduler {
 
  private:
   void Run();
+  // Each retries what the store refused earlier; failures are logged once (Complain) and
+  // tried again at the next wake-up.
+  void RecordOutcomes();
+  void RequeueStranded();
+  void FinishAwaitingJobs();
+  void Complain(const std::string& what, const std::string& message);
   void DispatchQueuedUnits();
   void Dispatch(const store::UnitRecord& unit);
   void Handle(const TaskOutcome& outcome);
@@ -79,6 +88,13 @@ class Scheduler {
   // When this daemon first ran a unit of each job: time limits count from there (a restart
   // after a crash gives the job its full time again; documented).
   std::map<std::string, std::chrono::steady_clock::time_point> first_dispatch_;
+  // Scheduler thread only: outcomes not yet recorded in the store (oldest first), units
+  // claimed but neither started nor re-queued, jobs whose units are all done but whose result
+  // is not written yet, and the last message logged per kind of failure.
+  std::deque<TaskOutcome> unrecorded_;
+  std::vector<std::pair<std::string, int>> stranded_;
+  std::set<std::string> awaiting_finish_;
+  std::map<std::string, std::string> complaints_;
   WorkerPool pool_;
   std::thread thread_;
 };

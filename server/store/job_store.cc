@@ -185,7 +185,40 @@ StateCounts JobStore::Counts() {
   return counts;
 }
 
-int JobStore::RequeueInterrupted() {
+int JobStore::RequeueInterrupted(std::vector<std::string>* refused) {
+  try {
+    return RequeueAllInterrupted();
+  } catch (const StoreError&) {
+    if (refused == nullptr) throw;
+  }
+  // Some job's row refused the bulk update (a trigger, a corrupt page): one transaction per
+  // job, so that every other job still goes back to the queue.
+  std::vector<std::string> running;
+  Statement select(database_, "SELECT id FROM jobs WHERE state = :running ORDER BY seq");
+  select.Bind(":running", State(JobState::kRunning));
+  while (select.Step()) running.push_back(select.ColumnText(0));
+  int requeued = 0;
+  for (const std::string& job_id : running) {
+    try {
+      Transaction transaction(database_);
+      Statement units(database_, "UPDATE job_units SET state = :queued"
+                                 " WHERE job_id = :job_id AND state = :running");
+      units.Bind(":queued", State(JobState::kQueued))
+          .Bind(":running", State(JobState::kRunning))
+          .Bind(":job_id", job_id)
+          .Run();
+      Statement job(database_, "UPDATE jobs SET state = :queued WHERE id = :job_id");
+      job.Bind(":queued", State(JobState::kQueued)).Bind(":job_id", job_id).Run();
+      transaction.Commit();
+      ++requeued;
+    } catch (const StoreError& error) {
+      refused->push_back(job_id + ": " + error.what());
+    }
+  }
+  return requeued;
+}
+
+int JobStore::RequeueAllInterrupted() {
   Transaction transaction(database_);
   Statement units(database_, "UPDATE job_units SET state = :queued WHERE state = :running");
   units.Bind(":queued", State(JobState::kQueued)).Bind(":running", State(JobState::kRunning)).Run();

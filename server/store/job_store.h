@@ -64,7 +64,10 @@ class JobStore {
 
   /// For start-up, after a crash: every running unit and every running job back to queued.
   /// Returns the number of jobs requeued. Attempt counters are kept, so they count crashes.
-  int RequeueInterrupted();
+  /// With `refused`, a job whose row cannot be changed does not stop the others: each is then
+  /// re-queued in a transaction of its own, and "<id>: <reason>" of each that fails is
+  /// appended (that job is left as it is). Without it, any failure throws StoreError.
+  int RequeueInterrupted(std::vector<std::string>* refused = nullptr);
 
   /// Ids of jobs that are not terminal although all their units are done (the daemon died
   /// between the last CompleteUnit and Finish), oldest first. For start-up: Finish them from
@@ -107,6 +110,7 @@ class JobStore {
  private:
   explicit JobStore(SqliteDatabase database);
 
+  int RequeueAllInterrupted();
   std::optional<JobRecord> FindByRequestId(const std::string& request_id);
   std::optional<JobState> ReadState(const std::string& job_id);
   void RequireUnit(const std::string& job_id, int index);

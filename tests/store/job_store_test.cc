@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "server/store/store_error.h"
 #include "tests/store/store_test_support.h"
 
 namespace foid::store {
@@ -339,6 +340,27 @@ TEST_F(JobStoreTest, RequeueInterruptedAfterAKilledProcess) {
   EXPECT_EQ(reopened.Find(job_id)->state, JobState::kRunning);
   EXPECT_EQ(reopened.RequeueInterrupted(), 1);
   EXPECT_EQ(reopened.ClaimNextUnit()->attempts, 2);
+}
+
+TEST_F(JobStoreTest, RequeueInterruptedSkipsAJobWhoseRowRefusesTheUpdate) {
+  const std::string refusing = SubmitDesign("refusing", 1);
+  const std::string other = SubmitDesign("other", 1);
+  store_.ClaimNextUnit();
+  store_.ClaimNextUnit();
+  SqliteDatabase::Open(path_).Execute(
+      "CREATE TRIGGER refuse BEFORE UPDATE ON jobs WHEN OLD.id = '" + refusing +
+      "' BEGIN SELECT RAISE(ABORT, 'refused'); END;");
+  EXPECT_THROW(store_.RequeueInterrupted(), StoreError);  // all or nothing without `refused`
+  std::vector<std::string> refused;
+  EXPECT_EQ(store_.RequeueInterrupted(&refused), 1);
+  ASSERT_EQ(refused.size(), 1u);
+  EXPECT_EQ(refused[0].rfind(refusing + ": ", 0), 0u) << refused[0];
+  EXPECT_NE(refused[0].find("refused"), std::string::npos) << refused[0];
+  EXPECT_EQ(StateOf(other), JobState::kQueued);
+  EXPECT_EQ(StateOf(refusing), JobState::kRunning);
+  // The refusing job's unit stayed with its job (its transaction was rolled back whole).
+  EXPECT_EQ(store_.Units(refusing)[0].state, JobState::kRunning);
+  EXPECT_EQ(store_.ClaimNextUnit()->job_id, other);
 }
 
 TEST_F(JobStoreTest, JobsAwaitingFinishAfterACrashBeforeFinish) {
