@@ -19,12 +19,11 @@ RUN bash .ci/build.sh /build -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFOID_BUILD_TEST
 # the build container's loopback interface (tests/cyclonedds-loopback.xml), 2-3 minutes.
 # On a fresh bookworm the -dev packages bring OpenBLAS (pthread), which the build links.
 # One BLAS thread, as foidd gives its workers: with more, `foid run` in-process rounds
-# differently from the workers and the DaemonJobs tests that compare the two fail. Left
-# out until fixed: WorkerProcess.MemoryLimit… runs into its 120 s deadline here instead of
-# ending in std::bad_alloc (WorkerPool.MemoryLimitIsReportedNotHung still checks the limit).
+# differently from the workers and the DaemonJobs tests that compare the two fail. The
+# memory-limit tests run too: workers apply RLIMIT_AS after OpenBLAS has its buffer
+# (server/worker/memory_limit.h).
 SHELL ["/bin/bash", "-o", "pipefail", "-c"]
-RUN OPENBLAS_NUM_THREADS=1 ctest --test-dir /build --output-on-failure -j "$(nproc)" \
-      -E '^WorkerProcess\.MemoryLimitTurnsAnOversizeTaskIntoAnErrorAndTheWorkerLivesOn$'
+RUN OPENBLAS_NUM_THREADS=1 ctest --test-dir /build --output-on-failure -j "$(nproc)"
 # The runtime packages are those that own the libraries the binaries load.
 RUN cmake --install /build --prefix /opt/foid --strip \
  && ! ldd /opt/foid/bin/* | grep 'not found' \

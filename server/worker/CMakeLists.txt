@@ -7,8 +7,9 @@ add_library(foid_worker_pool frame.cc worker_process.cc worker_pool.cc)
 target_include_directories(foid_worker_pool PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(foid_worker_pool PUBLIC Threads::Threads)
 
-add_library(foid_worker_loop worker_loop.cc)
-target_link_libraries(foid_worker_loop PUBLIC foid_worker_pool foid_job)
+find_package(BLAS REQUIRED)
+add_library(foid_worker_loop worker_loop.cc memory_limit.cc)
+target_link_libraries(foid_worker_loop PUBLIC foid_worker_pool foid_job PRIVATE BLAS::BLAS)
 
 add_executable(foid-worker worker_main.cc)
 target_link_libraries(foid-worker PRIVATE foid_worker_loop)

@@ -111,7 +111,7 @@ std::vector<char*> PointersOf(std::vector<std::string>& strings) {
 // one of them may hold the allocator's lock.
 [[noreturn]] void ExecWorker(const char* path, char* const argv[], char* const envp[],
                              int task_read, int result_write, int dev_null, int exec_error,
-                             pid_t parent, const rlimit* memory_limit, int max_fd) {
+                             pid_t parent, int max_fd) {
   // Signals: default dispositions (an ignored SIGPIPE or SIGINT survives exec), none
   // blocked (the daemon may block signals it waits for).
   struct sigaction default_action{};
@@ -133,7 +133,6 @@ std::vector<char*> PointersOf(std::vector<std::string>& strings) {
   if (close_range(kFirstFreeFd, ~0U, CLOSE_RANGE_CLOEXEC) != 0) {
     for (int fd = kFirstFreeFd; fd < max_fd; ++fd) fcntl(fd, F_SETFD, FD_CLOEXEC);
   }
-  if (memory_limit != nullptr && setrlimit(RLIMIT_AS, memory_limit) != 0) FailExec(exec_error);
   execve(path, argv, envp);
   FailExec(exec_error);
 }
@@ -189,7 +188,11 @@ void WorkerProcess::Start() {
   if (pid_.load() > 0) return;
   // Everything the child needs is built here: after fork it may not allocate.
   std::string path = options_.executable;
+  // The worker lowers its own RLIMIT_AS once OpenBLAS has its buffer (memory_limit.h).
+  std::string limit_flag = "--memory-limit-mib";
+  std::string limit_mib = std::to_string(options_.memory_limit_mib);
   std::vector<char*> argv{path.data(), nullptr};
+  if (options_.memory_limit_mib > 0) argv = {path.data(), limit_flag.data(), limit_mib.data(), nullptr};
   std::vector<std::string> environment = WorkerEnvironment();
   const std::vector<char*> envp = PointersOf(environment);
   Pipe task = MakePipe();
@@ -198,9 +201,6 @@ void WorkerProcess::Start() {
   Fd dev_null(open("/dev/null", O_RDWR | O_CLOEXEC));
   if (dev_null.get() < 0) ThrowErrno("open /dev/null");
   dev_null = AboveChildFds(std::move(dev_null));
-  rlimit memory_limit{};
-  memory_limit.rlim_cur = memory_limit.rlim_max =
-      static_cast<rlim_t>(options_.memory_limit_mib) << 20;
   rlimit open_files{};
   getrlimit(RLIMIT_NOFILE, &open_files);
   const int max_fd = static_cast<int>(std::min<rlim_t>(open_files.rlim_cur, 1 << 20));
@@ -210,8 +210,7 @@ void WorkerProcess::Start() {
   if (child < 0) ThrowErrno("fork");
   if (child == 0) {
     ExecWorker(path.c_str(), argv.data(), envp.data(), task.read.get(), result.write.get(),
-               dev_null.get(), exec_error.write.get(), parent,
-               options_.memory_limit_mib > 0 ? &memory_limit : nullptr, max_fd);
+               dev_null.get(), exec_error.write.get(), parent, max_fd);
   }
   exec_error.write.Reset();
   int exec_errno = 0;

@@ -13,7 +13,9 @@ namespace foid::server {
 
 struct WorkerProcessOptions {
   std::string executable;            ///< Path of foid-worker (not searched in PATH).
-  std::size_t memory_limit_mib = 0;  ///< RLIMIT_AS of the worker process; 0: no limit.
+  /// RLIMIT_AS of the worker process (it must exceed the worker's start-up footprint, about
+  /// 190 MiB with OpenBLAS); 0: no limit.
+  std::size_t memory_limit_mib = 0;
 };
 
 /// How one task ended on the supervisor's side.
@@ -35,8 +37,9 @@ struct TaskRun {
 ///
 /// The child gets the task pipe as fd 3, the result pipe as fd 4, /dev/null as stdin and
 /// stdout (solver libraries print), the daemon's stderr, default signal dispositions, its
-/// own process group (a terminal's Ctrl-C reaches only the daemon), RLIMIT_AS from the
-/// options, and OPENBLAS_NUM_THREADS=OMP_NUM_THREADS=1 (one BLAS thread per worker is
+/// own process group (a terminal's Ctrl-C reaches only the daemon), the memory limit as
+/// `--memory-limit-mib M` (the worker sets its RLIMIT_AS itself, after OpenBLAS has mapped
+/// its work buffer: memory_limit.h), and OPENBLAS_NUM_THREADS=OMP_NUM_THREADS=1 (one BLAS thread per worker is
 /// faster here than sharing the cores). Every other fd of the daemon is closed at exec.
 /// The child is killed (PR_SET_PDEATHSIG) when the thread that started it exits, so use
 /// one WorkerProcess from one long-lived thread; only Kill() and pid() are for others.

@@ -278,10 +278,11 @@ TEST(WorkerPool, CancelBeforeTheSlotPicksTheTaskUp) {
 
 TEST(WorkerPool, MemoryLimitIsReportedNotHung) {
   Outcomes outcomes;
-  WorkerPool pool(Options(1, 64), outcomes.Sink());
+  // Above the worker's start-up footprint (memory_limit.h), far below what the task needs.
+  WorkerPool pool(Options(1, 512), outcomes.Sink());
   pool.Start(Task("big", testing::HugeSimulationTask(), Clock::now() + kGenerous));
   const TaskOutcome outcome = outcomes.WaitFor(1, std::chrono::seconds(30)).at(0);
-  std::printf("[ memory   ] 64 MiB: kind %d, detail \"%s\", result %s\n",
+  std::printf("[ memory   ] 512 MiB: kind %d, detail \"%s\", result %s\n",
               static_cast<int>(outcome.kind), outcome.detail.c_str(),
               outcome.result_json.c_str());
   if (outcome.kind == TaskOutcomeKind::kCompleted) {

@@ -223,33 +223,33 @@ constexpr bool kAddressSanitizer = false;
 #endif
 
 TEST(WorkerProcess, TinyMemoryLimitStopsTheWorkerAtStartAndIsReported) {
+  if (kAddressSanitizer) GTEST_SKIP() << "RLIMIT_AS and AddressSanitizer do not mix";
   WorkerProcess worker(Options(16));
   const auto start = Clock::now();
   const TaskRun run = worker.RunTask(DesignTask(), start + kGenerous);
   EXPECT_LT(Clock::now() - start, std::chrono::seconds(30));
-  std::printf("[ memory   ] 16 MiB RLIMIT_AS: \"%s\"\n", run.detail.c_str());
   EXPECT_EQ(run.end, TaskEnd::kCrashed);
-  // The dynamic loader fails (exit status 127), or AddressSanitizer's start-up crashes.
-  EXPECT_EQ(run.detail.rfind("worker ", 0), 0u) << run.detail;
+  // 16 MiB is below what the worker maps before it applies the limit: it refuses to start
+  // (exit status 3, worker_main.cc) rather than fail its first allocation.
+  EXPECT_EQ(run.detail, "worker exited with status 3");
   EXPECT_EQ(worker.pid(), 0);
 }
 
 TEST(WorkerProcess, MemoryLimitTurnsAnOversizeTaskIntoAnErrorAndTheWorkerLivesOn) {
   if (kAddressSanitizer) GTEST_SKIP() << "RLIMIT_AS and AddressSanitizer do not mix";
-  // Known limit, not yet understood: with OpenBLAS as the system BLAS (a fresh bookworm gets it
-  // through libsundials-dev) a worker under a 64 MiB RLIMIT_AS hangs instead of failing the
-  // allocation; the supervisor's deadline still ends it. Seen in the Docker build (issue 5 note).
-  std::error_code no_blas;
-  if (std::filesystem::canonical("/usr/lib/x86_64-linux-gnu/libblas.so.3", no_blas).string().find("openblas") !=
-      std::string::npos)
-    GTEST_SKIP() << "a worker linked to OpenBLAS hangs under a 64 MiB RLIMIT_AS (open issue)";
-  WorkerProcess worker(Options(64));
+  // 512 MiB: room for the worker's footprint (about 190 MiB with OpenBLAS's 128 MiB work
+  // buffer) and a design, far from the >1 GiB a 10^7-sample simulation needs. With OpenBLAS
+  // as libblas.so.3 this used to hang in blas_memory_alloc (memory_limit.h); the design runs
+  // first, so that a BLAS buffer allocated under the limit would show as a hang here.
+  WorkerProcess worker(Options(512));
+  ExpectDesignCompleted(worker.RunTask(DesignTask(), Clock::now() + kGenerous));
+  const pid_t pid = worker.pid();
   const TaskRun run = worker.RunTask(testing::HugeSimulationTask(), Clock::now() + kGenerous);
   ASSERT_EQ(run.end, TaskEnd::kCompleted) << run.detail;
   const json result = json::parse(run.result_json);
   EXPECT_EQ(result.value("class", ""), "internal") << run.result_json;
+  EXPECT_EQ(result["error"]["field"], "worker");
   EXPECT_EQ(result["error"]["rule"], "std::bad_alloc");
-  const pid_t pid = worker.pid();
   ExpectDesignCompleted(worker.RunTask(DesignTask(), Clock::now() + kGenerous));
   EXPECT_EQ(worker.pid(), pid);
 }

@@ -1,0 +1,30 @@
+#pragma once
+
+#include <cstddef>
+#include <string>
+
+namespace foid::server {
+
+// A worker's memory limit (RLIMIT_AS), applied by the worker itself once it has started.
+//
+// Why not by the supervisor before exec: OpenBLAS (Debian's libblas.so.3 once
+// libopenblas0-pthread is installed, which libsundials-dev pulls in) maps a work buffer of
+// 128 MiB at its first BLAS call that needs one, and OpenBLAS 0.3.21 (bookworm) retries that
+// allocation forever when it fails (OpenMathLib/OpenBLAS#5289, fixed upstream in 0.3.30 by
+// #5303): a worker started under a limit that leaves no room for the buffer spins at 100 %
+// CPU in blas_memory_alloc, inside the first design's DSDP set-up, until the job's deadline.
+// So the worker makes OpenBLAS map its buffer first (one 1×1 dsymv; OpenBLAS keeps the
+// buffer for reuse, and with one BLAS thread one buffer is all it ever needs), then lowers its
+// own RLIMIT_AS. Later allocations that the limit refuses fail as std::bad_alloc.
+
+/// Makes the BLAS library allocate its work buffer now (a no-op for the reference BLAS).
+void ReserveBlasWorkBuffer();
+
+/// The process's address-space size now (VmSize), in bytes; 0 if /proc is unreadable.
+std::size_t AddressSpaceBytes();
+
+/// Sets RLIMIT_AS to `limit_mib` MiB. Returns "" on success, else why not: the limit is below
+/// what the process already maps (its start-up footprint), or setrlimit failed.
+std::string ApplyMemoryLimit(std::size_t limit_mib);
+
+}  // namespace foid::server
