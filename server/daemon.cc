@@ -79,6 +79,11 @@ Daemon::~Daemon() = default;
 
 void Daemon::Serve() {
   while (!stop_requested_.load()) {
+    try {
+      parts_->server.DisposeFinishedJobEvents();
+    } catch (const std::exception& error) {
+      std::cerr << "foidd: could not dispose of finished job events: " << error.what() << "\n";
+    }
     for (const transport::RequestMessage& request :
          parts_->server.WaitForRequests(std::chrono::milliseconds(500))) {
       const transport::ReplyMessage reply = parts_->handlers.Handle(request);
