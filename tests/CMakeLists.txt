@@ -75,3 +75,4 @@ endforeach()
 target_compile_definitions(job_admission_test PRIVATE FOID_EXAMPLES="${PROJECT_SOURCE_DIR}/examples")
 # The fault tests lock and edit the daemon's SQLite file directly.
 target_link_libraries(daemon_faults_test PRIVATE foid_store)
+target_link_libraries(daemon_kill_test PRIVATE foid_store)
