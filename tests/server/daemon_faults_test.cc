@@ -58,7 +58,8 @@ bool WaitForState(DaemonProcess& daemon, const std::string& job, const std::stri
 TEST(DaemonFaults, UnitsThatEndWhileTheStoreIsLockedAreRecordedOnceItIsFree) {
   DaemonProcess daemon;
   daemon.Start({"--runs-per-unit", "1"});
-  const std::string path = WriteSpec(daemon.folder(), "experiment.json", SmallExperiment(30));
+  // 100 units of one run: some are still to run when the lock is taken.
+  const std::string path = WriteSpec(daemon.folder(), "experiment.json", SmallExperiment(50));
   const std::string job = Submit(daemon, path);
   ASSERT_TRUE(WaitForState(daemon, job, "running"));
   {
