@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -37,8 +39,19 @@ class JobStore {
   /// duplicate = true and writes nothing, whatever the rest of `job` says.
   SubmitOutcome Submit(const NewJob& job);
 
-  /// The job with every field, documents included; nullopt if there is none.
+  /// The job with every field, documents included; nullopt if there is none. The result is
+  /// read whole: for state alone use FindStatus.
   std::optional<JobRecord> Find(const std::string& job_id);
+
+  /// The job without its spec and result (cheap whatever their size); nullopt if none.
+  std::optional<JobRecord> FindStatus(const std::string& job_id);
+
+  /// Length in bytes of the job's result document (0 while it has none).
+  std::int64_t ResultBytes(const std::string& job_id);
+
+  /// Bytes [offset, offset + max_bytes) of the result document (shorter at its end).
+  std::string ReadResultRange(const std::string& job_id, std::int64_t offset,
+                              std::size_t max_bytes);
 
   /// Jobs matching `filter`, newest first, paged by its limit and offset. spec_json and
   /// result_json are filled only with filter.include_documents.
@@ -51,7 +64,10 @@ class JobStore {
 
   /// For start-up, after a crash: every running unit and every running job back to queued.
   /// Returns the number of jobs requeued. Attempt counters are kept, so they count crashes.
-  int RequeueInterrupted();
+  /// With `refused`, a job whose row cannot be changed does not stop the others: each is then
+  /// re-queued in a transaction of its own, and "<id>: <reason>" of each that fails is
+  /// appended (that job is left as it is). Without it, any failure throws StoreError.
+  int RequeueInterrupted(std::vector<std::string>* refused = nullptr);
 
   /// Ids of jobs that are not terminal although all their units are done (the daemon died
   /// between the last CompleteUnit and Finish), oldest first. For start-up: Finish them from
@@ -94,6 +110,7 @@ class JobStore {
  private:
   explicit JobStore(SqliteDatabase database);
 
+  int RequeueAllInterrupted();
   std::optional<JobRecord> FindByRequestId(const std::string& request_id);
   std::optional<JobState> ReadState(const std::string& job_id);
   void RequireUnit(const std::string& job_id, int index);

@@ -216,15 +216,9 @@ constexpr bool kAddressSanitizer = false;
 // allocation, through the pool's outcome, and the slot goes on working.
 TEST(WorkerPool, MemoryLimitIsReportedNotHung) {
   if (kAddressSanitizer) GTEST_SKIP() << "RLIMIT_AS and AddressSanitizer do not mix";
-  // The same open issue as worker_process_test's memory test: a worker linked to OpenBLAS
-  // hangs under a 64 MiB RLIMIT_AS. Drop this skip with that one when the worker is fixed.
-  std::error_code no_blas;
-  if (std::filesystem::canonical("/usr/lib/x86_64-linux-gnu/libblas.so.3", no_blas)
-          .string()
-          .find("openblas") != std::string::npos)
-    GTEST_SKIP() << "a worker linked to OpenBLAS hangs under a 64 MiB RLIMIT_AS (open issue)";
   Outcomes outcomes;
-  WorkerPool pool(Options(1, 64), outcomes.Sink());
+  // Above the worker's start-up footprint (memory_limit.h), far below what the task needs.
+  WorkerPool pool(Options(1, 512), outcomes.Sink());
   pool.Start(Task("big", testing::HugeSimulationTask(), Clock::now() + kGenerous));
   const TaskOutcome outcome = outcomes.WaitFor(1).at(0);
   ASSERT_EQ(outcome.kind, TaskOutcomeKind::kCompleted) << outcome.detail;
