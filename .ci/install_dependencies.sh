@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev libsundials-dev nlohmann-json3-dev libcli11-dev
   cyclonedds-dev cyclonedds-tools libsqlite3-dev libdsdp-dev libsdp-dev liblapack-dev
   libboost-dev libgtest-dev libgmock-dev libbenchmark-dev
+  clang libclang-rt-14-dev  # the libFuzzer targets (tests/run_fuzzers.sh)
 )
 
 missing=()

@@ -1,6 +1,6 @@
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cc)
 # The service bench is a plain program of its own (below), not a Google Benchmark.
-list(FILTER bench_sources EXCLUDE REGEX "/service_bench\\.cc$")
+list(FILTER bench_sources EXCLUDE REGEX "/(service|admission)_bench\\.cc$")
 foreach(source IN LISTS bench_sources)
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
@@ -23,3 +23,10 @@ add_dependencies(foid_service_bench foidd foid-worker foid)
 
 # The job store's hot calls on a real file (fsync per commit).
 target_link_libraries(store_bench PRIVATE foid_store)
+
+# foid_admission_bench: health round trips while foidd admits the largest jobs it accepts (a
+# plain main on the tests' foidd harness, so only with FOID_BUILD_TESTS).
+if(TARGET foid_daemon_harness)
+  add_executable(foid_admission_bench admission_bench.cc)
+  target_link_libraries(foid_admission_bench PRIVATE foid_daemon_harness)
+endif()

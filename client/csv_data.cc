@@ -35,6 +35,10 @@ double ParseCell(const std::string& cell, const std::string& where) {
 InputOutputData ReadInputOutputCsv(const std::string& path) {
   std::ifstream file(path);
   Require(file.good(), "data.csv", "cannot open \"" + path + "\"");
+  return ReadInputOutputCsv(file, path);
+}
+
+InputOutputData ReadInputOutputCsv(std::istream& file, const std::string& path) {
   std::string line;
   int line_number = 0;
   int u_column = -1;

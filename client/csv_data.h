@@ -1,5 +1,6 @@
 #pragma once
 
+#include <istream>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,8 @@ struct InputOutputData {
 /// columns ignored; comma separated; blank lines skipped). Throws InvalidArgument with
 /// field "data.csv" and the file, line and column of the first problem.
 InputOutputData ReadInputOutputCsv(const std::string& path);
+/// The same for text already open; `path` names it in errors.
+InputOutputData ReadInputOutputCsv(std::istream& text, const std::string& path);
 
 /// Writes u and y with the header `t,u,y` (t in seconds).
 void WriteInputOutputCsv(const std::string& path, const std::vector<double>& t,

@@ -23,6 +23,7 @@
 #include "core/invalid_argument.h"
 #include "core/job/job_runner.h"
 #include "core/job/job_spec.h"
+#include "core/job/json_text.h"
 
 namespace {
 
@@ -43,7 +44,7 @@ struct Options {
 int ReportError(const Options& options, const std::string& field, const std::string& rule,
                 int code) {
   if (options.json_output) {
-    std::cout << json{{"error", {{"field", field}, {"rule", rule}}}}.dump(2) << "\n";
+    std::cout << foid::DumpJson(foid::ErrorDocument(field, rule), 2) << "\n";
   } else {
     std::cerr << "foid: error: " << field << ": " << rule << "\n";
   }

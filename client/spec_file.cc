@@ -6,6 +6,7 @@
 
 #include "client/csv_data.h"
 #include "core/invalid_argument.h"
+#include "core/job/json_text.h"
 
 namespace foid::client {
 
@@ -14,11 +15,14 @@ nlohmann::json LoadSpecFile(const std::string& path, const std::string& data_csv
   Require(file.good(), "SPEC", "cannot open \"" + path + "\"");
   std::stringstream text;
   text << file.rdbuf();
+  // The spec is the user's own file, so no size bound beyond memory; the depth bound is the
+  // daemon's, so a spec `foid run` accepts is one foidd accepts too.
   nlohmann::json spec;
   try {
-    spec = nlohmann::json::parse(text.str());
-  } catch (const nlohmann::json::exception& error) {  // syntax, or a number out of range
-    throw InvalidArgument("(document)", "\"" + path + "\" is not valid JSON: " + error.what());
+    spec = ParseJsonText(text.view(), "(document)", {.max_bytes = text.view().size()});
+  } catch (const InvalidArgument& error) {
+    if (error.field() != "(document)") throw;  // a value out of range names its own field
+    throw InvalidArgument("(document)", "\"" + path + "\" " + error.rule());
   }
   std::filesystem::path csv;
   if (!data_csv.empty() && spec.is_object()) {

@@ -12,8 +12,10 @@ void Require(bool condition, const std::string& field, const std::string& rule) 
   if (!condition) throw InvalidArgument(field, rule);
 }
 
+// The message is built only on failure: this runs for every sample of a 10^7-sample array.
 void RequireFinite(double value, const std::string& field) {
-  Require(std::isfinite(value), field, "must be a finite number (got " + FormatValue(value) + ")");
+  if (!std::isfinite(value))
+    throw InvalidArgument(field, "must be a finite number (got " + FormatValue(value) + ")");
 }
 
 std::string FormatValue(double value) {

@@ -16,7 +16,9 @@ struct DaemonOptions {
   std::string worker_executable;           ///< foid-worker; default: next to foidd.
   std::size_t worker_memory_limit_mib = 4096;  ///< RLIMIT_AS per worker; 0 = none.
   int runs_per_unit = 25;
-  double default_time_limit_s = 0;  ///< For jobs without limits.time_s; 0 = none.
+  /// For jobs without limits.time_s (0 = none): an hour, so a forgotten job cannot hold a
+  /// worker forever; README "Limits".
+  double default_time_limit_s = 3600;
 };
 
 /// The daemon, assembled: takes the database lock, opens and migrates the store, re-queues the

@@ -5,6 +5,7 @@
 #include "core/job/design_jobs.h"
 #include "core/job/experiment_units.h"
 #include "core/job/job_spec.h"
+#include "core/job/json_text.h"
 
 namespace foid::server {
 
@@ -15,7 +16,7 @@ store::NewJob AdmitJob(const nlohmann::json& spec_document, const std::string& r
   job.request_id = request_id;
   job.client_id = client_id;
   job.kind = ToString(spec.kind);
-  job.spec_json = spec_document.dump();
+  job.spec_json = DumpJson(spec_document);
   job.alpha = spec.alpha;
   if (spec.kind == JobKind::kDesign || spec.kind == JobKind::kExperiment) {
     job.objective = ToString(spec.design.objective);

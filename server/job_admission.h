@@ -11,7 +11,7 @@ namespace foid::server {
 /// How foidd cuts jobs into units and which limits it applies when a spec sets none.
 struct AdmissionPolicy {
   int runs_per_unit = 25;           ///< Monte-Carlo runs per unit of an experiment.
-  double default_time_limit_s = 0;  ///< For specs without limits.time_s; 0 = none.
+  double default_time_limit_s = 3600;  ///< For specs without limits.time_s; 0 = none.
 };
 
 /// Validates a submitted job spec with core's parser (the one schema the CLI uses too) and

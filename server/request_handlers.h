@@ -8,6 +8,7 @@
 
 #include "proto/wire_messages.h"
 #include "server/job_admission.h"
+#include "server/recent_replies.h"
 #include "server/store/job_store.h"
 
 namespace foid::server {
@@ -33,6 +34,7 @@ class RequestHandlers {
                   DaemonIdentity identity,
                   std::function<void(const transport::JobEventMessage&)> publish_event);
 
+  /// A resend of a request refused lately gets the same reply at once (RecentReplies).
   transport::ReplyMessage Handle(const transport::RequestMessage& request);
 
  private:
@@ -40,6 +42,8 @@ class RequestHandlers {
     transport::ReplyStatus status = transport::ReplyStatus::kOk;
     nlohmann::json body;
   };
+  transport::ReplyMessage Answer(const transport::RequestMessage& request);
+
   using Handler = Outcome (RequestHandlers::*)(const transport::RequestMessage&,
                                                const nlohmann::json&);
 
@@ -57,6 +61,7 @@ class RequestHandlers {
   DaemonIdentity identity_;
   std::function<void(const transport::JobEventMessage&)> publish_event_;
   std::map<std::string, Handler> handlers_;
+  RecentReplies recent_errors_;
 };
 
 }  // namespace foid::server

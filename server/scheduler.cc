@@ -7,6 +7,7 @@
 #include "core/invalid_argument.h"
 #include "core/job/experiment_units.h"
 #include "core/job/job_spec.h"
+#include "core/job/json_text.h"
 #include "server/store/job_state.h"
 #include "server/time_format.h"
 
@@ -19,10 +20,6 @@ using Clock = std::chrono::steady_clock;
 // How often the scheduler looks at the store without being notified (jobs re-queued by a
 // crash recovery, a notification lost to a race): a backstop, not the normal path.
 constexpr std::chrono::milliseconds kPollInterval(250);
-
-json Error(const std::string& field, const std::string& rule) {
-  return {{"field", field}, {"rule", rule}};
-}
 
 std::string FormatSeconds(double seconds) {
   char text[32];
@@ -130,7 +127,7 @@ void Scheduler::Dispatch(const store::UnitRecord& unit) {
   task.payload_json = R"({"spec":)" + job->spec_json + R"(,"unit":)" + unit.payload_json + "}";
   task.deadline = DeadlineOf(*job);
   if (task.deadline <= Clock::now()) {
-    Fail(job->id, Error("limits.time_s", "the job ran longer than its limit of " +
+    Fail(job->id, ErrorObject("limits.time_s", "the job ran longer than its limit of " +
                                              FormatSeconds(job->time_limit_s) + " s"));
     return;
   }
@@ -146,7 +143,7 @@ void Scheduler::Handle(const TaskOutcome& outcome) {
       break;
     case TaskOutcomeKind::kTimedOut: {
       const std::optional<store::JobRecord> job = store_.Find(job_id);
-      Fail(job_id, Error("limits.time_s", "the job ran longer than its limit of " +
+      Fail(job_id, ErrorObject("limits.time_s", "the job ran longer than its limit of " +
                                               FormatSeconds(job ? job->time_limit_s : 0) + " s"));
       break;
     }
@@ -162,7 +159,7 @@ void Scheduler::HandleWorkerResult(const TaskOutcome& outcome) {
   const std::string& job_id = outcome.task.job_id;
   const json frame = json::parse(outcome.result_json, nullptr, /*allow_exceptions=*/false);
   if (frame.is_discarded() || !frame.is_object()) {
-    Fail(job_id, Error("worker", "sent a malformed result frame"));
+    Fail(job_id, ErrorObject("worker", "sent a malformed result frame"));
     return;
   }
   if (frame.contains("error")) {
@@ -182,7 +179,7 @@ void Scheduler::HandleCrash(const TaskOutcome& outcome) {
   for (const store::UnitRecord& unit : store_.Units(job_id))
     if (unit.index == outcome.task.unit_index) attempts = unit.attempts;
   if (attempts >= options_.max_unit_attempts) {
-    Fail(job_id, Error("worker", "the worker died " + std::to_string(attempts) +
+    Fail(job_id, ErrorObject("worker", "the worker died " + std::to_string(attempts) +
                                      " times running unit " +
                                      std::to_string(outcome.task.unit_index) + " of this job (" +
                                      outcome.detail + ")"));
@@ -203,10 +200,11 @@ void Scheduler::FinishFromUnits(const std::string& job_id) {
       outputs.push_back(json::parse(unit.result_json));
     merged = MergeJobUnits(ParseJobSpec(json::parse(job->spec_json)), outputs);
   } catch (const InvalidArgument& error) {
-    Fail(job_id, Error(error.field(), error.rule()));
+    Fail(job_id, ErrorObject(error.field(), error.rule()));
     return;
   } catch (const std::exception& error) {
-    Fail(job_id, Error("daemon", std::string("could not assemble the result: ") + error.what()));
+    Fail(job_id,
+         ErrorObject("daemon", std::string("could not assemble the result: ") + error.what()));
     return;
   }
   const double finished_at = UnixNow();

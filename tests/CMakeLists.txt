@@ -73,3 +73,7 @@ foreach(source IN LISTS server_parts_tests)
   target_link_libraries(${name} PRIVATE foid_client_lib)
 endforeach()
 target_compile_definitions(job_admission_test PRIVATE FOID_EXAMPLES="${PROJECT_SOURCE_DIR}/examples")
+
+# The hostile-input corpus, through the real foid and foidd (tests/hostile/cases.json).
+foid_add_test_directory(hostile foid_daemon_harness)
+target_compile_definitions(hostile_input_test PRIVATE FOID_HOSTILE="${CMAKE_CURRENT_SOURCE_DIR}/hostile")

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Every test: install, build (RelWithDebInfo, then AddressSanitizer + UBSan), run CTest
-# in both builds.
+# in both builds, then the libFuzzer targets in their short setting (tests/run_fuzzers.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -13,3 +13,5 @@ bash .ci/build.sh build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFOID_SANITI
   -DFOID_BUILD_BENCHMARKS=OFF
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-sanitize --output-on-failure -j "$(nproc)"
+
+bash tests/run_fuzzers.sh

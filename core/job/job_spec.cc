@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/invalid_argument.h"
+#include "core/job/job_work_bounds.h"
 #include "core/job/json_reader.h"
 
 namespace foid {
@@ -392,6 +393,7 @@ JobSpec ParseJobSpec(const nlohmann::json& document) {
   if (root.Has("limits")) ReadLimits(root.Object("limits"), spec);
   root.Accept("limits");
   root.Finish();
+  RequireBoundedWork(spec);
   return spec;
 }
 

@@ -17,7 +17,8 @@ void RequireObject(const nlohmann::json& value, const std::string& path) {
 }
 
 double ReadFiniteNumber(const nlohmann::json& value, const std::string& path) {
-  Require(value.is_number(), path, "must be a number (got " + TypeName(value) + ")");
+  if (!value.is_number())
+    throw InvalidArgument(path, "must be a number (got " + TypeName(value) + ")");
   const double number = value.get<double>();
   RequireFinite(number, path);
   return number;
@@ -93,7 +94,13 @@ std::vector<double> JsonObjectReader::NumberArray(const std::string& key) {
   std::vector<double> numbers;
   numbers.reserve(value.size());
   for (std::size_t i = 0; i < value.size(); ++i) {
-    numbers.push_back(ReadFiniteNumber(value[i], PathOf(key) + "[" + std::to_string(i) + "]"));
+    // The element's path is spelled out only for an error: arrays hold up to 10^7 samples.
+    const double number = value[i].is_number() ? value[i].get<double>() : 0.0;
+    if (value[i].is_number() && std::isfinite(number)) {
+      numbers.push_back(number);
+    } else {
+      ReadFiniteNumber(value[i], PathOf(key) + "[" + std::to_string(i) + "]");  // throws
+    }
   }
   return numbers;
 }

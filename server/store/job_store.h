@@ -39,6 +39,8 @@ class JobStore {
 
   /// The job with every field, documents included; nullopt if there is none.
   std::optional<JobRecord> Find(const std::string& job_id);
+  /// The job a submit with this request id created (documents included); nullopt if none.
+  std::optional<JobRecord> FindByRequestId(const std::string& request_id);
 
   /// Jobs matching `filter`, newest first, paged by its limit and offset. spec_json and
   /// result_json are filled only with filter.include_documents.
@@ -94,7 +96,6 @@ class JobStore {
  private:
   explicit JobStore(SqliteDatabase database);
 
-  std::optional<JobRecord> FindByRequestId(const std::string& request_id);
   std::optional<JobState> ReadState(const std::string& job_id);
   void RequireUnit(const std::string& job_id, int index);
   std::string UnusedJobId();

@@ -10,6 +10,7 @@
 #include "core/invalid_argument.h"
 #include "core/job/experiment_units.h"
 #include "core/job/job_spec.h"
+#include "core/job/json_text.h"
 #include "server/worker/frame.h"
 
 namespace foid::server {
@@ -18,7 +19,9 @@ namespace {
 using nlohmann::json;
 
 json ErrorResult(const std::string& field, const std::string& rule, const char* error_class) {
-  return {{"error", {{"field", field}, {"rule", rule}}}, {"class", error_class}};
+  json result = ErrorDocument(field, rule);
+  result["class"] = error_class;
+  return result;
 }
 
 json RunTask(std::string_view task_json) {
@@ -44,16 +47,16 @@ std::string RunWorkerTask(std::string_view task_json) {
   // Every failure becomes a result; the worker lives on for the next task.
   try {
     try {
-      return RunTask(task_json).dump();
+      return DumpJson(RunTask(task_json));
     } catch (const InvalidArgument& error) {
-      return ErrorResult(error.field(), error.rule(), "invalid").dump();
+      return DumpJson(ErrorResult(error.field(), error.rule(), "invalid"));
     } catch (const std::exception& error) {
-      return ErrorResult("worker", error.what(), "internal").dump();
+      return DumpJson(ErrorResult("worker", error.what(), "internal"));
     } catch (...) {
-      return ErrorResult("worker", "unknown exception", "internal").dump();
+      return DumpJson(ErrorResult("worker", "unknown exception", "internal"));
     }
   } catch (...) {
-    // Only dump() itself (out of memory, invalid UTF-8 in a message) lands here.
+    // Only running out of memory while encoding lands here (DumpJson replaces bad UTF-8).
     return R"({"error":{"field":"worker","rule":"the result could not be encoded"},)"
            R"("class":"internal"})";
   }

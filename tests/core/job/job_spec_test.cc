@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "core/invalid_argument.h"
+#include "tests/core/job/rejected_field.h"
 
 namespace foid {
 namespace {
@@ -26,16 +27,6 @@ json IdentifySpec() {
     "model": {"free": "all"},
     "data": {"u": [1, 0, 0, 1], "y": [0, 0.05, 0.04, 0.03]}
   })");
-}
-
-// The field an invalid spec is rejected on ("" if it is accepted).
-std::string RejectedField(const json& spec) {
-  try {
-    ParseJobSpec(spec);
-  } catch (const InvalidArgument& error) {
-    return error.field();
-  }
-  return "";
 }
 
 json With(json spec, const json::json_pointer& pointer, const json& value) {

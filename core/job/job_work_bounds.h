@@ -1,0 +1,27 @@
+#pragma once
+
+#include <cstdint>
+
+#include "core/job/job_spec.h"
+
+namespace foid {
+
+/// Bounds on the work one job may ask for, checked when a spec is parsed (so `foid run`,
+/// `foid submit` and foidd's admission agree, and a spec foidd admits has bounded rows,
+/// frames and run time). README "Limits" lists them with their reasons.
+inline constexpr std::int64_t kMaximumExperimentRuns = 100'000;        ///< runs × power bounds
+inline constexpr std::int64_t kMaximumSimulatedSamples = 1'000'000'000;  ///< × samples
+inline constexpr int kMaximumModelStates = 200;
+
+/// Upper bound of the states of the rational model ApproximateFractionalPlant builds for
+/// `plant` with `pairs` ORA pairs: one integrator per unit of the highest order, and for each
+/// distinct fractional part of the terms an operator of at most 2 · pairs states (the ORA
+/// and the inverse of the leading one). Cheap: no realization is built.
+int ModelStatesBound(const FractionalTransferFunction& plant, int pairs);
+
+/// Throws InvalidArgument naming the field and the bound a parsed spec exceeds:
+/// "model_ora.pairs" / "plant_ora.pairs" (model states), "experiment.runs" (Monte-Carlo
+/// identifications), "samples" (samples simulated by an experiment).
+void RequireBoundedWork(const JobSpec& spec);
+
+}  // namespace foid

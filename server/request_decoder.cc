@@ -1,0 +1,131 @@
+#include "server/request_decoder.h"
+
+#include "core/invalid_argument.h"
+#include "core/job/json_reader.h"
+#include "core/job/json_text.h"
+#include "server/time_format.h"
+
+namespace foid::server {
+namespace {
+
+using nlohmann::json;
+
+constexpr int kMaximumPageSize = 1000;
+// The tolerance of an exact `alpha` filter: orders are typed by people (0.9), stored as the
+// parsed double, and compared as such; 1e-9 absorbs nothing but representation.
+constexpr double kAlphaTolerance = 1e-9;
+
+std::optional<store::JobState> ReadState(JsonObjectReader& reader) {
+  const std::optional<std::string> name = reader.OptionalString("status");
+  if (!name) return std::nullopt;
+  const std::optional<store::JobState> state = store::JobStateFromString(*name);
+  Require(state.has_value(), "status",
+          "must be queued, running, done, failed or cancelled (got \"" + *name + "\")");
+  return state;
+}
+
+std::optional<std::string> ReadKind(JsonObjectReader& reader) {
+  std::optional<std::string> kind = reader.OptionalString("kind");
+  Require(!kind || *kind == "simulate" || *kind == "identify" || *kind == "design" ||
+              *kind == "experiment",
+          "kind", "must be simulate, identify, design or experiment (got \"" +
+                      kind.value_or("") + "\")");
+  return kind;
+}
+
+void ReadPaging(JsonObjectReader& reader, store::JobFilter& filter) {
+  if (auto limit = reader.OptionalInteger("limit")) {
+    Require(*limit >= 1 && *limit <= kMaximumPageSize, "limit",
+            "must be from 1 to 1000 (got " + std::to_string(*limit) + ")");
+    filter.limit = static_cast<int>(*limit);
+  }
+  if (auto offset = reader.OptionalInteger("offset")) {
+    Require(*offset >= 0 && *offset <= 1'000'000'000, "offset",
+            "must be ≥ 0 (got " + std::to_string(*offset) + ")");
+    filter.offset = static_cast<int>(*offset);
+  }
+}
+
+std::optional<double> ReadTime(JsonObjectReader& reader, const std::string& key) {
+  if (!reader.Has(key)) return std::nullopt;
+  const json& value = reader.Value(key);
+  if (value.is_number()) return ReadFiniteNumber(value, key);
+  Require(value.is_string(), key, "must be a UTC time text or unix seconds");
+  return ParseUtc(value.get<std::string>(), key);
+}
+
+void RequireOrdered(const std::optional<double>& low, const std::optional<double>& high,
+                    const std::string& field) {
+  Require(!low || !high || *low <= *high, field, "the lower end must not exceed the upper end");
+}
+
+}  // namespace
+
+json DecodeRequestBody(const transport::RequestMessage& request) {
+  Require(!request.request_id.empty(), "request_id", "must not be empty");
+  // Size before a byte is parsed, depth while parsing (ParseJsonText): a hostile body costs
+  // at most one bounded pass and never the stack.
+  Require(request.body.size() <= transport::kMaxBodyBytes, "body",
+          "must be at most 16 MiB (got " + std::to_string(request.body.size()) + " bytes)");
+  if (request.body.empty()) return json::object();
+  return ParseJsonText(request.body, "body", {.max_bytes = transport::kMaxBodyBytes});
+}
+
+std::string ReadJobId(const json& body) {
+  RequireObject(body, "body");
+  JsonObjectReader reader(body, "");
+  std::string job_id = reader.String("job");
+  reader.Finish();
+  Require(!job_id.empty(), "job", "must be a job id");
+  return job_id;
+}
+
+JobQuery ReadListBody(const json& body) {
+  RequireObject(body, "body");
+  JsonObjectReader reader(body, "");
+  JobQuery query;
+  query.filter.kind = ReadKind(reader);
+  query.filter.state = ReadState(reader);
+  ReadPaging(reader, query.filter);
+  reader.Finish();
+  return query;
+}
+
+JobQuery ReadQueryBody(const json& body) {
+  RequireObject(body, "body");
+  JsonObjectReader reader(body, "");
+  JobQuery query;
+  store::JobFilter& filter = query.filter;
+  filter.kind = ReadKind(reader);
+  filter.state = ReadState(reader);
+  if (auto alpha = reader.OptionalNumber("alpha")) {
+    filter.alpha_min = *alpha - kAlphaTolerance;
+    filter.alpha_max = *alpha + kAlphaTolerance;
+  }
+  if (auto low = reader.OptionalNumber("alpha_min")) filter.alpha_min = *low;
+  if (auto high = reader.OptionalNumber("alpha_max")) filter.alpha_max = *high;
+  RequireOrdered(filter.alpha_min, filter.alpha_max, "alpha_min");
+  if (auto objective = reader.OptionalString("objective")) {
+    Require(*objective == "min-power" || *objective == "A" || *objective == "D" ||
+                *objective == "E",
+            "objective", "must be min-power, A, D or E (got \"" + *objective + "\")");
+    filter.objective = *objective;
+  }
+  filter.power_bound_min = reader.OptionalNumber("power_bound_min");
+  filter.power_bound_max = reader.OptionalNumber("power_bound_max");
+  RequireOrdered(filter.power_bound_min, filter.power_bound_max, "power_bound_min");
+  filter.created_after = ReadTime(reader, "created_after");
+  filter.created_before = ReadTime(reader, "created_before");
+  RequireOrdered(filter.created_after, filter.created_before, "created_after");
+  if (reader.Has("include_results")) {
+    const json& value = reader.Value("include_results");
+    Require(value.is_boolean(), "include_results", "must be true or false");
+    query.include_results = value.get<bool>();
+  }
+  ReadPaging(reader, filter);
+  reader.Finish();
+  filter.include_documents = query.include_results;
+  return query;
+}
+
+}  // namespace foid::server

@@ -1,0 +1,37 @@
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "proto/wire_messages.h"
+#include "server/store/job_filter.h"
+
+namespace foid::server {
+
+/// Reading a request, apart from acting on it: pure functions of the request's text, so that
+/// the hostile-input corpus and the fuzzer (tests/server_parts/request_decoder_fuzzer.cc)
+/// reach all of it without a store. Each throws InvalidArgument naming the field and the rule.
+
+/// The request's body as a document, after the envelope's checks: a request id, a body of at
+/// most kMaxBodyBytes (checked before parsing), nesting and numbers as ParseJsonText bounds
+/// them. An empty body reads as {}.
+nlohmann::json DecodeRequestBody(const transport::RequestMessage& request);
+
+/// The body of status, result and cancel: {"job": "<id>"}.
+std::string ReadJobId(const nlohmann::json& body);
+
+/// What list and query ask for.
+struct JobQuery {
+  store::JobFilter filter;
+  bool include_results = false;
+};
+
+/// The body of list: {kind?, status?, limit?, offset?}.
+JobQuery ReadListBody(const nlohmann::json& body);
+
+/// The body of query: list's fields and alpha, alpha_min/max, objective, power_bound_min/max,
+/// created_after/before (UTC text or unix seconds) and include_results.
+JobQuery ReadQueryBody(const nlohmann::json& body);
+
+}  // namespace foid::server

@@ -1,0 +1,22 @@
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "core/invalid_argument.h"
+#include "core/job/job_spec.h"
+
+namespace foid {
+
+/// The field ParseJobSpec rejects `spec` on ("" if it is accepted).
+inline std::string RejectedField(const nlohmann::json& spec) {
+  try {
+    ParseJobSpec(spec);
+  } catch (const InvalidArgument& error) {
+    return error.field();
+  }
+  return "";
+}
+
+}  // namespace foid

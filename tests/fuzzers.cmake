@@ -1,0 +1,32 @@
+# libFuzzer targets (clang: -DFOID_BUILD_FUZZERS=ON -DCMAKE_CXX_COMPILER=clang++), each
+# beside the unit it exercises; tests/run_fuzzers.sh builds and runs them. Built with ASan,
+# UBSan and libFuzzer's coverage, and from only the sources they reach (not the whole library
+# graph): the short CI setting then builds in about a minute.
+set(foid_fuzz_parser_sources
+  core/invalid_argument.cc core/job/json_text.cc core/job/json_reader.cc core/job/job_spec.cc
+  core/job/job_work_bounds.cc core/model/fractional_plant.cc core/model/ora.cc
+  core/model/state_space.cc)
+set(foid_fuzz_decoder_sources
+  server/request_decoder.cc server/time_format.cc server/store/job_state.cc)
+list(TRANSFORM foid_fuzz_parser_sources PREPEND ${PROJECT_SOURCE_DIR}/)
+list(TRANSFORM foid_fuzz_decoder_sources PREPEND ${PROJECT_SOURCE_DIR}/)
+
+add_library(foid_fuzz_parser STATIC ${foid_fuzz_parser_sources})
+target_include_directories(foid_fuzz_parser PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(foid_fuzz_parser PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+add_library(foid_fuzz_decoder STATIC ${foid_fuzz_decoder_sources})
+target_link_libraries(foid_fuzz_decoder PUBLIC foid_fuzz_parser SQLite::SQLite3)
+
+function(foid_add_fuzzer name source)
+  add_executable(${name} ${PROJECT_SOURCE_DIR}/tests/${source} ${ARGN})
+  target_link_libraries(${name} PRIVATE foid_fuzz_decoder)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  add_dependencies(fuzzers ${name})
+endfunction()
+
+add_custom_target(fuzzers)
+foid_add_fuzzer(job_spec_fuzzer core/job/job_spec_fuzzer.cc)
+foid_add_fuzzer(request_decoder_fuzzer server_parts/request_decoder_fuzzer.cc)
+foid_add_fuzzer(csv_data_fuzzer client/csv_data_fuzzer.cc ${PROJECT_SOURCE_DIR}/client/csv_data.cc)
+foid_add_fuzzer(query_filter_fuzzer server_parts/query_filter_fuzzer.cc
+  ${PROJECT_SOURCE_DIR}/client/query_filter.cc)
