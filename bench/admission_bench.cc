@@ -1,6 +1,6 @@
 // foid_admission_bench — does admitting the largest job foidd accepts hold up other requests?
 //
-// A real foidd (tests/server/daemon_harness, one worker) is sent, over DDS, the largest
+// A real foidd (tests/server/daemon_harness, two workers) is sent, over DDS, the largest
 // submits its admission bounds allow, while a second client sends `health` back to back:
 //   a. an experiment of runs × power bounds = 10^5 (the bound): 4002 unit rows at 25 runs
 //      per unit;
@@ -110,7 +110,7 @@ std::string LargestIdentify() {
 int main(int argc, char** argv) {
   const bool as_json = argc > 1 && std::string(argv[1]) == "--json";
   foid::testing::DaemonProcess daemon;
-  daemon.Start({"--workers", "1"});
+  daemon.Start();
   foid::transport::Participant participant(daemon.domain());
   foid::transport::RequestClient submitter(participant, "bench-submitter");
   foid::transport::RequestClient health_client(participant, "bench-health");

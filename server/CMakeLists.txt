@@ -2,7 +2,7 @@
 add_subdirectory(store)
 add_subdirectory(worker)
 
-add_library(foid_server daemon.cc job_admission.cc job_views.cc recent_replies.cc
+add_library(foid_server admission_queue.cc daemon.cc job_admission.cc job_views.cc recent_replies.cc
   request_decoder.cc request_handlers.cc scheduler.cc time_format.cc)
 target_include_directories(foid_server PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(foid_server PRIVATE FOID_VERSION="${PROJECT_VERSION}")

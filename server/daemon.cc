@@ -31,7 +31,8 @@ struct Daemon::Parts {
                  AdmissionPolicy{options.runs_per_unit, options.default_time_limit_s},
                  DaemonIdentity{transport::RandomUuid(), options.database_path,
                                 options.domain_id.value_or(0), UnixNow()},
-                 [this](const transport::JobEventMessage& event) { Publish(event); }) {}
+                 [this](const transport::JobEventMessage& event) { Publish(event); },
+                 [this](const transport::ReplyMessage& reply) { server.SendReply(reply); }) {}
 
   void Publish(const transport::JobEventMessage& event) {
     try {
@@ -64,15 +65,18 @@ Daemon::~Daemon() = default;
 
 void Daemon::Serve() {
   while (!stop_requested_.load()) {
-    for (const transport::RequestMessage& request :
+    for (transport::RequestMessage& request :
          parts_->server.WaitForRequests(std::chrono::milliseconds(500))) {
-      const transport::ReplyMessage reply = parts_->handlers.Handle(request);
+      // nullopt: a submit, answered by the admission queue's thread.
+      const std::optional<transport::ReplyMessage> reply =
+          parts_->handlers.Handle(std::move(request));
+      if (!reply) continue;
       try {
-        parts_->server.SendReply(reply);
+        parts_->server.SendReply(*reply);
       } catch (const std::exception& error) {
         // The client resends with the same request id; a submit was already committed and
         // its duplicate returns the original job.
-        std::cerr << "foidd: could not send the reply to " << request.request_id << ": "
+        std::cerr << "foidd: could not send the reply to " << reply->request_id << ": "
                   << error.what() << "\n";
       }
     }

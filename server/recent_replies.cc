@@ -15,6 +15,7 @@ RecentReplies::RecentReplies(std::size_t capacity, std::chrono::seconds lifetime
 
 std::optional<transport::ReplyMessage> RecentReplies::Find(const std::string& request_id,
                                                            const std::string& client_id) {
+  std::lock_guard lock(mutex_);
   Expire(Clock::now());
   const auto found = replies_.find(Key(request_id, client_id));
   if (found == replies_.end()) return std::nullopt;
@@ -23,6 +24,7 @@ std::optional<transport::ReplyMessage> RecentReplies::Find(const std::string& re
 
 void RecentReplies::Remember(const transport::ReplyMessage& reply) {
   if (reply.status != transport::ReplyStatus::kInvalidRequest || capacity_ == 0) return;
+  std::lock_guard lock(mutex_);
   const Clock::time_point now = Clock::now();
   Expire(now);
   const std::string key = Key(reply.request_id, reply.client_id);

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstddef>
 #include <deque>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <unordered_map>
@@ -18,8 +19,8 @@ namespace foid::server {
 /// replies are not kept: accepted submits are found by request id in the store, internal
 /// errors may pass on a retry, and the rest are cheap to recompute (and may be large).
 ///
-/// Bounded: at most `capacity` entries, each kept for `lifetime`. Not thread-safe (the
-/// request front's thread owns it).
+/// Bounded: at most `capacity` entries, each kept for `lifetime`. Thread-safe (the request
+/// front and the admission queue both answer requests).
 class RecentReplies {
  public:
   explicit RecentReplies(std::size_t capacity = 1024,
@@ -39,6 +40,7 @@ class RecentReplies {
   };
   void Expire(Clock::time_point now);
 
+  std::mutex mutex_;
   std::size_t capacity_;
   std::chrono::seconds lifetime_;
   std::unordered_map<std::string, Entry> replies_;  // key: client id, NUL, request id

@@ -30,11 +30,19 @@ json Page(const std::vector<store::JobRecord>& jobs, int total, const store::Job
   return {{"jobs", rows}, {"total", total}, {"limit", filter.limit}, {"offset", filter.offset}};
 }
 
+json SubmitReply(const store::JobRecord& job, bool duplicate) {
+  return {{"job", job.id},
+          {"state", store::ToString(job.state)},
+          {"duplicate", duplicate},
+          {"units", job.units_total}};
+}
+
 }  // namespace
 
 RequestHandlers::RequestHandlers(store::JobStore& store, Scheduler& scheduler,
                                  AdmissionPolicy policy, DaemonIdentity identity,
-                                 std::function<void(const transport::JobEventMessage&)> publish_event)
+                                 std::function<void(const transport::JobEventMessage&)> publish_event,
+                                 SendReply send_later)
     : store_(store),
       scheduler_(scheduler),
       policy_(policy),
@@ -43,18 +51,45 @@ RequestHandlers::RequestHandlers(store::JobStore& store, Scheduler& scheduler,
       handlers_{{"submit", &RequestHandlers::Submit}, {"status", &RequestHandlers::Status},
                 {"result", &RequestHandlers::Result}, {"list", &RequestHandlers::List},
                 {"query", &RequestHandlers::Query},   {"cancel", &RequestHandlers::Cancel},
-                {"health", &RequestHandlers::Health}} {}
+                {"health", &RequestHandlers::Health}},
+      submit_store_(&store_) {
+  if (!send_later) return;
+  admission_store_.emplace(store::JobStore::Open(identity_.database_path));
+  submit_store_ = &*admission_store_;
+  admission_ = std::make_unique<AdmissionQueue>(
+      [this](const transport::RequestMessage& request) {
+        transport::ReplyMessage reply = Answer(request, *submit_store_);
+        recent_errors_.Remember(reply);
+        return reply;
+      },
+      std::move(send_later));
+}
 
-transport::ReplyMessage RequestHandlers::Handle(const transport::RequestMessage& request) {
+RequestHandlers::~RequestHandlers() = default;
+
+std::optional<transport::ReplyMessage> RequestHandlers::Handle(
+    transport::RequestMessage request) {
   if (std::optional<transport::ReplyMessage> earlier =
           recent_errors_.Find(request.request_id, request.client_id))
-    return *std::move(earlier);
-  transport::ReplyMessage reply = Answer(request);
+    return earlier;
+  if (admission_ && request.method == "submit" && !request.request_id.empty()) {
+    try {
+      // A resend of an admitted submit: answered here, in one indexed lookup.
+      if (store_.FindByRequestId(request.request_id, /*with_documents=*/false))
+        return Answer(request, store_);
+    } catch (const std::exception&) {
+      // The admission thread answers it, with the store's own error if it persists.
+    }
+    admission_->Enqueue(std::move(request));  // false: its original's reply answers it
+    return std::nullopt;
+  }
+  transport::ReplyMessage reply = Answer(request, store_);
   recent_errors_.Remember(reply);
   return reply;
 }
 
-transport::ReplyMessage RequestHandlers::Answer(const transport::RequestMessage& request) {
+transport::ReplyMessage RequestHandlers::Answer(const transport::RequestMessage& request,
+                                                store::JobStore& store) {
   transport::ReplyMessage reply;
   reply.request_id = request.request_id;
   reply.client_id = request.client_id;
@@ -64,8 +99,18 @@ transport::ReplyMessage RequestHandlers::Answer(const transport::RequestMessage&
     Require(handler != handlers_.end(), "method",
             "must be submit, status, result, list, query, cancel or health (got \"" +
                 request.method + "\")");
-    const json body = DecodeRequestBody(request);
-    outcome = (this->*handler->second)(request, body);
+    if (request.method == "submit") {
+      // A resend (the client repeats a submit every second until answered) is answered from
+      // the store before its body is read: its outcome is fixed, and reading a large spec
+      // again would only hold up the requests behind it.
+      const std::optional<store::JobRecord> original =
+          store.FindByRequestId(request.request_id, /*with_documents=*/false);
+      if (original) outcome = {ReplyStatus::kOk, SubmitReply(*original, true)};
+    }
+    if (outcome.body.is_null()) {
+      const json body = DecodeRequestBody(request);
+      outcome = (this->*handler->second)(request, body);
+    }
   } catch (const InvalidArgument& error) {
     outcome = {ReplyStatus::kInvalidRequest, ErrorDocument(error.field(), error.rule())};
   } catch (const std::exception& error) {
@@ -112,26 +157,15 @@ json ResolveDataFrom(store::JobStore& store, const json& submitted) {
   return spec;
 }
 
-json SubmitReply(const store::JobRecord& job, bool duplicate) {
-  return {{"job", job.id},
-          {"state", store::ToString(job.state)},
-          {"duplicate", duplicate},
-          {"units", job.units_total}};
-}
-
 }  // namespace
 
 RequestHandlers::Outcome RequestHandlers::Submit(const transport::RequestMessage& request,
                                                  const json& body) {
-  // A resend (the client repeats a submit every second until answered) is answered from the
-  // store before the spec is admitted again: its outcome is already fixed, and admitting a
-  // large spec again would only hold up the requests behind it.
-  if (const std::optional<store::JobRecord> original = store_.FindByRequestId(request.request_id))
-    return {ReplyStatus::kOk, SubmitReply(*original, true)};
   // Only a spec that names its data is rebuilt; any other is admitted as parsed, not copied.
   const bool names_data = body.is_object() && body.contains("data_from");
-  const store::SubmitOutcome submitted = store_.Submit(
-      names_data ? AdmitJob(ResolveDataFrom(store_, body), request.request_id, request.client_id,
+  store::JobStore& store = *submit_store_;
+  const store::SubmitOutcome submitted = store.Submit(
+      names_data ? AdmitJob(ResolveDataFrom(store, body), request.request_id, request.client_id,
                             policy_)
                  : AdmitJob(body, request.request_id, request.client_id, policy_));
   // Acknowledged only now: Submit returns after the commit (synchronous=FULL).

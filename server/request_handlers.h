@@ -2,11 +2,14 @@
 
 #include <functional>
 #include <map>
+#include <memory>
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "proto/wire_messages.h"
+#include "server/admission_queue.h"
 #include "server/job_admission.h"
 #include "server/recent_replies.h"
 #include "server/store/job_store.h"
@@ -27,22 +30,34 @@ struct DaemonIdentity {
 /// query, cancel, health). Handle never throws: every failure becomes a reply status with an
 /// error that names the field and the rule, so nothing thrown crosses DDS.
 ///
-/// Runs on the request front's thread with that thread's own store connection.
+/// Runs on the request front's thread with that thread's own store connection. Given
+/// `send_later`, submits are admitted on an AdmissionQueue of their own (with a store
+/// connection of its own) and their replies sent through it; without, in Handle.
 class RequestHandlers {
  public:
+  using SendReply = std::function<void(const transport::ReplyMessage&)>;
+
   RequestHandlers(store::JobStore& store, Scheduler& scheduler, AdmissionPolicy policy,
                   DaemonIdentity identity,
-                  std::function<void(const transport::JobEventMessage&)> publish_event);
+                  std::function<void(const transport::JobEventMessage&)> publish_event,
+                  SendReply send_later = nullptr);
+  ~RequestHandlers();
 
-  /// A resend of a request refused lately gets the same reply at once (RecentReplies).
-  transport::ReplyMessage Handle(const transport::RequestMessage& request);
+  /// The reply, or nullopt when it will come through `send_later` (a submit queued for
+  /// admission, or a resend of one in admission). A submit whose request id the store knows
+  /// is answered at once, before its body is read; a resend of a request refused lately
+  /// gets the same reply at once (RecentReplies).
+  std::optional<transport::ReplyMessage> Handle(transport::RequestMessage request);
 
  private:
   struct Outcome {
     transport::ReplyStatus status = transport::ReplyStatus::kOk;
     nlohmann::json body;
   };
-  transport::ReplyMessage Answer(const transport::RequestMessage& request);
+  // `store` is the calling thread's connection (the request front's, or the admission
+  // queue's: Submit uses submit_store_, which is that one).
+  transport::ReplyMessage Answer(const transport::RequestMessage& request,
+                                 store::JobStore& store);
 
   using Handler = Outcome (RequestHandlers::*)(const transport::RequestMessage&,
                                                const nlohmann::json&);
@@ -62,6 +77,9 @@ class RequestHandlers {
   std::function<void(const transport::JobEventMessage&)> publish_event_;
   std::map<std::string, Handler> handlers_;
   RecentReplies recent_errors_;
+  std::optional<store::JobStore> admission_store_;  // the admission thread's connection
+  store::JobStore* submit_store_;                    // admission_store_ if set, else &store_
+  std::unique_ptr<AdmissionQueue> admission_;        // last: its thread uses the members above
 };
 
 }  // namespace foid::server

@@ -114,12 +114,13 @@ std::optional<JobRecord> JobStore::Find(const std::string& job_id) {
   return RecordFromRow(select, /*with_documents=*/true);
 }
 
-std::optional<JobRecord> JobStore::FindByRequestId(const std::string& request_id) {
-  Statement select(database_,
-                   "SELECT " + JobColumns(true) + " FROM jobs WHERE request_id = :request_id");
+std::optional<JobRecord> JobStore::FindByRequestId(const std::string& request_id,
+                                                   bool with_documents) {
+  Statement select(database_, "SELECT " + JobColumns(with_documents) +
+                                  " FROM jobs WHERE request_id = :request_id");
   select.Bind(":request_id", request_id);
   if (!select.Step()) return std::nullopt;
-  return RecordFromRow(select, /*with_documents=*/true);
+  return RecordFromRow(select, with_documents);
 }
 
 std::vector<JobRecord> JobStore::Query(const JobFilter& filter) {

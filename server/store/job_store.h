@@ -39,8 +39,10 @@ class JobStore {
 
   /// The job with every field, documents included; nullopt if there is none.
   std::optional<JobRecord> Find(const std::string& job_id);
-  /// The job a submit with this request id created (documents included); nullopt if none.
-  std::optional<JobRecord> FindByRequestId(const std::string& request_id);
+  /// The job a submit with this request id created; nullopt if none. spec_json and
+  /// result_json are filled only with `with_documents`.
+  std::optional<JobRecord> FindByRequestId(const std::string& request_id,
+                                           bool with_documents = true);
 
   /// Jobs matching `filter`, newest first, paged by its limit and offset. spec_json and
   /// result_json are filled only with filter.include_documents.
