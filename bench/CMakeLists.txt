@@ -1,4 +1,6 @@
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cc)
+# The admission bench is a plain program of its own (below), not a Google Benchmark.
+list(FILTER bench_sources EXCLUDE REGEX "/admission_bench\\.cc$")
 foreach(source IN LISTS bench_sources)
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
@@ -27,3 +29,9 @@ target_link_libraries(store_bench PRIVATE foid_store)
 target_link_libraries(worker_bench PRIVATE foid_worker_pool)
 target_compile_definitions(worker_bench PRIVATE FOID_WORKER="$<TARGET_FILE:foid-worker>")
 add_dependencies(worker_bench foid-worker)
+# foid_admission_bench: health round trips while foidd admits the largest jobs it accepts (a
+# plain main on the tests' foidd harness, so only with FOID_BUILD_TESTS).
+if(TARGET foid_daemon_harness)
+  add_executable(foid_admission_bench admission_bench.cc)
+  target_link_libraries(foid_admission_bench PRIVATE foid_daemon_harness)
+endif()

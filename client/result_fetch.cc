@@ -2,6 +2,8 @@
 
 #include <cstdint>
 
+#include "core/job/json_text.h"
+
 namespace foid::client {
 namespace {
 
@@ -9,7 +11,7 @@ using nlohmann::json;
 using transport::ReplyStatus;
 
 ServiceReply BrokenPages(const std::string& rule) {
-  return {ReplyStatus::kInternalError, {{"error", {{"field", "reply.page"}, {"rule", rule}}}}};
+  return {ReplyStatus::kInternalError, ErrorDocument("reply.page", rule)};
 }
 
 bool IsResult(const ServiceReply& reply) {

@@ -2,6 +2,8 @@
 
 #include <cstdlib>
 
+#include "core/invalid_argument.h"
+#include "core/job/json_text.h"
 #include "proto/uuid.h"
 
 namespace foid::client {
@@ -63,10 +65,13 @@ ServiceReply ServiceConnection::CallWithText(const std::string& method, const st
   }
   ServiceReply decoded;
   decoded.status = reply->status;
-  decoded.body = nlohmann::json::parse(reply->body, nullptr, /*allow_exceptions=*/false);
-  if (decoded.body.is_discarded()) {
+  // Bounded like a request body: whatever answers on the domain may not be foidd.
+  try {
+    decoded.body = ParseJsonText(reply->body, "reply");
+  } catch (const InvalidArgument& error) {
     decoded.status = transport::ReplyStatus::kInternalError;
-    decoded.body = {{"error", {{"field", "reply"}, {"rule", "the daemon sent a body that is not JSON"}}}};
+    decoded.body = ErrorDocument("reply", std::string("the daemon sent a body that is not "
+                                                      "bounded JSON: ") + error.what());
   }
   return decoded;
 }

@@ -4,6 +4,7 @@
 
 #include "core/invalid_argument.h"
 #include "core/job/design_section.h"
+#include "core/job/job_work_bounds.h"
 #include "core/job/json_reader.h"
 
 namespace foid {
@@ -368,6 +369,7 @@ JobSpec ParseJobSpec(const nlohmann::json& document) {
   if (root.Has("limits")) ReadLimits(root.Object("limits"), spec);
   root.Accept("limits");
   root.Finish();
+  RequireBoundedWork(spec);
   return spec;
 }
 

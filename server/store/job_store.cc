@@ -129,12 +129,13 @@ std::string JobStore::ReadResultRange(const std::string& job_id, std::int64_t of
   return ReadDocumentRange(database_, job_id, kJobResultDocument, offset, max_bytes);
 }
 
-std::optional<JobRecord> JobStore::FindByRequestId(const std::string& request_id) {
-  Statement select(database_,
-                   "SELECT " + JobColumns(true) + " FROM jobs WHERE request_id = :request_id");
+std::optional<JobRecord> JobStore::FindByRequestId(const std::string& request_id,
+                                                   bool with_documents) {
+  Statement select(database_, "SELECT " + JobColumns(with_documents) +
+                                  " FROM jobs WHERE request_id = :request_id");
   select.Bind(":request_id", request_id);
   if (!select.Step()) return std::nullopt;
-  return RecordFromRow(select, /*with_documents=*/true);  // the result is not needed here
+  return RecordFromRow(select, with_documents);
 }
 
 std::vector<JobRecord> JobStore::Query(const JobFilter& filter) {

@@ -42,6 +42,10 @@ class JobStore {
   /// The job with every field, documents included; nullopt if there is none. The result is
   /// read whole: for state alone use FindStatus.
   std::optional<JobRecord> Find(const std::string& job_id);
+  /// The job a submit with this request id created; nullopt if none. spec_json and
+  /// result_json are filled only with `with_documents`.
+  std::optional<JobRecord> FindByRequestId(const std::string& request_id,
+                                           bool with_documents = true);
 
   /// The job without its spec and result (cheap whatever their size); nullopt if none.
   std::optional<JobRecord> FindStatus(const std::string& job_id);
@@ -111,7 +115,6 @@ class JobStore {
   explicit JobStore(SqliteDatabase database);
 
   int RequeueAllInterrupted();
-  std::optional<JobRecord> FindByRequestId(const std::string& request_id);
   std::optional<JobState> ReadState(const std::string& job_id);
   void RequireUnit(const std::string& job_id, int index);
   std::string UnusedJobId();
