@@ -9,6 +9,9 @@ packages=(
   cyclonedds-dev cyclonedds-tools libsqlite3-dev libdsdp-dev libsdp-dev liblapack-dev
   libboost-dev libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev  # the libFuzzer targets (tests/run_fuzzers.sh)
+  # SUNDIALS' CMake config asks for OpenMP; under clang that is LLVM's runtime, which a fresh
+  # bookworm lacks (the fuzz build's configure fails with "Could NOT find OpenMP_C").
+  libomp-14-dev
 )
 
 missing=()
