@@ -4,8 +4,8 @@
 # graph): the short CI setting then builds in about a minute.
 set(foid_fuzz_parser_sources
   core/invalid_argument.cc core/job/json_text.cc core/job/json_reader.cc core/job/job_spec.cc
-  core/job/job_work_bounds.cc core/model/fractional_plant.cc core/model/ora.cc
-  core/model/state_space.cc)
+  core/job/design_section.cc core/job/job_work_bounds.cc core/design/design_objective.cc
+  core/model/fractional_plant.cc core/model/ora.cc core/model/state_space.cc)
 set(foid_fuzz_decoder_sources
   server/request_decoder.cc server/time_format.cc server/store/job_state.cc)
 list(TRANSFORM foid_fuzz_parser_sources PREPEND ${PROJECT_SOURCE_DIR}/)

@@ -67,16 +67,6 @@ const char* ToString(SdpBackend backend) {
   return backend == SdpBackend::kCsdp ? "csdp" : "dsdp";
 }
 
-const char* ToString(DesignObjective objective) {
-  switch (objective) {
-    case DesignObjective::kMinPower: return "min-power";
-    case DesignObjective::kAOptimal: return "A";
-    case DesignObjective::kDOptimal: return "D";
-    case DesignObjective::kEOptimal: return "E";
-  }
-  return "unknown";
-}
-
 double ApplicationScale(const ApplicationRequirement& requirement, int parameters) {
   const boost::math::chi_squared distribution(parameters);
   return requirement.gamma * boost::math::quantile(distribution, requirement.confidence) / 2.0;

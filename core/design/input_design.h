@@ -6,19 +6,11 @@
 
 #include <Eigen/Dense>
 
+#include "core/design/design_objective.h"
 #include "core/design/fisher_information.h"
 #include "core/sdp/semidefinite_program.h"
 
 namespace foid {
-
-/// What the design optimizes (docs/design.md §1 "Design").
-enum class DesignObjective {
-  kMinPower = 0,  ///< Least costly: minimize c_0 subject to the application set.
-  kAOptimal = 1,  ///< Minimize tr M(c)⁻¹.
-  kDOptimal = 2,  ///< Maximize log det M(c).
-  kEOptimal = 3,  ///< Maximize λ_min M(c).
-};
-const char* ToString(DesignObjective objective);
 
 /// ε_SI(α) ⊂ Θapp(γ), as the LMI  N·M(c) ⪰ κ·V''app  with  κ = γ χ²_α(n)/2  (paper eqs.
 /// 21-26; the ½ comes from Vapp ≈ ½ (θ−θ0)ᵀ V''app (θ−θ0)).
