@@ -111,6 +111,15 @@ ApplicationRequirement Requirement(const SweepModel& model) {
           ApplicationHessian(model.model, model.free, ApplicationCriterion::kRelativeFrequencyError)};
 }
 
+// The issue's cases: an A-optimal design at power bound δ with the application constrained.
+InputDesignProblem AOptimalWithin(const SweepModel& model, double bound) {
+  InputDesignProblem problem;
+  problem.objective = DesignObjective::kAOptimal;
+  problem.power_bound = bound;
+  problem.application = Requirement(model);
+  return problem;
+}
+
 constexpr SdpBackend kBackends[] = {SdpBackend::kDsdp, SdpBackend::kCsdp};
 
 // Failure counts per backend: first attempt alone, and with the ladder.
@@ -257,10 +266,7 @@ TEST(DesignSweepCases, TheIssuesFailingBoundsNowSolve) {
                         Case{3, 15, 0.6}}) {
     const SweepModel& model = models[static_cast<std::size_t>(c.model)];
     const FisherInformationBasis basis = ComputeFisherInformationBasis(model.model, model.free, 0.1, c.m);
-    InputDesignProblem problem;
-    problem.objective = DesignObjective::kAOptimal;
-    problem.power_bound = c.bound;
-    problem.application = Requirement(model);
+    const InputDesignProblem problem = AOptimalWithin(model, c.bound);
     for (const SdpBackend backend : kBackends) {
       const InputDesign design = DesignInput(basis, problem, {backend, true});
       EXPECT_EQ(design.status, SdpStatus::kOptimal)
@@ -276,10 +282,7 @@ TEST(DesignSweepCases, TheIssuesBoundBelowTheLeastCostlyPowerIsCertified) {
   // (residual 3.4), which foid used to report as infeasible without proof.
   const SweepModel model = Models()[0];
   const FisherInformationBasis basis = ComputeFisherInformationBasis(model.model, model.free, 0.1, 20);
-  InputDesignProblem problem;
-  problem.objective = DesignObjective::kAOptimal;
-  problem.power_bound = 0.11;
-  problem.application = Requirement(model);
+  const InputDesignProblem problem = AOptimalWithin(model, 0.11);
   for (const SdpBackend backend : kBackends) {
     const InputDesign design = DesignInput(basis, problem, {backend, true});
     EXPECT_EQ(design.status, SdpStatus::kPrimalInfeasible) << design.reason;
@@ -292,10 +295,7 @@ TEST(DesignSweepCases, TheIssuesBoundBelowTheLeastCostlyPowerIsCertified) {
 TEST(DesignSweepCases, ABoundBelowTheLeastCostlyPowerNamesIt) {
   const SweepModel model = Models()[3];  // 1/(s^1.2+1), γ = 2, m = 15: P* ≈ 0.559
   const FisherInformationBasis basis = ComputeFisherInformationBasis(model.model, model.free, 0.1, 15);
-  InputDesignProblem problem;
-  problem.objective = DesignObjective::kAOptimal;
-  problem.power_bound = 0.5;
-  problem.application = Requirement(model);
+  const InputDesignProblem problem = AOptimalWithin(model, 0.5);
   for (const SdpBackend backend : kBackends) {
     const InputDesign design = DesignInput(basis, problem, {backend, true});
     EXPECT_EQ(design.status, SdpStatus::kPrimalInfeasible) << design.reason;
