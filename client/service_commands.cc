@@ -161,6 +161,24 @@ int PrintPage(const ServiceCommandOptions& options, const ServiceReply& reply) {
   return kExitSuccess;
 }
 
+// A query page carries the results that fit in one reply; each row whose result did not
+// ("result_omitted", server/query_page.h) gets it through the paged `result` method, so the
+// page printed is whole.
+int FetchOmittedResults(ServiceConnection& connection, json& page) {
+  for (json& row : page["jobs"]) {
+    if (!row.contains("result_omitted")) continue;
+    const ServiceReply fetched = FetchResult(connection, row["job"].get<std::string>());
+    if (fetched.status != ReplyStatus::kOk && fetched.status != ReplyStatus::kJobFailed) {
+      std::cerr << "foid: the result of job " << row["job"].get<std::string>()
+                << " could not be fetched: " << fetched.body.dump() << "\n";
+      return ExitCodeOf(fetched.status);
+    }
+    row["result"] = fetched.body.contains("result") ? fetched.body["result"] : json(nullptr);
+    row.erase("result_omitted");
+  }
+  return kExitSuccess;
+}
+
 }  // namespace
 
 int ListCommand(const ServiceCommandOptions& options) {
@@ -174,7 +192,12 @@ int QueryCommand(const ServiceCommandOptions& options) {
   if (!options.objective.empty()) body["objective"] = options.objective;
   if (options.include_results) body["include_results"] = true;
   ServiceConnection connection(options.connection);
-  return PrintPage(options, connection.Call("query", body));
+  ServiceReply page = connection.Call("query", body);
+  if (page.status == ReplyStatus::kOk && options.include_results) {
+    if (const int failed = FetchOmittedResults(connection, page.body); failed != kExitSuccess)
+      return failed;
+  }
+  return PrintPage(options, page);
 }
 
 int CancelCommand(const ServiceCommandOptions& options) {

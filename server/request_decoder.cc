@@ -133,7 +133,9 @@ JobQuery ReadQueryBody(const json& body) {
   }
   ReadPaging(reader, filter);
   reader.Finish();
-  filter.include_documents = query.include_results;
+  // Results are read one by one, within the reply's bound (server/query_page.h), never all
+  // at once with the page.
+  filter.include_documents = false;
   return query;
 }
 

@@ -9,6 +9,7 @@
 #include "core/job/json_reader.h"
 #include "core/job/json_text.h"
 #include "server/job_views.h"
+#include "server/query_page.h"
 #include "server/result_pages.h"
 #include "server/request_decoder.h"
 #include "server/scheduler.h"
@@ -20,17 +21,6 @@ namespace {
 
 using nlohmann::json;
 using transport::ReplyStatus;
-
-json Page(const std::vector<store::JobRecord>& jobs, int total, const store::JobFilter& filter,
-          bool with_results) {
-  json rows = json::array();
-  for (const store::JobRecord& job : jobs) {
-    json row = JobStatusJson(job);
-    if (with_results) row["result"] = job.result_json.empty() ? json(nullptr) : JobResultJson(job)["result"];
-    rows.push_back(std::move(row));
-  }
-  return {{"jobs", rows}, {"total", total}, {"limit", filter.limit}, {"offset", filter.offset}};
-}
 
 json SubmitReply(const store::JobRecord& job, bool duplicate) {
   return {{"job", job.id},
@@ -205,14 +195,16 @@ RequestHandlers::Outcome RequestHandlers::List(const transport::RequestMessage&,
                                                const json& body) {
   const JobQuery query = ReadListBody(body);
   return {ReplyStatus::kOk,
-          Page(store_.Query(query.filter), store_.Count(query.filter), query.filter, false)};
+          JobPage(store_.Query(query.filter), store_.Count(query.filter), query.filter)};
 }
 
 RequestHandlers::Outcome RequestHandlers::Query(const transport::RequestMessage&,
                                                 const json& body) {
   const JobQuery query = ReadQueryBody(body);
-  return {ReplyStatus::kOk, Page(store_.Query(query.filter), store_.Count(query.filter),
-                                 query.filter, query.include_results)};
+  const std::vector<store::JobRecord> jobs = store_.Query(query.filter);
+  const int total = store_.Count(query.filter);
+  if (!query.include_results) return {ReplyStatus::kOk, JobPage(jobs, total, query.filter)};
+  return {ReplyStatus::kOk, JobPageWithResults(store_, jobs, total, query.filter)};
 }
 
 RequestHandlers::Outcome RequestHandlers::Cancel(const transport::RequestMessage&,

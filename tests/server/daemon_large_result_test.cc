@@ -6,6 +6,7 @@
 
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -96,6 +97,53 @@ TEST(DaemonLargeResult, EveryResultReplyIsOnePageOfAtMostFourMebibytes) {
   EXPECT_EQ(whole.status, 0);
   EXPECT_FALSE(whole.body.contains("page"));
   EXPECT_EQ(whole.body["status"], "done");
+}
+
+// A query with results is one reply too: the results that fit come in it, a result that does
+// not is named with its size, and `foid query --results` fetches that one by pages, so what it
+// prints is the whole of every result.
+TEST(DaemonLargeResult, QueryWithResultsKeepsEveryReplyWithinFourMebibytes) {
+  DaemonProcess daemon;
+  daemon.Start();
+  json large = LargeSimulation();
+  large["samples"] = 200'000;  // ~14 MB of result
+  const std::string large_path = WriteSpec(daemon.folder(), "large.json", large);
+  const std::string small_path =
+      WriteSpec(daemon.folder(), "small.json", ReadExample("simulate_alpha_0.9.json"));
+  std::vector<std::string> jobs;
+  for (const std::string& path : {large_path, small_path}) {
+    const ProgramRun run = RunClient({"submit", path, "--wait", "--json"}, daemon.domain());
+    ASSERT_EQ(run.exit_code, 0) << daemon.Log();
+    jobs.push_back(json::parse(run.out)["job"].get<std::string>());
+  }
+
+  const DaemonProcess::Reply reply =
+      daemon.Call("query", json{{"kind", "simulate"}, {"include_results", true}}.dump());
+  ASSERT_EQ(reply.status, 0) << reply.error;
+  EXPECT_LE(reply.body.dump().size(), std::size_t{4} << 20);
+  ASSERT_EQ(reply.body["jobs"].size(), 2u);  // newest first: the small job, then the large
+  const json& small_row = reply.body["jobs"][0];
+  const json& large_row = reply.body["jobs"][1];
+  EXPECT_EQ(small_row["job"], jobs[1]);
+  EXPECT_FALSE(small_row.contains("result_omitted"));
+  EXPECT_EQ(small_row["result"]["simulation"]["y"].size(), 500u);
+  EXPECT_EQ(large_row["job"], jobs[0]);
+  EXPECT_TRUE(large_row["result"].is_null());
+  EXPECT_GT(large_row["result_omitted"]["bytes"].get<std::int64_t>(), std::int64_t{4} << 20);
+
+  const ProgramRun queried =
+      RunClient({"query", "--kind", "simulate", "--results", "--json"}, daemon.domain());
+  ASSERT_EQ(queried.exit_code, 0) << queried.out << daemon.Log();
+  const json printed = json::parse(queried.out);
+  ASSERT_EQ(printed["jobs"].size(), 2u);
+  for (std::size_t row = 0; row < 2; ++row) {
+    const json& job = printed["jobs"][row];
+    EXPECT_FALSE(job.contains("result_omitted"));
+    const ProgramRun fetched = RunClient({"result", job["job"].get<std::string>(), "--json"}, daemon.domain());
+    ASSERT_EQ(fetched.exit_code, 0);
+    EXPECT_TRUE(job["result"] == json::parse(fetched.out)["result"]) << "row " << row;
+  }
+  EXPECT_EQ(printed["jobs"][1]["result"]["simulation"]["u"].size(), 200'000u);
 }
 
 }  // namespace
