@@ -12,8 +12,11 @@ std::string Key(const transport::RequestMessage& request) {
 
 }  // namespace
 
-AdmissionQueue::AdmissionQueue(Admit admit, Send send)
-    : admit_(std::move(admit)), send_(std::move(send)), thread_([this] { Run(); }) {}
+AdmissionQueue::AdmissionQueue(Admit admit, Send send, AdmissionLimits limits)
+    : admit_(std::move(admit)),
+      send_(std::move(send)),
+      limits_(limits),
+      thread_([this] { Run(); }) {}
 
 AdmissionQueue::~AdmissionQueue() {
   {
@@ -24,14 +27,32 @@ AdmissionQueue::~AdmissionQueue() {
   thread_.join();
 }
 
-bool AdmissionQueue::Enqueue(transport::RequestMessage request) {
+AdmissionQueue::Outcome AdmissionQueue::Enqueue(transport::RequestMessage request) {
   {
     std::lock_guard lock(mutex_);
-    if (!in_flight_.insert(Key(request)).second) return false;
+    const std::string key = Key(request);
+    if (in_flight_.contains(key)) return Outcome::kDuplicate;
+    if (queue_.size() >= limits_.submits ||
+        queued_bytes_ + request.body.size() > limits_.body_bytes) {
+      // One line when the queue fills, not one per dropped submit: a flood must not fill
+      // the log either.
+      if (dropped_++ == 0)
+        std::cerr << "foidd: the admission queue is full (" << queue_.size() << " submits, "
+                  << queued_bytes_ << " bytes); submits are dropped until it drains, and "
+                  << "their clients' resends bring them back\n";
+      return Outcome::kFull;
+    }
+    if (dropped_ != 0) {
+      std::cerr << "foidd: the admission queue accepts submits again (" << dropped_
+                << " dropped while it was full)\n";
+      dropped_ = 0;
+    }
+    in_flight_.insert(key);
+    queued_bytes_ += request.body.size();
     queue_.push_back(std::move(request));
   }
   wake_.notify_one();
-  return true;
+  return Outcome::kQueued;
 }
 
 void AdmissionQueue::Run() {
@@ -41,6 +62,7 @@ void AdmissionQueue::Run() {
     if (stopping_) return;
     transport::RequestMessage request = std::move(queue_.front());
     queue_.pop_front();
+    queued_bytes_ -= request.body.size();
     lock.unlock();
     const transport::ReplyMessage reply = admit_(request);
     try {

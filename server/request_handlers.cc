@@ -72,7 +72,9 @@ std::optional<transport::ReplyMessage> RequestHandlers::Handle(
     } catch (const std::exception&) {
       // The admission thread answers it, with the store's own error if it persists.
     }
-    admission_->Enqueue(std::move(request));  // false: its original's reply answers it
+    // Unanswered unless queued: a duplicate gets its original's reply, and a submit that
+    // found the queue full comes back with its client's resend.
+    admission_->Enqueue(std::move(request));
     return std::nullopt;
   }
   transport::ReplyMessage reply = Answer(request, store_);
