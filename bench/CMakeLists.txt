@@ -1,6 +1,7 @@
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cc)
-# The admission bench is a plain program of its own (below), not a Google Benchmark.
-list(FILTER bench_sources EXCLUDE REGEX "/admission_bench\\.cc$")
+# The admission and finished-jobs benches are plain programs of their own (below), not Google
+# Benchmarks.
+list(FILTER bench_sources EXCLUDE REGEX "/(admission|finished_jobs)_bench\\.cc$")
 foreach(source IN LISTS bench_sources)
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
@@ -34,4 +35,7 @@ add_dependencies(worker_bench foid-worker)
 if(TARGET foid_daemon_harness)
   add_executable(foid_admission_bench admission_bench.cc)
   target_link_libraries(foid_admission_bench PRIVATE foid_daemon_harness)
+  # foid_finished_jobs_bench: foidd's memory as it finishes 10^5 jobs.
+  add_executable(foid_finished_jobs_bench finished_jobs_bench.cc)
+  target_link_libraries(foid_finished_jobs_bench PRIVATE foid_daemon_harness CLI11::CLI11)
 endif()

@@ -20,8 +20,7 @@ inline constexpr int32_t kMaxQueuedReplies = 256;
 // How long a reliable write may block for flow control before failing with a timeout.
 inline constexpr dds_duration_t kMaxBlockingTime = DDS_SECS(1);
 
-// Requests and replies: reliable, KEEP_ALL, VOLATILE. Writers do not auto-dispose on
-// unregister: a per-request instance is unregistered once answered, which is not a dispose.
+// Requests and replies: reliable, KEEP_ALL, VOLATILE, on keyless topics (proto/foid.idl).
 Qos RequestWriterQos();
 Qos RequestReaderQos();
 Qos ReplyWriterQos();

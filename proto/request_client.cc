@@ -119,8 +119,6 @@ std::optional<ReplyMessage> RequestClient::Call(const std::string& request_id,
     }
     impl_->replies.WaitForSamples(std::min(deadline, next_resend));
   }
-  // Done with this request id: let the daemon's reader (and this writer) drop the instance.
-  UnregisterAfterWrite(writer, &sample, "dds_unregister_instance(foid_request)");
   return reply;
 }
 

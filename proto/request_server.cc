@@ -90,8 +90,6 @@ void RequestServer::Wake() {
 void RequestServer::SendReply(const ReplyMessage& reply) {
   const foid_wire_Reply sample = ToWire(reply);
   CheckDds(dds_write(impl_->reply_writer.get(), &sample), "dds_write(foid_reply)");
-  UnregisterAfterWrite(impl_->reply_writer.get(), &sample,
-                       "dds_unregister_instance(foid_reply)");
 }
 
 void RequestServer::PublishJobEvent(const JobEventMessage& event) {

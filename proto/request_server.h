@@ -35,8 +35,8 @@ class RequestServer {
   // not inside an async signal handler.
   void Wake();
 
-  // Writes the reply, then unregisters its instance so that per-request instances do not
-  // accumulate in the daemon or the clients. Throws DdsError if the write fails: then the
+  // Writes the reply (a sample of the keyless Reply topic, proto/foid.idl, so nothing per
+  // request stays in the writer). Throws DdsError if the write fails: then the
   // reply is lost, and the client's resend asks again. DDS_RETCODE_TIMEOUT means flow control
   // held the write for the reliable max_blocking_time (1 s): some reader has not acknowledged
   // more than Cyclone's Internal/Watermarks/WhcHigh bytes (default 500 kB), e.g. a large reply

@@ -19,14 +19,14 @@ inline constexpr std::size_t kMaxBodyBytes = 16u << 20;  // 16 MiB
 // Plain C++ copies of foid.idl's types. DDS strings are NUL-terminated, so writing a field
 // that contains a NUL byte is refused (std::invalid_argument) rather than silently cut.
 struct RequestMessage {
-  std::string request_id;  // key; a UUID chosen by the client, resent unchanged
+  std::string request_id;  // a UUID chosen by the client, resent unchanged
   std::string client_id;
   std::string method;      // submit | status | result | list | query | cancel | health
   std::string body;        // JSON
 };
 
 struct ReplyMessage {
-  std::string request_id;  // key; the request answered
+  std::string request_id;  // the request answered
   std::string client_id;   // the requesting client (its reply reader filters on this)
   ReplyStatus status = ReplyStatus::kOk;
   std::string error;       // "field: rule" when status != kOk

@@ -57,7 +57,9 @@ void ExpectNoNumericalFailure(const json& result, const std::string& example,
     }
   }
   EXPECT_GT(designed, 0) << example;
-  if (some_bound_is_too_small) EXPECT_GT(infeasible, 0) << example;
+  if (some_bound_is_too_small) {
+    EXPECT_GT(infeasible, 0) << example;
+  }
 }
 
 TEST(DaemonDesignSweep, AnExperimentOverPowerBoundsNeverFailsForANumericalError) {
