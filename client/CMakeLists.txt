@@ -1,7 +1,15 @@
-add_library(foid_client_lib csv_data.cc spec_file.cc text_report.cc progress_bar.cc query_filter.cc
-  result_fetch.cc service_commands.cc service_connection.cc service_report.cc)
-target_link_libraries(foid_client_lib PUBLIC foid_job foid_transport)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 
+add_library(foid_client_lib csv_data.cc spec_file.cc text_report.cc progress_bar.cc query_filter.cc
+  result_fetch.cc service_commands.cc service_connection.cc service_report.cc
+  export/export_data.cc export/csv_export.cc export/json_export.cc export/mat_export.cc
+  export/export_command.cc)
+target_link_libraries(foid_client_lib PUBLIC foid_job foid_transport PRIVATE PkgConfig::MATIO)
+
+configure_file(foid_version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/client/foid_version.h @ONLY)
 add_executable(foid main.cc)
+target_include_directories(foid PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(foid PRIVATE foid_client_lib CLI11::CLI11)
 install(TARGETS foid RUNTIME DESTINATION bin)
+install(FILES completion/foid.bash DESTINATION share/bash-completion/completions RENAME foid)

@@ -1,5 +1,6 @@
 // foid — the command-line client. `model` and `run` work in-process; the service commands
-// (submit, status, wait, result, list, query, cancel, health) talk to foidd over Cyclone DDS.
+// (submit, status, wait, result, list, query, cancel, health) talk to foidd over Cyclone DDS;
+// `export` reads a result file or fetches a job's result from foidd.
 // All translate the command line and print JSON (--json) or a readable report.
 //
 // Exit codes (client/exit_codes.h): 0 success, 1 the job ran but failed or was cancelled,
@@ -17,6 +18,8 @@
 
 #include "client/csv_data.h"
 #include "client/exit_codes.h"
+#include "client/export/export_command.h"
+#include "client/foid_version.h"
 #include "client/service_commands.h"
 #include "client/spec_file.h"
 #include "client/text_report.h"
@@ -89,33 +92,46 @@ int RunJobInProcess(const Options& options) {
   return result["status"] == "done" ? 0 : kExitJobFailed;
 }
 
-struct ServiceCli {
-  foid::client::ServiceCommandOptions options;
+// The options every command takes, before or after the command's name (`foid --domain 5
+// health` and `foid health --domain 5`): declared once on the app, and the subcommands fall
+// through to it for options they do not know. One line here per global option.
+struct GlobalOptions {
+  bool json_output = false;
   std::uint32_t domain = 0;
-  std::vector<std::pair<CLI::App*, int (*)(const foid::client::ServiceCommandOptions&)>> commands;
-  std::vector<CLI::Option*> domain_options;
+  CLI::Option* domain_option = nullptr;
+  double timeout_s = foid::client::ConnectionOptions{}.timeout_s;
 };
 
-CLI::App* AddServiceCommand(CLI::App& app, ServiceCli& cli, const std::string& name,
-                            const std::string& description,
-                            int (*command)(const foid::client::ServiceCommandOptions&)) {
-  CLI::App* sub = app.add_subcommand(name, description);
-  sub->add_flag("--json", cli.options.json_output, "Print the daemon's JSON reply");
-  cli.domain_options.push_back(
-      sub->add_option("--domain", cli.domain, "DDS domain id of foidd (default: CYCLONEDDS_URI's, else 0)")
-          ->check(CLI::Range(0, 232)));
-  sub->add_option("--timeout", cli.options.connection.timeout_s,
-                  "seconds to wait for foidd to be found and to answer each call")
+void AddGlobalOptions(CLI::App& app, GlobalOptions& global) {
+  app.add_flag("--json", global.json_output, "Print JSON instead of text (errors too)");
+  global.domain_option =
+      app.add_option("--domain", global.domain, "DDS domain id of foidd (default: CYCLONEDDS_URI's, else 0)")
+          ->check(CLI::Range(0, 232));
+  app.add_option("--timeout", global.timeout_s,
+                 "seconds to wait for foidd to be found and to answer each call")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  cli.commands.emplace_back(sub, command);
+}
+
+constexpr const char* kGlobalFooter =
+    "Global options, before or after the command: --json, --domain D, --timeout S "
+    "(see `foid --help`).";
+
+using ServiceCommand = int (*)(const foid::client::ServiceCommandOptions&);
+using ServiceCommands = std::vector<std::pair<CLI::App*, ServiceCommand>>;
+
+CLI::App* AddServiceCommand(CLI::App& app, ServiceCommands& commands, const std::string& name,
+                            const std::string& description, ServiceCommand command) {
+  CLI::App* sub = app.add_subcommand(name, description);
+  sub->footer(kGlobalFooter);
+  commands.emplace_back(sub, command);
   return sub;
 }
 
-void AddServiceCommands(CLI::App& app, ServiceCli& cli) {
+void AddServiceCommands(CLI::App& app, foid::client::ServiceCommandOptions& o,
+                        ServiceCommands& commands) {
   using namespace foid::client;
-  ServiceCommandOptions& o = cli.options;
-  CLI::App* submit = AddServiceCommand(app, cli, "submit", "Submit a job to foidd; prints its id", SubmitCommand);
+  CLI::App* submit = AddServiceCommand(app, commands, "submit", "Submit a job to foidd; prints its id", SubmitCommand);
   submit->add_option("SPEC", o.spec_path, "Job spec (JSON)")->required();
   submit->add_option("--data", o.data_path, "identify: read u,y from this CSV file");
   submit->add_flag("--wait", o.wait, "Wait for the job (progress bar on a terminal) and print its result");
@@ -125,7 +141,7 @@ void AddServiceCommands(CLI::App& app, ServiceCli& cli) {
   struct JobCommand {
     const char* name;
     const char* description;
-    int (*command)(const ServiceCommandOptions&);
+    ServiceCommand command;
   };
   for (const JobCommand& job_command :
        {JobCommand{"status", "Show a job's state and progress", StatusCommand},
@@ -133,25 +149,49 @@ void AddServiceCommands(CLI::App& app, ServiceCli& cli) {
         JobCommand{"result", "Print a finished job's result", ResultCommand},
         JobCommand{"cancel", "Cancel a queued or running job", CancelCommand}}) {
     const std::string name = job_command.name;
-    CLI::App* sub = AddServiceCommand(app, cli, name, job_command.description, job_command.command);
+    CLI::App* sub = AddServiceCommand(app, commands, name, job_command.description, job_command.command);
     sub->add_option("JOB", o.job_id, "Job id")->required();
     if (name == "wait")
       sub->add_option("--max-wait", o.max_wait_s, "give up after this many seconds (exit code 6)");
   }
-  for (CLI::App* sub : {AddServiceCommand(app, cli, "list", "List jobs, newest first", ListCommand),
-                        AddServiceCommand(app, cli, "query", "Find stored jobs and results", QueryCommand)}) {
+  for (CLI::App* sub : {AddServiceCommand(app, commands, "list", "List jobs, newest first", ListCommand),
+                        AddServiceCommand(app, commands, "query", "Find stored jobs and results", QueryCommand)}) {
     sub->add_option("--kind", o.kind, "simulate, identify, design or experiment");
     sub->add_option("--status", o.status, "queued, running, done, failed or cancelled");
     sub->add_option("--limit", o.limit, "jobs per page")->check(CLI::Range(1, 1000))->capture_default_str();
     sub->add_option("--offset", o.offset, "jobs to skip (paging)")->check(CLI::NonNegativeNumber);
   }
-  CLI::App* query = cli.commands.back().first;
+  CLI::App* query = commands.back().first;
   query->add_option("--where", o.where,
                     "conditions: alpha=0.9, alpha>=0.8, objective=A, power_bound>=10, "
                     "created>=2026-12-01, kind=design, status=done (comma-separated or repeated)");
   query->add_option("--objective", o.objective, "min-power, A, D or E");
   query->add_flag("--results", o.include_results, "include each job's result (headline in text)");
-  AddServiceCommand(app, cli, "health", "Show the daemon's state: workers, jobs, uptime", HealthCommand);
+  AddServiceCommand(app, commands, "health", "Show the daemon's state: workers, jobs, uptime", HealthCommand);
+  CLI::App* export_command = AddServiceCommand(
+      app, commands, "export",
+      "Write a result's input, spectrum, estimates and models for MATLAB or Python", ExportCommand);
+  export_command->add_option("SOURCE", o.job_id, "a job id (fetched from foidd) or a result file of `foid run --json`")
+      ->required();
+  export_command->add_option("--format", o.format, "csv (a directory of tables), json (the models) or mat (MATLAB v5)")
+      ->required()
+      ->check(CLI::IsMember({"csv", "json", "mat"}));
+  export_command->add_option("--out", o.out_path, "the file (json, mat) or directory (csv) to write")->required();
+}
+
+// `foid help [COMMAND]`: the app's or that command's --help.
+int PrintHelp(const CLI::App& app, const std::string& command, const Options& options) {
+  if (command.empty()) {
+    std::cout << app.help();
+    return 0;
+  }
+  for (const CLI::App* sub : app.get_subcommands({}))
+    if (sub->get_name() == command) {
+      std::cout << sub->help();
+      return 0;
+    }
+  return ReportError(options, "COMMAND", "no command is called " + command + " (see `foid --help`)",
+                     kExitInvalidInput);
 }
 
 }  // namespace
@@ -159,35 +199,44 @@ void AddServiceCommands(CLI::App& app, ServiceCli& cli) {
 int main(int argc, char** argv) {
   CLI::App app{"foid: optimal input design and identification of fractional-order systems"};
   app.require_subcommand(1);
+  app.fallthrough();  // before the subcommands: they inherit it
+  app.set_version_flag("--version", std::string("foid ") + FOID_VERSION);
+  GlobalOptions global;
+  AddGlobalOptions(app, global);
   Options options;
 
   CLI::App* model = app.add_subcommand(
       "model", "Print the rational (ORA) and discrete OE models of a spec's plant");
   model->add_option("SPEC", options.spec_path, "Job spec (JSON)")->required();
-  model->add_flag("--json", options.json_output, "Print JSON instead of text");
 
   CLI::App* run = app.add_subcommand("run", "Run a job in this process (no daemon)");
   run->add_option("SPEC", options.spec_path, "Job spec (JSON)")->required();
-  run->add_flag("--json", options.json_output, "Print the result JSON");
   run->add_option("--data-out", options.data_out,
                   "simulate: also write t,u,y to this CSV file (input for identify)");
   run->add_option("--data", options.data_in,
                   "identify: read u,y from this CSV file instead of the spec's data");
+  for (CLI::App* sub : {model, run}) sub->footer(kGlobalFooter);
 
-  ServiceCli service;
-  AddServiceCommands(app, service);
+  foid::client::ServiceCommandOptions service;
+  ServiceCommands service_commands;
+  AddServiceCommands(app, service, service_commands);
+
+  std::string help_command;
+  CLI::App* help = app.add_subcommand("help", "Show the help of a command: foid help COMMAND");
+  help->add_option("COMMAND", help_command, "a command's name");
 
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
     return app.exit(error) == 0 ? 0 : kExitInvalidInput;
   }
-  for (CLI::Option* domain : service.domain_options)
-    if (*domain) service.options.connection.domain_id = service.domain;
-  options.json_output = options.json_output || service.options.json_output;
+  options.json_output = service.json_output = global.json_output;
+  service.connection.timeout_s = global.timeout_s;
+  if (*global.domain_option) service.connection.domain_id = global.domain;
   try {
-    for (const auto& [sub, command] : service.commands)
-      if (*sub) return command(service.options);
+    if (*help) return PrintHelp(app, help_command, options);
+    for (const auto& [sub, command] : service_commands)
+      if (*sub) return command(service);
     if (*model) return RunModel(options);
     return RunJobInProcess(options);
   } catch (const foid::InvalidArgument& error) {

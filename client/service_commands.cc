@@ -35,19 +35,6 @@ int ExitCodeOf(ReplyStatus status) {
   return kExitInternalError;
 }
 
-// Prints a reply that is not a success: the JSON as it came with --json, else "field: rule".
-int ReportFailure(const ServiceCommandOptions& options, const ServiceReply& reply) {
-  if (options.json_output) {
-    std::cout << reply.body.dump(2) << "\n";
-  } else {
-    const json& error = reply.body.contains("error") ? reply.body["error"] : json();
-    std::cerr << "foid: error: "
-              << (error.is_object() ? error.value("field", "?") + ": " + error.value("rule", "?")
-                                    : std::string(ToString(reply.status)))
-              << "\n";
-  }
-  return ExitCodeOf(reply.status);
-}
 
 bool IsTerminal(const std::string& state) {
   return state == "done" || state == "failed" || state == "cancelled";
@@ -100,6 +87,19 @@ int WaitForJob(const ServiceCommandOptions& options, ServiceConnection& connecti
 }
 
 }  // namespace
+
+int ReportFailure(const ServiceCommandOptions& options, const ServiceReply& reply) {
+  if (options.json_output) {
+    std::cout << reply.body.dump(2) << "\n";
+  } else {
+    const json& error = reply.body.contains("error") ? reply.body["error"] : json();
+    std::cerr << "foid: error: "
+              << (error.is_object() ? error.value("field", "?") + ": " + error.value("rule", "?")
+                                    : std::string(ToString(reply.status)))
+              << "\n";
+  }
+  return ExitCodeOf(reply.status);
+}
 
 int SubmitCommand(const ServiceCommandOptions& options) {
   const json spec = LoadSpecFile(options.spec_path, options.data_path);

@@ -24,7 +24,14 @@ struct ServiceCommandOptions {
   int limit = 20;
   int offset = 0;
   bool include_results = false;
+  // export
+  std::string format;     ///< csv, json or mat
+  std::string out_path;   ///< the file (json, mat) or directory (csv) to write
 };
+
+/// Prints a reply that is not a success (the JSON as it came with --json, else "field: rule"
+/// on stderr) and returns the exit code of its status.
+int ReportFailure(const ServiceCommandOptions& options, const ServiceReply& reply);
 
 /// Each returns the process exit code (client/exit_codes.h) and prints text, or JSON with
 /// --json; errors name the field and the rule. NoDaemonError propagates to main.

@@ -132,6 +132,18 @@ json SolverError(const InputDesign& design) {
                        (design.reason.empty() ? "" : ": " + design.reason)}};
 }
 
+// One realization of a designed input, N samples with design.signal_seed (the paper's
+// Figs. 2a, 4a, 6a): N doubles, bounded like the spec's own data.
+json SignalJson(const JobSpec& spec, const InputDesign& design) {
+  const RealizedInput signal = RealizeInput(design.c, static_cast<std::size_t>(spec.samples),
+                                            spec.design.signal_seed);
+  return {{"u", signal.u},
+          {"seed", spec.design.signal_seed},
+          {"sample_power", signal.sample_power},
+          {"max_instantaneous_power", signal.max_instantaneous_power},
+          {"filter", signal.filter}};
+}
+
 }  // namespace
 
 json RunDesignJob(const JobSpec& spec, const PlantModel& model, const std::vector<int>& free) {
@@ -145,16 +157,7 @@ json RunDesignJob(const JobSpec& spec, const PlantModel& model, const std::vecto
   CheckIfUnconstrained(spec, basis, hessian, design);
   json result = DesignJson(design, spec.design.objective);
   if (spec.design.has_application) result["application_hessian"] = MatrixJson(hessian);
-  if (Solved(design)) {
-    // One realization of the designed input, N samples (the paper's Figs. 2a, 4a, 6a).
-    const RealizedInput signal = RealizeInput(design.c, static_cast<std::size_t>(spec.samples),
-                                              spec.design.signal_seed);
-    result["signal"] = {{"u", signal.u},
-                        {"seed", spec.design.signal_seed},
-                        {"sample_power", signal.sample_power},
-                        {"max_instantaneous_power", signal.max_instantaneous_power},
-                        {"filter", signal.filter}};
-  }
+  if (Solved(design)) result["signal"] = SignalJson(spec, design);
   return Envelope("design", Solved(design), Solved(design) ? json(nullptr) : SolverError(design),
                   std::move(result));
 }
@@ -192,6 +195,9 @@ json RunExperimentBound(const JobSpec& spec, const PlantModel& model, const std:
   if (!Solved(design)) {
     row["error"] = SolverError(design);
   } else {
+    // The input a user takes to the lab (and `foid export` to MATLAB); each Monte-Carlo run
+    // draws its own realization from the same spectrum.
+    row["signal"] = SignalJson(spec, design);
     const MonteCarloSetup setup =
         MonteCarloSetupOf(spec, design.c, plant.continuous.state_space, model.oe, free, hessian);
     for (int r = first_run; r < first_run + run_count; ++r)

@@ -26,13 +26,20 @@ json OeModelJson(const DiscreteOeModel& model) {
   return {{"b", model.b}, {"f", model.f}, {"nk", model.delay}, {"ts", model.sampling_period_s}};
 }
 
-// The "model" object of every job result: the OE structure, θ0 and the free set.
+// The "model" object of every job result: the OE structure, θ0 and the free set, and the
+// continuous ORA model and the discrete state space behind it. The last two are a few dozen
+// numbers; they are here so that `foid export` can hand a result's models to MATLAB or
+// python-control without the spec (a result file does not carry its spec).
 json JobModelJson(const PlantModel& model, const std::vector<int>& free) {
   json out = OeModelJson(model.oe);
   out["theta0"] = model.oe.Theta();
   out["free"] = free;
   out["dc_gain"] = model.discrete.DcGain();
   out["states"] = model.continuous.state_space.states();
+  out["continuous"] = {{"num", model.continuous.numerator},
+                       {"den", model.continuous.denominator},
+                       {"state_space", StateSpaceJson(model.continuous.state_space)}};
+  out["state_space"] = StateSpaceJson(model.discrete);
   return out;
 }
 
@@ -147,11 +154,7 @@ json ModelReport(const JobSpec& spec) {
               {"states", model.continuous.state_space.states()},
               {"dc_gain", model.continuous.state_space.DcGain()}}},
             {"discrete",
-             {{"state_space",
-               {{"a", MatrixJson(model.discrete.a)},
-                {"b", MatrixJson(model.discrete.b)},
-                {"c", MatrixJson(model.discrete.c)},
-                {"d", model.discrete.d}}},
+             {{"state_space", StateSpaceJson(model.discrete)},
               {"b", model.oe.b},
               {"f", model.oe.f},
               {"nk", model.oe.delay},

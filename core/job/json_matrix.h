@@ -3,6 +3,8 @@
 #include <Eigen/Dense>
 #include <nlohmann/json.hpp>
 
+#include "core/model/state_space.h"
+
 namespace foid {
 
 /// A matrix as a JSON list of rows.
@@ -14,6 +16,15 @@ inline nlohmann::json MatrixJson(const Eigen::MatrixXd& matrix) {
     rows.push_back(row);
   }
   return rows;
+}
+
+/// A state-space system as {"a", "b", "c", "d"}: A n×n, B n×1, C 1×n as lists of rows, D a
+/// number (the shapes MATLAB's ss() and python-control's ss() take).
+inline nlohmann::json StateSpaceJson(const StateSpace& system) {
+  return {{"a", MatrixJson(system.a)},
+          {"b", MatrixJson(system.b)},
+          {"c", MatrixJson(system.c)},
+          {"d", system.d}};
 }
 
 }  // namespace foid

@@ -1,0 +1,69 @@
+# bash completion for foid (installed as share/bash-completion/completions/foid).
+# Completes the command, its options (and the global ones, which go before or after it),
+# the values of --format, --kind, --status, and file names where a file is expected.
+# tests/client/completion_test.cc checks it against `foid --help`.
+
+_foid_command_options() {
+  case "$1" in
+    model)  echo "" ;;
+    run)    echo "--data-out --data" ;;
+    submit) echo "--data --wait --max-wait --request-id" ;;
+    wait)   echo "--max-wait" ;;
+    status|result|cancel|health) echo "" ;;
+    list)   echo "--kind --status --limit --offset" ;;
+    query)  echo "--kind --status --limit --offset --where --objective --results" ;;
+    export) echo "--format --out" ;;
+  esac
+}
+
+_foid() {
+  local cur prev words cword
+  cur="${COMP_WORDS[COMP_CWORD]}"
+  prev=""
+  ((COMP_CWORD > 0)) && prev="${COMP_WORDS[COMP_CWORD - 1]}"
+  local commands="model run submit status wait result cancel list query health export help"
+  local global="--json --domain --timeout --help --version"
+
+  case "$prev" in
+    --format) COMPREPLY=($(compgen -W "csv json mat" -- "$cur")); return 0 ;;
+    --kind) COMPREPLY=($(compgen -W "simulate identify design experiment" -- "$cur")); return 0 ;;
+    --status) COMPREPLY=($(compgen -W "queued running done failed cancelled" -- "$cur")); return 0 ;;
+    --objective) COMPREPLY=($(compgen -W "min-power A D E" -- "$cur")); return 0 ;;
+    --out|--data|--data-out) COMPREPLY=($(compgen -f -- "$cur")); return 0 ;;
+    --domain|--timeout|--max-wait|--request-id|--limit|--offset|--where) return 0 ;;
+  esac
+
+  # The command is the first word that is not an option or an option's value.
+  local command="" i word
+  for ((i = 1; i < COMP_CWORD; i++)); do
+    word="${COMP_WORDS[i]}"
+    case "$word" in
+      --domain|--timeout) ((i++)) ;;
+      -*) ;;
+      *) command="$word"; break ;;
+    esac
+  done
+
+  if [[ -z "$command" ]]; then
+    if [[ "$cur" == -* ]]; then
+      COMPREPLY=($(compgen -W "$global" -- "$cur"))
+    else
+      COMPREPLY=($(compgen -W "$commands" -- "$cur"))
+    fi
+    return 0
+  fi
+  if [[ "$command" == help ]]; then
+    COMPREPLY=($(compgen -W "$commands" -- "$cur"))
+    return 0
+  fi
+  if [[ "$cur" == -* ]]; then
+    COMPREPLY=($(compgen -W "$(_foid_command_options "$command") $global" -- "$cur"))
+  else
+    case "$command" in
+      model|run|submit|export) COMPREPLY=($(compgen -f -- "$cur")) ;;
+    esac
+  fi
+  return 0
+}
+
+complete -F _foid foid

@@ -1,0 +1,69 @@
+#include "client/export/export_command.h"
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "client/exit_codes.h"
+#include "client/export/csv_export.h"
+#include "client/export/export_data.h"
+#include "client/export/json_export.h"
+#include "client/export/mat_export.h"
+#include "client/result_fetch.h"
+#include "core/invalid_argument.h"
+
+namespace foid::client {
+namespace {
+
+using nlohmann::json;
+
+json ReadResultFile(const std::string& path) {
+  std::ifstream file(path);
+  Require(file.good(), "RESULT", "cannot read " + path);
+  std::stringstream text;
+  text << file.rdbuf();
+  json document = json::parse(text.str(), nullptr, /*allow_exceptions=*/false);
+  Require(!document.is_discarded(), "RESULT", path + " is not JSON (expected the output of `foid run --json`)");
+  return document;
+}
+
+std::vector<std::string> Write(const ExportData& data, const ServiceCommandOptions& options) {
+  if (options.format == "csv") return WriteExportCsv(data, options.out_path);
+  if (options.format == "json") {
+    std::ofstream file(options.out_path);
+    Require(file.good(), "--out", "cannot write " + options.out_path);
+    file << ExportModelsJson(data).dump(2) << "\n";
+    file.close();
+    Require(!file.fail(), "--out", "writing " + options.out_path + " failed");
+  } else {
+    WriteExportMat(data, options.out_path);
+  }
+  return {options.out_path};
+}
+
+}  // namespace
+
+int ExportCommand(const ServiceCommandOptions& options) {
+  json document;
+  if (std::filesystem::is_regular_file(options.job_id)) {
+    document = ReadResultFile(options.job_id);
+  } else {
+    Require(options.job_id.find('/') == std::string::npos && !options.job_id.ends_with(".json"),
+            "RESULT", "no such file: " + options.job_id);
+    ServiceConnection connection(options.connection);
+    ServiceReply reply = FetchResult(connection, options.job_id);
+    if (reply.status != transport::ReplyStatus::kOk && reply.status != transport::ReplyStatus::kJobFailed)
+      return ReportFailure(options, reply);
+    document = std::move(reply.body);
+  }
+  const std::vector<std::string> files = Write(ExportDataFromResult(document), options);
+  if (options.json_output) {
+    std::cout << json{{"format", options.format}, {"files", files}}.dump(2) << "\n";
+  } else {
+    for (const std::string& file : files) std::cout << "wrote " << file << "\n";
+  }
+  return kExitSuccess;
+}
+
+}  // namespace foid::client

@@ -1,0 +1,17 @@
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "client/export/export_data.h"
+
+namespace foid::client {
+
+/// `foid export --format json`: the models under the key names MATLAB and python-control use,
+///   {"continuous": {"num", "den", "dt": 0, "A", "B", "C", "D"},      the ORA model
+///    "discrete":   {"num", "den", "dt": Ts, "A", "B", "C", "D", "nk", "b", "f"}}  the OE model
+/// num/den in descending powers of s or z; A, B, C as lists of rows, D a number, so that
+/// control.tf(m["num"], m["den"], m["dt"]) and control.ss(m["A"], m["B"], m["C"], m["D"],
+/// m["dt"]) (or MATLAB's tf(num, den, dt) / ss(A, B, C, D, dt)) rebuild them.
+nlohmann::json ExportModelsJson(const ExportData& data);
+
+}  // namespace foid::client
