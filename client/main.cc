@@ -179,25 +179,24 @@ void AddServiceCommands(CLI::App& app, foid::client::ServiceCommandOptions& o,
   export_command->add_option("--out", o.out_path, "the file (json, mat) or directory (csv) to write")->required();
 }
 
-// `foid help [COMMAND]`: the app's or that command's --help.
+// `foid help [COMMAND]`: the app's or that command's --help. The formatter is called directly:
+// app.help() would print the selected subcommand's help, which here is `help` itself.
 int PrintHelp(const CLI::App& app, const std::string& command, const Options& options) {
-  if (command.empty()) {
-    std::cout << app.help();
-    return 0;
-  }
+  const CLI::App* target = command.empty() ? &app : nullptr;
   for (const CLI::App* sub : app.get_subcommands({}))
-    if (sub->get_name() == command) {
-      std::cout << sub->help();
-      return 0;
-    }
-  return ReportError(options, "COMMAND", "no command is called " + command + " (see `foid --help`)",
-                     kExitInvalidInput);
+    if (sub->get_name() == command) target = sub;
+  if (target == nullptr)
+    return ReportError(options, "COMMAND", "no command is called " + command + " (see `foid --help`)",
+                       kExitInvalidInput);
+  const std::string name = target == &app ? app.get_name() : app.get_name() + " " + command;
+  std::cout << app.get_formatter()->make_help(target, name, CLI::AppFormatMode::Normal);
+  return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"foid: optimal input design and identification of fractional-order systems"};
+  CLI::App app{"foid: optimal input design and identification of fractional-order systems", "foid"};
   app.require_subcommand(1);
   app.fallthrough();  // before the subcommands: they inherit it
   app.set_version_flag("--version", std::string("foid ") + FOID_VERSION);

@@ -26,8 +26,21 @@ foid_add_test_directory(client foid_client_lib)
 
 # The CLI test drives the real `foid` binary.
 target_compile_definitions(cli_test PRIVATE FOID_CLI="$<TARGET_FILE:foid>"
-                                            FOID_EXAMPLES="${PROJECT_SOURCE_DIR}/examples")
+                                            FOID_EXAMPLES="${PROJECT_SOURCE_DIR}/examples"
+                                            FOID_PROJECT_VERSION="${PROJECT_VERSION}")
 add_dependencies(cli_test foid)
+# The export test reads foid's files back with scipy: Debian's python3 (python3-scipy), not
+# whichever python3 comes first on PATH (a pyenv or venv one may lack scipy).
+find_program(FOID_SYSTEM_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(FOID_SYSTEM_PYTHON3 NAMES python3)
+target_compile_definitions(export_test PRIVATE FOID_CLI="$<TARGET_FILE:foid>"
+                                               FOID_EXAMPLES="${PROJECT_SOURCE_DIR}/examples"
+                                               FOID_PYTHON3="${FOID_SYSTEM_PYTHON3}"
+                                               FOID_EXPORT_CHECK="${CMAKE_CURRENT_SOURCE_DIR}/client/export_check.py")
+add_dependencies(export_test foid)
+target_compile_definitions(completion_test PRIVATE FOID_CLI="$<TARGET_FILE:foid>"
+                                                   FOID_COMPLETION="${PROJECT_SOURCE_DIR}/client/completion/foid.bash")
+add_dependencies(completion_test foid)
 foid_add_test_directory(proto foid_transport)
 foid_add_test_directory(store foid_store)
 foid_add_test_directory(worker foid_worker_pool)

@@ -1,6 +1,4 @@
 // Drives the real `foid` binary: exit codes, --json twins, errors that name the field.
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -8,25 +6,15 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/support/run_command.h"
 #include "tests/support/temp_directory.h"
 
 namespace {
 
-struct Outcome {
-  int exit_code = -1;
-  std::string output;
-};
+using Outcome = foid::test_support::CommandOutcome;
 
 Outcome RunFoid(const std::string& arguments) {
-  const std::string command = std::string(FOID_CLI) + " " + arguments + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  Outcome outcome;
-  if (pipe == nullptr) return outcome;
-  std::array<char, 4096> buffer{};
-  while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) outcome.output += buffer.data();
-  const int status = pclose(pipe);
-  outcome.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return outcome;
+  return foid::test_support::RunCommand(std::string(FOID_CLI) + " " + arguments + " 2>&1");
 }
 
 std::string Example(const std::string& name) { return std::string(FOID_EXAMPLES) + "/" + name; }
@@ -84,6 +72,45 @@ TEST(FoidCli, BadInputExitsWithTwoAndNamesTheField) {
   EXPECT_EQ(RunFoid("run /nonexistent/spec.json").exit_code, 2);
   EXPECT_EQ(RunFoid("frobnicate").exit_code, 2);
   EXPECT_EQ(RunFoid("run " + Example("identify_alpha_0.9.json") + " --data /nonexistent.csv").exit_code, 2);
+}
+
+TEST(FoidCli, VersionIsTheProjectVersion) {
+  const Outcome version = RunFoid("--version");
+  EXPECT_EQ(version.exit_code, 0);
+  EXPECT_EQ(version.output, std::string("foid ") + FOID_PROJECT_VERSION + "\n");
+}
+
+// No daemon runs on these domains, so each command ends with exit code 5, whose message
+// names the domain it looked on: proof that the option was parsed (not refused with 2) and
+// reached the connection, before the command's name as well as after it.
+TEST(FoidCli, GlobalOptionsGoBeforeOrAfterTheCommand) {
+  for (const std::string& arguments :
+       {std::string("--domain 231 --timeout 0.2 health"), std::string("health --domain 231 --timeout 0.2"),
+        std::string("--domain 231 status 0123456789abcdef --timeout 0.2"),
+        std::string("--timeout 0.2 list --domain 231 --limit 3")}) {
+    const Outcome plain = RunFoid(arguments);
+    EXPECT_EQ(plain.exit_code, 5) << arguments << "\n" << plain.output;
+    EXPECT_NE(plain.output.find("domain 231"), std::string::npos) << arguments << "\n" << plain.output;
+    const Outcome json = RunFoid("--json " + arguments);
+    EXPECT_EQ(json.exit_code, 5) << json.output;
+    EXPECT_EQ(nlohmann::json::parse(json.output)["error"]["field"], "foidd") << json.output;
+  }
+  const Outcome model = RunFoid("--json model " + Example("paper_model_alpha_1.0.json"));
+  ASSERT_EQ(model.exit_code, 0) << model.output;
+  EXPECT_EQ(nlohmann::json::parse(model.output)["model"]["discrete"]["nk"], 1);
+  EXPECT_EQ(RunFoid("health --domain 999").exit_code, 2);  // the range check still holds
+}
+
+TEST(FoidCli, HelpCommandPrintsThatCommandsHelp) {
+  const Outcome help = RunFoid("help export");
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_EQ(help.output, RunFoid("export --help").output);
+  EXPECT_NE(help.output.find("--format"), std::string::npos) << help.output;
+  EXPECT_EQ(RunFoid("help").output, RunFoid("--help").output);
+  const Outcome unknown = RunFoid("help frobnicate");
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_NE(unknown.output.find("COMMAND: no command is called frobnicate"), std::string::npos)
+      << unknown.output;
 }
 
 }  // namespace

@@ -1,0 +1,127 @@
+// `foid export` through the real binary, read back by readers foid does not share:
+// tests/client/export_check.py loads the .mat with scipy.io.loadmat, the models JSON with
+// Python's json and scipy.signal, the CSV tables with Python's csv, and compares them with
+// the result document and with foid's own frequency responses computed here from the spec.
+#include <complex>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "core/job/job_runner.h"
+#include "core/job/job_spec.h"
+#include "tests/support/run_command.h"
+#include "tests/support/temp_directory.h"
+
+namespace {
+
+using nlohmann::json;
+using foid::test_support::CommandOutcome;
+using foid::test_support::RunCommand;
+
+json ReadJson(const std::string& path) {
+  std::ifstream file(path);
+  std::stringstream text;
+  text << file.rdbuf();
+  return json::parse(text.str());
+}
+
+CommandOutcome RunFoid(const std::string& arguments) {
+  return RunCommand(std::string(FOID_CLI) + " " + arguments + " 2>&1");
+}
+
+bool PythonHasScipy() {
+  return RunCommand(std::string(FOID_PYTHON3) + " -c 'import numpy, scipy.io, scipy.signal' 2>&1")
+             .exit_code == 0;
+}
+
+// G(jω) of the ORA model and G(e^{jωTs}) of the OE model, from the spec through core/ (not
+// through the result or the export), at frequencies across the ORA band up to near Nyquist.
+json ExpectedResponses(const json& spec_document) {
+  const foid::JobSpec spec = foid::ParseJobSpec(spec_document);
+  const foid::PlantModel model =
+      foid::BuildPlantModel(spec.plant, spec.model_ora, spec.sampling_period_s);
+  json expected = {{"omega_rad_s", json::array()}, {"continuous", json::array()}, {"discrete", json::array()}};
+  for (double omega : {0.05, 0.3, 1.0, 3.0, 10.0, 40.0}) {
+    const std::complex<double> continuous = model.continuous.state_space.FrequencyResponse(omega);
+    const std::complex<double> discrete = model.oe.FrequencyResponse(omega);
+    expected["omega_rad_s"].push_back(omega);
+    expected["continuous"].push_back({continuous.real(), continuous.imag()});
+    expected["discrete"].push_back({discrete.real(), discrete.imag()});
+  }
+  return expected;
+}
+
+// Runs the spec in-process with `foid run --json`, exports the result in all three formats and
+// has the Python reader check them.
+void ExportAndCheck(const std::string& name, const json& spec) {
+  const foid::test_support::TempDirectory folder("foid-export-test");
+  const std::string spec_path = folder.File(name + ".json");
+  std::ofstream(spec_path) << spec.dump();
+  const std::string result_path = folder.File(name + "-result.json");
+  const CommandOutcome run =
+      RunCommand(std::string(FOID_CLI) + " run --json " + spec_path + " > " + result_path);
+  ASSERT_EQ(run.exit_code, 0) << name;
+  for (const std::string format : {"mat", "json", "csv"}) {
+    const std::string out = folder.File(format == "csv" ? "tables" : "export." + format);
+    const CommandOutcome exported =
+        RunFoid("export " + result_path + " --format " + format + " --out " + out + " --json");
+    ASSERT_EQ(exported.exit_code, 0) << name << " " << format << ": " << exported.output;
+    EXPECT_EQ(json::parse(exported.output)["format"], format);
+  }
+  const std::string expected_path = folder.File("expected.json");
+  std::ofstream(expected_path) << ExpectedResponses(spec).dump();
+  const CommandOutcome check = RunCommand(
+      std::string(FOID_PYTHON3) + " " + FOID_EXPORT_CHECK + " " + result_path + " " + expected_path +
+      " " + folder.File("export.mat") + " " + folder.File("export.json") + " " +
+      folder.File("tables") + " 2>&1");
+  EXPECT_EQ(check.exit_code, 0) << name << ": " << check.output;
+  EXPECT_NE(check.output.find("export_check: ok"), std::string::npos) << check.output;
+}
+
+class PapersCase : public testing::TestWithParam<std::string> {};
+
+// The paper's three experiments (α = 0.9, 1.0, 1.1) with 3 Monte-Carlo runs per power bound
+// instead of 100: every exported table and model is the same shape, and 3 runs keep it quick.
+TEST_P(PapersCase, ExportRoundTripsThroughScipy) {
+  if (!PythonHasScipy()) GTEST_SKIP() << FOID_PYTHON3 << " lacks numpy or scipy (Debian: python3-scipy)";
+  json spec = ReadJson(std::string(FOID_EXAMPLES) + "/paper_experiment_alpha_" + GetParam() + ".json");
+  spec["experiment"]["runs"] = 3;
+  ExportAndCheck("alpha_" + GetParam(), spec);
+}
+
+INSTANTIATE_TEST_SUITE_P(Export, PapersCase, testing::Values("0.9", "1.0", "1.1"),
+                         [](const testing::TestParamInfo<std::string>& info) {
+                           std::string name = "alpha_" + info.param;
+                           name[name.find('.')] = '_';
+                           return name;
+                         });
+
+// A simulate job exports its simulated u and y; a design job its realized input and spectrum.
+TEST(Export, SimulateAndDesignJobsRoundTrip) {
+  if (!PythonHasScipy()) GTEST_SKIP() << FOID_PYTHON3 << " lacks numpy or scipy (Debian: python3-scipy)";
+  ExportAndCheck("simulate", ReadJson(std::string(FOID_EXAMPLES) + "/simulate_alpha_0.9.json"));
+  ExportAndCheck("design", ReadJson(std::string(FOID_EXAMPLES) + "/design_alpha_1.0.json"));
+}
+
+TEST(Export, BadSourceOrFormatNamesTheField) {
+  const foid::test_support::TempDirectory folder("foid-export-test");
+  const CommandOutcome missing = RunFoid("export /nonexistent/result.json --format mat --out x.mat");
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.output.find("RESULT: no such file: /nonexistent/result.json"), std::string::npos)
+      << missing.output;
+  const std::string spec = folder.File("spec.json");
+  std::ofstream(spec) << R"({"kind": "simulate"})";
+  const CommandOutcome not_result =
+      RunFoid("export " + spec + " --format json --out " + folder.File("m.json") + " --json");
+  EXPECT_EQ(not_result.exit_code, 2);
+  EXPECT_EQ(json::parse(not_result.output)["error"]["field"], "result.result") << not_result.output;
+  const CommandOutcome format = RunFoid("export " + spec + " --format xls --out x");
+  EXPECT_EQ(format.exit_code, 2);
+  EXPECT_NE(format.output.find("--format"), std::string::npos) << format.output;
+}
+
+}  // namespace
