@@ -5,6 +5,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
 #include <regex>
 #include <string>
 #include <utility>
@@ -163,6 +164,35 @@ TEST(ClientCli, EveryCommandHasAJsonTwin) {
   const json health = json::parse(RunClient({"health", "--json"}, daemon.domain()).out);
   EXPECT_EQ(health["workers"]["total"], 2);
   EXPECT_EQ(health["jobs"]["done"], 1);
+}
+
+// `foid export JOB` fetches the result from foidd (through result pages when large) and writes
+// what `foid export RESULT.json` writes from the same job run in-process. The global --domain
+// goes before the command here (RunClient puts it after).
+TEST(ClientCli, ExportFetchesAJobsResultFromTheDaemon) {
+  DaemonProcess daemon;
+  daemon.Start();
+  json spec = ReadExample("paper_experiment_alpha_1.1.json");
+  spec["experiment"]["runs"] = 2;
+  const std::string spec_path = WriteSpec(daemon.folder(), "experiment.json", spec);
+  const ProgramRun submitted = RunClient({"submit", spec_path, "--wait", "--json"}, daemon.domain());
+  ASSERT_EQ(submitted.exit_code, 0) << submitted.out;
+  const std::string job = json::parse(submitted.out)["job"].get<std::string>();
+  const std::string from_daemon = (daemon.folder() / "daemon-models.json").string();
+  const ProgramRun exported = RunProgram({FOID_CLI, "--domain", std::to_string(daemon.domain()), "export",
+                                          job, "--format", "json", "--out", from_daemon});
+  ASSERT_EQ(exported.exit_code, 0) << exported.out;
+
+  const std::string result_path = (daemon.folder() / "in-process.json").string();
+  const ProgramRun run = RunProgram({"/bin/sh", "-c", std::string(FOID_CLI) + " run --json " + spec_path + " > " + result_path});
+  ASSERT_EQ(run.exit_code, 0);
+  const std::string from_file = (daemon.folder() / "file-models.json").string();
+  ASSERT_EQ(RunClient({"export", result_path, "--format", "json", "--out", from_file}, daemon.domain()).exit_code, 0);
+  const json daemon_models = json::parse(std::ifstream(from_daemon));
+  EXPECT_EQ(daemon_models, json::parse(std::ifstream(from_file)));
+  EXPECT_EQ(daemon_models["discrete"]["dt"], 0.05);
+
+  EXPECT_EQ(RunClient({"export", "0123456789abcdef", "--format", "mat", "--out", "x.mat"}, daemon.domain()).exit_code, 4);
 }
 
 }  // namespace
