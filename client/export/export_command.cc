@@ -57,7 +57,13 @@ int ExportCommand(const ServiceCommandOptions& options) {
       return ReportFailure(options, reply);
     document = std::move(reply.body);
   }
-  const std::vector<std::string> files = Write(ExportDataFromResult(document), options);
+  ExportData data;
+  try {
+    data = ExportDataFromResult(document);
+  } catch (const json::exception& error) {  // a field of the wrong type, e.g. "kind": 3
+    throw InvalidArgument("RESULT", std::string("not a result document: ") + error.what());
+  }
+  const std::vector<std::string> files = Write(data, options);
   if (options.json_output) {
     std::cout << json{{"format", options.format}, {"files", files}}.dump(2) << "\n";
   } else {

@@ -140,7 +140,7 @@ ExportData ExportDataFromResult(const json& document) {
         data.estimates.push_back({PowerBound(row), run++, Numbers(theta, path + ".estimates")});
     }
   } else {
-    Require(false, "result.kind", "must be simulate, identify, design or experiment, not " + data.kind);
+    throw InvalidArgument("result.kind", "must be simulate, identify, design or experiment, not " + data.kind);
   }
   return data;
 }

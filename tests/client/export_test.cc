@@ -41,7 +41,7 @@ bool PythonHasScipy() {
 // G(jω) of the ORA model and G(e^{jωTs}) of the OE model, from the spec through core/ (not
 // through the result or the export), at frequencies across the ORA band up to near Nyquist.
 json ExpectedResponses(const json& spec_document) {
-  const foid::JobSpec spec = foid::ParseJobSpec(spec_document);
+  const foid::JobSpec spec = foid::ParseModelSpec(spec_document);
   const foid::PlantModel model =
       foid::BuildPlantModel(spec.plant, spec.model_ora, spec.sampling_period_s);
   json expected = {{"omega_rad_s", json::array()}, {"continuous", json::array()}, {"discrete", json::array()}};
@@ -57,13 +57,13 @@ json ExpectedResponses(const json& spec_document) {
 
 // Runs the spec in-process with `foid run --json`, exports the result in all three formats and
 // has the Python reader check them.
-void ExportAndCheck(const std::string& name, const json& spec) {
+void ExportAndCheck(const std::string& name, const json& spec, const std::string& run_arguments = "") {
   const foid::test_support::TempDirectory folder("foid-export-test");
   const std::string spec_path = folder.File(name + ".json");
   std::ofstream(spec_path) << spec.dump();
   const std::string result_path = folder.File(name + "-result.json");
   const CommandOutcome run =
-      RunCommand(std::string(FOID_CLI) + " run --json " + spec_path + " > " + result_path);
+      RunCommand(std::string(FOID_CLI) + " run --json " + spec_path + run_arguments + " > " + result_path);
   ASSERT_EQ(run.exit_code, 0) << name;
   for (const std::string format : {"mat", "json", "csv"}) {
     const std::string out = folder.File(format == "csv" ? "tables" : "export." + format);
@@ -107,6 +107,15 @@ TEST(Export, SimulateAndDesignJobsRoundTrip) {
   ExportAndCheck("design", ReadJson(std::string(FOID_EXAMPLES) + "/design_alpha_1.0.json"));
 }
 
+// An identify job's result has no u or y: it exports its models and its estimate θ̂.
+TEST(Export, IdentifyJobExportsItsEstimate) {
+  if (!PythonHasScipy()) GTEST_SKIP() << FOID_PYTHON3 << " lacks numpy or scipy (Debian: python3-scipy)";
+  const foid::test_support::TempDirectory folder("foid-export-test");
+  const std::string data = folder.File("data.csv");
+  ASSERT_EQ(RunFoid("run " + std::string(FOID_EXAMPLES) + "/simulate_alpha_0.9.json --data-out " + data).exit_code, 0);
+  ExportAndCheck("identify", ReadJson(std::string(FOID_EXAMPLES) + "/identify_alpha_0.9.json"), " --data " + data);
+}
+
 TEST(Export, BadSourceOrFormatNamesTheField) {
   const foid::test_support::TempDirectory folder("foid-export-test");
   const CommandOutcome missing = RunFoid("export /nonexistent/result.json --format mat --out x.mat");
@@ -119,6 +128,11 @@ TEST(Export, BadSourceOrFormatNamesTheField) {
       RunFoid("export " + spec + " --format json --out " + folder.File("m.json") + " --json");
   EXPECT_EQ(not_result.exit_code, 2);
   EXPECT_EQ(json::parse(not_result.output)["error"]["field"], "result.result") << not_result.output;
+  const std::string wrong_type = folder.File("wrong.json");
+  std::ofstream(wrong_type) << R"({"kind": 3, "result": {}})";
+  const CommandOutcome typed = RunFoid("export " + wrong_type + " --format json --out " + folder.File("w.json"));
+  EXPECT_EQ(typed.exit_code, 2) << typed.output;
+  EXPECT_NE(typed.output.find("RESULT: not a result document"), std::string::npos) << typed.output;
   const CommandOutcome format = RunFoid("export " + spec + " --format xls --out x");
   EXPECT_EQ(format.exit_code, 2);
   EXPECT_NE(format.output.find("--format"), std::string::npos) << format.output;
