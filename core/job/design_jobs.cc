@@ -7,6 +7,7 @@
 #include "core/design/fisher_information.h"
 #include "core/simulation/input_realization.h"
 #include "core/invalid_argument.h"
+#include "core/job/job_work_bounds.h"
 #include "core/job/json_matrix.h"
 #include "core/job/monte_carlo_json.h"
 #include "core/experiment/monte_carlo.h"
@@ -196,8 +197,13 @@ json RunExperimentBound(const JobSpec& spec, const PlantModel& model, const std:
     row["error"] = SolverError(design);
   } else {
     // The input a user takes to the lab (and `foid export` to MATLAB); each Monte-Carlo run
-    // draws its own realization from the same spectrum.
-    row["signal"] = SignalJson(spec, design);
+    // draws its own realization from the same spectrum. Carried by the bound's first unit
+    // only (the merge keeps that row), and only while the experiment's signals together are
+    // no longer than the longest simulation a job may ask for: power bounds × samples may
+    // reach 10^9, and a result that size could not be stored or sent.
+    if (first_run == 0 && static_cast<std::int64_t>(bounds.size()) * spec.samples <=
+                              kMaximumExperimentSignalSamples)
+      row["signal"] = SignalJson(spec, design);
     const MonteCarloSetup setup =
         MonteCarloSetupOf(spec, design.c, plant.continuous.state_space, model.oe, free, hessian);
     for (int r = first_run; r < first_run + run_count; ++r)
@@ -220,7 +226,8 @@ json MergeExperimentBounds(const JobSpec& spec, const DiscreteOeModel& model,
   for (const json& output : outputs) {
     const std::size_t b = output.at("bound_index").get<std::size_t>();
     Require(b < bound_count, "units.bound_index", "must index experiment.power_bounds");
-    if (rows[b].is_null()) rows[b] = output.at("row");
+    // Any unit's row will do, but the first unit's carries the realized input.
+    if (rows[b].is_null() || output.at("first_run").get<int>() == 0) rows[b] = output.at("row");
     for (const json& run : output.at("runs")) runs[b].push_back(MonteCarloRunFromJson(run));
   }
   json table = json::array();

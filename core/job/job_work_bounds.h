@@ -12,6 +12,9 @@ namespace foid {
 inline constexpr std::int64_t kMaximumExperimentRuns = 100'000;        ///< runs × power bounds
 inline constexpr std::int64_t kMaximumSimulatedSamples = 1'000'000'000;  ///< × samples
 inline constexpr int kMaximumModelStates = 200;
+/// An experiment's rows carry their realized inputs while power bounds × samples is at most
+/// this (the longest simulation a spec may ask for), and none beyond.
+inline constexpr std::int64_t kMaximumExperimentSignalSamples = 10'000'000;
 
 /// Upper bound of the states of the rational model ApproximateFractionalPlant builds for
 /// `plant` with `pairs` ORA pairs: one integrator per unit of the highest order, and for each

@@ -65,6 +65,27 @@ TEST(JobUnits, MergedUnitsEqualTheWholeJobInAnyOrder) {
   EXPECT_EQ(WithoutSolverSeconds(MergeJobUnits(spec, outputs)), WithoutSolverSeconds(whole));
 }
 
+// The realized input of a bound is computed and carried once, by its first unit, and it is the
+// input a design job at that bound realizes.
+TEST(JobUnits, OnlyABoundsFirstUnitCarriesItsSignal) {
+  const JobSpec spec = ParseJobSpec(Experiment({1.0}, 4));
+  for (const JobUnit& unit : PlanJobUnits(spec, 2)) {
+    const json output = RunJobUnit(spec, unit);
+    EXPECT_EQ(output["row"].contains("signal"), unit.first_run == 0) << unit.first_run;
+  }
+  json design = Experiment({1.0}, 4);
+  design["kind"] = "design";
+  design["design"]["power_bound"] = 1.0;
+  design.erase("experiment");
+  design.erase("simulation");
+  const json designed = RunJob(ParseJobSpec(design));
+  const json merged = RunJob(spec);
+  const json& row = merged["result"]["monte_carlo"]["table"][0];
+  ASSERT_TRUE(row.contains("signal"));
+  EXPECT_EQ(row["signal"]["u"], designed["result"]["signal"]["u"]);
+  EXPECT_EQ(row["signal"]["u"].size(), 300u);
+}
+
 TEST(JobUnits, MergeRefusesAMissingUnit) {
   const JobSpec spec = ParseJobSpec(Experiment({1.0}, 4));
   std::vector<json> outputs;
