@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev libsundials-dev nlohmann-json3-dev libcli11-dev
   cyclonedds-dev cyclonedds-tools libsqlite3-dev libdsdp-dev libsdp-dev liblapack-dev
   libboost-dev libgtest-dev libgmock-dev libbenchmark-dev
+  openssl  # `foid security` writes the project CA and identities with the openssl command
   clang libclang-rt-14-dev  # the libFuzzer targets (tests/run_fuzzers.sh)
   # SUNDIALS' CMake config asks for OpenMP; under clang that is LLVM's runtime, which a fresh
   # bookworm lacks (the fuzz build's configure fails with "Could NOT find OpenMP_C").

@@ -10,5 +10,6 @@ inline constexpr int kExitInternalError = 3; // a bug or an I/O failure, in foid
 inline constexpr int kExitNotFound = 4;      // no job has that id
 inline constexpr int kExitNoDaemon = 5;      // no foidd answered within --timeout
 inline constexpr int kExitNotFinished = 6;   // result of an unfinished job; wait --max-wait passed
+inline constexpr int kExitNotPermitted = 7;  // submit or cancel by an identity whose role forbids it
 
 }  // namespace foid::client

@@ -4,7 +4,7 @@
 //
 // Exit codes (client/exit_codes.h): 0 success, 1 the job ran but failed or was cancelled,
 // 2 invalid input (command line, spec, data), 3 internal error, 4 no such job, 5 no daemon
-// answered, 6 the job has not finished.
+// answered, 6 the job has not finished, 7 not permitted (a viewer's submit or cancel).
 
 #include <dlfcn.h>
 
@@ -17,6 +17,7 @@
 
 #include "client/csv_data.h"
 #include "client/exit_codes.h"
+#include "client/security/security_cli.h"
 #include "client/service_commands.h"
 #include "client/spec_file.h"
 #include "client/text_report.h"
@@ -104,6 +105,9 @@ CLI::App* AddServiceCommand(CLI::App& app, ServiceCli& cli, const std::string& n
   cli.domain_options.push_back(
       sub->add_option("--domain", cli.domain, "DDS domain id of foidd (default: CYCLONEDDS_URI's, else 0)")
           ->check(CLI::Range(0, 232)));
+  sub->add_option("--security", cli.options.connection.security_folder,
+                  "DDS Security identity folder (`foid security init|add-client`)")
+      ->envname("FOID_SECURITY");
   sub->add_option("--timeout", cli.options.connection.timeout_s,
                   "seconds to wait for foidd to be found and to answer each call")
       ->check(CLI::PositiveNumber)
@@ -176,6 +180,7 @@ int main(int argc, char** argv) {
 
   ServiceCli service;
   AddServiceCommands(app, service);
+  const foid::client::security::SecurityCommands security(app);
 
   try {
     app.parse(argc, argv);
@@ -184,8 +189,9 @@ int main(int argc, char** argv) {
   }
   for (CLI::Option* domain : service.domain_options)
     if (*domain) service.options.connection.domain_id = service.domain;
-  options.json_output = options.json_output || service.options.json_output;
+  options.json_output = options.json_output || service.options.json_output || security.json_output();
   try {
+    if (security.Selected()) return security.Run();
     for (const auto& [sub, command] : service.commands)
       if (*sub) return command(service.options);
     if (*model) return RunModel(options);
@@ -194,6 +200,10 @@ int main(int argc, char** argv) {
     return ReportError(options, error.field(), error.rule(), kExitInvalidInput);
   } catch (const foid::client::NoDaemonError& error) {
     return ReportError(options, "foidd", error.what(), kExitNoDaemon);
+  } catch (const foid::transport::NotPermittedError& error) {
+    return ReportError(options, "permissions", error.what(), foid::client::kExitNotPermitted);
+  } catch (const foid::transport::SecurityConfigError& error) {
+    return ReportError(options, "--security", error.what(), kExitInvalidInput);
   } catch (const std::exception& error) {
     return ReportError(options, "(internal)", error.what(), kExitInternalError);
   }

@@ -31,6 +31,7 @@ int ExitCodeOf(ReplyStatus status) {
     case ReplyStatus::kInternalError: return kExitInternalError;
     case ReplyStatus::kNotFound: return kExitNotFound;
     case ReplyStatus::kUnavailable: return kExitNotFinished;
+    case ReplyStatus::kNotPermitted: return kExitNotPermitted;
   }
   return kExitInternalError;
 }

@@ -13,15 +13,11 @@ std::chrono::milliseconds Milliseconds(double seconds) {
   return std::chrono::milliseconds(static_cast<long long>(seconds * 1000.0));
 }
 
-transport::Participant MakeParticipant(const ConnectionOptions& options) {
-  return options.domain_id ? transport::Participant(*options.domain_id) : transport::Participant();
-}
-
 }  // namespace
 
 ServiceConnection::ServiceConnection(const ConnectionOptions& options)
     : options_(options),
-      participant_(MakeParticipant(options)),
+      participant_(options.domain_id, options.security_folder),
       client_(participant_, transport::RandomUuid()) {}
 
 std::string ServiceConnection::DomainDescription() const {
@@ -30,6 +26,10 @@ std::string ServiceConnection::DomainDescription() const {
   const char* uri = std::getenv("CYCLONEDDS_URI");
   text += uri && *uri ? std::string(" (CYCLONEDDS_URI=") + uri + ")"
                       : std::string(" (CYCLONEDDS_URI unset)");
+  // A secured daemon does not answer a client whose identity it cannot authenticate.
+  text += options_.security_folder.empty()
+              ? std::string(" without DDS Security")
+              : " with the DDS Security identity " + options_.security_folder;
   return text;
 }
 
@@ -40,7 +40,8 @@ void ServiceConnection::EnsureService() {
     std::snprintf(seconds, sizeof seconds, "%g", options_.timeout_s);
     throw NoDaemonError("no foidd answered on " + DomainDescription() + " within " + seconds +
                         " s: start one with `foidd --db foid.sqlite`, or pass the daemon's "
-                        "--domain and CYCLONEDDS_URI");
+                        "--domain and CYCLONEDDS_URI (a secured foidd answers only identities of its "
+                        "own CA that are not revoked: --security)");
   }
   service_seen_ = true;
 }

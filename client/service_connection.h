@@ -18,6 +18,8 @@ namespace foid::client {
 struct ConnectionOptions {
   std::optional<std::uint32_t> domain_id;  ///< Unset: CYCLONEDDS_URI's domain (default 0).
   double timeout_s = 10.0;                 ///< For discovering the daemon and for each call.
+  /// Non-empty: a DDS Security identity folder (`foid security init|add-client`).
+  std::string security_folder;
 };
 
 /// No daemon answered: none runs on the domain, or it is on another domain or network

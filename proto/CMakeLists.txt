@@ -12,6 +12,7 @@ add_library(foid_transport
   reply_status.cc
   request_client.cc
   request_server.cc
+  security_qos.cc
   uuid.cc
   wait_set.cc
   wire_codec.cc
@@ -19,4 +20,4 @@ add_library(foid_transport
 target_include_directories(foid_transport PUBLIC ${PROJECT_SOURCE_DIR})
 # foid_wire is an interface library carrying the generated foid.c: linked PRIVATE, foid.c is
 # compiled once, into foid_transport, and the generated header stays out of the public API.
-target_link_libraries(foid_transport PUBLIC CycloneDDS::ddsc PRIVATE foid_wire)
+target_link_libraries(foid_transport PUBLIC CycloneDDS::ddsc PRIVATE foid_wire ${CMAKE_DL_LIBS})

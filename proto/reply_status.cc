@@ -10,6 +10,7 @@ const char* ToString(ReplyStatus status) {
     case ReplyStatus::kInternalError: return "internal-error";
     case ReplyStatus::kNotFound: return "not-found";
     case ReplyStatus::kUnavailable: return "unavailable";
+    case ReplyStatus::kNotPermitted: return "not-permitted";
   }
   return "unknown";
 }

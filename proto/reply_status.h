@@ -13,9 +13,11 @@ enum class ReplyStatus : std::int32_t {
   kInternalError = 3,   // the daemon failed while handling a valid request
   kNotFound = 4,        // no such job
   kUnavailable = 5,     // the daemon cannot take the request now (shutting down, full)
+  kNotPermitted = 6,    // a submit or cancel that did not come on the control topic
 };
 
-// "ok", "job-failed", "invalid-request", "internal-error", "not-found", "unavailable";
+// "ok", "job-failed", "invalid-request", "internal-error", "not-found", "unavailable",
+// "not-permitted";
 // "unknown" for a value outside the enumeration (a newer peer).
 const char* ToString(ReplyStatus status);
 

@@ -27,6 +27,36 @@ void WriteRequest(EntityHandle writer, const foid_wire_Request& sample) {
   if (rc != DDS_RETCODE_TIMEOUT) CheckDds(rc, "dds_write(foid_request)");
 }
 
+// The request topic and its writer; a control channel of a participant whose permissions deny
+// it (DDS_RETCODE_NOT_ALLOWED_BY_SECURITY from the topic or the writer) stays empty.
+struct RequestChannel {
+  DdsEntity topic;
+  DdsEntity writer;
+};
+
+RequestChannel OpenChannel(EntityHandle participant, const char* topic_name, bool may_be_denied) {
+  RequestChannel channel;
+  try {
+    channel.topic = CreateTopic(participant, foid_wire_Request_desc, topic_name);
+    channel.writer = DdsEntity(CheckDds(
+        dds_create_writer(participant, channel.topic.get(), RequestWriterQos().get(), nullptr),
+        std::string("dds_create_writer(") + topic_name + ")"));
+  } catch (const DdsError& error) {
+    if (!may_be_denied || error.return_code() != DDS_RETCODE_NOT_ALLOWED_BY_SECURITY) throw;
+    return RequestChannel{};
+  }
+  CheckDds(dds_set_status_mask(channel.writer.get(), DDS_PUBLICATION_MATCHED_STATUS),
+           std::string("dds_set_status_mask(") + topic_name + " writer)");
+  return channel;
+}
+
+bool WriterMatched(EntityHandle writer) {
+  dds_publication_matched_status_t status{};
+  CheckDds(dds_get_publication_matched_status(writer, &status),
+           "dds_get_publication_matched_status(foid_request)");
+  return status.current_count > 0;
+}
+
 }  // namespace
 
 struct RequestClient::Impl {
@@ -34,26 +64,23 @@ struct RequestClient::Impl {
 
   // On the heap with the Impl, so the filter's pointer to it survives moves of the client.
   std::string client_id;
-  DdsEntity request_topic;
-  DdsEntity request_writer;
+  RequestChannel requests;  // kRequestTopic: the reading methods
+  RequestChannel control;   // kControlTopic: submit, cancel; empty if not permitted
   FilteredReader replies;  // only the replies addressed to client_id
   WaitSet match_waitset;   // the writer and reader themselves, on their matched statuses
 };
 
 RequestClient::Impl::Impl(EntityHandle participant, std::string id)
     : client_id(std::move(id)),
-      request_topic(CreateTopic(participant, foid_wire_Request_desc, kRequestTopic)),
-      request_writer(CheckDds(
-          dds_create_writer(participant, request_topic.get(), RequestWriterQos().get(), nullptr),
-          "dds_create_writer(foid_request)")),
+      requests(OpenChannel(participant, kRequestTopic, /*may_be_denied=*/false)),
+      control(OpenChannel(participant, kControlTopic, /*may_be_denied=*/true)),
       replies(participant, foid_wire_Reply_desc, kReplyTopic, ReplyReaderQos().get(),
               IsReplyForClient, &client_id),
       match_waitset(participant) {
-  CheckDds(dds_set_status_mask(request_writer.get(), DDS_PUBLICATION_MATCHED_STATUS),
-           "dds_set_status_mask(foid_request writer)");
   CheckDds(dds_set_status_mask(replies.reader(), DDS_SUBSCRIPTION_MATCHED_STATUS),
            "dds_set_status_mask(foid_reply reader)");
-  match_waitset.Attach(request_writer.get());
+  match_waitset.Attach(requests.writer.get());
+  if (control.writer.get() != 0) match_waitset.Attach(control.writer.get());
   match_waitset.Attach(replies.reader());
 }
 
@@ -70,13 +97,14 @@ bool RequestClient::WaitForService(std::chrono::milliseconds timeout) {
   const Clock::time_point deadline = DeadlineAfter(timeout);
   for (;;) {
     // Reading a status resets its trigger, so the wait below sleeps until the next change.
-    dds_publication_matched_status_t writer_status{};
-    CheckDds(dds_get_publication_matched_status(impl_->request_writer.get(), &writer_status),
-             "dds_get_publication_matched_status(foid_request)");
+    // A control writer that exists must be matched too, or a first submit would be lost.
+    const bool control_matched =
+        impl_->control.writer.get() == 0 || WriterMatched(impl_->control.writer.get());
+    const bool requests_matched = WriterMatched(impl_->requests.writer.get());
     dds_subscription_matched_status_t reader_status{};
     CheckDds(dds_get_subscription_matched_status(impl_->replies.reader(), &reader_status),
              "dds_get_subscription_matched_status(foid_reply)");
-    if (writer_status.current_count > 0 && reader_status.current_count > 0) return true;
+    if (requests_matched && control_matched && reader_status.current_count > 0) return true;
     if (Clock::now() >= deadline) return false;
     impl_->match_waitset.WaitUntil(deadline);
   }
@@ -94,9 +122,14 @@ std::optional<ReplyMessage> RequestClient::Call(const std::string& request_id,
                                                 const std::string& body,
                                                 std::chrono::milliseconds timeout,
                                                 std::chrono::milliseconds resend_interval) {
-  const RequestMessage request{request_id, impl_->client_id, method, body};
+  const bool control = IsControlMethod(method);
+  const EntityHandle writer = control ? impl_->control.writer.get() : impl_->requests.writer.get();
+  if (writer == 0)
+    throw NotPermittedError(method + " is not permitted: this identity's DDS Security "
+                            "permissions do not allow publishing on " + kControlTopic +
+                            " (a viewer may only health, status, wait, result, list and query)");
+  const RequestMessage request{request_id, impl_->client_id, method, body, control};
   const foid_wire_Request sample = ToWire(request);
-  const EntityHandle writer = impl_->request_writer.get();
   const Clock::time_point deadline = DeadlineAfter(timeout);
   const auto resend_step = std::max(resend_interval, std::chrono::milliseconds(1));
 

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 #include "proto/participant.h"
@@ -10,7 +11,15 @@
 
 namespace foid::transport {
 
-// A client's end of the service. Its reply reader is filtered to its own client_id, so it never
+// A submit or cancel from a participant whose DDS Security permissions do not let it publish on
+// kControlTopic (a viewer).
+class NotPermittedError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// A client's end of the service. Submit and cancel go out on kControlTopic, every other
+// method on kRequestTopic (wire_messages.h). Its reply reader is filtered to its own client_id, so it never
 // holds another client's replies. One thread at a time per client; destroy it before its
 // Participant.
 class RequestClient {
@@ -23,14 +32,15 @@ class RequestClient {
 
   const std::string& client_id() const;
 
-  // True once the request writer has matched a reader and the reply reader a writer (a daemon
+  // True once the request writers have matched a reader and the reply reader a writer (a daemon
   // is there); false if that did not happen within `timeout`. Matching is seen from this side:
   // the daemon may discover this client a moment later, which Call's resending covers.
   bool WaitForService(std::chrono::milliseconds timeout);
 
   // Sends a request with a fresh UUID request_id and waits for the reply with that id. If none
   // arrives within resend_interval, the same request (same id) is written again, until
-  // `timeout` passes: std::nullopt. Replies to earlier calls that arrive late are discarded.
+  // `timeout` passes: std::nullopt. A submit or cancel when this participant may not publish
+  // on kControlTopic throws NotPermittedError without sending anything. Replies to earlier calls that arrive late are discarded.
   // A write held up by flow control for longer than 1 s is retried at the next resend, so the
   // call may overrun `timeout` by up to 1 s. Throws DdsError if DDS fails otherwise.
   std::optional<ReplyMessage> Call(

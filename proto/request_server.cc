@@ -29,12 +29,15 @@ struct RequestServer::Impl {
 
   DdsEntity request_topic;
   DdsEntity request_reader;
+  DdsEntity control_topic;   // submit and cancel (kControlTopic)
+  DdsEntity control_reader;
   DdsEntity reply_topic;
   DdsEntity reply_writer;
   DdsEntity job_event_topic;
   DdsEntity job_event_writer;
   WaitSet waitset;
   DdsEntity request_condition;
+  DdsEntity control_condition;
   DdsEntity wake_condition;
 };
 
@@ -43,6 +46,10 @@ RequestServer::Impl::Impl(EntityHandle participant)
       request_reader(CheckDds(
           dds_create_reader(participant, request_topic.get(), RequestReaderQos().get(), nullptr),
           "dds_create_reader(foid_request)")),
+      control_topic(CreateTopic(participant, foid_wire_Request_desc, kControlTopic)),
+      control_reader(CheckDds(
+          dds_create_reader(participant, control_topic.get(), RequestReaderQos().get(), nullptr),
+          "dds_create_reader(foid_control)")),
       reply_topic(CreateTopic(participant, foid_wire_Reply_desc, kReplyTopic)),
       reply_writer(CheckDds(
           dds_create_writer(participant, reply_topic.get(), ReplyWriterQos().get(), nullptr),
@@ -55,9 +62,13 @@ RequestServer::Impl::Impl(EntityHandle participant)
       request_condition(
           CheckDds(dds_create_readcondition(request_reader.get(), DDS_ANY_STATE),
                    "dds_create_readcondition(foid_request)")),
+      control_condition(
+          CheckDds(dds_create_readcondition(control_reader.get(), DDS_ANY_STATE),
+                   "dds_create_readcondition(foid_control)")),
       wake_condition(
           CheckDds(dds_create_guardcondition(participant), "dds_create_guardcondition")) {
   waitset.Attach(request_condition.get());
+  waitset.Attach(control_condition.get());
   waitset.Attach(wake_condition.get());
 }
 
@@ -77,9 +88,13 @@ std::vector<RequestMessage> RequestServer::WaitForRequests(std::chrono::millisec
   CheckDds(dds_take_guardcondition(impl_->wake_condition.get(), &woken),
            "dds_take_guardcondition");
   std::vector<RequestMessage> requests;
-  TakeEach(impl_->request_reader.get(), [&requests](const void* sample) {
-    requests.push_back(FromWire(*static_cast<const foid_wire_Request*>(sample)));
-  });
+  for (const bool control : {true, false}) {
+    TakeEach(control ? impl_->control_reader.get() : impl_->request_reader.get(),
+             [&requests, control](const void* sample) {
+               requests.push_back(FromWire(*static_cast<const foid_wire_Request*>(sample)));
+               requests.back().on_control_topic = control;
+             });
+  }
   return requests;
 }
 

@@ -27,7 +27,8 @@ class RequestServer {
   RequestServer& operator=(RequestServer&&) noexcept;
 
   // Blocks until requests arrive, Wake() is called, or `timeout` passes; returns every request
-  // taken (possibly none: after a Wake, a timeout, or only an unregister notice). A Wake that
+  // taken (possibly none: after a Wake, a timeout, or only an unregister notice), from
+  // kControlTopic (on_control_topic set) and kRequestTopic. A Wake that
   // came while no one was waiting makes the next call return at once.
   std::vector<RequestMessage> WaitForRequests(std::chrono::milliseconds timeout);
 

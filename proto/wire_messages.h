@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <string>
+#include <string_view>
 
 #include "proto/reply_status.h"
 
@@ -9,6 +10,9 @@ namespace foid::transport {
 
 // The topics of foid's request-reply service (types in proto/foid.idl).
 inline constexpr const char* kRequestTopic = "foid_request";
+// The methods that change jobs (submit, cancel) travel on a topic of their own, so that DDS
+// Security's permissions can let a viewer publish reads but not these (README "DDS Security").
+inline constexpr const char* kControlTopic = "foid_control";
 inline constexpr const char* kReplyTopic = "foid_reply";
 inline constexpr const char* kJobEventTopic = "foid_job_event";
 
@@ -18,11 +22,18 @@ inline constexpr std::size_t kMaxBodyBytes = 16u << 20;  // 16 MiB
 
 // Plain C++ copies of foid.idl's types. DDS strings are NUL-terminated, so writing a field
 // that contains a NUL byte is refused (std::invalid_argument) rather than silently cut.
+// True for the methods carried on kControlTopic.
+inline bool IsControlMethod(std::string_view method) {
+  return method == "submit" || method == "cancel";
+}
+
 struct RequestMessage {
   std::string request_id;  // key; a UUID chosen by the client, resent unchanged
   std::string client_id;
   std::string method;      // submit | status | result | list | query | cancel | health
   std::string body;        // JSON
+  // Not on the wire: set by RequestServer to the topic the request was read from.
+  bool on_control_topic = false;
 };
 
 struct ReplyMessage {

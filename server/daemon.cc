@@ -35,8 +35,7 @@ struct Daemon::Parts {
       : lock(options.database_path),
         store(store::JobStore::Open(options.database_path)),
         requeued(RequeueAtStart(store)),
-        participant(options.domain_id ? transport::Participant(*options.domain_id)
-                                      : transport::Participant()),
+        participant(options.domain_id, options.security_folder),
         server(participant),
         scheduler(options.database_path,
                   SchedulerOptions{WorkerPoolOptions{options.workers, options.worker_executable,
@@ -72,6 +71,8 @@ Daemon::Daemon(DaemonOptions options) : parts_(std::make_unique<Parts>(options))
   std::cerr << "foidd: serving " << options.database_path << " with " << options.workers
             << " workers";
   if (options.domain_id) std::cerr << " on DDS domain " << *options.domain_id;
+  if (!options.security_folder.empty())
+    std::cerr << " with DDS Security (" << options.security_folder << ")";
   std::cerr << " (" << parts_->requeued << " interrupted jobs re-queued)\n";
   parts_->scheduler.Start();
 }

@@ -13,6 +13,9 @@ struct DaemonOptions {
   std::string database_path = "foid.sqlite";
   int workers = 2;
   std::optional<std::uint32_t> domain_id;  ///< Unset: CYCLONEDDS_URI's domain (default 0).
+  /// Non-empty: the daemon's DDS Security identity folder (`foid security init DIR` writes
+  /// DIR/daemon); read once at start, so a revocation takes effect at the next start.
+  std::string security_folder;
   std::string worker_executable;           ///< foid-worker; default: next to foidd.
   std::size_t worker_memory_limit_mib = 4096;  ///< RLIMIT_AS per worker; 0 = none.
   int runs_per_unit = 25;

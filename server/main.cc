@@ -63,6 +63,9 @@ int main(int argc, char** argv) {
   auto* domain_option = app.add_option("--domain", domain,
                                        "DDS domain id (default: CYCLONEDDS_URI's, else 0)")
                             ->check(CLI::Range(0, 232));
+  app.add_option("--security", options.security_folder,
+                 "DDS Security identity folder (e.g. DIR/daemon from `foid security init DIR`)")
+      ->check(CLI::ExistingDirectory);
   app.add_option("--worker-executable", options.worker_executable,
                  "path of foid-worker (default: beside foidd)")
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);  // a wrapper may override it

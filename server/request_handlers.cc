@@ -71,6 +71,15 @@ RequestHandlers::~RequestHandlers() = default;
 
 std::optional<transport::ReplyMessage> RequestHandlers::Handle(
     transport::RequestMessage request) {
+  if (transport::IsControlMethod(request.method) && !request.on_control_topic) {
+    // Under DDS Security only the permissions of a submitter allow publishing on the control
+    // topic; a viewer writing a submit on the request topic must not get around them.
+    const std::string rule = std::string("submit and cancel are accepted only on the ") +
+                             transport::kControlTopic + " topic";
+    return transport::ReplyMessage{request.request_id, request.client_id,
+                                   ReplyStatus::kNotPermitted, "method: " + rule,
+                                   DumpJson(ErrorDocument("method", rule))};
+  }
   if (std::optional<transport::ReplyMessage> earlier =
           recent_errors_.Find(request.request_id, request.client_id))
     return earlier;

@@ -133,7 +133,7 @@ void DaemonProcess::Start(const std::vector<std::string>& extra_arguments) {
     _exit(127);
   }
   if (!participant_) {
-    participant_.emplace(domain_);
+    participant_.emplace(domain_, security_folder_);
     client_.emplace(*participant_, transport::RandomUuid());
   }
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);

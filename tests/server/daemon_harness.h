@@ -48,6 +48,10 @@ class DaemonProcess {
   DaemonProcess();
   ~DaemonProcess();  ///< Kills foidd if it still runs, removes the folder.
 
+  /// The DDS Security identity folder of this harness's own participant (the one Call and
+  /// Start's health check use); empty, the default: none. Call before the first Start.
+  void UseSecurity(std::string identity_folder) { security_folder_ = std::move(identity_folder); }
+
   /// Starts foidd and waits until it answers `health`. Extra arguments are appended.
   void Start(const std::vector<std::string>& extra_arguments = {});
   /// SIGTERM, and waits for a clean exit; returns the exit status.
@@ -74,6 +78,7 @@ class DaemonProcess {
   std::uint32_t domain_;
   test_support::TempDirectory folder_{"foidd-test"};  // removed after foidd is stopped
   pid_t pid_ = -1;
+  std::string security_folder_;
   std::optional<transport::Participant> participant_;
   std::optional<transport::RequestClient> client_;
 };

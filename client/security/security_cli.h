@@ -1,0 +1,32 @@
+#pragma once
+
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+namespace foid::client::security {
+
+/// `foid security init DIR | add-client DIR NAME --role R | revoke DIR NAME`, declared on
+/// the client's CLI11 app. Keep the object alive until the command has run.
+class SecurityCommands {
+ public:
+  explicit SecurityCommands(CLI::App& app);
+
+  /// True if the command line chose one of these commands.
+  bool Selected() const;
+  bool json_output() const { return json_output_; }
+  /// Runs the chosen command, prints what it wrote (text, or JSON with --json) and returns the
+  /// exit code. Throws InvalidArgument for bad input, OpensslError if openssl fails.
+  int Run() const;
+
+ private:
+  CLI::App* init_ = nullptr;
+  CLI::App* add_client_ = nullptr;
+  CLI::App* revoke_ = nullptr;
+  std::string project_;
+  std::string name_;
+  std::string role_;
+  bool json_output_ = false;
+};
+
+}  // namespace foid::client::security
