@@ -1,6 +1,7 @@
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cc)
-# The admission bench is a plain program of its own (below), not a Google Benchmark.
-list(FILTER bench_sources EXCLUDE REGEX "/admission_bench\\.cc$")
+# The admission and security benches are plain programs of their own (below), not Google
+# Benchmarks.
+list(FILTER bench_sources EXCLUDE REGEX "/(admission|security)_bench\\.cc$")
 foreach(source IN LISTS bench_sources)
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
@@ -34,4 +35,8 @@ add_dependencies(worker_bench foid-worker)
 if(TARGET foid_daemon_harness)
   add_executable(foid_admission_bench admission_bench.cc)
   target_link_libraries(foid_admission_bench PRIVATE foid_daemon_harness)
+  # foid_security_bench: health and status round trips to a plain and a secured foidd side by
+  # side, and the refusals of DDS Security (README "DDS Security").
+  add_executable(foid_security_bench security_bench.cc)
+  target_link_libraries(foid_security_bench PRIVATE foid_daemon_harness)
 endif()

@@ -14,6 +14,7 @@ TEST(ReplyStatusTest, WireValuesAreFixed) {
   EXPECT_EQ(static_cast<int>(ReplyStatus::kInternalError), 3);
   EXPECT_EQ(static_cast<int>(ReplyStatus::kNotFound), 4);
   EXPECT_EQ(static_cast<int>(ReplyStatus::kUnavailable), 5);
+  EXPECT_EQ(static_cast<int>(ReplyStatus::kNotPermitted), 6);
 }
 
 TEST(ReplyStatusTest, ToStringNamesEveryValueAndUnknownOnes) {
@@ -23,6 +24,7 @@ TEST(ReplyStatusTest, ToStringNamesEveryValueAndUnknownOnes) {
   EXPECT_EQ(std::string(ToString(ReplyStatus::kInternalError)), "internal-error");
   EXPECT_EQ(std::string(ToString(ReplyStatus::kNotFound)), "not-found");
   EXPECT_EQ(std::string(ToString(ReplyStatus::kUnavailable)), "unavailable");
+  EXPECT_EQ(std::string(ToString(ReplyStatus::kNotPermitted)), "not-permitted");
   EXPECT_EQ(std::string(ToString(static_cast<ReplyStatus>(42))), "unknown");
 }
 

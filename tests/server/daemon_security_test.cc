@@ -2,10 +2,16 @@
 // foid authenticate with them, and the DDS permissions themselves decide who may submit. The
 // real foid and foidd over loopback DDS, as in daemon_jobs_test.
 
+#include <chrono>
 #include <string>
+#include <thread>
 #include <vector>
 
+#include <dds/dds.h>
 #include <gtest/gtest.h>
+
+#include "foid.h"  // generated from proto/foid.idl: to write a request as no foid client would
+#include "proto/participant.h"
 
 #include "tests/server/daemon_harness.h"
 #include "tests/support/loopback_capture.h"
@@ -31,9 +37,11 @@ class DaemonSecurity : public ::testing::Test {
 
   std::string Identity(const std::string& name) const { return project_ + "/" + name; }
 
-  // foidd with the daemon identity; the harness's own participant is the submitter.
-  void StartSecured() {
-    daemon_.UseSecurity(Identity("submitter"));
+  // foidd with the daemon identity; the harness's own participant is `harness_identity`.
+  // (Cyclone 0.10 mixes up the permissions of participants of one process that have different
+  // identities: a remote daemon then finds "Subject name is invalid". One identity a process.)
+  void StartSecured(const std::string& harness_identity = "submitter") {
+    daemon_.UseSecurity(Identity(harness_identity));
     daemon_.Start({"--security", Identity("daemon")});
   }
 
@@ -140,6 +148,56 @@ TEST_F(DaemonSecurity, ARevokedClientIsRefusedOnceTheDaemonRestarts) {
   EXPECT_EQ(As("submitter", {"health"}).exit_code, 0);
   EXPECT_NE(RunProgram({FOID_CLI, "security", "add-client", project_, "alice", "--role",
                         "viewer"}).exit_code, 0);
+}
+
+// A viewer that writes a submit straight onto foid_request (which its permissions let it
+// publish on, for the reading methods) instead of foid_control: the daemon refuses it too.
+TEST_F(DaemonSecurity, AViewersSubmitWrittenOnTheRequestTopicIsRefusedByTheDaemon) {
+  StartSecured("viewer");
+  const transport::Participant viewer(daemon_.domain(), Identity("viewer"));
+  const dds_entity_t participant = viewer.handle();
+  const dds_entity_t requests = dds_create_topic(participant, &foid_wire_Request_desc,
+                                                 transport::kRequestTopic, nullptr, nullptr);
+  const dds_entity_t replies = dds_create_topic(participant, &foid_wire_Reply_desc,
+                                                transport::kReplyTopic, nullptr, nullptr);
+  ASSERT_GT(requests, 0);
+  ASSERT_GT(replies, 0);
+  dds_qos_t* qos = dds_create_qos();
+  dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+  const dds_entity_t writer = dds_create_writer(participant, requests, qos, nullptr);
+  const dds_entity_t reader = dds_create_reader(participant, replies, qos, nullptr);
+  dds_delete_qos(qos);
+  ASSERT_GT(writer, 0);
+  ASSERT_GT(reader, 0);
+  // The spec the viewer tries to submit, and a cancel of the submitter's job.
+  const std::string job = Submit("submitter");
+  std::string spec = ReadExample("simulate_alpha_0.9.json").dump();
+  std::string cancel = json{{"job", job}}.dump();
+  for (auto& [method, body] : std::vector<std::pair<std::string, std::string*>>{
+           {"submit", &spec}, {"cancel", &cancel}}) {
+    std::string request_id = "raw-viewer-" + method;
+    std::string client_id = "raw-viewer";
+    std::string method_text = method;
+    foid_wire_Request sample{request_id.data(), client_id.data(), method_text.data(), body->data()};
+    int status = -1;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    while (status < 0 && std::chrono::steady_clock::now() < deadline) {
+      ASSERT_EQ(dds_write(writer, &sample), DDS_RETCODE_OK);  // resent until answered
+      std::this_thread::sleep_for(std::chrono::milliseconds(300));
+      void* samples[8] = {};
+      dds_sample_info_t infos[8];
+      const dds_return_t taken = dds_take(reader, samples, infos, 8, 8);
+      for (int i = 0; i < taken; ++i) {
+        const auto* reply = static_cast<const foid_wire_Reply*>(samples[i]);
+        if (infos[i].valid_data && request_id == reply->request_id) status = reply->status;
+      }
+      if (taken > 0) dds_return_loan(reader, samples, taken);
+    }
+    EXPECT_EQ(status, static_cast<int>(transport::ReplyStatus::kNotPermitted)) << method;
+  }
+  EXPECT_EQ(StoredJobs("viewer"), 1);
+  const ProgramRun status = As("viewer", {"status", job, "--json"});
+  EXPECT_EQ(json::parse(status.out, nullptr, false).value("state", ""), "done") << status.out;
 }
 
 // What an eavesdropper on lo sees of a submit: the spec's text in the clear without security
