@@ -18,10 +18,9 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "tests/server/daemon_harness.h"
 
@@ -43,8 +42,11 @@ json Percentiles(std::vector<double> samples) {
   const auto at = [&samples](double q) {
     return samples[std::min(samples.size() - 1, static_cast<std::size_t>(q * samples.size()))];
   };
-  return {{"count", samples.size()}, {"p50_us", at(0.50)}, {"p90_us", at(0.90)},
-          {"p99_us", at(0.99)}, {"max_us", samples.back()}};
+  return {{"count", samples.size()},
+          {"p50_us", at(0.50)},
+          {"p90_us", at(0.90)},
+          {"p99_us", at(0.99)},
+          {"max_us", samples.back()}};
 }
 
 std::string LoadAverage() {
@@ -103,8 +105,10 @@ int main(int argc, char** argv) {
   bool as_json = false;
   for (int i = 1; i < argc; ++i) {
     const std::string argument = argv[i];
-    if (argument == "--json") as_json = true;
-    else if (argument == "--calls" && i + 1 < argc) calls = std::max(1, std::atoi(argv[++i]));
+    if (argument == "--json")
+      as_json = true;
+    else if (argument == "--calls" && i + 1 < argc)
+      calls = std::max(1, std::atoi(argv[++i]));
     else {
       std::cerr << "usage: foid_security_bench [--calls N] [--json]\n";
       return 2;
@@ -132,22 +136,25 @@ int main(int argc, char** argv) {
     if (RunProgram({FOID_CLI, "security", "init", other}).exit_code != 0)
       throw std::runtime_error("foid security init (other CA) failed");
     report["refusals"] = {
-        {"viewer_submit", ClientProcess(secured, {"submit", spec, "--security", project + "/viewer"}, 1)},
+        {"viewer_submit",
+         ClientProcess(secured, {"submit", spec, "--security", project + "/viewer"}, 1)},
         {"no_credentials_list", ClientProcess(secured, {"list", "--timeout", "3"}, 1)},
         {"other_ca_list",
-         ClientProcess(secured, {"list", "--timeout", "3", "--security", other + "/submitter"}, 1)}};
+         ClientProcess(secured, {"list", "--timeout", "3", "--security", other + "/submitter"},
+                       1)}};
     report["load_average_end"] = LoadAverage();
     secured.Stop();
     if (as_json) {
       std::cout << report.dump(2) << "\n";
       return 0;
     }
-    std::printf("foid_security_bench: %d sequential calls each after 50 warm-up calls; load "
-                "average %s at start, %s at end\n",
-                calls, report["load_average_start"].get<std::string>().c_str(),
-                report["load_average_end"].get<std::string>().c_str());
-    std::printf("  %-8s %-8s %10s %10s %10s %10s   %s\n", "method", "foidd", "p50", "p90",
-                "p99", "max", "fresh `foid health` process");
+    std::printf(
+        "foid_security_bench: %d sequential calls each after 50 warm-up calls; load "
+        "average %s at start, %s at end\n",
+        calls, report["load_average_start"].get<std::string>().c_str(),
+        report["load_average_end"].get<std::string>().c_str());
+    std::printf("  %-8s %-8s %10s %10s %10s %10s   %s\n", "method", "foidd", "p50", "p90", "p99",
+                "max", "fresh `foid health` process");
     for (const char* method : {"health", "status"})
       for (const char* mode : {"plain", "secured"}) {
         const json& stats = report[mode][method];
@@ -160,16 +167,17 @@ int main(int argc, char** argv) {
         std::printf("\n");
       }
     const json& refusals = report["refusals"];
-    std::printf("refusals (exit code, wall time):\n"
-                "  viewer submit            exit %d in %.3f s (7: not permitted)\n"
-                "  list without credentials exit %d in %.3f s (5: no answer, --timeout 3)\n"
-                "  list with another CA     exit %d in %.3f s (5: no answer, --timeout 3)\n",
-                refusals["viewer_submit"]["exit_code"].get<int>(),
-                refusals["viewer_submit"]["median_s"].get<double>(),
-                refusals["no_credentials_list"]["exit_code"].get<int>(),
-                refusals["no_credentials_list"]["median_s"].get<double>(),
-                refusals["other_ca_list"]["exit_code"].get<int>(),
-                refusals["other_ca_list"]["median_s"].get<double>());
+    std::printf(
+        "refusals (exit code, wall time):\n"
+        "  viewer submit            exit %d in %.3f s (7: not permitted)\n"
+        "  list without credentials exit %d in %.3f s (5: no answer, --timeout 3)\n"
+        "  list with another CA     exit %d in %.3f s (5: no answer, --timeout 3)\n",
+        refusals["viewer_submit"]["exit_code"].get<int>(),
+        refusals["viewer_submit"]["median_s"].get<double>(),
+        refusals["no_credentials_list"]["exit_code"].get<int>(),
+        refusals["no_credentials_list"]["median_s"].get<double>(),
+        refusals["other_ca_list"]["exit_code"].get<int>(),
+        refusals["other_ca_list"]["median_s"].get<double>());
     return 0;
   } catch (const std::exception& error) {
     std::cerr << "foid_security_bench: " << error.what() << "\n";

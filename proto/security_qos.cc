@@ -22,8 +22,8 @@ std::string FileUri(const fs::path& folder, const char* name) {
   std::error_code error;
   if (!fs::is_regular_file(file, error))
     throw SecurityConfigError("--security: " + folder.string() + " has no " + name +
-                                " (an identity folder is written by `foid security init` or "
-                                "`foid security add-client`)");
+                              " (an identity folder is written by `foid security init` or "
+                              "`foid security add-client`)");
   return "file:" + fs::absolute(file).lexically_normal().string();
 }
 
@@ -40,8 +40,8 @@ fs::path SecurityPluginDirectory() {
     if (fs::is_regular_file(folder / kAuthPlugin, error)) return folder;
   }
   throw SecurityConfigError(std::string("Cyclone DDS's security plugins (") + kAuthPlugin +
-                           ") are neither in " + (library_folder / "libddsc0debian").string() +
-                           " nor in " + library_folder.string());
+                            ") are neither in " + (library_folder / "libddsc0debian").string() +
+                            " nor in " + library_folder.string());
 }
 
 Qos SecureParticipantQos(const fs::path& identity_folder) {
@@ -55,11 +55,12 @@ Qos SecureParticipantQos(const fs::path& identity_folder) {
   struct Plugin {
     const char* property;  // dds.sec.<kind>.library
     const char* file;
-    const char* suffix;    // init_<suffix> / finalize_<suffix>
+    const char* suffix;  // init_<suffix> / finalize_<suffix>
   };
-  for (const Plugin& plugin : {Plugin{"dds.sec.auth.library", "libdds_security_auth.so", "authentication"},
-                               Plugin{"dds.sec.access.library", "libdds_security_ac.so", "access_control"},
-                               Plugin{"dds.sec.crypto.library", "libdds_security_crypto.so", "crypto"}}) {
+  for (const Plugin& plugin :
+       {Plugin{"dds.sec.auth.library", "libdds_security_auth.so", "authentication"},
+        Plugin{"dds.sec.access.library", "libdds_security_ac.so", "access_control"},
+        Plugin{"dds.sec.crypto.library", "libdds_security_crypto.so", "crypto"}}) {
     const std::string prefix = plugin.property;
     set((prefix + ".path").c_str(), (plugins / plugin.file).string());
     set((prefix + ".init").c_str(), std::string("init_") + plugin.suffix);

@@ -22,8 +22,10 @@ std::string ReadAll(int fd) {
   char buffer[4096];
   for (;;) {
     const ssize_t count = read(fd, buffer, sizeof buffer);
-    if (count > 0) text.append(buffer, static_cast<std::size_t>(count));
-    else if (count == 0 || errno != EINTR) break;
+    if (count > 0)
+      text.append(buffer, static_cast<std::size_t>(count));
+    else if (count == 0 || errno != EINTR)
+      break;
   }
   return text;
 }

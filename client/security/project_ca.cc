@@ -28,7 +28,8 @@ constexpr const char* kIssued = "certificates";  // NAME.pem: the certificates i
 constexpr const char* kRevoked = "revoked";      // NAME.pem: the revoked ones
 
 // openssl ca's configuration. unique_subject = no lets a name's certificate be reissued.
-constexpr const char* kConfigText = R"(# The foid project CA (written by `foid security init`; used by openssl ca).
+constexpr const char* kConfigText =
+    R"(# The foid project CA (written by `foid security init`; used by openssl ca).
 [ ca ]
 default_ca = foid_ca
 
@@ -85,15 +86,18 @@ void CheckName(const std::string& name) {
       name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._-") ==
           std::string::npos;
   if (!well_formed)
-    throw InvalidArgument("NAME", "must be 1 to 64 letters, digits, '.', '_' or '-', not "
-                                  "starting with '.' and not \"ca\" (got \"" + name + "\")");
+    throw InvalidArgument("NAME",
+                          "must be 1 to 64 letters, digits, '.', '_' or '-', not "
+                          "starting with '.' and not \"ca\" (got \"" +
+                              name + "\")");
 }
 
 fs::path CaFolder(const fs::path& project) {
   const fs::path folder = project / kCaFolder;
   if (!fs::is_regular_file(folder / kCaKey))
     throw InvalidArgument("DIR", project.string() + " holds no project CA (" +
-                                 (folder / kCaKey).string() + "): run `foid security init` first");
+                                     (folder / kCaKey).string() +
+                                     "): run `foid security init` first");
   return folder;
 }
 
@@ -120,10 +124,10 @@ Identity Issue(const fs::path& project, const fs::path& ca, const std::string& n
              ca);
   fs::permissions(folder / files::kPrivateKey, fs::perms::owner_read | fs::perms::owner_write,
                   fs::perm_options::replace);
-  RunOpenssl({"req", "-config", kCaConfig, "-new", "-key", own + files::kPrivateKey, "-subj",
-              std::string("/C=") + kCountry + "/O=" + kOrganization + "/CN=" + name, "-out",
-              request},
-             ca);
+  RunOpenssl(
+      {"req", "-config", kCaConfig, "-new", "-key", own + files::kPrivateKey, "-subj",
+       std::string("/C=") + kCountry + "/O=" + kOrganization + "/CN=" + name, "-out", request},
+      ca);
   RunOpenssl({"ca", "-batch", "-config", kCaConfig, "-notext", "-in", request, "-out",
               std::string(kIssued) + "/" + name + ".pem"},
              ca);
@@ -152,8 +156,8 @@ void WriteRevocationList(const fs::path& ca) {
 std::vector<Identity> InitProject(const fs::path& project) {
   const fs::path ca = project / kCaFolder;
   if (fs::exists(ca))
-    throw InvalidArgument("DIR", project.string() + " already holds a project CA (" +
-                                     ca.string() + "); add identities with `foid security "
+    throw InvalidArgument("DIR", project.string() + " already holds a project CA (" + ca.string() +
+                                     "); add identities with `foid security "
                                      "add-client`");
   MakePrivateFolder(ca);
   for (const char* sub : {kIssued, kRevoked, "issued", "requests", "permissions"})
@@ -162,9 +166,9 @@ std::vector<Identity> InitProject(const fs::path& project) {
   WriteText(ca / "index.txt", "");
   WriteText(ca / "serial", "1000\n");
   WriteText(ca / "crlnumber", "1000\n");
-  RunOpenssl({"genpkey", "-algorithm", "EC", "-pkeyopt", "ec_paramgen_curve:prime256v1", "-out",
-              kCaKey},
-             ca);
+  RunOpenssl(
+      {"genpkey", "-algorithm", "EC", "-pkeyopt", "ec_paramgen_curve:prime256v1", "-out", kCaKey},
+      ca);
   fs::permissions(ca / kCaKey, fs::perms::owner_read | fs::perms::owner_write,
                   fs::perm_options::replace);
   RunOpenssl({"req", "-config", kCaConfig, "-new", "-x509", "-key", kCaKey, "-sha256", "-days",
@@ -178,9 +182,9 @@ std::vector<Identity> InitProject(const fs::path& project) {
              ca);
   WriteRevocationList(ca);
   std::vector<Identity> identities;
-  for (const auto& [name, role] : {std::pair{"daemon", Role::kDaemon},
-                                   std::pair{"submitter", Role::kSubmitter},
-                                   std::pair{"viewer", Role::kViewer}})
+  for (const auto& [name, role] :
+       {std::pair{"daemon", Role::kDaemon}, std::pair{"submitter", Role::kSubmitter},
+        std::pair{"viewer", Role::kViewer}})
     identities.push_back(Issue(project, ca, name, role));
   return identities;
 }
@@ -195,13 +199,13 @@ std::vector<fs::path> Revoke(const fs::path& project, const std::string& name) {
   const fs::path ca = CaFolder(project);
   const fs::path issued = ca / kIssued / (name + ".pem");
   if (!fs::is_regular_file(issued))
-    throw InvalidArgument("NAME", fs::exists(ca / kRevoked / (name + ".pem"))
-                                      ? "\"" + name + "\" is already revoked"
-                                      : "no identity named \"" + name + "\" was issued in " +
-                                            project.string());
-  RunOpenssl({"ca", "-batch", "-config", kCaConfig, "-revoke",
-              std::string(kIssued) + "/" + name + ".pem"},
-             ca);
+    throw InvalidArgument(
+        "NAME", fs::exists(ca / kRevoked / (name + ".pem"))
+                    ? "\"" + name + "\" is already revoked"
+                    : "no identity named \"" + name + "\" was issued in " + project.string());
+  RunOpenssl(
+      {"ca", "-batch", "-config", kCaConfig, "-revoke", std::string(kIssued) + "/" + name + ".pem"},
+      ca);
   fs::rename(issued, ca / kRevoked / (name + ".pem"));
   WriteRevocationList(ca);
   // Every identity still in force gets the new list (the daemon's is the one that matters).

@@ -1,7 +1,6 @@
 #include "client/security/security_cli.h"
 
 #include <iostream>
-
 #include <nlohmann/json.hpp>
 
 #include "client/security/project_ca.h"
@@ -61,15 +60,18 @@ int SecurityCommands::Run() const {
   }
   if (*add_client_) {
     const Identity identity = AddClient(project_, name_, ParseClientRole(role_));
-    if (json_output_) std::cout << json{{"identity", IdentityJson(identity)}}.dump(2) << "\n";
-    else PrintIdentity(identity);
+    if (json_output_)
+      std::cout << json{{"identity", IdentityJson(identity)}}.dump(2) << "\n";
+    else
+      PrintIdentity(identity);
     return 0;
   }
   const std::vector<std::filesystem::path> updated = Revoke(project_, name_);
   json folders = json::array();
   for (const std::filesystem::path& folder : updated) folders.push_back(folder.string());
   if (json_output_) {
-    std::cout << json{{"revoked", name_}, {"revocation_list_written_to", folders},
+    std::cout << json{{"revoked", name_},
+                      {"revocation_list_written_to", folders},
                       {"restart_foidd", true}}
                      .dump(2)
               << "\n";

@@ -2,17 +2,16 @@
 // foid authenticate with them, and the DDS permissions themselves decide who may submit. The
 // real foid and foidd over loopback DDS, as in daemon_jobs_test.
 
+#include <dds/dds.h>
+#include <gtest/gtest.h>
+
 #include <chrono>
 #include <string>
 #include <thread>
 #include <vector>
 
-#include <dds/dds.h>
-#include <gtest/gtest.h>
-
 #include "foid.h"  // generated from proto/foid.idl: to write a request as no foid client would
 #include "proto/participant.h"
-
 #include "tests/server/daemon_harness.h"
 #include "tests/support/loopback_capture.h"
 
@@ -86,9 +85,8 @@ TEST_F(DaemonSecurity, AViewerReadsEverythingButIsRefusedSubmitAndCancelWithExit
   StartSecured();
   const std::string job = Submit("submitter");
   ASSERT_FALSE(job.empty());
-  for (const std::vector<std::string>& read :
-       std::vector<std::vector<std::string>>{{"health"}, {"status", job}, {"wait", job},
-                                             {"result", job}, {"list"}, {"query"}}) {
+  for (const std::vector<std::string>& read : std::vector<std::vector<std::string>>{
+           {"health"}, {"status", job}, {"wait", job}, {"result", job}, {"list"}, {"query"}}) {
     const ProgramRun run = As("viewer", read);
     EXPECT_EQ(run.exit_code, 0) << read.front() << ": " << run.out;
   }
@@ -132,10 +130,13 @@ TEST_F(DaemonSecurity, AClientOfAnotherCaGetsNoAnswerAndReadsNoJob) {
 
 TEST_F(DaemonSecurity, ARevokedClientIsRefusedOnceTheDaemonRestarts) {
   StartSecured();
-  ASSERT_EQ(RunProgram({FOID_CLI, "security", "add-client", project_, "alice", "--role",
-                        "submitter"}).exit_code, 0);
+  ASSERT_EQ(
+      RunProgram({FOID_CLI, "security", "add-client", project_, "alice", "--role", "submitter"})
+          .exit_code,
+      0);
   ASSERT_EQ(As("alice", {"health"}).exit_code, 0);
-  const ProgramRun revoke = RunProgram({FOID_CLI, "security", "revoke", project_, "alice", "--json"});
+  const ProgramRun revoke =
+      RunProgram({FOID_CLI, "security", "revoke", project_, "alice", "--json"});
   ASSERT_EQ(revoke.exit_code, 0) << revoke.out;
   EXPECT_EQ(json::parse(revoke.out)["revoked"], "alice");
   ASSERT_EQ(daemon_.Stop(), 0);
@@ -146,8 +147,9 @@ TEST_F(DaemonSecurity, ARevokedClientIsRefusedOnceTheDaemonRestarts) {
   EXPECT_EQ(StoredJobs("viewer"), 0);
   // Everyone else is still served; the name stays taken.
   EXPECT_EQ(As("submitter", {"health"}).exit_code, 0);
-  EXPECT_NE(RunProgram({FOID_CLI, "security", "add-client", project_, "alice", "--role",
-                        "viewer"}).exit_code, 0);
+  EXPECT_NE(RunProgram({FOID_CLI, "security", "add-client", project_, "alice", "--role", "viewer"})
+                .exit_code,
+            0);
 }
 
 // A viewer that writes a submit straight onto foid_request (which its permissions let it
@@ -173,8 +175,8 @@ TEST_F(DaemonSecurity, AViewersSubmitWrittenOnTheRequestTopicIsRefusedByTheDaemo
   const std::string job = Submit("submitter");
   std::string spec = ReadExample("simulate_alpha_0.9.json").dump();
   std::string cancel = json{{"job", job}}.dump();
-  for (auto& [method, body] : std::vector<std::pair<std::string, std::string*>>{
-           {"submit", &spec}, {"cancel", &cancel}}) {
+  for (auto& [method, body] :
+       std::vector<std::pair<std::string, std::string*>>{{"submit", &spec}, {"cancel", &cancel}}) {
     std::string request_id = "raw-viewer-" + method;
     std::string client_id = "raw-viewer";
     std::string method_text = method;

@@ -4,14 +4,13 @@
 // socket (what tcpdump reads), so a test can tell what an eavesdropper on lo would see. Needs
 // CAP_NET_RAW: Available() is false without it.
 
+#include <arpa/inet.h>
 #include <linux/if_packet.h>
 #include <net/ethernet.h>
 #include <net/if.h>
 #include <poll.h>
 #include <sys/socket.h>
 #include <unistd.h>
-
-#include <arpa/inet.h>
 
 #include <atomic>
 #include <mutex>
