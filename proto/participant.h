@@ -10,7 +10,7 @@
 namespace foid::transport {
 
 // An identity folder given for DDS Security that cannot be used: a file is missing, or
-// Cyclone's security plugins are not installed. what() names --security and the file.
+// Cyclone's security plugins are not installed. what() names the folder and the file.
 class SecurityConfigError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;

@@ -21,7 +21,8 @@ std::string FileUri(const fs::path& folder, const char* name) {
   const fs::path file = folder / name;
   std::error_code error;
   if (!fs::is_regular_file(file, error))
-    throw SecurityConfigError("--security: " + folder.string() + " has no " + name +
+    throw SecurityConfigError("the DDS Security identity folder " + folder.string() + " has no " +
+                              name +
                               " (an identity folder is written by `foid security init` or "
                               "`foid security add-client`)");
   return "file:" + fs::absolute(file).lexically_normal().string();

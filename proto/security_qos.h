@@ -16,8 +16,9 @@ namespace foid::transport {
 std::filesystem::path SecurityPluginDirectory();
 
 // A participant QoS carrying the dds.sec.* properties for `identity_folder` (the file names of
-// proto/security_files.h). Throws naming "--security" and the missing
-// file if the folder is incomplete (SecurityConfigError, participant.h).
+// proto/security_files.h). Throws SecurityConfigError (participant.h) naming the folder and
+// the missing file if the folder is incomplete; the client reports it as field --security,
+// exit 2, foidd as "cannot start", exit 3.
 Qos SecureParticipantQos(const std::filesystem::path& identity_folder);
 
 }  // namespace foid::transport
