@@ -53,6 +53,7 @@ ServiceReply ServiceConnection::Call(const std::string& method, const nlohmann::
 
 ServiceReply ServiceConnection::CallWithText(const std::string& method, const std::string& body,
                                              const std::string& request_id) {
+  client_.CheckPermitted(method);  // a viewer's submit: exit 7 at once, daemon or none
   EnsureService();
   const std::string id = request_id.empty() ? transport::RandomUuid() : request_id;
   const std::optional<transport::ReplyMessage> reply =

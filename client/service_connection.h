@@ -42,7 +42,8 @@ class ServiceConnection {
   explicit ServiceConnection(const ConnectionOptions& options);
 
   /// Calls `method` with a JSON body; throws NoDaemonError if no reply came within the
-  /// timeout. request_id empty: a fresh UUID.
+  /// timeout, transport::NotPermittedError (before looking for the daemon) if this identity
+  /// may not send it. request_id empty: a fresh UUID.
   ServiceReply Call(const std::string& method, const nlohmann::json& body,
                     const std::string& request_id = "");
   /// The same with a body that is already JSON text (a spec file sent as it is).

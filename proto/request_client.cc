@@ -110,6 +110,13 @@ bool RequestClient::WaitForService(std::chrono::milliseconds timeout) {
   }
 }
 
+void RequestClient::CheckPermitted(const std::string& method) const {
+  if (IsControlMethod(method) && impl_->control.writer.get() == 0)
+    throw NotPermittedError(method + " is not permitted: this identity's DDS Security "
+                            "permissions do not allow publishing on " + kControlTopic +
+                            " (a viewer may only health, status, wait, result, list and query)");
+}
+
 std::optional<ReplyMessage> RequestClient::Call(const std::string& method,
                                                 const std::string& body,
                                                 std::chrono::milliseconds timeout,
@@ -122,12 +129,9 @@ std::optional<ReplyMessage> RequestClient::Call(const std::string& request_id,
                                                 const std::string& body,
                                                 std::chrono::milliseconds timeout,
                                                 std::chrono::milliseconds resend_interval) {
+  CheckPermitted(method);
   const bool control = IsControlMethod(method);
   const EntityHandle writer = control ? impl_->control.writer.get() : impl_->requests.writer.get();
-  if (writer == 0)
-    throw NotPermittedError(method + " is not permitted: this identity's DDS Security "
-                            "permissions do not allow publishing on " + kControlTopic +
-                            " (a viewer may only health, status, wait, result, list and query)");
   const RequestMessage request{request_id, impl_->client_id, method, body, control};
   const foid_wire_Request sample = ToWire(request);
   const Clock::time_point deadline = DeadlineAfter(timeout);

@@ -37,12 +37,17 @@ class RequestClient {
   // the daemon may discover this client a moment later, which Call's resending covers.
   bool WaitForService(std::chrono::milliseconds timeout);
 
+  // Throws NotPermittedError if this participant may not send `method` (a submit or cancel
+  // without a kControlTopic writer); known locally, before any daemon is found.
+  void CheckPermitted(const std::string& method) const;
+
   // Sends a request with a fresh UUID request_id and waits for the reply with that id. If none
   // arrives within resend_interval, the same request (same id) is written again, until
   // `timeout` passes: std::nullopt. A submit or cancel when this participant may not publish
-  // on kControlTopic throws NotPermittedError without sending anything. Replies to earlier calls that arrive late are discarded.
-  // A write held up by flow control for longer than 1 s is retried at the next resend, so the
-  // call may overrun `timeout` by up to 1 s. Throws DdsError if DDS fails otherwise.
+  // on kControlTopic throws NotPermittedError without sending anything. Replies to earlier
+  // calls that arrive late are discarded. A write held up by flow control for longer than 1 s
+  // is retried at the next resend, so the call may overrun `timeout` by up to 1 s. Throws
+  // DdsError if DDS fails otherwise.
   std::optional<ReplyMessage> Call(
       const std::string& method, const std::string& body, std::chrono::milliseconds timeout,
       std::chrono::milliseconds resend_interval = std::chrono::milliseconds(1000));

@@ -82,6 +82,9 @@ TEST_F(DaemonSecurity, ASubmitterRunsAJobEndToEndAndItsResultIsFoidRuns) {
 }
 
 TEST_F(DaemonSecurity, AViewerReadsEverythingButIsRefusedSubmitAndCancelWithExit7) {
+  // Known from the viewer's own permissions: refused before any daemon is looked for.
+  EXPECT_EQ(As("viewer", {"submit", SpecPath(), "--timeout", kShortTimeout}).exit_code,
+            kExitNotPermitted);
   StartSecured();
   const std::string job = Submit("submitter");
   ASSERT_FALSE(job.empty());
