@@ -10,6 +10,7 @@ packages=(
   libboost-dev libgtest-dev libgmock-dev libbenchmark-dev
   libmatio-dev                # `foid export --format mat` writes MATLAB v5 files
   python3-scipy python3-numpy # the export tests read them back with scipy.io.loadmat
+  openssl  # `foid security` writes the project CA and identities with the openssl command
   clang libclang-rt-14-dev  # the libFuzzer targets (tests/run_fuzzers.sh)
   # SUNDIALS' CMake config asks for OpenMP; under clang that is LLVM's runtime, which a fresh
   # bookworm lacks (the fuzz build's configure fails with "Could NOT find OpenMP_C").

@@ -1,7 +1,7 @@
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cc)
-# The admission and finished-jobs benches are plain programs of their own (below), not Google
-# Benchmarks.
-list(FILTER bench_sources EXCLUDE REGEX "/(admission|finished_jobs)_bench\\.cc$")
+# The admission, finished-jobs and security benches are plain programs of their own (below), not
+# Google Benchmarks.
+list(FILTER bench_sources EXCLUDE REGEX "/(admission|finished_jobs|security)_bench\\.cc$")
 foreach(source IN LISTS bench_sources)
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
@@ -38,4 +38,8 @@ if(TARGET foid_daemon_harness)
   # foid_finished_jobs_bench: foidd's memory as it finishes 10^5 jobs.
   add_executable(foid_finished_jobs_bench finished_jobs_bench.cc)
   target_link_libraries(foid_finished_jobs_bench PRIVATE foid_daemon_harness CLI11::CLI11)
+  # foid_security_bench: health and status round trips to a plain and a secured foidd side by
+  # side, and the refusals of DDS Security (README "DDS Security").
+  add_executable(foid_security_bench security_bench.cc)
+  target_link_libraries(foid_security_bench PRIVATE foid_daemon_harness)
 endif()

@@ -5,7 +5,7 @@
 //
 // Exit codes (client/exit_codes.h): 0 success, 1 the job ran but failed or was cancelled,
 // 2 invalid input (command line, spec, data), 3 internal error, 4 no such job, 5 no daemon
-// answered, 6 the job has not finished.
+// answered, 6 the job has not finished, 7 not permitted (a viewer's submit or cancel).
 
 #include <dlfcn.h>
 
@@ -20,6 +20,7 @@
 #include "client/exit_codes.h"
 #include "client/export/export_command.h"
 #include "client/foid_version.h"
+#include "client/security/security_cli.h"
 #include "client/service_commands.h"
 #include "client/spec_file.h"
 #include "client/text_report.h"
@@ -100,6 +101,7 @@ struct GlobalOptions {
   std::uint32_t domain = 0;
   CLI::Option* domain_option = nullptr;
   double timeout_s = foid::client::ConnectionOptions{}.timeout_s;
+  std::string security_folder;  // empty: DDS Security off
 };
 
 void AddGlobalOptions(CLI::App& app, GlobalOptions& global) {
@@ -107,6 +109,9 @@ void AddGlobalOptions(CLI::App& app, GlobalOptions& global) {
   global.domain_option =
       app.add_option("--domain", global.domain, "DDS domain id of foidd (default: CYCLONEDDS_URI's, else 0)")
           ->check(CLI::Range(0, 232));
+  app.add_option("--security", global.security_folder,
+                 "DDS Security identity folder (`foid security init|add-client`)")
+      ->envname("FOID_SECURITY");
   app.add_option("--timeout", global.timeout_s,
                  "seconds to wait for foidd to be found and to answer each call")
       ->check(CLI::PositiveNumber)
@@ -114,7 +119,7 @@ void AddGlobalOptions(CLI::App& app, GlobalOptions& global) {
 }
 
 constexpr const char* kGlobalFooter =
-    "Global options, before or after the command: --json, --domain D, --timeout S "
+    "Global options, before or after the command: --json, --domain D, --timeout S, --security DIR "
     "(see `foid --help`).";
 
 using ServiceCommand = int (*)(const foid::client::ServiceCommandOptions&);
@@ -223,6 +228,7 @@ int main(int argc, char** argv) {
   std::string help_command;
   CLI::App* help = app.add_subcommand("help", "Show the help of a command: foid help COMMAND");
   help->add_option("COMMAND", help_command, "a command's name");
+  const foid::client::security::SecurityCommands security(app);
 
   try {
     app.parse(argc, argv);
@@ -231,9 +237,11 @@ int main(int argc, char** argv) {
   }
   options.json_output = service.json_output = global.json_output;
   service.connection.timeout_s = global.timeout_s;
+  service.connection.security_folder = global.security_folder;
   if (*global.domain_option) service.connection.domain_id = global.domain;
   try {
     if (*help) return PrintHelp(app, help_command, options);
+    if (security.Selected()) return security.Run(global.json_output);
     for (const auto& [sub, command] : service_commands)
       if (*sub) return command(service);
     if (*model) return RunModel(options);
@@ -242,6 +250,10 @@ int main(int argc, char** argv) {
     return ReportError(options, error.field(), error.rule(), kExitInvalidInput);
   } catch (const foid::client::NoDaemonError& error) {
     return ReportError(options, "foidd", error.what(), kExitNoDaemon);
+  } catch (const foid::transport::NotPermittedError& error) {
+    return ReportError(options, "permissions", error.what(), foid::client::kExitNotPermitted);
+  } catch (const foid::transport::SecurityConfigError& error) {
+    return ReportError(options, "--security", error.what(), kExitInvalidInput);
   } catch (const std::exception& error) {
     return ReportError(options, "(internal)", error.what(), kExitInternalError);
   }

@@ -18,6 +18,8 @@ namespace foid::client {
 struct ConnectionOptions {
   std::optional<std::uint32_t> domain_id;  ///< Unset: CYCLONEDDS_URI's domain (default 0).
   double timeout_s = 10.0;                 ///< For discovering the daemon and for each call.
+  /// Non-empty: a DDS Security identity folder (`foid security init|add-client`).
+  std::string security_folder;
 };
 
 /// No daemon answered: none runs on the domain, or it is on another domain or network
@@ -40,7 +42,8 @@ class ServiceConnection {
   explicit ServiceConnection(const ConnectionOptions& options);
 
   /// Calls `method` with a JSON body; throws NoDaemonError if no reply came within the
-  /// timeout. request_id empty: a fresh UUID.
+  /// timeout, transport::NotPermittedError (before looking for the daemon) if this identity
+  /// may not send it. request_id empty: a fresh UUID.
   ServiceReply Call(const std::string& method, const nlohmann::json& body,
                     const std::string& request_id = "");
   /// The same with a body that is already JSON text (a spec file sent as it is).

@@ -3,7 +3,8 @@
 // request loop ends, running units are killed and re-queued, the database is closed.
 //
 // Exit codes (README "The daemon"): 0 clean stop, 2 invalid command line, 3 could not start
-// (database in use, unreadable or newer than this foidd, DDS failure, no worker executable),
+// (database in use, unreadable or newer than this foidd, DDS failure, unusable --security
+// folder, no worker executable),
 // 4 a fatal error while serving (DDS failed under the request loop). Each is printed as one
 // line "foidd: ..." on stderr; nothing ends in std::terminate.
 
@@ -63,6 +64,9 @@ int main(int argc, char** argv) {
   auto* domain_option = app.add_option("--domain", domain,
                                        "DDS domain id (default: CYCLONEDDS_URI's, else 0)")
                             ->check(CLI::Range(0, 232));
+  app.add_option("--security", options.security_folder,
+                 "DDS Security identity folder (e.g. DIR/daemon from `foid security init DIR`)")
+      ->check(CLI::ExistingDirectory);
   app.add_option("--worker-executable", options.worker_executable,
                  "path of foid-worker (default: beside foidd)")
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);  // a wrapper may override it

@@ -13,6 +13,7 @@ _foid_command_options() {
     list)   echo "--kind --status --limit --offset" ;;
     query)  echo "--kind --status --limit --offset --where --objective --results" ;;
     export) echo "--format --out" ;;
+    security) echo "--role" ;;
   esac
 }
 
@@ -21,15 +22,17 @@ _foid() {
   cur="${COMP_WORDS[COMP_CWORD]}"
   prev=""
   ((COMP_CWORD > 0)) && prev="${COMP_WORDS[COMP_CWORD - 1]}"
-  local commands="model run submit status wait result cancel list query health export help"
-  local global="--json --domain --timeout --help --version"
+  local commands="model run submit status wait result cancel list query health export security help"
+  local global="--json --domain --timeout --security --help --version"
 
   case "$prev" in
     --format) COMPREPLY=($(compgen -W "csv json mat" -- "$cur")); return 0 ;;
     --kind) COMPREPLY=($(compgen -W "simulate identify design experiment" -- "$cur")); return 0 ;;
     --status) COMPREPLY=($(compgen -W "queued running done failed cancelled" -- "$cur")); return 0 ;;
     --objective) COMPREPLY=($(compgen -W "min-power A D E" -- "$cur")); return 0 ;;
+    --role) COMPREPLY=($(compgen -W "submitter viewer" -- "$cur")); return 0 ;;
     --out|--data|--data-out) COMPREPLY=($(compgen -f -- "$cur")); return 0 ;;
+    --security) COMPREPLY=($(compgen -d -- "$cur")); return 0 ;;
     --domain|--timeout|--max-wait|--request-id|--limit|--offset|--where) return 0 ;;
   esac
 
@@ -38,7 +41,7 @@ _foid() {
   for ((i = 1; i < COMP_CWORD; i++)); do
     word="${COMP_WORDS[i]}"
     case "$word" in
-      --domain|--timeout) ((i++)) ;;
+      --domain|--timeout|--security) ((i++)) ;;
       -*) ;;
       *) command="$word"; break ;;
     esac
@@ -58,6 +61,13 @@ _foid() {
   fi
   if [[ "$cur" == -* ]]; then
     COMPREPLY=($(compgen -W "$(_foid_command_options "$command") $global" -- "$cur"))
+  elif [[ "$command" == security ]]; then
+    # foid security init|add-client|revoke DIR [NAME]: the action, then the project folder.
+    if [[ "$prev" == security ]]; then
+      COMPREPLY=($(compgen -W "init add-client revoke" -- "$cur"))
+    else
+      COMPREPLY=($(compgen -d -- "$cur"))
+    fi
   else
     case "$command" in
       model|run|submit|export) COMPREPLY=($(compgen -f -- "$cur")) ;;

@@ -59,7 +59,10 @@ TEST(FoidCompletion, OffersEveryCommandOfTheHelp) {
 
 TEST(FoidCompletion, CompletesPartialWords) {
   EXPECT_EQ(Complete("foid ex"), (std::set<std::string>{"export"}));
-  EXPECT_EQ(Complete("foid s"), (std::set<std::string>{"submit", "status"}));
+  EXPECT_EQ(Complete("foid s"), (std::set<std::string>{"submit", "status", "security"}));
+  EXPECT_EQ(Complete("foid security a"), (std::set<std::string>{"add-client"}));
+  EXPECT_EQ(Complete("foid security add-client DIR NAME --role v"), (std::set<std::string>{"viewer"}));
+  EXPECT_EQ(Complete("foid --security DIR su"), (std::set<std::string>{"submit"}));
   EXPECT_EQ(Complete("foid help qu"), (std::set<std::string>{"query"}));
   EXPECT_EQ(Complete("foid export r.json --format "), (std::set<std::string>{"csv", "json", "mat"}));
   EXPECT_EQ(Complete("foid list --kind de"), (std::set<std::string>{"design"}));
