@@ -2,10 +2,9 @@
 //
 // foidd is sent N small jobs over DDS by one client, submits kept at most `kAhead` ahead of
 // the finished ones so that the queue stays short. After every N/10 finished jobs the bench
-// prints foidd's resident memory (VmRSS, its peak VmHWM) and the database size; at the end it
-// waits for the job events of the last jobs to be disposed of (60 s after their end,
-// proto/request_server.h) and prints them once more. Each job is a 20-sample simulation (exact
-// recursion) with its own noise seed: the point is their number. With --health the same
+// prints foidd's resident memory (VmRSS, its peak VmHWM) and the database size. Each job is a
+// 20-sample simulation (exact recursion) with its own noise seed: the point is their number.
+// With --health the same
 // number of `health` calls is sent instead, which separates the request path from the jobs.
 //
 // By default the bench starts a foidd of its own (tests/server/daemon_harness, two workers,
@@ -43,9 +42,6 @@ using std::chrono::milliseconds;
 // How far submits may run ahead of finished jobs: enough to keep both workers busy, few
 // enough that the queue itself is not what the memory measures.
 constexpr int kAhead = 200;
-// Job events are unregistered this long after a job's end (RequestServer::kFinishedEventGrace),
-// plus a margin for the daemon's next disposal pass.
-constexpr std::chrono::seconds kEventDisposal(70);
 
 long StatusKibibytes(long pid, const std::string& key) {
   std::ifstream status("/proc/" + std::to_string(pid) + "/status");
@@ -184,17 +180,9 @@ int main(int argc, char** argv) {
     };
     if (health_only) RunHealthCalls(target, count, sample);
     else RunJobs(target, count, sample);
-    std::this_thread::sleep_for(kEventDisposal);
-    const json settled = target.Sample(count, start);
-    if (!as_json) {
-      std::cout << "after the last jobs' events were disposed of (" << kEventDisposal.count()
-                << " s later):\n";
-      PrintRow(settled, std::cout);
-    }
     target.StopOwn();
     if (as_json)
-      std::cout << json{{"count", count}, {"counted", counted}, {"samples", samples},
-                        {"settled", settled}}.dump(2) << "\n";
+      std::cout << json{{"count", count}, {"counted", counted}, {"samples", samples}}.dump(2) << "\n";
     return 0;
   } catch (const std::exception& error) {
     std::cerr << "foid_finished_jobs_bench: " << error.what() << "\n";

@@ -28,11 +28,11 @@ Qos RequestReplyWriterQos() {
   return qos;
 }
 
-Qos JobEventQos() {
+Qos JobEventQos(int32_t depth) {
   Qos qos = NewQos();
-  dds_qset_history(qos.get(), DDS_HISTORY_KEEP_LAST, 1);
+  dds_qset_history(qos.get(), DDS_HISTORY_KEEP_LAST, depth);
   dds_qset_durability(qos.get(), DDS_DURABILITY_TRANSIENT_LOCAL);
-  dds_qset_resource_limits(qos.get(), DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED, 1);
+  dds_qset_resource_limits(qos.get(), DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED, depth);
   return qos;
 }
 
@@ -44,13 +44,15 @@ Qos ReplyWriterQos() { return RequestReplyWriterQos(); }
 Qos ReplyReaderQos() { return RequestReplyQos(kMaxQueuedReplies); }
 
 Qos JobEventWriterQos() {
-  Qos qos = JobEventQos();
-  // What a TRANSIENT_LOCAL writer keeps for late readers: the last event of each job.
-  dds_qset_durability_service(qos.get(), 0, DDS_HISTORY_KEEP_LAST, 1, DDS_LENGTH_UNLIMITED,
-                              DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
+  Qos qos = JobEventQos(kJobEventHistory);
+  // What a TRANSIENT_LOCAL writer keeps for late readers: the latest events of all jobs.
+  dds_qset_durability_service(qos.get(), 0, DDS_HISTORY_KEEP_LAST, kJobEventHistory,
+                              DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
   return qos;
 }
 
-Qos JobEventReaderQos() { return JobEventQos(); }
+// A listener's reader is filtered to its job before a sample is stored, so KEEP_LAST 1 keeps
+// that job's latest event.
+Qos JobEventReaderQos() { return JobEventQos(1); }
 
 }  // namespace foid::transport

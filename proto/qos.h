@@ -26,8 +26,13 @@ Qos RequestReaderQos();
 Qos ReplyWriterQos();
 Qos ReplyReaderQos();
 
-// Job events: reliable, KEEP_LAST 1 per job, TRANSIENT_LOCAL on writer and reader, so a late
-// subscriber still receives the latest state of every job.
+// How many of the latest job events (of all jobs) the daemon's writer keeps for listeners that
+// join late: a few per job of the last ~100 jobs; older jobs' listeners learn their state from
+// `status`. Bounded, whatever the number of jobs the daemon has run.
+inline constexpr int32_t kJobEventHistory = 256;
+
+// Job events: reliable, TRANSIENT_LOCAL on writer and reader, on the keyless JobEvent topic;
+// the writer keeps the latest kJobEventHistory events, a listener's reader its job's latest.
 Qos JobEventWriterQos();
 Qos JobEventReaderQos();
 

@@ -20,13 +20,6 @@ namespace foid::transport {
 struct RequestServer::Impl {
   explicit Impl(EntityHandle participant);
 
-  // Job event instances: registered ones, and the finished ones in the order their grace
-  // periods end. Guarded by events_mutex (the scheduler and the request loop both publish).
-  std::mutex events_mutex;
-  std::set<std::string> registered_events;
-  std::deque<std::pair<Clock::time_point, std::string>> finished_events;
-  Clock::duration finished_event_grace{};
-
   DdsEntity request_topic;
   DdsEntity request_reader;
   DdsEntity control_topic;   // submit and cancel (kControlTopic)
@@ -72,11 +65,8 @@ RequestServer::Impl::Impl(EntityHandle participant)
   waitset.Attach(wake_condition.get());
 }
 
-RequestServer::RequestServer(const Participant& participant,
-                             std::chrono::milliseconds finished_event_grace)
-    : impl_(std::make_unique<Impl>(participant.handle())) {
-  impl_->finished_event_grace = finished_event_grace;
-}
+RequestServer::RequestServer(const Participant& participant)
+    : impl_(std::make_unique<Impl>(participant.handle())) {}
 
 RequestServer::~RequestServer() = default;
 RequestServer::RequestServer(RequestServer&&) noexcept = default;
@@ -109,33 +99,7 @@ void RequestServer::SendReply(const ReplyMessage& reply) {
 
 void RequestServer::PublishJobEvent(const JobEventMessage& event) {
   const foid_wire_JobEvent sample = ToWire(event);
-  std::lock_guard lock(impl_->events_mutex);
   CheckDds(dds_write(impl_->job_event_writer.get(), &sample), "dds_write(foid_job_event)");
-  impl_->registered_events.insert(event.job_id);
-  if (event.state == "done" || event.state == "failed" || event.state == "cancelled")
-    impl_->finished_events.emplace_back(Clock::now() + impl_->finished_event_grace, event.job_id);
-}
-
-int RequestServer::DisposeFinishedJobEvents() {
-  std::lock_guard lock(impl_->events_mutex);
-  int disposed = 0;
-  const Clock::time_point now = Clock::now();
-  while (!impl_->finished_events.empty() && impl_->finished_events.front().first <= now) {
-    const std::string job_id = std::move(impl_->finished_events.front().second);
-    impl_->finished_events.pop_front();
-    if (impl_->registered_events.erase(job_id) == 0) continue;  // listed twice
-    const JobEventMessage key{job_id, "", 0.0, ""};
-    const foid_wire_JobEvent sample = ToWire(key);
-    UnregisterAfterWrite(impl_->job_event_writer.get(), &sample,
-                         "dds_unregister_instance(foid_job_event)");
-    ++disposed;
-  }
-  return disposed;
-}
-
-int RequestServer::job_event_instances() const {
-  std::lock_guard lock(impl_->events_mutex);
-  return static_cast<int>(impl_->registered_events.size());
 }
 
 }  // namespace foid::transport

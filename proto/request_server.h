@@ -15,13 +15,7 @@ namespace foid::transport {
 // thread at a time. Destroy the server before its Participant.
 class RequestServer {
  public:
-  // How long the last event of a finished job stays published (for late listeners) before
-  // DisposeFinishedJobEvents unregisters its instance. `foid wait` also polls status, so a
-  // listener that comes later still learns the end.
-  static constexpr std::chrono::milliseconds kFinishedEventGrace{std::chrono::seconds(60)};
-
-  explicit RequestServer(const Participant& participant,
-                         std::chrono::milliseconds finished_event_grace = kFinishedEventGrace);
+  explicit RequestServer(const Participant& participant);
   ~RequestServer();
   RequestServer(RequestServer&&) noexcept;
   RequestServer& operator=(RequestServer&&) noexcept;
@@ -44,18 +38,12 @@ class RequestServer {
   // still in flight or a client that died mid-transfer and whose lease has not yet expired.
   void SendReply(const ReplyMessage& reply);
 
-  // The latest state of a job: KEEP_LAST 1 per job id, TRANSIENT_LOCAL, so a late listener
-  // still gets it. A final state (done, failed, cancelled) starts the job's grace period.
+  // A job's new state, on the keyless JobEvent topic: the writer keeps the latest
+  // kJobEventHistory events of all jobs (TRANSIENT_LOCAL), so a listener that joins while its
+  // job is busy still gets the job's latest event if it is among them, and the daemon holds
+  // the same bounded history whether it has run ten jobs or 10^6. `foid wait` also asks for
+  // the status, so a listener whose job's events are older learns the state from that.
   void PublishJobEvent(const JobEventMessage& event);
-
-  // Unregisters (and so disposes) the event instances of jobs whose final state was published
-  // more than the grace period ago, so that a daemon that has finished 10^5 jobs does not keep
-  // 10^5 instances in its writer, nor make every listener's reader hold them. Returns how
-  // many it removed. Any thread; the daemon calls it from its request loop.
-  int DisposeFinishedJobEvents();
-
-  // Job ids whose event instance is registered now (published and not yet disposed).
-  int job_event_instances() const;
 
  private:
   struct Impl;

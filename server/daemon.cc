@@ -81,11 +81,6 @@ Daemon::~Daemon() = default;
 
 void Daemon::Serve() {
   while (!stop_requested_.load()) {
-    try {
-      parts_->server.DisposeFinishedJobEvents();
-    } catch (const std::exception& error) {
-      std::cerr << "foidd: could not dispose of finished job events: " << error.what() << "\n";
-    }
     for (transport::RequestMessage& request :
          parts_->server.WaitForRequests(std::chrono::milliseconds(500))) {
       // nullopt: a submit, answered by the admission queue's thread.

@@ -58,7 +58,7 @@ endforeach()
 # service as a process of its own for the tests that cross the loopback network.
 add_executable(proto_test_service proto/test_service_main.cc)
 target_link_libraries(proto_test_service PRIVATE foid_transport)
-foreach(proto_test IN ITEMS request_reply_test job_event_test job_event_disposal_test loopback_test)
+foreach(proto_test IN ITEMS request_reply_test job_event_test job_event_history_test loopback_test)
   target_compile_definitions(${proto_test} PRIVATE
     FOID_CYCLONEDDS_LOOPBACK_XML="${CMAKE_CURRENT_SOURCE_DIR}/cyclonedds-loopback.xml")
 endforeach()

@@ -1,0 +1,78 @@
+// The job events a late listener receives (TRANSIENT_LOCAL on the keyless JobEvent topic): the
+// latest event of its job while that event is among the writer's last kJobEventHistory, and
+// nothing once the job's events have been pushed out by newer ones, so that the daemon holds
+// a bounded history whatever the number of jobs it has run (README "Memory over many jobs").
+
+#include <chrono>
+#include <set>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "proto/job_event_listener.h"
+#include "proto/qos.h"
+#include "proto/request_server.h"
+#include "tests/proto/loopback_domain.h"
+
+namespace foid::transport {
+namespace {
+
+using std::chrono::milliseconds;
+
+// Of `jobs`, those whose event a listener created now receives (historical data included):
+// every listener is created first, then given time to be matched and served.
+std::set<std::string> JobsSeenByLateListeners(const Participant& participant,
+                                              const std::vector<std::string>& jobs) {
+  std::vector<JobEventListener> listeners;
+  for (const std::string& job : jobs) listeners.emplace_back(participant, job);
+  std::this_thread::sleep_for(milliseconds(1500));
+  std::set<std::string> seen;
+  for (JobEventListener& listener : listeners) {
+    if (listener.WaitForEvent(milliseconds(20))) seen.insert(listener.job_id());
+  }
+  return seen;
+}
+
+TEST(JobEventHistory, ALateListenerGetsItsJobsLatestEventWhileItIsRecent) {
+  const std::uint32_t domain = test_support::UseLoopbackDomain();
+  Participant daemon(domain);
+  Participant client(domain);
+  RequestServer server(daemon);
+  server.PublishJobEvent({"recent", "running", 0.25, ""});
+  server.PublishJobEvent({"recent", "done", 1.0, "finished"});
+  server.PublishJobEvent({"other", "queued", 0.0, ""});
+
+  JobEventListener listener(client, "recent");
+  const std::optional<JobEventMessage> event = listener.WaitForEvent(milliseconds(5000));
+  ASSERT_TRUE(event.has_value());
+  // Only the latest of the job's events (KEEP_LAST 1 after the job filter), not the other job's.
+  EXPECT_EQ(event->job_id, "recent");
+  EXPECT_EQ(event->state, "done");
+  EXPECT_EQ(event->message, "finished");
+  EXPECT_FALSE(listener.WaitForEvent(milliseconds(200)).has_value());
+}
+
+TEST(JobEventHistory, TheWriterKeepsOnlyTheLatestEventsOfAllJobs) {
+  const std::uint32_t domain = test_support::UseLoopbackDomain();
+  Participant daemon(domain);
+  Participant client(domain);
+  RequestServer server(daemon);
+  // Two events per job: the first jobs' events fall out of the history, the last ones' stay.
+  const int jobs = kJobEventHistory;  // 2 × jobs events: the older half is pushed out
+  std::vector<std::string> oldest, newest;
+  for (int job = 0; job < jobs; ++job) {
+    const std::string id = "job-" + std::to_string(job);
+    server.PublishJobEvent({id, "running", 0.5, ""});
+    server.PublishJobEvent({id, "done", 1.0, ""});
+    if (job < 8) oldest.push_back(id);
+    if (job >= jobs - 8) newest.push_back(id);
+  }
+  EXPECT_TRUE(JobsSeenByLateListeners(client, oldest).empty());
+  EXPECT_EQ(JobsSeenByLateListeners(client, newest),
+            std::set<std::string>(newest.begin(), newest.end()));
+}
+
+}  // namespace
+}  // namespace foid::transport
