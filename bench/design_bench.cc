@@ -1,5 +1,6 @@
 // Input-design solve time and iterations against the FIR length m (issue 3), on the
-// paper's α = 1 A-optimal problem (δ = 1, two free parameters), for both backends, through
+// paper's α = 1 A-optimal problem (δ = 1, two free parameters; E-optimal at m = 20 and 80),
+// for both backends, through
 // DesignInput's default path (the recovery ladder's first step, issue 16); the cost of a
 // recovery (α = 1, application set constrained, δ = 7.2, where DSDP's first attempt ends in
 // a numerical error); and a 100-run Monte-Carlo experiment.
@@ -21,10 +22,11 @@ foid::FisherInformationBasis PaperBasis(int fir_length) {
   return foid::ComputeFisherInformationBasis(model, {0, 1}, 0.1, fir_length);
 }
 
-void Design(benchmark::State& state, bool csdp) {
+void Design(benchmark::State& state, bool csdp,
+            foid::DesignObjective objective = foid::DesignObjective::kAOptimal) {
   const foid::FisherInformationBasis basis = PaperBasis(static_cast<int>(state.range(0)));
   foid::InputDesignProblem problem;
-  problem.objective = foid::DesignObjective::kAOptimal;
+  problem.objective = objective;
   problem.power_bound = 1.0;
   const foid::DesignSolverOptions options{csdp ? foid::SdpBackend::kCsdp : foid::SdpBackend::kDsdp,
                                           true};
@@ -41,6 +43,15 @@ void BM_DesignDsdp(benchmark::State& state) { Design(state, false); }
 void BM_DesignCsdp(benchmark::State& state) { Design(state, true); }
 BENCHMARK(BM_DesignDsdp)->ArgName("m")->Arg(10)->Arg(20)->Arg(40)->Arg(80)->Arg(160)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DesignCsdp)->ArgName("m")->Arg(10)->Arg(20)->Arg(40)->Arg(80)->Arg(160)->Unit(benchmark::kMillisecond);
+// The same problem E-optimal (issue 16 rescaled its formulation).
+void BM_DesignEDsdp(benchmark::State& state) {
+  Design(state, false, foid::DesignObjective::kEOptimal);
+}
+void BM_DesignECsdp(benchmark::State& state) {
+  Design(state, true, foid::DesignObjective::kEOptimal);
+}
+BENCHMARK(BM_DesignEDsdp)->ArgName("m")->Arg(20)->Arg(80)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DesignECsdp)->ArgName("m")->Arg(20)->Arg(80)->Unit(benchmark::kMillisecond);
 
 // The recovery path: DSDP's first attempt fails, the ladder's later steps solve it.
 void BM_DesignRecovery(benchmark::State& state) {

@@ -172,19 +172,24 @@ void AddDOptimalObjective(const Formulation& f, SemidefiniteProgram& sdp) {
 }
 
 void AddEOptimalObjective(const Formulation& f, SemidefiniteProgram& sdp) {
-  // By λ_max(M_0); normalizing by λ_min or √(λ_min λ_max) instead makes t = O(1) but
-  // DSDP's recovered point then misses the constraints by 2e-4 to 4e-4 (α = 1.1).
-  const double norm = f.white_eigenvalues.maxCoeff();
-  std::vector<Eigen::MatrixXd> normalized;
-  for (const Eigen::MatrixXd& term : f.basis.terms) normalized.push_back(term / norm);
+  // M(c) ⪰ t I is congruent (by L⁻¹) to M̃(c) ⪰ t L⁻¹L⁻ᵀ, so λ_min stays the objective
+  // while the LMI's data are whitened: M̃_k = O(1) and P = λ_min(M_0) L⁻¹L⁻ᵀ ⪯ I (its
+  // eigenvalues λ_min(M_0)/λ_i(M_0)). With t = λ_min(M_0) τ, τ = 1 is white input at the
+  // bound, so τ* = O(1) and the backends' gap tests (relative to 1 + |τ|) are relative ones.
+  // (Unwhitened, M(c)/λ_max(M_0) − τ I with τ* ≈ 1/cond(M_0) left CSDP 1.6e-4 below DSDP's
+  // optimum on α = 1.1; unwhitened with a λ_min normalization, DSDP's point missed the
+  // constraints by 2e-4 to 4e-4.)
+  const Eigen::MatrixXd inverse = f.inverse_factor * f.inverse_factor.transpose();
+  const Eigen::MatrixXd p_matrix =
+      f.white_eigenvalues.minCoeff() * 0.5 * (inverse + inverse.transpose());
   const int s = sdp.AddBlock(f.n);
   const int t = sdp.AddBlock(1, true);
   for (int p = 0; p < f.n; ++p) {
     for (int q = p; q < f.n; ++q) {
-      // S_E(p,q) + t δ_pq − M(c)(p,q)/‖M_0‖ = 0
+      // S_E(p,q) + τ P(p,q) − M̃(c)(p,q) = 0
       Expression row = Element(s, p, q);
-      if (p == q) Append(row, Element(t, 0, 0));
-      Append(row, InformationEntry(normalized, f.gram, p, q), -1.0);
+      Append(row, Element(t, 0, 0), p_matrix(p, q));
+      Append(row, InformationEntry(f.whitened, f.gram, p, q), -1.0);
       sdp.AddConstraint(std::move(row), 0.0);
     }
   }

@@ -25,7 +25,8 @@ struct DesignProgram {
 ///   A: Z = [[W, ·],[Q, M̃(c)]] with Z_21 = Q = L⁻¹, minimize tr W  (tr M⁻¹ = tr Qᵀ M̃⁻¹ Q);
 ///   D: [[M̃(c), Δ],[Δᵀ, diag Δ]] ⪰ 0 (Δ lower triangular) and a tower of 2×2 blocks
 ///      t ≤ (Π Δ_ii)^{1/n}, maximize t  (det M̃ ≥ Π Δ_ii);
-///   E: M(c)/‖M_0‖ − S_E = t I, maximize t (E is not whitening-invariant);
+///   E: M̃(c) − S_E = τ P with P = λ_min(M_0) L⁻¹L⁻ᵀ, maximize τ (the congruence of
+///      M(c) ⪰ t I by L⁻¹, t = λ_min(M_0) τ; τ = 1 is white input at the bound);
 ///   min-power: minimize tr X_g.
 /// M̃_k = L⁻¹ M_k L⁻ᵀ with L Lᵀ = M_0; Ṽ = L⁻¹ V'' L⁻ᵀ.
 /// σ is the natural scale (the power bound, else the spectrum bound, else ‖κṼ‖/N) times

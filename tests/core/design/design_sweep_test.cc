@@ -12,7 +12,8 @@
 // AddressSanitizer);
 // the full grid (200 bounds, m ∈ {10, 20, 40, 80}) runs with
 //   FOID_DESIGN_SWEEP=full build/tests/design_sweep_test
-// (FOID_DESIGN_SWEEP=N for N bounds, FOID_DESIGN_SWEEP_FIR=m for one FIR length). The
+// (FOID_DESIGN_SWEEP=N for N bounds, FOID_DESIGN_SWEEP_FIR=m for one FIR length,
+// FOID_DESIGN_SWEEP_OBJECTIVE=A|D|E for one objective). The
 // printed table gives failures per backend for the first attempt alone and for the ladder.
 #include <algorithm>
 #include <chrono>
@@ -95,6 +96,21 @@ std::vector<int> FirLengths() {
   if (!FullSweep()) return {10, 20, 40};  // m = 80 is the slow part; the normal build runs it
 #endif
   return {10, 20, 40, 80};
+}
+
+// FOID_DESIGN_SWEEP_OBJECTIVE=A, D or E restricts the sweep to one objective (min-power,
+// the least-costly power P*, is solved for every model and m).
+std::vector<DesignObjective> Objectives() {
+  const std::vector<DesignObjective> all = {DesignObjective::kAOptimal,
+                                            DesignObjective::kDOptimal,
+                                            DesignObjective::kEOptimal};
+  const char* value = std::getenv("FOID_DESIGN_SWEEP_OBJECTIVE");
+  if (value == nullptr || *value == '\0') return all;
+  for (const DesignObjective objective : all) {
+    if (std::string(value) == ToString(objective)) return {objective};
+  }
+  ADD_FAILURE() << "FOID_DESIGN_SWEEP_OBJECTIVE must be A, D or E (got " << value << ")";
+  return {};
 }
 
 // A geometric grid from 0.1 to 2000 (the issue's); the bounds the issue names are tested
@@ -196,8 +212,7 @@ TEST_F(DesignSweep, EveryFeasibleDesignIsOptimalAndEveryInfeasibleOneCertified) 
       const std::string where = model.name + ", m = " + std::to_string(m);
       const auto start = std::chrono::steady_clock::now();  // printed, never asserted
       const double least_costly = LeastCostlyPower(basis, app, where);
-      for (const DesignObjective objective :
-           {DesignObjective::kAOptimal, DesignObjective::kDOptimal, DesignObjective::kEOptimal}) {
+      for (const DesignObjective objective : Objectives()) {
         for (const bool constrained : {true, false}) {
           const std::string group = model.name + " " + ToString(objective) +
                                     (constrained ? " constrain" : " check");
@@ -227,16 +242,10 @@ TEST_F(DesignSweep, EveryFeasibleDesignIsOptimalAndEveryInfeasibleOneCertified) 
                 designs[1].status == SdpStatus::kOptimal) {
               const double a = designs[0].objective_value;
               const double c = designs[1].objective_value;
-              // log det M can be near 0: relative to 1 + |value| there. E is held to 1e-6
-              // only where it is well conditioned: its optimum has a repeated λ_min (a
-              // non-smooth point) and its scaled objective t = λ_min/λ_max(M_0) is small, so
-              // the backends' gap tests (relative to 1 + |t|) act as absolute ones. For
-              // α = 1.1 (four parameters) just above P*, CSDP stops up to 1.6e-4 below
-              // DSDP's λ_min (measured, 100 bounds at m = 20); E gets 1e-3 and the largest
-              // deviation is printed. An open accuracy limit, not a failed design.
+              // log det M can be near 0: relative to 1 + |value| there.
               const double scale = objective == DesignObjective::kDOptimal ? 1.0 + std::abs(a)
                                                                            : std::abs(a);
-              const double tolerance = objective == DesignObjective::kEOptimal ? 1e-3 : 1e-6;
+              const double tolerance = 1e-6;
               EXPECT_NEAR(a, c, tolerance * scale) << where << ", " << group << ", δ = " << bound;
               double& largest = largest_deviation_[ToString(objective)];
               largest = std::max(largest, std::abs(a - c) / scale);

@@ -77,10 +77,9 @@ TEST(DesignInput, DsdpAndCsdpAgreeOnEveryObjective) {
       const InputDesign b = DesignInput(paper.basis, Bounded(objective, 170.0), *csdp);
       ASSERT_EQ(a.status, SdpStatus::kOptimal) << ToString(objective) << " " << a.reason;
       ASSERT_EQ(b.status, SdpStatus::kOptimal) << ToString(objective) << " " << b.reason;
-      // 1e-6 relative, except E: its optimum has a repeated λ_min (a non-smooth point), and
-      // for the four-parameter α = 1.1 case the two solvers' recomputed λ_min differ by
-      // 2.5e-6 (measured; tighter gaps make CSDP stop inaccurate), so E gets 1e-5.
-      const double tolerance = objective == DesignObjective::kEOptimal ? 1e-5 : 1e-6;
+      // 1e-6 relative for every objective (E too, since its program is whitened: before,
+      // the two solvers' λ_min differed by 2.5e-6 on the four-parameter α = 1.1 case).
+      const double tolerance = 1e-6;
       EXPECT_NEAR(a.objective_value, b.objective_value, tolerance * std::abs(a.objective_value))
           << ToString(objective) << " with " << paper.free.size() << " free parameters, "
           << a.iterations << " DSDP iterations";
