@@ -105,6 +105,7 @@ struct Formulation {
   Eigen::MatrixXd inverse_factor;         // L⁻¹
   Eigen::VectorXd white_eigenvalues;      // of M_0
   Eigen::MatrixXd whitened_requirement;   // κṼ, empty without an application set
+  const Eigen::MatrixXd* e_reference = nullptr;  // BuildDesignProgram's
   int m = 0;
   int n = 0;
   double sigma = 1.0;
@@ -171,29 +172,45 @@ void AddDOptimalObjective(const Formulation& f, SemidefiniteProgram& sdp) {
   Append(sdp.objective, Element(t, 0, 0), -1.0);
 }
 
-void AddEOptimalObjective(const Formulation& f, SemidefiniteProgram& sdp) {
-  // M(c) ⪰ t I is congruent (by L⁻¹) to M̃(c) ⪰ t L⁻¹L⁻ᵀ, so λ_min stays the objective
-  // while the LMI's data are whitened: M̃_k = O(1) and P = λ_min(M_0) L⁻¹L⁻ᵀ ⪯ I (its
-  // eigenvalues λ_min(M_0)/λ_i(M_0)). With t = λ_min(M_0) τ, τ = 1 is white input at the
-  // bound, so τ* = O(1) and the backends' gap tests (relative to 1 + |τ|) are relative ones.
+// Returns λ_min of the reference R by which the LMI is whitened (t = λ_min(R) τ).
+double AddEOptimalObjective(const Formulation& f, SemidefiniteProgram& sdp) {
+  // M(c) ⪰ t I is congruent (by L⁻¹, L Lᵀ = R) to L⁻¹M(c)L⁻ᵀ ⪰ t L⁻¹L⁻ᵀ, so λ_min stays the
+  // objective while the LMI's data are whitened: P = λ_min(R) L⁻¹L⁻ᵀ ⪯ I and, with
+  // t = λ_min(R) τ, τ* = O(1), so the backends' gap tests (relative to 1 + |τ|) are relative
+  // ones. R = M_0 (white input at the bound is τ = 1) unless a reference is given: the
+  // congruence maps a residual r of the LMI to L r Lᵀ, up to λ_max(R)‖r‖ against
+  // λ_min(R)τ, so DesignInput re-whitens by the FIM of its first point, whose λ_min is
+  // nearly repeated (cond ≈ 1), when that point misses the dual bound (design_recovery.cc).
   // (Unwhitened, M(c)/λ_max(M_0) − τ I with τ* ≈ 1/cond(M_0) left CSDP 1.6e-4 below DSDP's
   // optimum on α = 1.1; unwhitened with a λ_min normalization, DSDP's point missed the
   // constraints by 2e-4 to 4e-4.)
-  const Eigen::MatrixXd inverse = f.inverse_factor * f.inverse_factor.transpose();
-  const Eigen::MatrixXd p_matrix =
-      f.white_eigenvalues.minCoeff() * 0.5 * (inverse + inverse.transpose());
-  const int s = sdp.AddBlock(f.n);
+  const Eigen::MatrixXd& reference = f.e_reference ? *f.e_reference : f.basis.terms[0];
+  const Eigen::LLT<Eigen::MatrixXd> cholesky(reference);
+  Require(cholesky.info() == Eigen::Success, "design.objective",
+          "the E objective's reference information matrix is not positive definite");
+  const int n = f.n;
+  const Eigen::MatrixXd inverse_factor =
+      cholesky.matrixL().solve(Eigen::MatrixXd::Identity(n, n));
+  const std::vector<Eigen::MatrixXd> whitened =
+      f.e_reference ? Whitened(f.basis.terms, inverse_factor) : f.whitened;
+  const double lambda_min =
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(reference, Eigen::EigenvaluesOnly)
+          .eigenvalues()(0);
+  const Eigen::MatrixXd inverse = inverse_factor * inverse_factor.transpose();
+  const Eigen::MatrixXd p_matrix = lambda_min * 0.5 * (inverse + inverse.transpose());
+  const int s = sdp.AddBlock(n);
   const int t = sdp.AddBlock(1, true);
-  for (int p = 0; p < f.n; ++p) {
-    for (int q = p; q < f.n; ++q) {
-      // S_E(p,q) + τ P(p,q) − M̃(c)(p,q) = 0
+  for (int p = 0; p < n; ++p) {
+    for (int q = p; q < n; ++q) {
+      // S_E(p,q) + τ P(p,q) − (L⁻¹M(c)L⁻ᵀ)(p,q) = 0
       Expression row = Element(s, p, q);
       Append(row, Element(t, 0, 0), p_matrix(p, q));
-      Append(row, InformationEntry(f.whitened, f.gram, p, q), -1.0);
+      Append(row, InformationEntry(whitened, f.gram, p, q), -1.0);
       sdp.AddConstraint(std::move(row), 0.0);
     }
   }
   Append(sdp.objective, Element(t, 0, 0), -1.0);
+  return lambda_min;
 }
 
 Formulation Whiten(const FisherInformationBasis& basis, const InputDesignProblem& problem) {
@@ -221,8 +238,10 @@ Formulation Whiten(const FisherInformationBasis& basis, const InputDesignProblem
 }  // namespace
 
 DesignProgram BuildDesignProgram(const FisherInformationBasis& basis,
-                                 const InputDesignProblem& problem, double scale_factor) {
+                                 const InputDesignProblem& problem, double scale_factor,
+                                 const Eigen::MatrixXd* e_reference) {
   Formulation f = Whiten(basis, problem);
+  f.e_reference = e_reference;
   DesignProgram program;
   program.fir_length = f.m;
   program.condition_number = f.white_eigenvalues.maxCoeff() / f.white_eigenvalues.minCoeff();
@@ -243,7 +262,9 @@ DesignProgram BuildDesignProgram(const FisherInformationBasis& basis,
       break;
     case DesignObjective::kAOptimal: AddAOptimalObjective(f, sdp); break;
     case DesignObjective::kDOptimal: AddDOptimalObjective(f, sdp); break;
-    case DesignObjective::kEOptimal: AddEOptimalObjective(f, sdp); break;
+    case DesignObjective::kEOptimal:
+      program.e_normalization = AddEOptimalObjective(f, sdp);
+      break;
   }
   return program;
 }

@@ -15,6 +15,7 @@ struct DesignProgram {
   int fir_length = 0;
   double scale = 1.0;       ///< σ: the problem was divided by it.
   double condition_number = 0.0;  ///< cond(M_0), the conditioning that whitening removes.
+  double e_normalization = 0.0;   ///< E only: λ_min(R); the design's λ_min M(c) = σ λ_min(R) τ.
 };
 
 /// Blocks (all in the primal X):
@@ -25,8 +26,9 @@ struct DesignProgram {
 ///   A: Z = [[W, ·],[Q, M̃(c)]] with Z_21 = Q = L⁻¹, minimize tr W  (tr M⁻¹ = tr Qᵀ M̃⁻¹ Q);
 ///   D: [[M̃(c), Δ],[Δᵀ, diag Δ]] ⪰ 0 (Δ lower triangular) and a tower of 2×2 blocks
 ///      t ≤ (Π Δ_ii)^{1/n}, maximize t  (det M̃ ≥ Π Δ_ii);
-///   E: M̃(c) − S_E = τ P with P = λ_min(M_0) L⁻¹L⁻ᵀ, maximize τ (the congruence of
-///      M(c) ⪰ t I by L⁻¹, t = λ_min(M_0) τ; τ = 1 is white input at the bound);
+///   E: L_R⁻¹M(c)L_R⁻ᵀ − S_E = τ P with P = λ_min(R) L_R⁻¹L_R⁻ᵀ, L_R L_Rᵀ = R, maximize τ
+///      (the congruence of M(c) ⪰ t I by L_R⁻¹, t = λ_min(R) τ); R = M_0 (τ = 1 is white
+///      input at the bound) or `e_reference`, the scaled FIM M(c/σ) of a near-optimal point;
 ///   min-power: minimize tr X_g.
 /// M̃_k = L⁻¹ M_k L⁻ᵀ with L Lᵀ = M_0; Ṽ = L⁻¹ V'' L⁻ᵀ.
 /// σ is the natural scale (the power bound, else the spectrum bound, else ‖κṼ‖/N) times
@@ -34,7 +36,8 @@ struct DesignProgram {
 /// ladder's "rescaled program": the bounds' right-hand sides become 1/scale_factor while
 /// the objective blocks keep theirs).
 DesignProgram BuildDesignProgram(const FisherInformationBasis& basis,
-                                 const InputDesignProblem& problem, double scale_factor = 1.0);
+                                 const InputDesignProblem& problem, double scale_factor = 1.0,
+                                 const Eigen::MatrixXd* e_reference = nullptr);
 
 /// Internal to DesignInput (defined in input_design.cc): the caller checks of the problem.
 void ValidateDesignProblem(const FisherInformationBasis& basis, const InputDesignProblem& problem);

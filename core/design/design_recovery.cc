@@ -45,8 +45,23 @@ constexpr double kCertifiedTrace = 1e6;
 // The least-costly power decides only outside this relative band around the bound.
 constexpr double kPowerCertificateTolerance = 1e-6;
 
-std::unique_ptr<SdpSolver> MakeBackend(SdpBackend backend, const LadderStep& step) {
+// CSDP's primal/dual infeasibility tolerance. E's value λ_min M(c) is read through the
+// congruence by L (L Lᵀ = M_0) of the whitened LMI, which amplifies a residual r of that LMI
+// up to λ_max(M_0)‖r‖ against λ_min(M_0)τ: CSDP's default 1e-8 left its λ_min 8.7e-6 below
+// DSDP's (1/(s^0.5+1), two pairs, m = 40, δ = 2000, cond M_0 = 1280); 1e-9 brings the
+// sweep's E within 1e-8; 1e-10 makes CSDP stop "stuck at the edge of primal feasibility".
+// An E point is refined (Ladder::RefineE) when its λ_min is below the dual bound by more
+// than this, relative: a tenth of the 1e-6 to which the backends are held to agree.
+constexpr double kEAccuracy = 1e-7;
+
+double FeasibilityTolerance(DesignObjective objective) {
+  return objective == DesignObjective::kEOptimal ? 1e-9 : SdpSolverOptions{}.feasibility_tolerance;
+}
+
+std::unique_ptr<SdpSolver> MakeBackend(SdpBackend backend, const LadderStep& step,
+                                       DesignObjective objective) {
   SdpSolverOptions options;
+  options.feasibility_tolerance = FeasibilityTolerance(objective);
   options.gap_tolerance = step.gap_tolerance;
   options.initial_point_scale = step.initial_point_scale;
   return backend == SdpBackend::kCsdp ? MakeCsdpSolver(options) : MakeDsdpSolver(options);
@@ -71,10 +86,15 @@ class Ladder {
 
  private:
   const DesignProgram& Program(double scale_factor);
-  SdpSolution Attempt(const LadderStep& step);
+  SdpSolution Attempt(const LadderStep& step, const DesignProgram* program = nullptr,
+                      const char* variant = nullptr);
   Verdict Certify(const DesignProgram& program, const SdpSolution& solution);
   Verdict CertifyByLeastCostlyPower();
   InputDesign Finish(InputDesign design) const;
+  InputDesign Accept(const LadderStep& step, const DesignProgram& program,
+                     const SdpSolution& solution);
+  void RefineE(const LadderStep& step, const DesignProgram& program,
+               const SdpSolution& solution, InputDesign& design);
 
   const FisherInformationBasis& basis_;
   const InputDesignProblem& problem_;
@@ -97,15 +117,55 @@ const DesignProgram& Ladder::Program(double scale_factor) {
   return found->second;
 }
 
-SdpSolution Ladder::Attempt(const LadderStep& step) {
+SdpSolution Ladder::Attempt(const LadderStep& step, const DesignProgram* program,
+                            const char* variant) {
   const SdpBackend backend = step.other_backend ? Other(options_.backend) : options_.backend;
-  const std::unique_ptr<SdpSolver> solver = MakeBackend(backend, step);
-  SdpSolution solution = solver->Solve(Program(step.scale_factor).sdp);
+  const std::unique_ptr<SdpSolver> solver = MakeBackend(backend, step, problem_.objective);
+  SdpSolution solution = solver->Solve((program ? *program : Program(step.scale_factor)).sdp);
   CheckDesignPoint(solution);
-  attempts_.push_back({solver->name(), step.variant, solution.status, solution.iterations,
-                       solution.seconds, solution.message});
+  attempts_.push_back({solver->name(), variant ? variant : step.variant, solution.status,
+                       solution.iterations, solution.seconds, solution.message});
   seconds_ += solution.seconds;
   return solution;
+}
+
+// The design of an accepted point (E refined).
+InputDesign Ladder::Accept(const LadderStep& step, const DesignProgram& program,
+                           const SdpSolution& solution) {
+  InputDesign design = DesignFromSolution(basis_, problem_, program, solution);
+  design.status = solution.status;
+  design.reason = solution.message;
+  design.solver = attempts_.back().name;
+  design.iterations = solution.iterations;
+  if (problem_.objective == DesignObjective::kEOptimal && options_.recover) {
+    RefineE(step, program, solution, design);
+  }
+  return design;
+}
+
+// E's value λ_min M(c) is read through the whitening congruence, which amplifies the LMI's
+// residual by up to cond(R) (design_program.cc). When the point's value misses the
+// backend's dual bound σ λ_min(R) τ_dual by more than kEAccuracy, the program is whitened
+// again by the point's own scaled FIM, whose λ_min is nearly repeated at an E optimum
+// (cond ≈ 1, so the residual is no longer amplified), and solved once more by the same
+// backend; the better of the two points is kept.
+void Ladder::RefineE(const LadderStep& step, const DesignProgram& program,
+                     const SdpSolution& solution, InputDesign& design) {
+  const double bound = -solution.dual_objective * program.e_normalization * program.scale;
+  const double value = design.objective_value;
+  if (!(value > 0.0) || bound - value <= kEAccuracy * value) return;
+  const Eigen::MatrixXd reference = design.fim / program.scale;
+  const DesignProgram refined =
+      BuildDesignProgram(basis_, problem_, step.scale_factor, &reference);
+  const SdpSolution second = Attempt(step, &refined, "E re-whitened at its first point");
+  if (!Accepted(second)) return;
+  InputDesign better = DesignFromSolution(basis_, problem_, refined, second);
+  if (better.objective_value <= value) return;
+  better.status = second.status;
+  better.reason = second.message;
+  better.solver = attempts_.back().name;
+  better.iterations = second.iterations;
+  design = std::move(better);
 }
 
 // P* = min c_0 subject to the application set alone, by this same ladder. The feasible set
@@ -173,13 +233,7 @@ InputDesign Ladder::Run() {
     SdpSolution solution = Attempt(step);
     last_message = solution.message;
     if (Accepted(solution) || (!options_.recover && Usable(solution))) {
-      InputDesign design =
-          DesignFromSolution(basis_, problem_, Program(step.scale_factor), solution);
-      design.status = solution.status;
-      design.reason = solution.message;
-      design.solver = attempts_.back().name;
-      design.iterations = solution.iterations;
-      return Finish(std::move(design));
+      return Finish(Accept(step, Program(step.scale_factor), solution));
     }
     if (Usable(solution) && !fallback) fallback.emplace(step, std::move(solution));
     else if (solution.status == SdpStatus::kPrimalInfeasible && options_.recover && !refuted) {

@@ -181,11 +181,11 @@ const char* ReturnCodeName(int code) {
   }
 }
 
-// CSDP's documented defaults (its user's guide, param.csdp), with our tolerance and cap.
+// CSDP's documented defaults (its user's guide, param.csdp), with our tolerances and cap.
 paramstruc Parameters(const SdpSolverOptions& options) {
   paramstruc parameters{};
-  parameters.axtol = 1e-8;
-  parameters.atytol = 1e-8;
+  parameters.axtol = options.feasibility_tolerance;
+  parameters.atytol = options.feasibility_tolerance;
   parameters.objtol = options.gap_tolerance;
   parameters.pinftol = 1e8;
   parameters.dinftol = 1e8;

@@ -213,6 +213,9 @@ void ValidateSdpSolverOptions(const SdpSolverOptions& options) {
   RequireFinite(options.initial_point_scale, "solver.initial_point_scale");
   Require(options.initial_point_scale > 0.0, "solver.initial_point_scale",
           "must be > 0 (got " + FormatValue(options.initial_point_scale) + ")");
+  RequireFinite(options.feasibility_tolerance, "solver.feasibility_tolerance");
+  Require(options.feasibility_tolerance > 0.0, "solver.feasibility_tolerance",
+          "must be > 0 (got " + FormatValue(options.feasibility_tolerance) + ")");
   RequireFinite(options.gap_tolerance, "solver.gap_tolerance");
   Require(options.gap_tolerance > 0.0, "solver.gap_tolerance",
           "must be > 0 (got " + FormatValue(options.gap_tolerance) + ")");

@@ -71,6 +71,9 @@ struct SdpSolution {
 
 struct SdpSolverOptions {
   double gap_tolerance = 1e-9;   ///< Relative duality gap at which to stop.
+  /// Relative primal and dual infeasibility at which CSDP stops (its axtol and atytol; its
+  /// documented default 1e-8). DSDP ignores it: it keeps its dual iterate feasible.
+  double feasibility_tolerance = 1e-8;
   int max_iterations = 500;
   /// Another starting point for a retry: > 1 starts the interior-point method further
   /// inside the cone. CSDP multiplies its initial X and Z (initsoln's αI, βI) by it; DSDP
@@ -79,9 +82,9 @@ struct SdpSolverOptions {
   double initial_point_scale = 1.0;
 };
 
-/// Throws InvalidArgument ("solver.gap_tolerance", "solver.max_iterations",
-/// "solver.initial_point_scale") unless the tolerance and the scale are finite and positive
-/// and the iteration limit positive.
+/// Throws InvalidArgument ("solver.gap_tolerance", "solver.feasibility_tolerance",
+/// "solver.max_iterations", "solver.initial_point_scale") unless the tolerances and the
+/// scale are finite and positive and the iteration limit positive.
 void ValidateSdpSolverOptions(const SdpSolverOptions& options);
 
 /// A backend. The public entry validates the problem (structure only: indices in range,

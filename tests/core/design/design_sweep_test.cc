@@ -136,6 +136,16 @@ InputDesignProblem AOptimalWithin(const SweepModel& model, double bound) {
   return problem;
 }
 
+// The ladder's attempts, for a failure message.
+std::string Attempts(const InputDesign& design) {
+  std::string text;
+  for (const SolverAttempt& attempt : design.attempts) {
+    text += attempt.name + " " + attempt.variant + " (" + std::to_string(attempt.iterations) +
+            " iterations): " + attempt.message + ". ";
+  }
+  return text;
+}
+
 constexpr SdpBackend kBackends[] = {SdpBackend::kDsdp, SdpBackend::kCsdp};
 
 // Failure counts per backend: first attempt alone, and with the ladder.
@@ -166,8 +176,8 @@ class DesignSweep : public ::testing::Test {
                   tally.failures);
     }
     for (const auto& [objective, deviation] : largest_deviation_) {
-      std::printf("  %s: largest relative DSDP-CSDP difference %.2e\n", objective.c_str(),
-                  deviation);
+      std::printf("  %s: largest relative DSDP-CSDP difference %.2e (%d designs both solved)\n",
+                  objective.c_str(), deviation, compared_[objective]);
     }
   }
 
@@ -184,9 +194,11 @@ class DesignSweep : public ::testing::Test {
 
   static std::map<std::pair<std::string, std::string>, Tally> tallies_;
   static std::map<std::string, double> largest_deviation_;  // DSDP vs CSDP, per objective
+  static std::map<std::string, int> compared_;  // designs both backends solved, per objective
 };
 std::map<std::pair<std::string, std::string>, Tally> DesignSweep::tallies_;
 std::map<std::string, double> DesignSweep::largest_deviation_;
+std::map<std::string, int> DesignSweep::compared_;
 
 double LeastCostlyPower(const FisherInformationBasis& basis, const ApplicationRequirement& app,
                         const std::string& label) {
@@ -238,15 +250,21 @@ TEST_F(DesignSweep, EveryFeasibleDesignIsOptimalAndEveryInfeasibleOneCertified) 
                 EXPECT_EQ(design.certificate, "least-costly power") << label;
               }
             }
+            // Compared only where each backend's own solve was accepted (a ladder that ended
+            // on the other backend would compare a solver with itself).
             if (designs[0].status == SdpStatus::kOptimal &&
-                designs[1].status == SdpStatus::kOptimal) {
+                designs[1].status == SdpStatus::kOptimal &&
+                designs[0].solver != designs[1].solver) {
+              ++compared_[ToString(objective)];
               const double a = designs[0].objective_value;
               const double c = designs[1].objective_value;
               // log det M can be near 0: relative to 1 + |value| there.
               const double scale = objective == DesignObjective::kDOptimal ? 1.0 + std::abs(a)
                                                                            : std::abs(a);
               const double tolerance = 1e-6;
-              EXPECT_NEAR(a, c, tolerance * scale) << where << ", " << group << ", δ = " << bound;
+              EXPECT_NEAR(a, c, tolerance * scale)
+                  << where << ", " << group << ", δ = " << bound << "; " << Attempts(designs[0])
+                  << "; " << Attempts(designs[1]);
               double& largest = largest_deviation_[ToString(objective)];
               largest = std::max(largest, std::abs(a - c) / scale);
             }
@@ -284,6 +302,25 @@ TEST(DesignSweepCases, TheIssuesFailingBoundsNowSolve) {
       EXPECT_GE(design.application->margin, -1e-6);
     }
   }
+}
+
+TEST(DesignSweepCases, EOptimalBackendsAgreeWhereTheWhiteningAmplifiedTheResidual) {
+  // 1/(s^0.5+1), two pairs, m = 10, δ = 605.777 (a point of the full grid), application
+  // constrained: CSDP's first point, within its feasibility tolerance 1e-9 in the whitened
+  // LMI, had λ_min 2.8e-5 below DSDP's before E was re-whitened at its first point
+  // (design_recovery.cc).
+  const SweepModel model = Models()[4];
+  const FisherInformationBasis basis = ComputeFisherInformationBasis(model.model, model.free, 0.1, 10);
+  InputDesignProblem problem = AOptimalWithin(model, 605.77704203964277);
+  problem.objective = DesignObjective::kEOptimal;
+  InputDesign designs[2];
+  for (int b = 0; b < 2; ++b) {
+    designs[b] = DesignInput(basis, problem, {kBackends[b], true});
+    ASSERT_EQ(designs[b].status, SdpStatus::kOptimal) << designs[b].reason;
+  }
+  ASSERT_NE(designs[0].solver, designs[1].solver);
+  EXPECT_NEAR(designs[0].objective_value, designs[1].objective_value,
+              1e-6 * designs[0].objective_value);
 }
 
 TEST(DesignSweepCases, TheIssuesBoundBelowTheLeastCostlyPowerIsCertified) {

@@ -307,6 +307,8 @@ TYPED_TEST(SdpSolversTest, RandomProblemIsSolvedFeasibly) {
 TYPED_TEST(SdpSolversTest, RejectsBadOptions) {
   EXPECT_THROW(TypeParam::Make({.gap_tolerance = 0.0}), InvalidArgument);
   EXPECT_THROW(TypeParam::Make({.gap_tolerance = NAN}), InvalidArgument);
+  EXPECT_THROW(TypeParam::Make({.feasibility_tolerance = 0.0}), InvalidArgument);
+  EXPECT_THROW(TypeParam::Make({.feasibility_tolerance = INFINITY}), InvalidArgument);
   EXPECT_THROW(TypeParam::Make({.max_iterations = 0}), InvalidArgument);
   EXPECT_THROW(TypeParam::Make({.initial_point_scale = 0.0}), InvalidArgument);
 }
