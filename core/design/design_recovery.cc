@@ -42,9 +42,6 @@ constexpr LadderStep kLadder[] = {
 // A Farkas ray is accepted when it rules out every feasible point of trace below this, in
 // the scaled program (its right-hand sides and feasible points are O(1): tr X_g ≤ 1).
 constexpr double kCertifiedTrace = 1e6;
-// The least-costly power decides only outside this relative band around the bound.
-constexpr double kPowerCertificateTolerance = 1e-6;
-
 // CSDP's primal/dual infeasibility tolerance. E's value λ_min M(c) is read through the
 // congruence by L (L Lᵀ = M_0) of the whitened LMI, which amplifies a residual r of that LMI
 // up to λ_max(M_0)‖r‖ against λ_min(M_0)τ: CSDP's default 1e-8 left its λ_min 8.7e-6 below

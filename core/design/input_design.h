@@ -62,6 +62,10 @@ struct SolverAttempt {
 enum class SdpBackend { kDsdp = 0, kCsdp = 1 };
 const char* ToString(SdpBackend backend);
 
+/// DesignInput certifies a power bound δ infeasible by the least-costly power P* only when
+/// P* > δ (1 + this): P* is itself a solve's result, held to this relative accuracy.
+inline constexpr double kPowerCertificateTolerance = 1e-6;
+
 /// How DesignInput solves: which backend first, and whether to climb the recovery ladder.
 struct DesignSolverOptions {
   SdpBackend backend = SdpBackend::kDsdp;

@@ -161,8 +161,13 @@ bool FirstTryRight(const InputDesign& design, bool feasible) {
   return first == SdpStatus::kPrimalInfeasible;
 }
 
-// The relative gap within which the least-costly power P* does not decide a bound.
-constexpr double kBoundaryBand = 1e-3;
+// P* is computed here to 1e-6 relative (LeastCostlyPower holds DSDP and CSDP to it), and
+// DesignInput certifies δ infeasible only when its own P* exceeds δ by more than
+// kPowerCertificateTolerance: a bound within the sum of the two of P* is decided by neither.
+// (Measured: at δ = P*(1 − 1e-6) some designs end inaccurate, at P*(1 ± 3e-6) every one is
+// decided: BoundsJustOutsideTheBandAreDecided.)
+constexpr double kLeastCostlyAgreement = 1e-6;
+constexpr double kBoundaryBand = kLeastCostlyAgreement + kPowerCertificateTolerance;
 
 class DesignSweep : public ::testing::Test {
  protected:
@@ -211,7 +216,8 @@ double LeastCostlyPower(const FisherInformationBasis& basis, const ApplicationRe
     EXPECT_EQ(design.status, SdpStatus::kOptimal) << label << " " << design.reason;
     powers[b] = design.power;
   }
-  EXPECT_NEAR(powers[0], powers[1], 1e-6 * powers[0]) << label << " least-costly power";
+  EXPECT_NEAR(powers[0], powers[1], kLeastCostlyAgreement * powers[0])
+      << label << " least-costly power";
   return powers[0];
 }
 
@@ -224,13 +230,17 @@ TEST_F(DesignSweep, EveryFeasibleDesignIsOptimalAndEveryInfeasibleOneCertified) 
       const std::string where = model.name + ", m = " + std::to_string(m);
       const auto start = std::chrono::steady_clock::now();  // printed, never asserted
       const double least_costly = LeastCostlyPower(basis, app, where);
+      int excluded = 0;  // designs within kBoundaryBand of P*
       for (const DesignObjective objective : Objectives()) {
         for (const bool constrained : {true, false}) {
           const std::string group = model.name + " " + ToString(objective) +
                                     (constrained ? " constrain" : " check");
           for (const double bound : bounds) {
             const double relative = bound / least_costly - 1.0;
-            if (constrained && std::abs(relative) < kBoundaryBand) continue;
+            if (constrained && std::abs(relative) < kBoundaryBand) {
+              ++excluded;
+              continue;
+            }
             const bool feasible = !constrained || relative > 0.0;
             InputDesignProblem problem;
             problem.objective = objective;
@@ -271,8 +281,9 @@ TEST_F(DesignSweep, EveryFeasibleDesignIsOptimalAndEveryInfeasibleOneCertified) 
           }
         }
       }
-      std::printf("[ timing ] %s: %.1f s\n", where.c_str(),
-                  std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+      std::printf("[ timing ] %s: %.1f s (P* = %.6g, %d designs within the band)\n", where.c_str(),
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+                  least_costly, excluded);
     }
   }
 }
@@ -321,6 +332,37 @@ TEST(DesignSweepCases, EOptimalBackendsAgreeWhereTheWhiteningAmplifiedTheResidua
   ASSERT_NE(designs[0].solver, designs[1].solver);
   EXPECT_NEAR(designs[0].objective_value, designs[1].objective_value,
               1e-6 * designs[0].objective_value);
+}
+
+TEST(DesignSweepCases, BoundsJustOutsideTheBandAreDecided) {
+  // δ = P*(1 ± 1.5 band): every objective, both backends, is optimal above and certified
+  // infeasible below, so the sweep's excluded band is no wider than P*'s own tolerance.
+  const std::vector<SweepModel> models = Models();
+  for (const int index : {0, 3}) {  // α = 1.0 (two parameters), 1/(s^1.2+1) (four)
+    const SweepModel& model = models[static_cast<std::size_t>(index)];
+    const FisherInformationBasis basis = ComputeFisherInformationBasis(model.model, model.free, 0.1, 20);
+    const double least_costly = LeastCostlyPower(basis, Requirement(model), model.name);
+    for (const double side : {-1.0, 1.0}) {
+      const double bound = least_costly * (1.0 + side * 1.5 * kBoundaryBand);
+      for (const DesignObjective objective :
+           {DesignObjective::kAOptimal, DesignObjective::kDOptimal, DesignObjective::kEOptimal}) {
+        InputDesignProblem problem = AOptimalWithin(model, bound);
+        problem.objective = objective;
+        for (const SdpBackend backend : kBackends) {
+          const InputDesign design = DesignInput(basis, problem, {backend, true});
+          const std::string label = model.name + " " + ToString(objective) + " " +
+                                    ToString(backend) + " δ = P*(1 " + (side > 0 ? "+" : "−") +
+                                    " 3e-6): " + design.reason;
+          if (side > 0) {
+            EXPECT_EQ(design.status, SdpStatus::kOptimal) << label;
+          } else {
+            EXPECT_EQ(design.status, SdpStatus::kPrimalInfeasible) << label;
+            EXPECT_EQ(design.certificate, "least-costly power") << label;
+          }
+        }
+      }
+    }
+  }
 }
 
 TEST(DesignSweepCases, TheIssuesBoundBelowTheLeastCostlyPowerIsCertified) {
