@@ -13,7 +13,8 @@
 // the full grid (200 bounds, m ∈ {10, 20, 40, 80}) runs with
 //   FOID_DESIGN_SWEEP=full build/tests/design_sweep_test
 // (FOID_DESIGN_SWEEP=N for N bounds, FOID_DESIGN_SWEEP_FIR=m for one FIR length,
-// FOID_DESIGN_SWEEP_OBJECTIVE=A|D|E for one objective). The
+// FOID_DESIGN_SWEEP_OBJECTIVE=A|D|E for one objective; with OPENBLAS_NUM_THREADS=1, as the
+// workers run: threaded OpenBLAS spends these small solves in sched_yield). The
 // printed table gives failures per backend for the first attempt alone and for the ladder.
 #include <algorithm>
 #include <chrono>
