@@ -7,7 +7,11 @@ function(foid_add_test_directory directory library)
     get_filename_component(name ${source} NAME_WE)
     add_executable(${name} ${source})
     target_link_libraries(${name} PRIVATE ${library} GTest::gtest_main)
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+    # One OpenBLAS thread, as the workers and the Docker build run: on these small problems
+    # threaded OpenBLAS spins (perf: ~30 % of the design sweep's samples in sched_yield), and
+    # on a loaded 2-core machine the sweep hit its 300 s timeout with it (130 s with one).
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                         PROPERTIES TIMEOUT 300 ENVIRONMENT OPENBLAS_NUM_THREADS=1)
   endforeach()
 endfunction()
 

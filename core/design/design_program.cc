@@ -133,10 +133,13 @@ void AddConstraints(const Formulation& f, SemidefiniteProgram& sdp) {
     }
   }
   if (f.problem.application) {
-    // S = N M̃(c) − κṼ/σ  ⇔  S(p,q) − N M̃(c)(p,q) = −κṼ(p,q)/σ.
+    // S = M̃(c) − κṼ/(Nσ)  ⇔  S(p,q) − M̃(c)(p,q) = −κṼ(p,q)/(Nσ): N M̃(c) ⪰ κṼ/σ divided
+    // by N, so that these right-hand sides are O(1) like the power row's. CSDP measures
+    // infeasibility relative to ‖b‖; with κṼ/σ ∝ N in b, its point could overspend the
+    // power bound by 1e-6 (relative) and gain as much in E.
     const int s = sdp.AddBlock(f.n);
-    builder.MatrixEqual(s, 0, f.whitened, f.gram, static_cast<double>(f.problem.samples),
-                        -f.whitened_requirement / f.sigma);
+    builder.MatrixEqual(s, 0, f.whitened, f.gram, 1.0,
+                        -f.whitened_requirement / (f.sigma * static_cast<double>(f.problem.samples)));
   }
 }
 
