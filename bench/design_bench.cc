@@ -1,9 +1,10 @@
 // Input-design solve time and iterations against the FIR length m (issue 3), on the
 // paper's α = 1 A-optimal problem (δ = 1, two free parameters; E-optimal at m = 20 and 80),
-// for both backends, through DesignInput's default path (the recovery ladder's first step, issue 16); issue 16's
-// α = 1, application set constrained, δ = 7.2 (where DSDP's first attempt ended in a
-// numerical error until the application block was divided by N; it now solves first time,
-// so this no longer measures a recovery); and a 100-run Monte-Carlo experiment.
+// for both backends, through DesignInput's default path (the recovery ladder's first step,
+// issue 16); issue 16's α = 1, application set constrained, δ = 7.2 (where DSDP's first
+// attempt ended in a numerical error until the application block was divided by N; it now
+// solves first time, so this no longer measures a recovery); and a 100-run Monte-Carlo
+// experiment.
 #include <benchmark/benchmark.h>
 
 #include "core/model/continuous_model.h"
