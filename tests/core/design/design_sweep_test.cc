@@ -320,7 +320,8 @@ TEST(DesignSweepCases, EOptimalBackendsAgreeWhereTheWhiteningAmplifiedTheResidua
   // 1/(s^0.5+1), two pairs, m = 10, δ = 605.777 (a point of the full grid), application
   // constrained: CSDP's first point, within its feasibility tolerance 1e-9 in the whitened
   // LMI, had λ_min 2.8e-5 below DSDP's before E was re-whitened at its first point
-  // (design_recovery.cc).
+  // (design_recovery.cc); since the application block is divided by N both backends'
+  // first points agree here, and the case stays as a regression test of either.
   const SweepModel model = Models()[4];
   const FisherInformationBasis basis = ComputeFisherInformationBasis(model.model, model.free, 0.1, 10);
   InputDesignProblem problem = AOptimalWithin(model, 605.77704203964277);
