@@ -12,7 +12,9 @@
 // AddressSanitizer);
 // the full grid (200 bounds, m ∈ {10, 20, 40, 80}) runs with
 //   FOID_DESIGN_SWEEP=full build/tests/design_sweep_test
-// (FOID_DESIGN_SWEEP=N for N bounds, FOID_DESIGN_SWEEP_FIR=m for one FIR length). The
+// (FOID_DESIGN_SWEEP=N for N bounds, FOID_DESIGN_SWEEP_FIR=m for one FIR length,
+// FOID_DESIGN_SWEEP_OBJECTIVE=A|D|E for one objective; with OPENBLAS_NUM_THREADS=1, as the
+// workers run: threaded OpenBLAS spends these small solves in sched_yield). The
 // printed table gives failures per backend for the first attempt alone and for the ladder.
 #include <algorithm>
 #include <chrono>
@@ -97,6 +99,21 @@ std::vector<int> FirLengths() {
   return {10, 20, 40, 80};
 }
 
+// FOID_DESIGN_SWEEP_OBJECTIVE=A, D or E restricts the sweep to one objective (min-power,
+// the least-costly power P*, is solved for every model and m).
+std::vector<DesignObjective> Objectives() {
+  const std::vector<DesignObjective> all = {DesignObjective::kAOptimal,
+                                            DesignObjective::kDOptimal,
+                                            DesignObjective::kEOptimal};
+  const char* value = std::getenv("FOID_DESIGN_SWEEP_OBJECTIVE");
+  if (value == nullptr || *value == '\0') return all;
+  for (const DesignObjective objective : all) {
+    if (std::string(value) == ToString(objective)) return {objective};
+  }
+  ADD_FAILURE() << "FOID_DESIGN_SWEEP_OBJECTIVE must be A, D or E (got " << value << ")";
+  return {};
+}
+
 // A geometric grid from 0.1 to 2000 (the issue's); the bounds the issue names are tested
 // one by one below. CI gives m = 80 (the slow part: ~70 % of the time) 3 bounds.
 std::vector<double> PowerBounds(int fir_length) {
@@ -120,6 +137,16 @@ InputDesignProblem AOptimalWithin(const SweepModel& model, double bound) {
   return problem;
 }
 
+// The ladder's attempts, for a failure message.
+std::string Attempts(const InputDesign& design) {
+  std::string text;
+  for (const SolverAttempt& attempt : design.attempts) {
+    text += attempt.name + " " + attempt.variant + " (" + std::to_string(attempt.iterations) +
+            " iterations): " + attempt.message + ". ";
+  }
+  return text;
+}
+
 constexpr SdpBackend kBackends[] = {SdpBackend::kDsdp, SdpBackend::kCsdp};
 
 // Failure counts per backend: first attempt alone, and with the ladder.
@@ -135,8 +162,13 @@ bool FirstTryRight(const InputDesign& design, bool feasible) {
   return first == SdpStatus::kPrimalInfeasible;
 }
 
-// The relative gap within which the least-costly power P* does not decide a bound.
-constexpr double kBoundaryBand = 1e-3;
+// P* is computed here to 1e-6 relative (LeastCostlyPower holds DSDP and CSDP to it), and
+// DesignInput certifies δ infeasible only when its own P* exceeds δ by more than
+// kPowerCertificateTolerance: a bound within the sum of the two of P* is decided by neither.
+// (Measured: at δ = P*(1 − 1e-6) some designs end inaccurate, at P*(1 ± 3e-6) every one is
+// decided: BoundsJustOutsideTheBandAreDecided.)
+constexpr double kLeastCostlyAgreement = 1e-6;
+constexpr double kBoundaryBand = kLeastCostlyAgreement + kPowerCertificateTolerance;
 
 class DesignSweep : public ::testing::Test {
  protected:
@@ -150,8 +182,8 @@ class DesignSweep : public ::testing::Test {
                   tally.failures);
     }
     for (const auto& [objective, deviation] : largest_deviation_) {
-      std::printf("  %s: largest relative DSDP-CSDP difference %.2e\n", objective.c_str(),
-                  deviation);
+      std::printf("  %s: largest relative DSDP-CSDP difference %.2e (%d designs both solved)\n",
+                  objective.c_str(), deviation, compared_[objective]);
     }
   }
 
@@ -168,9 +200,11 @@ class DesignSweep : public ::testing::Test {
 
   static std::map<std::pair<std::string, std::string>, Tally> tallies_;
   static std::map<std::string, double> largest_deviation_;  // DSDP vs CSDP, per objective
+  static std::map<std::string, int> compared_;  // designs both backends solved, per objective
 };
 std::map<std::pair<std::string, std::string>, Tally> DesignSweep::tallies_;
 std::map<std::string, double> DesignSweep::largest_deviation_;
+std::map<std::string, int> DesignSweep::compared_;
 
 double LeastCostlyPower(const FisherInformationBasis& basis, const ApplicationRequirement& app,
                         const std::string& label) {
@@ -183,7 +217,8 @@ double LeastCostlyPower(const FisherInformationBasis& basis, const ApplicationRe
     EXPECT_EQ(design.status, SdpStatus::kOptimal) << label << " " << design.reason;
     powers[b] = design.power;
   }
-  EXPECT_NEAR(powers[0], powers[1], 1e-6 * powers[0]) << label << " least-costly power";
+  EXPECT_NEAR(powers[0], powers[1], kLeastCostlyAgreement * powers[0])
+      << label << " least-costly power";
   return powers[0];
 }
 
@@ -196,14 +231,17 @@ TEST_F(DesignSweep, EveryFeasibleDesignIsOptimalAndEveryInfeasibleOneCertified) 
       const std::string where = model.name + ", m = " + std::to_string(m);
       const auto start = std::chrono::steady_clock::now();  // printed, never asserted
       const double least_costly = LeastCostlyPower(basis, app, where);
-      for (const DesignObjective objective :
-           {DesignObjective::kAOptimal, DesignObjective::kDOptimal, DesignObjective::kEOptimal}) {
+      int excluded = 0;  // designs within kBoundaryBand of P*
+      for (const DesignObjective objective : Objectives()) {
         for (const bool constrained : {true, false}) {
           const std::string group = model.name + " " + ToString(objective) +
                                     (constrained ? " constrain" : " check");
           for (const double bound : bounds) {
             const double relative = bound / least_costly - 1.0;
-            if (constrained && std::abs(relative) < kBoundaryBand) continue;
+            if (constrained && std::abs(relative) < kBoundaryBand) {
+              ++excluded;
+              continue;
+            }
             const bool feasible = !constrained || relative > 0.0;
             InputDesignProblem problem;
             problem.objective = objective;
@@ -223,29 +261,30 @@ TEST_F(DesignSweep, EveryFeasibleDesignIsOptimalAndEveryInfeasibleOneCertified) 
                 EXPECT_EQ(design.certificate, "least-costly power") << label;
               }
             }
+            // Compared only where each backend's own solve was accepted (a ladder that ended
+            // on the other backend would compare a solver with itself).
             if (designs[0].status == SdpStatus::kOptimal &&
-                designs[1].status == SdpStatus::kOptimal) {
+                designs[1].status == SdpStatus::kOptimal &&
+                designs[0].solver != designs[1].solver) {
+              ++compared_[ToString(objective)];
               const double a = designs[0].objective_value;
               const double c = designs[1].objective_value;
-              // log det M can be near 0: relative to 1 + |value| there. E is held to 1e-6
-              // only where it is well conditioned: its optimum has a repeated λ_min (a
-              // non-smooth point) and its scaled objective t = λ_min/λ_max(M_0) is small, so
-              // the backends' gap tests (relative to 1 + |t|) act as absolute ones. For
-              // α = 1.1 (four parameters) just above P*, CSDP stops up to 1.6e-4 below
-              // DSDP's λ_min (measured, 100 bounds at m = 20); E gets 1e-3 and the largest
-              // deviation is printed. An open accuracy limit, not a failed design.
+              // log det M can be near 0: relative to 1 + |value| there.
               const double scale = objective == DesignObjective::kDOptimal ? 1.0 + std::abs(a)
                                                                            : std::abs(a);
-              const double tolerance = objective == DesignObjective::kEOptimal ? 1e-3 : 1e-6;
-              EXPECT_NEAR(a, c, tolerance * scale) << where << ", " << group << ", δ = " << bound;
+              const double tolerance = 1e-6;
+              EXPECT_NEAR(a, c, tolerance * scale)
+                  << where << ", " << group << ", δ = " << bound << "; " << Attempts(designs[0])
+                  << "; " << Attempts(designs[1]);
               double& largest = largest_deviation_[ToString(objective)];
               largest = std::max(largest, std::abs(a - c) / scale);
             }
           }
         }
       }
-      std::printf("[ timing ] %s: %.1f s\n", where.c_str(),
-                  std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+      std::printf("[ timing ] %s: %.1f s (P* = %.6g, %d designs within the band)\n", where.c_str(),
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+                  least_costly, excluded);
     }
   }
 }
@@ -273,6 +312,57 @@ TEST(DesignSweepCases, TheIssuesFailingBoundsNowSolve) {
           << model.name << " δ = " << c.bound << " " << ToString(backend) << ": " << design.reason;
       ASSERT_TRUE(design.application.has_value());
       EXPECT_GE(design.application->margin, -1e-6);
+    }
+  }
+}
+
+TEST(DesignSweepCases, EOptimalBackendsAgreeWhereTheWhiteningAmplifiedTheResidual) {
+  // 1/(s^0.5+1), two pairs, m = 10, δ = 605.777 (a point of the full grid), application
+  // constrained: CSDP's first point, within its feasibility tolerance 1e-9 in the whitened
+  // LMI, had λ_min 2.8e-5 below DSDP's before E was re-whitened at its first point
+  // (design_recovery.cc); since the application block is divided by N both backends'
+  // first points agree here, and the case stays as a regression test of either.
+  const SweepModel model = Models()[4];
+  const FisherInformationBasis basis = ComputeFisherInformationBasis(model.model, model.free, 0.1, 10);
+  InputDesignProblem problem = AOptimalWithin(model, 605.77704203964277);
+  problem.objective = DesignObjective::kEOptimal;
+  InputDesign designs[2];
+  for (int b = 0; b < 2; ++b) {
+    designs[b] = DesignInput(basis, problem, {kBackends[b], true});
+    ASSERT_EQ(designs[b].status, SdpStatus::kOptimal) << designs[b].reason;
+  }
+  ASSERT_NE(designs[0].solver, designs[1].solver);
+  EXPECT_NEAR(designs[0].objective_value, designs[1].objective_value,
+              1e-6 * designs[0].objective_value);
+}
+
+TEST(DesignSweepCases, BoundsJustOutsideTheBandAreDecided) {
+  // δ = P*(1 ± 1.5 band): every objective, both backends, is optimal above and certified
+  // infeasible below, so the sweep's excluded band is no wider than P*'s own tolerance.
+  const std::vector<SweepModel> models = Models();
+  for (const int index : {0, 3}) {  // α = 1.0 (two parameters), 1/(s^1.2+1) (four)
+    const SweepModel& model = models[static_cast<std::size_t>(index)];
+    const FisherInformationBasis basis = ComputeFisherInformationBasis(model.model, model.free, 0.1, 20);
+    const double least_costly = LeastCostlyPower(basis, Requirement(model), model.name);
+    for (const double side : {-1.0, 1.0}) {
+      const double bound = least_costly * (1.0 + side * 1.5 * kBoundaryBand);
+      for (const DesignObjective objective :
+           {DesignObjective::kAOptimal, DesignObjective::kDOptimal, DesignObjective::kEOptimal}) {
+        InputDesignProblem problem = AOptimalWithin(model, bound);
+        problem.objective = objective;
+        for (const SdpBackend backend : kBackends) {
+          const InputDesign design = DesignInput(basis, problem, {backend, true});
+          const std::string label = model.name + " " + ToString(objective) + " " +
+                                    ToString(backend) + " δ = P*(1 " + (side > 0 ? "+" : "−") +
+                                    " 3e-6): " + design.reason;
+          if (side > 0) {
+            EXPECT_EQ(design.status, SdpStatus::kOptimal) << label;
+          } else {
+            EXPECT_EQ(design.status, SdpStatus::kPrimalInfeasible) << label;
+            EXPECT_EQ(design.certificate, "least-costly power") << label;
+          }
+        }
+      }
     }
   }
 }
