@@ -61,7 +61,7 @@ nlohmann::json MergeJobUnits(const JobSpec& spec, const std::vector<nlohmann::js
   const PlantModel model = BuildPlantModel(spec.plant, spec.model_ora, spec.sampling_period_s);
   const std::vector<int> free = ResolveFreeParameters(spec, model.oe);
   nlohmann::json merged = MergeExperimentBounds(spec, model.oe, free, outputs);
-  AddJobModel(merged, model, free);
+  AddJobModel(merged, spec, model, free);
   return merged;
 }
 

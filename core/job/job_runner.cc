@@ -36,6 +36,36 @@ json JobModelJson(const PlantModel& model, const std::vector<int>& free) {
   return out;
 }
 
+json TermsJson(const std::vector<FractionalTerm>& terms) {
+  json list = json::array();
+  for (const FractionalTerm& term : terms) list.push_back({term.coefficient, term.order});
+  return list;
+}
+
+json OraJson(const OraOptions& ora) {
+  json out = {{"band", {ora.band_low_rad_s, ora.band_high_rad_s}}, {"pairs", ora.pairs}};
+  if (ora.method == OraMethod::kRefinedOustaloup)
+    out.update({{"method", "refined"}, {"refined_b", ora.refined_b}, {"refined_d", ora.refined_d}});
+  return out;
+}
+
+// The spec's model section and the numbers a plot or report of the result needs (the plant,
+// N, γ, the signal seed), so that a stored result stands alone: `foid plot` rebuilds the
+// models from it with ParseModelSpec. Bounded: no data, no signal.
+json JobSetupJson(const JobSpec& spec) {
+  return {{"plant", {{"num", TermsJson(spec.plant.numerator)}, {"den", TermsJson(spec.plant.denominator)}}},
+          {"model_ora", OraJson(spec.model_ora)},
+          {"plant_ora", OraJson(spec.plant_ora)},
+          {"sampling_time", spec.sampling_period_s},
+          {"samples", spec.samples},
+          {"noise_variance", spec.noise_variance},
+          {"design",
+           {{"gamma", spec.design.gamma},
+            {"confidence", spec.design.confidence},
+            {"power_bound", spec.design.power_bound ? json(*spec.design.power_bound) : json(nullptr)},
+            {"signal_seed", spec.design.signal_seed}}}};
+}
+
 const char* MethodName(SimulationMethod method) {
   return method == SimulationMethod::kCvode ? "cvode" : "exact";
 }
@@ -169,13 +199,15 @@ json RunJob(const JobSpec& spec) {
     case JobKind::kDesign: out = RunDesignJob(spec, model, free); break;
     case JobKind::kExperiment: out = RunExperimentJob(spec, model, free); break;
   }
-  AddJobModel(out, model, free);
+  AddJobModel(out, spec, model, free);
   return out;
 }
 
-void AddJobModel(json& job_output, const PlantModel& model, const std::vector<int>& free) {
-  if (job_output["result"].is_object() && !job_output["result"].contains("model"))
-    job_output["result"]["model"] = JobModelJson(model, free);
+void AddJobModel(json& job_output, const JobSpec& spec, const PlantModel& model,
+                 const std::vector<int>& free) {
+  if (!job_output["result"].is_object()) return;
+  if (!job_output["result"].contains("model")) job_output["result"]["model"] = JobModelJson(model, free);
+  job_output["result"]["setup"] = JobSetupJson(spec);
 }
 
 }  // namespace foid

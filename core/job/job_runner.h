@@ -34,7 +34,11 @@ nlohmann::json ModelReport(const JobSpec& spec);
 /// only for inputs that the spec alone could not reveal (e.g. a free index out of range).
 nlohmann::json RunJob(const JobSpec& spec);
 
-/// Adds result.model {b, f, nk, ts, theta0, free} to a job's output unless it has one.
-void AddJobModel(nlohmann::json& job_output, const PlantModel& model, const std::vector<int>& free);
+/// Adds result.model {b, f, nk, ts, theta0, free} to a job's output unless it has one, and
+/// result.setup: {plant {num, den}, model_ora, plant_ora, sampling_time, samples,
+/// noise_variance, design {gamma, confidence, power_bound, signal_seed}}, a model spec (ParseModelSpec
+/// reads it) with the numbers a plot of the result needs besides.
+void AddJobModel(nlohmann::json& job_output, const JobSpec& spec, const PlantModel& model,
+                 const std::vector<int>& free);
 
 }  // namespace foid
