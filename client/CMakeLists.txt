@@ -1,7 +1,15 @@
+find_package(Boost 1.74 REQUIRED)  # header-only Boost.Math (the χ² quantile of the ellipses)
+
 add_library(foid_client_lib csv_data.cc spec_file.cc text_report.cc progress_bar.cc query_filter.cc
   result_fetch.cc service_commands.cc service_connection.cc service_report.cc)
 target_link_libraries(foid_client_lib PUBLIC foid_job foid_transport)
 
+# `foid plot` and `foid report`: figures drawn by gnuplot (a child process) and the HTML page.
+add_library(foid_plot_lib plot/gnuplot_script.cc plot/plot_input.cc plot/figures.cc
+  plot/spectrum_figure.cc plot/signal_figure.cc plot/ellipses_figure.cc plot/accuracy_figures.cc
+  plot/model_figures.cc plot/plot_command.cc report/html_report.cc)
+target_link_libraries(foid_plot_lib PUBLIC foid_client_lib foid_simulation CLI11::CLI11 PRIVATE Boost::headers)
+
 add_executable(foid main.cc)
-target_link_libraries(foid PRIVATE foid_client_lib CLI11::CLI11)
+target_link_libraries(foid PRIVATE foid_client_lib foid_plot_lib CLI11::CLI11)
 install(TARGETS foid RUNTIME DESTINATION bin)

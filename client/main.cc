@@ -17,6 +17,7 @@
 
 #include "client/csv_data.h"
 #include "client/exit_codes.h"
+#include "client/plot/plot_command.h"
 #include "client/service_commands.h"
 #include "client/spec_file.h"
 #include "client/text_report.h"
@@ -176,6 +177,8 @@ int main(int argc, char** argv) {
 
   ServiceCli service;
   AddServiceCommands(app, service);
+  foid::client::PlotCli plots;
+  foid::client::AddPlotCommands(app, plots);
 
   try {
     app.parse(argc, argv);
@@ -185,6 +188,7 @@ int main(int argc, char** argv) {
   for (CLI::Option* domain : service.domain_options)
     if (*domain) service.options.connection.domain_id = service.domain;
   options.json_output = options.json_output || service.options.json_output;
+  if (const auto code = foid::client::RunPlotCommands(plots)) return *code;
   try {
     for (const auto& [sub, command] : service.commands)
       if (*sub) return command(service.options);

@@ -1,0 +1,108 @@
+// --what ellipses: for each power bound, the identification ellipsoid ε_SI inside the
+// application ellipsoid Θapp, with the Monte-Carlo estimates (the paper's Figs. 3, 5, 7).
+//
+// With n > 2 free parameters both ellipsoids are drawn as their shadows on the chosen pair's
+// plane: the projection of {x : xᵀ P x ≤ r²} onto coordinates (i, j) is the ellipse with
+// the (i, j) block of P⁻¹ as its shape, so ε_SI ⊂ Θapp in n dimensions implies that the
+// drawn ellipse lies inside the other one (the converse need not hold).
+
+#include <cmath>
+#include <numbers>
+
+#include <boost/math/distributions/chi_squared.hpp>
+
+#include "client/plot/figures.h"
+#include "core/invalid_argument.h"
+
+namespace foid::client {
+namespace {
+
+// Points of θ0 + r · chol(shape) · (cos t, sin t) for the 2×2 covariance-like `shape`.
+std::vector<std::vector<double>> EllipsePoints(const Eigen::Matrix2d& shape, double radius,
+                                               double center_x, double center_y) {
+  const Eigen::LLT<Eigen::Matrix2d> factor(shape);
+  std::vector<std::vector<double>> points;
+  if (factor.info() != Eigen::Success) return points;
+  const Eigen::Matrix2d l = factor.matrixL();
+  for (int k = 0; k <= 180; ++k) {
+    const double t = 2.0 * std::numbers::pi * k / 180.0;
+    const Eigen::Vector2d p = radius * l * Eigen::Vector2d(std::cos(t), std::sin(t));
+    points.push_back({center_x + p(0), center_y + p(1)});
+  }
+  return points;
+}
+
+Eigen::Matrix2d Block(const Eigen::MatrixXd& matrix, int i, int j) {
+  Eigen::Matrix2d block;
+  block << matrix(i, i), matrix(i, j), matrix(j, i), matrix(j, j);
+  return block;
+}
+
+}  // namespace
+
+Figure EllipsesFigure(const PlotInput& input, const FigureOptions& options) {
+  const int n = static_cast<int>(input.free.size());
+  const auto [p, q] = options.parameters.value_or(std::pair<int, int>{0, 1});
+  Require(p >= 0 && q >= 0 && p < n && q < n && p != q, "--parameters",
+          "must be two different positions in the free set, 0.." + std::to_string(n - 1));
+  const int ip = input.free[p], iq = input.free[q];
+  const double x0 = input.theta0[ip], y0 = input.theta0[iq];
+  const double chi2 = boost::math::quantile(boost::math::chi_squared(n), input.confidence);
+  // Θapp = {θ : ½ δθᵀ V''app δθ ≤ 1/γ}, as core/experiment/monte_carlo counts "inside".
+  const bool has_application = input.application_hessian.rows() == n;
+  Eigen::MatrixXd application_shape;
+  if (has_application) application_shape = input.application_hessian.inverse();
+
+  const std::vector<const DesignRow*> rows = input.SolvedRows();
+  const int panels = static_cast<int>(rows.size());
+  const int columns = std::min(panels, 3);
+  const int lines = (panels + columns - 1) / columns;
+  Figure figure;
+  figure.size = {440 * columns, 440 * lines + 40};
+  GnuplotScript& script = figure.script;
+  const std::string pair = input.ParameterName(ip) + ", " + input.ParameterName(iq);
+  const std::string confidence = FormatNumber(100.0 * input.confidence) + " %";
+  const std::string application_label = "Θapp (γ = " + FormatNumber(input.gamma) + ")";
+  if (has_application)
+    script.DataBlock("application", EllipsePoints(Block(application_shape, p, q),
+                                                  std::sqrt(2.0 / input.gamma), x0, y0));
+  script.DataBlock("truth", {{x0, y0}});
+  script.Line("set multiplot layout " + std::to_string(lines) + "," + std::to_string(columns) +
+              " title " +
+              GnuplotScript::Quote("Identification set ε_SI (" + confidence + ") inside " + application_label +
+                                   ", θ = (" + pair + "), " + PlantLabel(input) +
+                                   (n > 2 ? ", projected from " + std::to_string(n) + " free parameters" : "")));
+  for (int b = 0; b < panels; ++b) {
+    const DesignRow& row = *rows[b];
+    const std::string tag = std::to_string(b);
+    std::string plots = "plot ";
+    if (has_application)
+      plots += "$application using 1:2 with lines lw 2 lc rgb '#2ca02c' title " +
+               GnuplotScript::Quote(application_label) + ", ";
+    if (row.covariance_bound.rows() == n) {
+      script.DataBlock("identification" + tag,
+                       EllipsePoints(Block(row.covariance_bound, p, q), std::sqrt(chi2), x0, y0));
+      plots += "$identification" + tag + " using 1:2 with lines lw 2 lc rgb '#1f77b4' title " +
+               GnuplotScript::Quote("ε_SI (" + confidence + ")") + ", ";
+    }
+    if (!row.estimates.empty()) {
+      std::vector<std::vector<double>> estimates;
+      for (const std::vector<double>& theta : row.estimates) estimates.push_back({theta[ip], theta[iq]});
+      script.DataBlock("estimates" + tag, estimates);
+      plots += "$estimates" + tag + " using 1:2 with points pt 7 ps 0.35 lc rgb '#ff7f0e' title " +
+               GnuplotScript::Quote(std::to_string(estimates.size()) + " Monte-Carlo estimates") + ", ";
+    }
+    plots += "$truth using 1:2 with points pt 2 ps 2 lw 2 lc rgb 'black' title 'θ₀'";
+    std::string title = BoundLabel(row);
+    if (row.inside_share) title += ", " + FormatNumber(100.0 * *row.inside_share) + " % inside Θapp";
+    StyleAxes(script, title);
+    script.Line("set key below")
+        .Line("set xlabel " + GnuplotScript::Quote(input.ParameterName(ip) + " (dimensionless)"))
+        .Line("set ylabel " + GnuplotScript::Quote(input.ParameterName(iq) + " (dimensionless)"))
+        .Line(plots);
+  }
+  script.Line("unset multiplot");
+  return figure;
+}
+
+}  // namespace foid::client

@@ -1,0 +1,137 @@
+// --what bode and --what step: the ORA model against the exact fractional plant, in
+// frequency (magnitude and phase) and in time (unit-step response).
+
+#include <cmath>
+#include <complex>
+#include <numbers>
+
+#include "client/plot/figures.h"
+#include "core/simulation/fractional_step_response.h"
+#include "core/simulation/sampled_simulation.h"
+
+namespace foid::client {
+namespace {
+
+std::string OraLabel(const OraOptions& ora) {
+  return std::string(ora.method == OraMethod::kRefinedOustaloup ? "refined ORA, " : "ORA, ") +
+         std::to_string(ora.pairs) + (ora.pairs == 1 ? " pair" : " pairs") + " on [" +
+         FormatNumber(ora.band_low_rad_s) + ", " + FormatNumber(ora.band_high_rad_s) + "] rad/s";
+}
+
+bool SameOra(const OraOptions& a, const OraOptions& b) {
+  return a.pairs == b.pairs && a.band_low_rad_s == b.band_low_rad_s &&
+         a.band_high_rad_s == b.band_high_rad_s && a.method == b.method &&
+         (a.method == OraMethod::kOustaloup || (a.refined_b == b.refined_b && a.refined_d == b.refined_d));
+}
+
+// Phase in degrees, continued across ±180° along the grid so a delay reads as a slope.
+struct Unwrapper {
+  double previous = std::nan("");
+  double operator()(std::complex<double> value) {
+    double phase = std::arg(value) * 180.0 / std::numbers::pi;
+    if (!std::isnan(previous)) phase += 360.0 * std::round((previous - phase) / 360.0);
+    previous = phase;
+    return phase;
+  }
+};
+
+// The continuous model's step response at t = kTs: ZOH of a step is exact, so the exact
+// recursion gives the continuous response at the samples.
+std::vector<double> SampledStep(const StateSpace& plant, double ts, long samples) {
+  SimulationOptions options;
+  options.method = SimulationMethod::kExactRecursion;
+  return SimulateSampled(plant, std::vector<double>(samples, 1.0), ts, 0.0, 1, options).output;
+}
+
+}  // namespace
+
+Figure BodeFigure(const PlotInput& input) {
+  const OraOptions& ora = input.setup.model_ora;
+  const double ts = input.setup.sampling_period_s;
+  const double nyquist = std::numbers::pi / ts;
+  const std::vector<double> omega = LogSpace(ora.band_low_rad_s / 100.0, ora.band_high_rad_s * 10.0, 400);
+  std::vector<std::vector<double>> points;
+  Unwrapper exact_phase, ora_phase, oe_phase;
+  for (double w : omega) {
+    const std::complex<double> exact = FractionalFrequencyResponse(input.setup.plant, w);
+    const std::complex<double> model = input.model.continuous.state_space.FrequencyResponse(w);
+    const bool below_nyquist = w < nyquist;
+    const std::complex<double> oe = below_nyquist ? input.model.oe.FrequencyResponse(w) : 0.0;
+    const double nan = std::nan("");
+    points.push_back({w, 20.0 * std::log10(std::abs(exact)), exact_phase(exact),
+                      20.0 * std::log10(std::abs(model)), ora_phase(model),
+                      below_nyquist ? 20.0 * std::log10(std::abs(oe)) : nan,
+                      below_nyquist ? oe_phase(oe) : nan});
+  }
+  Figure figure;
+  figure.size = {880, 680};
+  GnuplotScript& script = figure.script;
+  script.DataBlock("bode", points);
+  const std::string exact = GnuplotScript::Quote("exact " + PlantLabel(input));
+  const std::string model = GnuplotScript::Quote("continuous model (" + OraLabel(ora) + ")");
+  const std::string oe = GnuplotScript::Quote("discrete OE model (ZOH, Ts = " + FormatNumber(ts) + " s)");
+  const std::string series = " using 1:%d with lines lw 2 dt 1 title " + exact +
+                             ", '' using 1:%d with lines lw 2 dt 2 title " + model +
+                             ", '' using 1:%d with lines lw 2 dt 3 title " + oe;
+  const auto plot = [&](int a, int b, int c) {
+    char text[1024];
+    std::snprintf(text, sizeof text, series.c_str(), a, b, c);
+    return "plot $bode" + std::string(text);
+  };
+  script.Line("set multiplot layout 2,1 title " +
+              GnuplotScript::Quote("Frequency response: " + PlantLabel(input) + " and its models"));
+  StyleAxes(script, "Magnitude");
+  script.Line("set key below")
+      .Line("set logscale x 10")
+      .Line("set xlabel " + GnuplotScript::Quote("ω (rad/s)"))
+      .Line("set ylabel " + GnuplotScript::Quote("|G(jω)| (dB)"))
+      .Line(plot(2, 4, 6));
+  StyleAxes(script, "Phase");
+  script.Line("set key below")
+      .Line("set ylabel " + GnuplotScript::Quote("arg G(jω) (degrees)"))
+      .Line(plot(3, 5, 7))
+      .Line("unset multiplot");
+  return figure;
+}
+
+Figure StepFigure(const PlotInput& input) {
+  const double ts = input.setup.sampling_period_s;
+  const long samples = input.samples;
+  const double horizon = ts * static_cast<double>(samples - 1);
+  // 10^4 Grünwald–Letnikov steps: first-order error ≈ h on these plants (the unit test's
+  // measurements), below a line width, at a cost of 5·10^7 multiply-adds.
+  constexpr int kSteps = 10000;
+  const double h = horizon / kSteps;
+  const std::vector<double> exact = FractionalStepResponse(input.setup.plant, h, kSteps);
+  std::vector<std::vector<double>> exact_points;
+  for (int k = 0; k <= kSteps; k += 20) exact_points.push_back({k * h, exact[k]});
+  const std::vector<double> model = SampledStep(input.model.continuous.state_space, ts, samples);
+  const bool own_plant = !SameOra(input.setup.plant_ora, input.setup.model_ora);
+  std::vector<double> plant;
+  if (own_plant) {
+    const PlantModel simulated = BuildPlantModel(input.setup.plant, input.setup.plant_ora, ts);
+    plant = SampledStep(simulated.continuous.state_space, ts, samples);
+  }
+  std::vector<std::vector<double>> sampled;
+  for (long k = 0; k < samples; ++k)
+    sampled.push_back({static_cast<double>(k) * ts, model[k], own_plant ? plant[k] : std::nan("")});
+  Figure figure;
+  figure.size = {880, 520};
+  GnuplotScript& script = figure.script;
+  script.DataBlock("exact", exact_points).DataBlock("sampled", sampled);
+  StyleAxes(script, "Unit-step response: " + PlantLabel(input) + " and its model");
+  std::string plots = "plot $exact using 1:2 with lines lw 3 lc rgb '#1f77b4' title " +
+                      GnuplotScript::Quote("exact " + PlantLabel(input) + " (Grünwald–Letnikov)") +
+                      ", $sampled using 1:2 with lines lw 2 dt 2 lc rgb '#d62728' title " +
+                      GnuplotScript::Quote("model (" + OraLabel(input.setup.model_ora) + ")");
+  if (own_plant)
+    plots += ", $sampled using 1:3 with lines lw 2 dt 3 lc rgb '#2ca02c' title " +
+             GnuplotScript::Quote("simulated plant (" + OraLabel(input.setup.plant_ora) + ")");
+  script.Line("set key below")
+      .Line("set xlabel 't (s)'")
+      .Line("set ylabel 'y(t) (output units, unit step input)'")
+      .Line(plots);
+  return figure;
+}
+
+}  // namespace foid::client

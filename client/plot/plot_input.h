@@ -1,0 +1,79 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+#include <nlohmann/json.hpp>
+
+#include "client/service_connection.h"
+#include "core/job/job_runner.h"
+
+namespace foid::client {
+
+/// The result could not be had: no such job, not finished, failed, or foidd refused. Carries
+/// the exit code (client/exit_codes.h) and the error as "field: rule".
+class ResultSourceError : public std::runtime_error {
+ public:
+  ResultSourceError(std::string field, std::string rule, int exit_code)
+      : std::runtime_error(field + ": " + rule), field_(std::move(field)), rule_(std::move(rule)),
+        exit_code_(exit_code) {}
+  const std::string& field() const { return field_; }
+  const std::string& rule() const { return rule_; }
+  int exit_code() const { return exit_code_; }
+
+ private:
+  std::string field_, rule_;
+  int exit_code_;
+};
+
+/// A result document from `foid run --json` (a file) or, when `source` names no file, the
+/// result of the job of that id fetched from foidd. Throws ResultSourceError.
+nlohmann::json LoadResultDocument(const std::string& source, const ConnectionOptions& connection);
+
+/// One designed input: a design job's result, or one power bound of an experiment.
+struct DesignRow {
+  std::optional<double> power_bound;        ///< δ (c_0 ≤ δ); unset: no power bound
+  std::vector<double> c;                    ///< Φu autocovariances; empty if the SDP failed
+  Eigen::MatrixXd covariance_bound;         ///< M(c)⁻¹/N over the free parameters
+  std::vector<std::vector<double>> estimates;  ///< Monte-Carlo θ̂ (all of θ), experiments only
+  std::vector<double> mape_percent;         ///< per free parameter, experiments only
+  std::optional<double> max_instantaneous_power;
+  std::optional<double> inside_share;
+  std::string error;                        ///< why this row has no design, if it has none
+};
+
+/// What the figures read from a result: its rows, θ0, the free set, the application
+/// Hessian, and the models rebuilt from result.setup (core/job/job_runner.h AddJobModel).
+struct PlotInput {
+  std::string kind;                          ///< design or experiment (or simulate, identify)
+  std::vector<DesignRow> rows;
+  std::vector<double> theta0;
+  std::vector<int> free;
+  int numerator_terms = 0;                   ///< b's in θ = [b…, f_1…]
+  Eigen::MatrixXd application_hessian;       ///< V''app over the free parameters; may be empty
+  JobSpec setup;                             ///< plant, model_ora, plant_ora, Ts
+  PlantModel model;                          ///< the ORA model, ZOH, OE at Ts
+  long samples = 0;                          ///< N
+  double gamma = 100.0, confidence = 0.95;
+  std::uint64_t signal_seed = 1;
+  std::vector<double> design_signal;         ///< a design job's realized u, if it carries one
+
+  /// "b₀", "f₁", … of θ[index].
+  std::string ParameterName(int index) const;
+  /// Only the rows that have a design.
+  std::vector<const DesignRow*> SolvedRows() const;
+};
+
+/// Reads a result document (the envelope {kind, status, result, …} or its result object).
+/// Throws InvalidArgument naming the missing field when the document lacks what plots need
+/// (e.g. a result written before results carried their setup).
+PlotInput ReadPlotInput(const nlohmann::json& document);
+
+/// "δ = 170" or "no power bound".
+std::string BoundLabel(const DesignRow& row);
+
+}  // namespace foid::client

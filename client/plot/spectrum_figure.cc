@@ -1,0 +1,47 @@
+// --what spectrum: Φu(ω) of every designed input on one log-frequency axis (the paper's
+// Figs. 2b, 4b, 6b show one δ each; several bounds side by side show how the shape moves).
+
+#include <cmath>
+#include <numbers>
+
+#include "client/plot/figures.h"
+#include "core/simulation/input_realization.h"
+
+namespace foid::client {
+
+Figure SpectrumFigure(const PlotInput& input) {
+  const double ts = input.setup.sampling_period_s;
+  const double nyquist = std::numbers::pi / ts;
+  // Φu is a cosine polynomial in ωTs: from two decades below the ORA band's low edge (where
+  // it is flat) to the Nyquist frequency, where the discrete spectrum ends.
+  const std::vector<double> omega =
+      LogSpace(std::min(input.setup.model_ora.band_low_rad_s / 100.0, nyquist / 1e4), nyquist, 400);
+  Figure figure;
+  figure.size = {820, 500};
+  GnuplotScript& script = figure.script;
+  std::string plots;
+  int series = 0;
+  for (const DesignRow* row : input.SolvedRows()) {
+    std::vector<std::vector<double>> points;
+    for (double w : omega) {
+      const double phi = SpectrumAt(row->c, w * ts);
+      points.push_back({w, phi > 0.0 ? phi : std::nan("")});  // log axis: Φu = 0 is a gap
+    }
+    const std::string name = "spectrum" + std::to_string(series++);
+    script.DataBlock(name, points);
+    plots += (plots.empty() ? "plot " : ", ") + std::string("$") + name +
+             " using 1:2 with lines lw 2 title " + GnuplotScript::Quote("Φu(ω), " + BoundLabel(*row));
+  }
+  StyleAxes(script, "Designed input spectrum, " + PlantLabel(input) + ", N = " +
+                        std::to_string(input.samples) + ", Ts = " + FormatNumber(ts) + " s");
+  script.Line("set logscale x 10")
+      .Line("set logscale y 10")
+      .Line("set format y '%g'")
+      .Line("set xlabel " + GnuplotScript::Quote("ω (rad/s)"))
+      .Line("set ylabel " + GnuplotScript::Quote("Φu(ω) = c₀ + 2 Σ cₖ cos(kωTs) (u²)"))
+      .Line("set xrange [*:" + std::to_string(nyquist) + "]")
+      .Line(plots);
+  return figure;
+}
+
+}  // namespace foid::client

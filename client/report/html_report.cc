@@ -1,0 +1,178 @@
+#include "client/report/html_report.h"
+
+#include <fstream>
+
+#include "client/plot/figures.h"
+#include "core/invalid_argument.h"
+
+namespace foid::client {
+namespace {
+
+using nlohmann::json;
+
+std::string Cell(const std::string& text) { return "<td>" + EscapeHtml(text) + "</td>"; }
+std::string Head(const std::string& text) { return "<th>" + EscapeHtml(text) + "</th>"; }
+
+std::string NumberOr(const json& value, const std::string& unit = "") {
+  if (!value.is_number()) return "—";
+  return FormatNumber(value.get<double>()) + unit;
+}
+
+std::string Percent(double share) { return FormatNumber(100.0 * share) + " %"; }
+
+std::string Vector(const std::vector<double>& values) {
+  std::string text = "[";
+  for (std::size_t k = 0; k < values.size(); ++k) text += (k ? ", " : "") + FormatNumber(values[k]);
+  return text + "]";
+}
+
+std::string SetupTable(const json& document, const PlotInput& input) {
+  const JobSpec& s = input.setup;
+  std::string free;
+  for (int index : input.free) free += (free.empty() ? "" : ", ") + input.ParameterName(index);
+  const auto ora = [](const OraOptions& o) {
+    return std::to_string(o.pairs) + " pair(s) on [" + FormatNumber(o.band_low_rad_s) + ", " +
+           FormatNumber(o.band_high_rad_s) + "] rad/s" +
+           (o.method == OraMethod::kRefinedOustaloup ? " (refined)" : "");
+  };
+  const json& setup = document.value("result", json::object()).value("setup", json::object());
+  std::string rows;
+  for (const auto& [name, value] :
+       std::vector<std::pair<std::string, std::string>>{
+           {"job", document.value("job", json()).is_string() ? document["job"].get<std::string>() : "(in-process)"},
+           {"kind", input.kind},
+           {"status", document.value("status", "")},
+           {"plant", PlantLabel(input)},
+           {"model ORA", ora(s.model_ora)},
+           {"simulated plant ORA", ora(s.plant_ora)},
+           {"sampling time Ts", FormatNumber(s.sampling_period_s) + " s"},
+           {"samples N", std::to_string(input.samples)},
+           {"noise variance λ₀", NumberOr(setup.value("noise_variance", json()), " (output units²)")},
+           {"γ (allowed degradation 1/γ)", FormatNumber(input.gamma)},
+           {"confidence of ε_SI", Percent(input.confidence)},
+           {"θ₀", Vector(input.theta0)},
+           {"free parameters", free}})
+    rows += "<tr>" + Head(name) + Cell(value) + "</tr>\n";
+  return "<h2>Setup</h2>\n<table class=\"setup\">\n" + rows + "</table>\n";
+}
+
+std::string ResultTable(const json& result, const PlotInput& input) {
+  std::string header = "<tr>" + Head("δ (input units²)");
+  for (int index : input.free) header += Head("MAPE " + input.ParameterName(index));
+  header += Head("inside Θapp") + Head("ε_SI ⊂ Θapp (margin)") + Head("mean sample power") +
+            Head("max u(t)²") + Head("failed runs") + "</tr>\n";
+  const json table = result.contains("monte_carlo") ? result["monte_carlo"].value("table", json::array())
+                                                    : json::array({result});
+  std::string rows;
+  for (std::size_t b = 0; b < table.size(); ++b) {
+    const json& row = table[b];
+    const json& design = row.contains("design") ? row["design"] : row;
+    const DesignRow& parsed = input.rows.at(b);
+    rows += "<tr>" + Cell(BoundLabel(parsed));
+    for (std::size_t k = 0; k < input.free.size(); ++k)
+      rows += Cell(k < parsed.mape_percent.size() ? FormatNumber(parsed.mape_percent[k]) + " %" : "—");
+    const json application = design.value("application", json());
+    rows += Cell(parsed.inside_share ? Percent(*parsed.inside_share) : "—");
+    rows += Cell(application.is_object()
+                     ? std::string(application.value("satisfied", false) ? "yes" : "no") + " (" +
+                           NumberOr(application.value("margin", json())) + ")"
+                     : "—");
+    rows += Cell(NumberOr(row.value("mean_sample_power", design.value("spectrum", json::object()).value("power", json()))));
+    rows += Cell(parsed.max_instantaneous_power ? FormatNumber(*parsed.max_instantaneous_power) : "—");
+    rows += Cell(NumberOr(row.value("failed_runs", json()))) + "</tr>\n";
+    if (!parsed.error.empty())
+      rows += "<tr><td colspan=\"99\" class=\"error\">" + EscapeHtml(parsed.error) + "</td></tr>\n";
+  }
+  return "<h2>Results</h2>\n<table>\n" + header + rows + "</table>\n";
+}
+
+std::string SolverTable(const json& result) {
+  const json table = result.contains("monte_carlo") ? result["monte_carlo"].value("table", json::array())
+                                                    : json::array({result});
+  std::string rows;
+  for (const json& row : table) {
+    const json& design = row.contains("design") ? row["design"] : row;
+    const json solver = design.value("solver", json::object());
+    const std::string bound = row.contains("power_bound") ? "δ = " + NumberOr(row["power_bound"]) : "design";
+    for (const json& attempt : solver.value("attempts", json::array()))
+      rows += "<tr>" + Cell(bound) + Cell(attempt.value("name", "")) + Cell(attempt.value("variant", "")) +
+              Cell(attempt.value("status", "")) + Cell(NumberOr(attempt.value("iterations", json()))) +
+              Cell(NumberOr(attempt.value("seconds", json()), " s")) + Cell(attempt.value("message", "")) +
+              "</tr>\n";
+    rows += "<tr class=\"total\">" + Cell(bound) + Cell(solver.value("name", "")) + Cell("outcome") +
+            Cell(solver.value("status", "")) + Cell(NumberOr(solver.value("iterations", json()))) +
+            Cell(NumberOr(solver.value("seconds", json()), " s")) +
+            Cell("condition number " + NumberOr(design.value("condition_number", json())) + "; objective " +
+                 NumberOr(design.value("objective", json::object()).value("value", json()))) +
+            "</tr>\n";
+  }
+  return "<h2>Solver diagnostics</h2>\n<table>\n<tr>" + Head("design") + Head("solver") + Head("step") +
+         Head("status") + Head("iterations") + Head("time") + Head("message") + "</tr>\n" + rows +
+         "</table>\n";
+}
+
+// gnuplot's SVG without its XML prologue, ready to sit inside HTML.
+std::string InlineSvg(const std::string& svg) {
+  const std::size_t start = svg.find("<svg");
+  return start == std::string::npos ? svg : svg.substr(start);
+}
+
+std::string Figures(const PlotInput& input) {
+  std::string html = "<h2>Figures</h2>\n";
+  for (FigureKind kind : AllFigureKinds()) {
+    if (!FigureApplies(kind, input)) continue;
+    const Figure figure = BuildFigure(kind, {input}, FigureOptions{});
+    html += "<figure id=\"figure-" + std::string(ToString(kind)) + "\">\n" +
+            InlineSvg(RenderSvg(figure.script, figure.size)) + "\n<figcaption>foid plot --what " +
+            ToString(kind) + "</figcaption></figure>\n";
+  }
+  return html;
+}
+
+constexpr const char* kStyle = R"(body{font-family:sans-serif;margin:2em;max-width:1400px;color:#222}
+table{border-collapse:collapse;margin:0.5em 0 1.5em}th,td{border:1px solid #ccc;padding:0.25em 0.6em;text-align:left}
+th{background:#f3f3f3}tr.total td{font-weight:bold}td.error{color:#b00}
+figure{margin:1em 0;border:1px solid #eee;padding:0.5em;display:inline-block}figcaption{font-family:monospace;color:#555}
+svg{max-width:100%;height:auto})";
+
+}  // namespace
+
+std::string EscapeHtml(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&#39;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string HtmlReport(const json& document, const PlotInput& input) {
+  const json& result = document.contains("result") ? document["result"] : document;
+  const std::string title = "foid report: " + input.kind + ", " + PlantLabel(input);
+  std::string html = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" +
+                     EscapeHtml(title) + "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n<h1>" +
+                     EscapeHtml(title) + "</h1>\n";
+  if (document.contains("error") && document["error"].is_object())
+    html += "<p class=\"error\">" + EscapeHtml(document["error"].value("field", "") + ": " +
+                                               document["error"].value("rule", "")) + "</p>\n";
+  html += SetupTable(document, input);
+  if (!input.rows.empty()) html += ResultTable(result, input);
+  html += Figures(input);
+  if (!input.rows.empty()) html += SolverTable(result);
+  return html + "</body>\n</html>\n";
+}
+
+void WriteTextFile(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  out.close();
+  Require(static_cast<bool>(out), "--out", "cannot write '" + path + "'");
+}
+
+}  // namespace foid::client
