@@ -12,6 +12,7 @@ packages=(
   # SUNDIALS' CMake config asks for OpenMP; under clang that is LLVM's runtime, which a fresh
   # bookworm lacks (the fuzz build's configure fails with "Could NOT find OpenMP_C").
   libomp-14-dev
+  gnuplot-nox chromium libpng-dev  # foid plot / foid report, and the report's browser test
 )
 
 missing=()

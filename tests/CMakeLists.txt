@@ -23,6 +23,10 @@ foreach(test oe_identification_test oe_predictor_test input_design_test)
   target_link_libraries(${test} PRIVATE foid_simulation)
 endforeach()
 foid_add_test_directory(client foid_client_lib)
+# foid plot and foid report: the figures through the real gnuplot, the page through headless
+# Chromium (each skips with the Debian package's name when the program is missing).
+foid_add_test_directory(client/plot foid_plot_lib)
+foid_add_test_directory(client/report foid_plot_lib)
 
 # The CLI test drives the real `foid` binary.
 target_compile_definitions(cli_test PRIVATE FOID_CLI="$<TARGET_FILE:foid>"

@@ -116,7 +116,7 @@ std::vector<double> LogSpace(double low, double high, int count) {
 void StyleAxes(GnuplotScript& script, const std::string& title) {
   script.Line("set title " + GnuplotScript::Quote(title))
       .Line("set grid xtics ytics mxtics mytics lc rgb '#dddddd'")
-      .Line("set key outside right top box opaque")
+      .Line("set key outside right top box")
       .Line("set border lw 1")
       .Line("set tics nomirror");
 }

@@ -1,0 +1,162 @@
+// Each figure of `foid plot`, rendered by the real gnuplot from a real (small) experiment
+// run in-process, read back from its SVG: the series drawn, their sizes, the axis labels and
+// the ranges against the result's own numbers.
+
+#include "client/plot/figures.h"
+
+#include <algorithm>
+#include <cstdlib>
+
+#include <gtest/gtest.h>
+
+#include "tests/client/plot/svg_reader.h"
+#include "core/simulation/input_realization.h"
+#include "core/job/job_spec.h"
+#include "core/invalid_argument.h"
+
+namespace foid::client {
+namespace {
+
+using nlohmann::json;
+using testing::HasText;
+using testing::NumericTexts;
+using testing::ReadGnuplotSvg;
+using testing::SvgFigure;
+
+bool HaveGnuplot() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
+
+// The paper's α = 1.1 case (four free parameters) at two bounds and 12 runs with the exact
+// recursion: the smallest experiment that still has every figure's features.
+const json& ExperimentResult() {
+  static const json result = RunJob(ParseJobSpec(json::parse(R"({
+    "kind": "experiment",
+    "plant": {"gain": 1.0, "time_constant": 1.0, "alpha": 1.1},
+    "model_ora": {"band": [0.1, 100.0], "pairs": 1},
+    "plant_ora": {"band": [0.001, 1000.0], "pairs": 4},
+    "sampling_time": 0.05, "samples": 300, "noise_variance": 0.1,
+    "model": {"free": "all"},
+    "design": {"objective": "A", "fir_length": 10,
+               "application": {"gamma": 100, "confidence": 0.95, "mode": "check"}},
+    "simulation": {"method": "exact"},
+    "experiment": {"runs": 12, "seed": 3, "power_bounds": [1, 100]}})")));
+  return result;
+}
+
+SvgFigure Draw(FigureKind kind, const std::vector<PlotInput>& inputs, const FigureOptions& options = {}) {
+  const Figure figure = BuildFigure(kind, inputs, options);
+  return ReadGnuplotSvg(RenderSvg(figure.script, figure.size));
+}
+
+class FiguresTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!HaveGnuplot()) GTEST_SKIP() << "gnuplot is not installed (Debian: gnuplot-nox)";
+    ASSERT_EQ(ExperimentResult()["status"], "done");
+    input_ = ReadPlotInput(ExperimentResult());
+  }
+  PlotInput input_;
+};
+
+TEST_F(FiguresTest, SpectrumDrawsOneCurvePerBoundOnALogFrequencyAxis) {
+  const SvgFigure svg = Draw(FigureKind::kSpectrum, {input_});
+  ASSERT_EQ(svg.series.size(), 2u);
+  EXPECT_EQ(svg.series[0].legend, "Φu(ω), δ = 1");
+  EXPECT_EQ(svg.series[1].legend, "Φu(ω), δ = 100");
+  for (const auto& series : svg.series) EXPECT_GE(series.line_points, 300);  // 400 ω, gaps at Φu = 0
+  EXPECT_TRUE(HasText(svg, "ω (rad/s)"));
+  EXPECT_TRUE(HasText(svg, "Φu(ω)"));
+  // Φu(0) = Σ c over the design: the y ticks must reach past the larger design's peak.
+  const double peak = SpectrumMaximum(input_.rows[1].c);
+  const std::vector<double> ticks = NumericTexts(svg);
+  EXPECT_GE(*std::max_element(ticks.begin(), ticks.end()), peak / 10.0);
+}
+
+TEST_F(FiguresTest, SignalDrawsTheRealizedInputAndItsPower) {
+  FigureOptions options;
+  options.power_bound = 100.0;
+  const SvgFigure svg = Draw(FigureKind::kSignal, {input_}, options);
+  ASSERT_EQ(svg.series.size(), 3u);  // u(t); u(t)² and the mean-power line
+  EXPECT_EQ(svg.series[0].legend, "u(t)");
+  EXPECT_GE(svg.series[0].line_points, 300);  // one step per sample
+  EXPECT_EQ(svg.series[1].legend, "u(t)²");
+  EXPECT_TRUE(HasText(svg, "t (s)"));
+  EXPECT_TRUE(HasText(svg, "δ = 100"));
+  options.power_bound = 5.0;
+  EXPECT_THROW(Draw(FigureKind::kSignal, {input_}, options), InvalidArgument);
+}
+
+TEST_F(FiguresTest, EllipsesDrawBothSetsAndEveryEstimatePerBound) {
+  const SvgFigure svg = Draw(FigureKind::kEllipses, {input_});
+  // Two panels (a, b), each: Θapp, ε_SI, the estimates, θ0. Every count includes the key's
+  // sample of the series: a line of two vertices, or one mark.
+  ASSERT_EQ(svg.series.size(), 8u);
+  for (int panel = 0; panel < 2; ++panel) {
+    const auto* s = &svg.series[4 * panel];
+    EXPECT_EQ(s[0].legend, "Θapp (γ = 100)");
+    EXPECT_EQ(s[0].line_points, 181 + 2);
+    EXPECT_EQ(s[1].legend, "ε_SI (95 %)");
+    EXPECT_EQ(s[1].line_points, 181 + 2);
+    EXPECT_EQ(s[2].legend, "12 Monte-Carlo estimates");
+    EXPECT_EQ(s[2].marks, 12 + 1);
+    EXPECT_EQ(s[3].legend, "θ₀");
+  }
+  EXPECT_TRUE(HasText(svg, "b₀ (dimensionless)"));
+  EXPECT_TRUE(HasText(svg, "projected from 4 free parameters"));
+  FigureOptions options;
+  options.parameters = std::pair<int, int>{2, 3};
+  EXPECT_TRUE(HasText(Draw(FigureKind::kEllipses, {input_}, options), "f₂ (dimensionless)"));
+  options.parameters = std::pair<int, int>{0, 4};
+  EXPECT_THROW(Draw(FigureKind::kEllipses, {input_}, options), InvalidArgument);
+}
+
+TEST_F(FiguresTest, MapeDrawsOneLinePerParameterAndResult) {
+  const SvgFigure one = Draw(FigureKind::kMape, {input_});
+  ASSERT_EQ(one.series.size(), 4u);
+  EXPECT_EQ(one.series[0].legend, "MAPE of b₀");
+  EXPECT_EQ(one.series[3].legend, "MAPE of f₂");
+  for (const auto& series : one.series) EXPECT_EQ(series.marks, 2 + 1);  // δ = 1, 100 and the key
+  const std::vector<double> ticks = NumericTexts(one);
+  double low = 1e300, high = 0.0;
+  for (const DesignRow& row : input_.rows)
+    for (double m : row.mape_percent) low = std::min(low, m), high = std::max(high, m);
+  EXPECT_LE(*std::min_element(ticks.begin(), ticks.end()), low);  // the y axis spans the data
+  EXPECT_GE(*std::max_element(ticks.begin(), ticks.end()), high);
+  EXPECT_TRUE(HasText(one, "(%)"));
+  const SvgFigure two = Draw(FigureKind::kMape, {input_, input_});
+  EXPECT_EQ(two.series.size(), 8u);
+  EXPECT_NE(two.series[0].legend.find("G(s) = 1 / (s^1.1 + 1)"), std::string::npos);
+}
+
+TEST_F(FiguresTest, PowerDrawsThePeakAgainstTheBound) {
+  const SvgFigure svg = Draw(FigureKind::kPower, {input_});
+  ASSERT_EQ(svg.series.size(), 2u);
+  EXPECT_EQ(svg.series[0].legend, "max u(t)² over all runs");
+  EXPECT_EQ(svg.series[0].marks, 2 + 1);  // δ = 1, 100 and the key
+  EXPECT_EQ(svg.series[1].legend, "mean power = δ");
+  EXPECT_TRUE(HasText(svg, "power bound δ"));
+}
+
+TEST_F(FiguresTest, BodeAndStepCompareTheModelWithTheExactPlant) {
+  const SvgFigure bode = Draw(FigureKind::kBode, {input_});
+  ASSERT_EQ(bode.series.size(), 6u);  // exact, ORA, OE in each of two panels
+  EXPECT_EQ(bode.series[0].legend, "exact G(s) = 1 / (s^1.1 + 1)");
+  EXPECT_EQ(bode.series[1].legend, "continuous model (ORA, 1 pair on [0.1, 100] rad/s)");
+  EXPECT_GE(bode.series[0].line_points, 400);
+  EXPECT_TRUE(HasText(bode, "|G(jω)| (dB)"));
+  EXPECT_TRUE(HasText(bode, "arg G(jω) (degrees)"));
+  const SvgFigure step = Draw(FigureKind::kStep, {input_});
+  ASSERT_EQ(step.series.size(), 3u);  // exact, model, and the spec's 4-pair simulated plant
+  EXPECT_EQ(step.series[2].legend, "simulated plant (ORA, 4 pairs on [0.001, 1000] rad/s)");
+  EXPECT_GE(step.series[1].line_points, 300);
+}
+
+TEST_F(FiguresTest, RefusesFiguresTheResultCannotGive) {
+  PlotInput design = input_;
+  for (DesignRow& row : design.rows) row.mape_percent.clear();
+  EXPECT_THROW(Draw(FigureKind::kMape, {design}), InvalidArgument);
+  EXPECT_THROW(Draw(FigureKind::kBode, {input_, input_}), InvalidArgument);
+  EXPECT_THROW(FigureKindFromName("nyquist"), InvalidArgument);
+}
+
+}  // namespace
+}  // namespace foid::client
