@@ -27,6 +27,8 @@ foid_add_test_directory(client foid_client_lib)
 # Chromium (each skips with the Debian package's name when the program is missing).
 foid_add_test_directory(client/plot foid_plot_lib)
 foid_add_test_directory(client/report foid_plot_lib)
+find_package(PNG REQUIRED)  # the report test reads Chromium's screenshot
+target_link_libraries(html_report_test PRIVATE PNG::PNG)
 
 # The CLI test drives the real `foid` binary.
 target_compile_definitions(cli_test PRIVATE FOID_CLI="$<TARGET_FILE:foid>"

@@ -87,7 +87,7 @@ std::string TerminalLine(FigureFormat format, const FigureSize& size) {
   // noenhanced: titles are shown as written (Unicode carries the Greek and the exponents).
   if (format == FigureFormat::kSvg)
     return "set terminal svg size " + dimensions +
-           " dynamic noenhanced font 'sans,12' background rgb 'white'";
+           " fixed noenhanced font 'sans,12' background rgb 'white'";
   return "set terminal pngcairo size " + dimensions + " noenhanced font 'sans,11' background rgb 'white'";
 }
 

@@ -1,5 +1,6 @@
 #include "client/report/html_report.h"
 
+#include <cstdio>
 #include <fstream>
 
 #include "client/plot/figures.h"
@@ -19,6 +20,13 @@ std::string NumberOr(const json& value, const std::string& unit = "") {
 }
 
 std::string Percent(double share) { return FormatNumber(100.0 * share) + " %"; }
+
+// Four significant digits: a 100-run MAPE carries a ±6 % Monte-Carlo error anyway.
+std::string Mape(double percent) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g %%", percent);
+  return text;
+}
 
 std::string Vector(const std::vector<double>& values) {
   std::string text = "[";
@@ -70,7 +78,7 @@ std::string ResultTable(const json& result, const PlotInput& input) {
     const DesignRow& parsed = input.rows.at(b);
     rows += "<tr>" + Cell(BoundLabel(parsed));
     for (std::size_t k = 0; k < input.free.size(); ++k)
-      rows += Cell(k < parsed.mape_percent.size() ? FormatNumber(parsed.mape_percent[k]) + " %" : "—");
+      rows += Cell(k < parsed.mape_percent.size() ? Mape(parsed.mape_percent[k]) : "—");
     const json application = design.value("application", json());
     rows += Cell(parsed.inside_share ? Percent(*parsed.inside_share) : "—");
     rows += Cell(application.is_object()
@@ -111,10 +119,20 @@ std::string SolverTable(const json& result) {
          "</table>\n";
 }
 
-// gnuplot's SVG without its XML prologue, ready to sit inside HTML.
-std::string InlineSvg(const std::string& svg) {
+void ReplaceAll(std::string& text, const std::string& from, const std::string& to) {
+  for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+    text.replace(at, from.size(), to);
+}
+
+// gnuplot's SVG without its XML prologue, ready to sit inside HTML. Every figure defines the
+// same ids (its canvas, point symbols, the text-box filter); prefixed per figure they stay
+// unique in the page, so each <use> and url(#…) finds its own figure's definition.
+std::string InlineSvg(const std::string& svg, const std::string& prefix) {
   const std::size_t start = svg.find("<svg");
-  return start == std::string::npos ? svg : svg.substr(start);
+  std::string inline_svg = start == std::string::npos ? svg : svg.substr(start);
+  for (const char* id : {"gpPt", "gpDot", "textbox", "greybox", "gnuplot_canvas", "gnuplot_plot_"})
+    ReplaceAll(inline_svg, id, prefix + id);
+  return inline_svg;
 }
 
 std::string Figures(const PlotInput& input) {
@@ -123,7 +141,8 @@ std::string Figures(const PlotInput& input) {
     if (!FigureApplies(kind, input)) continue;
     const Figure figure = BuildFigure(kind, {input}, FigureOptions{});
     html += "<figure id=\"figure-" + std::string(ToString(kind)) + "\">\n" +
-            InlineSvg(RenderSvg(figure.script, figure.size)) + "\n<figcaption>foid plot --what " +
+            InlineSvg(RenderSvg(figure.script, figure.size), std::string(ToString(kind)) + "_") +
+            "\n<figcaption>foid plot --what " +
             ToString(kind) + "</figcaption></figure>\n";
   }
   return html;
@@ -132,7 +151,7 @@ std::string Figures(const PlotInput& input) {
 constexpr const char* kStyle = R"(body{font-family:sans-serif;margin:2em;max-width:1400px;color:#222}
 table{border-collapse:collapse;margin:0.5em 0 1.5em}th,td{border:1px solid #ccc;padding:0.25em 0.6em;text-align:left}
 th{background:#f3f3f3}tr.total td{font-weight:bold}td.error{color:#b00}
-figure{margin:1em 0;border:1px solid #eee;padding:0.5em;display:inline-block}figcaption{font-family:monospace;color:#555}
+figure{margin:1em 0;border:1px solid #eee;padding:0.5em;display:block;width:fit-content;max-width:100%}figcaption{font-family:monospace;color:#555}
 svg{max-width:100%;height:auto})";
 
 }  // namespace

@@ -5,10 +5,10 @@
 #include "client/plot/figures.h"
 
 #include <algorithm>
-#include <cstdlib>
 
 #include <gtest/gtest.h>
 
+#include "tests/client/plot/small_experiment.h"
 #include "tests/client/plot/svg_reader.h"
 #include "core/simulation/input_realization.h"
 #include "core/job/job_spec.h"
@@ -22,25 +22,7 @@ using testing::HasText;
 using testing::NumericTexts;
 using testing::ReadGnuplotSvg;
 using testing::SvgFigure;
-
-bool HaveGnuplot() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
-
-// The paper's α = 1.1 case (four free parameters) at two bounds and 12 runs with the exact
-// recursion: the smallest experiment that still has every figure's features.
-const json& ExperimentResult() {
-  static const json result = RunJob(ParseJobSpec(json::parse(R"({
-    "kind": "experiment",
-    "plant": {"gain": 1.0, "time_constant": 1.0, "alpha": 1.1},
-    "model_ora": {"band": [0.1, 100.0], "pairs": 1},
-    "plant_ora": {"band": [0.001, 1000.0], "pairs": 4},
-    "sampling_time": 0.05, "samples": 300, "noise_variance": 0.1,
-    "model": {"free": "all"},
-    "design": {"objective": "A", "fir_length": 10,
-               "application": {"gamma": 100, "confidence": 0.95, "mode": "check"}},
-    "simulation": {"method": "exact"},
-    "experiment": {"runs": 12, "seed": 3, "power_bounds": [1, 100]}})")));
-  return result;
-}
+using testing::SmallExperimentResult;
 
 SvgFigure Draw(FigureKind kind, const std::vector<PlotInput>& inputs, const FigureOptions& options = {}) {
   const Figure figure = BuildFigure(kind, inputs, options);
@@ -50,9 +32,9 @@ SvgFigure Draw(FigureKind kind, const std::vector<PlotInput>& inputs, const Figu
 class FiguresTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!HaveGnuplot()) GTEST_SKIP() << "gnuplot is not installed (Debian: gnuplot-nox)";
-    ASSERT_EQ(ExperimentResult()["status"], "done");
-    input_ = ReadPlotInput(ExperimentResult());
+    if (!testing::HaveProgram("gnuplot")) GTEST_SKIP() << "gnuplot is not installed (Debian: gnuplot-nox)";
+    ASSERT_EQ(SmallExperimentResult()["status"], "done");
+    input_ = ReadPlotInput(SmallExperimentResult());
   }
   PlotInput input_;
 };

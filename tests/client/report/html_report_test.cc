@@ -1,0 +1,162 @@
+// `foid report`'s page, built from a real (small) experiment with the real gnuplot, checked
+// as text (self-contained, every figure inline) and opened in headless Chromium: no console
+// errors, and a screenshot whose coloured pixels (only the figures' series are coloured; the
+// tables are black on white and grey) show that the figures render.
+
+#include "client/report/html_report.h"
+
+#include <png.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "tests/client/plot/small_experiment.h"
+#include "tests/support/temp_directory.h"
+
+namespace foid::client {
+namespace {
+
+using testing::HaveProgram;
+using testing::SmallExperimentResult;
+
+std::string ReadText(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+int Count(const std::string& text, const std::string& what) {
+  int count = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++count;
+  return count;
+}
+
+// Runs headless Chromium on `page` with `mode` (--screenshot=… or --dump-dom) and returns
+// its standard output. A generous deadline guards against a hang; it is no speed check.
+std::string RunChromium(const std::filesystem::path& page, const std::string& mode,
+                        const std::filesystem::path& scratch) {
+  const std::filesystem::path out = scratch / "chromium.out", log = scratch / "chromium.log";
+  const std::string command = "timeout 180 chromium --headless --no-sandbox --disable-gpu "
+                              "--window-size=1400,6000 " + mode + " 'file://" + page.string() +
+                              "' >'" + out.string() + "' 2>'" + log.string() + "'";
+  EXPECT_EQ(std::system(command.c_str()), 0) << ReadText(log);
+  return ReadText(out);
+}
+
+// Chromium 156 (bookworm) no longer copies page console messages to --enable-logging, so a
+// test copy of the page gets this probe first in <head>: it records console.error calls,
+// uncaught errors and failed loads (the capturing 'error' listener sees <img>, <link> …),
+// and after load writes them, with every <svg>'s rendered size, into <pre id="probe">,
+// which --dump-dom returns.
+constexpr const char* kProbe = R"(<script>(function(){var errors=[];
+var keep=function(m){errors.push(String(m));};var original=console.error;
+console.error=function(){keep(Array.prototype.join.call(arguments,' '));original.apply(console,arguments);};
+window.addEventListener('error',function(e){keep(e.message||('cannot load '+(e.target&&(e.target.src||e.target.href))));},true);
+window.addEventListener('load',function(){var boxes=[];document.querySelectorAll('svg').forEach(function(s){
+var r=s.getBoundingClientRect();boxes.push([r.width,r.height]);});var p=document.createElement('pre');
+p.id='probe';p.textContent=JSON.stringify({errors:errors,svg:boxes});document.body.appendChild(p);});})();</script>)";
+
+// What the probe saw on `html`: {"errors": [...], "svg": [[width, height], ...]}.
+nlohmann::json ProbePage(const std::string& html, const std::filesystem::path& scratch) {
+  std::string instrumented = html;
+  const std::size_t head = instrumented.find("<head>");
+  instrumented.insert(head == std::string::npos ? 0 : head + 6, kProbe);
+  const std::filesystem::path page = scratch / "probed.html";
+  WriteTextFile(page.string(), instrumented);
+  const std::string dom = RunChromium(page, "--dump-dom", scratch);
+  std::smatch found;
+  if (!std::regex_search(dom, found, std::regex(R"(<pre id="probe">([^<]*)</pre>)"))) return nullptr;
+  std::string text = found[1].str();
+  for (const auto& [entity, plain] : {std::pair<std::string, std::string>{"&lt;", "<"}, {"&gt;", ">"}, {"&amp;", "&"}})
+    for (std::size_t at = text.find(entity); at != std::string::npos; at = text.find(entity, at))
+      text.replace(at, entity.size(), plain);
+  return nlohmann::json::parse(text, nullptr, false);
+}
+
+// Pixels whose channels differ by more than 60: saturated colour, not black, grey or white.
+long ColouredPixels(const std::filesystem::path& png) {
+  png_image image{};
+  image.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&image, png.c_str())) return -1;
+  image.format = PNG_FORMAT_RGB;
+  std::vector<png_byte> pixels(PNG_IMAGE_SIZE(image));
+  if (!png_image_finish_read(&image, nullptr, pixels.data(), 0, nullptr)) return -1;
+  long coloured = 0;
+  for (std::size_t k = 0; k + 2 < pixels.size(); k += 3) {
+    const int high = std::max({pixels[k], pixels[k + 1], pixels[k + 2]});
+    const int low = std::min({pixels[k], pixels[k + 1], pixels[k + 2]});
+    coloured += high - low > 60;
+  }
+  return coloured;
+}
+
+class HtmlReportTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!HaveProgram("gnuplot")) GTEST_SKIP() << "gnuplot is not installed (Debian: gnuplot-nox)";
+    ASSERT_EQ(SmallExperimentResult()["status"], "done");
+    // One page for all the tests: it takes seven gnuplot runs.
+    static const std::string html = HtmlReport(SmallExperimentResult(), ReadPlotInput(SmallExperimentResult()));
+    html_ = html;
+  }
+  std::string html_;
+};
+
+TEST_F(HtmlReportTest, IsOneSelfContainedPageWithEveryFigureInline) {
+  EXPECT_EQ(Count(html_, "<svg"), 7);  // spectrum, signal, ellipses, mape, power, bode, step
+  EXPECT_EQ(Count(html_, "<figure"), 7);
+  EXPECT_EQ(Count(html_, "<?xml"), 0);
+  for (const char* external : {"<script", " src=", "href=\"http", "href='http", "url(http", "<link"})
+    EXPECT_EQ(Count(html_, external), 0) << external;
+  // Ids stay unique although every gnuplot SVG defines the same symbols.
+  const std::regex id(R"re(\bid=['"]([^'"]+)['"])re");
+  std::set<std::string> ids;
+  for (std::sregex_iterator m(html_.begin(), html_.end(), id), end; m != end; ++m)
+    EXPECT_TRUE(ids.insert((*m)[1].str()).second) << "duplicate id " << (*m)[1].str();
+  for (const char* section : {"<h2>Setup</h2>", "<h2>Results</h2>", "<h2>Figures</h2>", "<h2>Solver diagnostics</h2>"})
+    EXPECT_EQ(Count(html_, section), 1) << section;
+  EXPECT_EQ(Count(html_, "G(s) = 1 / (s^1.1 + 1)") > 0, true);
+  // δ = 100: its row of the results and its two of the solver table (the attempt, the outcome).
+  EXPECT_EQ(Count(html_, "<td>δ = 100</td>"), 3);
+}
+
+TEST(HtmlReport, EscapesTextFromTheResult) {
+  EXPECT_EQ(EscapeHtml("<b>&'\""), "&lt;b&gt;&amp;&#39;&quot;");
+}
+
+TEST_F(HtmlReportTest, OpensInHeadlessChromiumWithoutConsoleErrorsAndShowsTheFigures) {
+  if (!HaveProgram("chromium")) GTEST_SKIP() << "chromium is not installed (Debian: chromium)";
+  const test_support::TempDirectory directory("foid-report");
+
+  // The probe itself sees an error and a missing file, so the checks below can fail.
+  const nlohmann::json control = ProbePage(
+      "<!DOCTYPE html><html><head></head><body><script>console.error('probe')</script>"
+      "<img src='missing.png'></body></html>", directory.path());
+  ASSERT_TRUE(control.is_object());
+  EXPECT_EQ(control["errors"].size(), 2u) << control.dump();
+
+  const nlohmann::json probe = ProbePage(html_, directory.path());
+  ASSERT_TRUE(probe.is_object()) << "the probe wrote nothing";
+  EXPECT_TRUE(probe["errors"].empty()) << probe["errors"].dump();
+  ASSERT_EQ(probe["svg"].size(), 7u);
+  for (const nlohmann::json& box : probe["svg"]) {  // each figure laid out at a readable size
+    EXPECT_GE(box[0].get<double>(), 600.0) << box.dump();
+    EXPECT_GE(box[1].get<double>(), 400.0) << box.dump();
+  }
+
+  // The screenshot of the page as written (no probe): the figures' series are drawn in
+  // colour, thousands of pixels; the tables are black, grey and white, with none.
+  const std::filesystem::path page = directory.path() / "report.html";
+  WriteTextFile(page.string(), html_);
+  RunChromium(page, "--screenshot='" + (directory.path() / "report.png").string() + "'", directory.path());
+  EXPECT_GT(ColouredPixels(directory.path() / "report.png"), 5000);
+}
+
+}  // namespace
+}  // namespace foid::client
