@@ -96,7 +96,9 @@ Figure EllipsesFigure(const PlotInput& input, const FigureOptions& options) {
     std::string title = BoundLabel(row);
     if (row.inside_share) title += ", " + FormatNumber(100.0 * *row.inside_share) + " % inside Θapp";
     StyleAxes(script, title);
-    script.Line("set key below")
+    // Below the panel, with room kept for it: in a multiplot gnuplot would draw it over the
+    // x label.
+    script.Line("set key below").Line("set bmargin 9").Line("set xtics rotate by -30")
         .Line("set xlabel " + GnuplotScript::Quote(input.ParameterName(ip) + " (dimensionless)"))
         .Line("set ylabel " + GnuplotScript::Quote(input.ParameterName(iq) + " (dimensionless)"))
         .Line(plots);

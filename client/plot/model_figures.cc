@@ -81,13 +81,14 @@ Figure BodeFigure(const PlotInput& input) {
   script.Line("set multiplot layout 2,1 title " +
               GnuplotScript::Quote("Frequency response: " + PlantLabel(input) + " and its models"));
   StyleAxes(script, "Magnitude");
-  script.Line("set key below")
+  // One key for both panels, in the magnitude's empty corner (low ω, low gain).
+  script.Line("set key inside bottom left box")
       .Line("set logscale x 10")
       .Line("set xlabel " + GnuplotScript::Quote("ω (rad/s)"))
       .Line("set ylabel " + GnuplotScript::Quote("|G(jω)| (dB)"))
       .Line(plot(2, 4, 6));
   StyleAxes(script, "Phase");
-  script.Line("set key below")
+  script.Line("unset key")
       .Line("set ylabel " + GnuplotScript::Quote("arg G(jω) (degrees)"))
       .Line(plot(3, 5, 7))
       .Line("unset multiplot");
@@ -127,7 +128,7 @@ Figure StepFigure(const PlotInput& input) {
   if (own_plant)
     plots += ", $sampled using 1:3 with lines lw 2 dt 3 lc rgb '#2ca02c' title " +
              GnuplotScript::Quote("simulated plant (" + OraLabel(input.setup.plant_ora) + ")");
-  script.Line("set key below")
+  script.Line("set key inside bottom right box")  // below the settled responses
       .Line("set xlabel 't (s)'")
       .Line("set ylabel 'y(t) (output units, unit step input)'")
       .Line(plots);
