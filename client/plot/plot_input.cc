@@ -102,9 +102,15 @@ std::vector<const DesignRow*> PlotInput::SolvedRows() const {
 }
 
 PlotInput ReadPlotInput(const json& document) {
-  const json& result = document.contains("result") && document["result"].is_object()
-                           ? document["result"]
-                           : document;
+  if (document.contains("result") && !document["result"].is_object()) {
+    const json error = document.value("error", json());
+    throw InvalidArgument("result", "the job has no result to draw (status " + document.value("status", "?") +
+                                        (error.is_object() ? ": " + error.value("field", "") + ": " +
+                                                                 error.value("rule", "")
+                                                           : std::string()) +
+                                        ")");
+  }
+  const json& result = document.contains("result") ? document["result"] : document;
   PlotInput input;
   input.kind = document.value("kind", "");
   const json& model = Field(result, "model", "result");

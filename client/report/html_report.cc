@@ -67,8 +67,8 @@ std::string SetupTable(const json& document, const PlotInput& input) {
 std::string ResultTable(const json& result, const PlotInput& input) {
   std::string header = "<tr>" + Head("δ (input units²)");
   for (int index : input.free) header += Head("MAPE " + input.ParameterName(index));
-  header += Head("inside Θapp") + Head("ε_SI ⊂ Θapp (margin)") + Head("mean sample power") +
-            Head("max u(t)²") + Head("failed runs") + "</tr>\n";
+  header += Head("inside Θapp") + Head("ε_SI ⊂ Θapp (margin)") + Head("mean sample power (input units²)") +
+            Head("max u(t)² (input units²)") + Head("failed runs") + "</tr>\n";
   const json table = result.contains("monte_carlo") ? result["monte_carlo"].value("table", json::array())
                                                     : json::array({result});
   std::string rows;

@@ -5,6 +5,9 @@
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <regex>
 #include <string>
 #include <utility>
@@ -54,6 +57,32 @@ TEST(ClientCli, ExitCodesTellWhatHappened) {
   EXPECT_EQ(RunClient({"wait", job, "--max-wait", "0.5"}, daemon.domain()).exit_code, 6);
   EXPECT_EQ(RunClient({"cancel", job}, daemon.domain()).exit_code, 0);
   EXPECT_EQ(RunClient({"wait", job}, daemon.domain()).exit_code, 1);
+}
+
+// `foid plot` and `foid report` take a job id as well as a file: the result comes from foidd
+// (paged like `foid result`), and a job that does not exist is exit code 4.
+TEST(ClientCli, PlotAndReportFetchAJobById) {
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0)
+    GTEST_SKIP() << "gnuplot is not installed (Debian: gnuplot-nox)";
+  DaemonProcess daemon;
+  daemon.Start();
+  const ProgramRun submitted = RunClient(
+      {"submit", WriteSpec(daemon.folder(), "design.json", ReadExample("design_alpha_1.0.json"))}, daemon.domain());
+  ASSERT_EQ(submitted.exit_code, 0) << submitted.out;
+  const std::string job = submitted.out.substr(0, submitted.out.find('\n'));
+  ASSERT_EQ(RunClient({"wait", job}, daemon.domain()).exit_code, 0);
+  const std::string figure = (daemon.folder() / "spectrum.svg").string();
+  const ProgramRun plotted =
+      RunClient({"plot", job, "--what", "spectrum", "--out", figure, "--json"}, daemon.domain());
+  ASSERT_EQ(plotted.exit_code, 0) << plotted.out;
+  EXPECT_EQ(json::parse(plotted.out)["out"], figure);
+  std::ifstream svg(figure);
+  const std::string text((std::istreambuf_iterator<char>(svg)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("<text>Φu(ω), δ = 1</text>"), std::string::npos);  // the design's bound
+  const std::string page = (daemon.folder() / "report.html").string();
+  EXPECT_EQ(RunClient({"report", job, "--out", page}, daemon.domain()).exit_code, 0);
+  EXPECT_TRUE(std::filesystem::exists(page));
+  EXPECT_EQ(RunClient({"plot", "0123456789abcdef", "--what", "bode", "--out", figure}, daemon.domain()).exit_code, 4);
 }
 
 // The numbers printed in `text` (standing alone, not inside a word), each with half the step of its last printed digit (the most
