@@ -42,7 +42,9 @@ int Count(const std::string& text, const std::string& what) {
 std::string RunChromium(const std::filesystem::path& page, const std::string& mode,
                         const std::filesystem::path& scratch) {
   const std::filesystem::path out = scratch / "chromium.out", log = scratch / "chromium.log";
+  // A profile of its own: no dependence on HOME, no clash with another Chromium.
   const std::string command = "timeout 180 chromium --headless --no-sandbox --disable-gpu "
+                              "--user-data-dir='" + (scratch / "profile").string() + "' "
                               "--window-size=1400,6000 " + mode + " 'file://" + page.string() +
                               "' >'" + out.string() + "' 2>'" + log.string() + "'";
   EXPECT_EQ(std::system(command.c_str()), 0) << ReadText(log);
