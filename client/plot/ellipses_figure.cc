@@ -98,7 +98,7 @@ Figure EllipsesFigure(const PlotInput& input, const FigureOptions& options) {
     StyleAxes(script, title);
     // Below the panel, with room kept for it: in a multiplot gnuplot would draw it over the
     // x label.
-    script.Line("set key below").Line("set bmargin 9").Line("set xtics rotate by -30")
+    script.Line("set key below").Line("set bmargin 9").Line("set rmargin 5").Line("set xtics rotate by -30")
         .Line("set xlabel " + GnuplotScript::Quote(input.ParameterName(ip) + " (dimensionless)"))
         .Line("set ylabel " + GnuplotScript::Quote(input.ParameterName(iq) + " (dimensionless)"))
         .Line(plots);
