@@ -4,7 +4,6 @@
 // draws: every plotted series is a <g id="gnuplot_plot_K[panel]"> group whose first <text>
 // is its legend, lines are <path d='M x,y L x,y …'> and point marks are <use … translate(x,y)>.
 
-#include <regex>
 #include <string>
 #include <vector>
 
@@ -22,30 +21,37 @@ struct SvgFigure {
   std::vector<std::string> texts;  ///< every <text> (titles, axis labels, tick labels, legends)
 };
 
+// Plain string search, not std::regex: libstdc++'s regex recurses once per character, and a
+// path of thousands of vertices overflows the stack (seen under AddressSanitizer).
+inline std::vector<std::string> Between(const std::string& text, const std::string& open, const std::string& close) {
+  std::vector<std::string> found;
+  for (std::size_t at = text.find(open); at != std::string::npos; at = text.find(open, at)) {
+    at += open.size();
+    const std::size_t stop = text.find(close, at);
+    if (stop == std::string::npos) break;
+    found.push_back(text.substr(at, stop - at));
+    at = stop;
+  }
+  return found;
+}
+
 inline SvgFigure ReadGnuplotSvg(const std::string& svg) {
   SvgFigure figure;
-  const std::regex text(R"(<text>([^<]*)</text>)");
-  for (std::sregex_iterator m(svg.begin(), svg.end(), text), end; m != end; ++m)
-    figure.texts.push_back((*m)[1].str());
-  const std::regex group(R"re(<g id="(gnuplot_plot_[0-9]+[a-z]*)")re");
-  std::vector<std::pair<std::size_t, std::string>> starts;
-  for (std::sregex_iterator m(svg.begin(), svg.end(), group), end; m != end; ++m)
-    starts.emplace_back(m->position(), (*m)[1].str());
+  figure.texts = Between(svg, "<text>", "</text>");
+  const std::string group = "<g id=\"gnuplot_plot_";
+  std::vector<std::size_t> starts;
+  for (std::size_t at = svg.find(group); at != std::string::npos; at = svg.find(group, at + 1)) starts.push_back(at);
   for (std::size_t k = 0; k < starts.size(); ++k) {
-    const std::size_t stop = k + 1 < starts.size() ? starts[k + 1].first : svg.size();
-    const std::string chunk = svg.substr(starts[k].first, stop - starts[k].first);
+    const std::size_t stop = k + 1 < starts.size() ? starts[k + 1] : svg.size();
+    const std::string chunk = svg.substr(starts[k], stop - starts[k]);
     SvgSeries series;
-    series.id = starts[k].second;
-    std::smatch legend;
-    if (std::regex_search(chunk, legend, text)) series.legend = legend[1].str();
-    const std::regex path(R"(<path[^>]* d='([^']*)')");
-    for (std::sregex_iterator m(chunk.begin(), chunk.end(), path), end; m != end; ++m) {
-      const std::string d = (*m)[1].str();
+    series.id = chunk.substr(7, chunk.find('"', 7) - 7);
+    const std::vector<std::string> legends = Between(chunk, "<text>", "</text>");
+    if (!legends.empty()) series.legend = legends.front();
+    for (const std::string& d : Between(chunk, " d='", "'"))
       for (char c : d) series.line_points += (c == 'M' || c == 'L');
-    }
-    const std::regex mark(R"(<use xlink:href='#gpPt[0-9]+' transform='translate)");
-    series.marks = static_cast<int>(std::distance(std::sregex_iterator(chunk.begin(), chunk.end(), mark),
-                                                  std::sregex_iterator()));
+    for (const std::string& use : Between(chunk, "<use xlink:href='#gpPt", ">"))
+      series.marks += use.find("transform='translate") != std::string::npos;
     figure.series.push_back(series);
   }
   return figure;
