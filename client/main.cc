@@ -20,6 +20,7 @@
 #include "client/exit_codes.h"
 #include "client/export/export_command.h"
 #include "client/foid_version.h"
+#include "client/plot/plot_command.h"
 #include "client/security/security_cli.h"
 #include "client/service_commands.h"
 #include "client/spec_file.h"
@@ -229,6 +230,9 @@ int main(int argc, char** argv) {
   CLI::App* help = app.add_subcommand("help", "Show the help of a command: foid help COMMAND");
   help->add_option("COMMAND", help_command, "a command's name");
   const foid::client::security::SecurityCommands security(app);
+  foid::client::PlotCli plots;
+  foid::client::AddPlotCommands(app, plots);
+  for (CLI::App* sub : {plots.plot, plots.report}) sub->footer(kGlobalFooter);
 
   try {
     app.parse(argc, argv);
@@ -239,6 +243,9 @@ int main(int argc, char** argv) {
   service.connection.timeout_s = global.timeout_s;
   service.connection.security_folder = global.security_folder;
   if (*global.domain_option) service.connection.domain_id = global.domain;
+  plots.json_output = global.json_output;
+  plots.connection = service.connection;
+  if (const auto code = foid::client::RunPlotCommands(plots)) return *code;
   try {
     if (*help) return PrintHelp(app, help_command, options);
     if (security.Selected()) return security.Run(global.json_output);

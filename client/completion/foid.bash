@@ -13,6 +13,8 @@ _foid_command_options() {
     list)   echo "--kind --status --limit --offset" ;;
     query)  echo "--kind --status --limit --offset --where --objective --results" ;;
     export) echo "--format --out" ;;
+    plot)   echo "--what --out --parameters --bound" ;;
+    report) echo "--out" ;;
     security) echo "--role" ;;
   esac
 }
@@ -22,18 +24,19 @@ _foid() {
   cur="${COMP_WORDS[COMP_CWORD]}"
   prev=""
   ((COMP_CWORD > 0)) && prev="${COMP_WORDS[COMP_CWORD - 1]}"
-  local commands="model run submit status wait result cancel list query health export security help"
+  local commands="model run submit status wait result cancel list query health export plot report security help"
   local global="--json --domain --timeout --security --help --version"
 
   case "$prev" in
     --format) COMPREPLY=($(compgen -W "csv json mat" -- "$cur")); return 0 ;;
+    --what) COMPREPLY=($(compgen -W "spectrum signal ellipses mape power bode step" -- "$cur")); return 0 ;;
     --kind) COMPREPLY=($(compgen -W "simulate identify design experiment" -- "$cur")); return 0 ;;
     --status) COMPREPLY=($(compgen -W "queued running done failed cancelled" -- "$cur")); return 0 ;;
     --objective) COMPREPLY=($(compgen -W "min-power A D E" -- "$cur")); return 0 ;;
     --role) COMPREPLY=($(compgen -W "submitter viewer" -- "$cur")); return 0 ;;
     --out|--data|--data-out) COMPREPLY=($(compgen -f -- "$cur")); return 0 ;;
     --security) COMPREPLY=($(compgen -d -- "$cur")); return 0 ;;
-    --domain|--timeout|--max-wait|--request-id|--limit|--offset|--where) return 0 ;;
+    --domain|--timeout|--max-wait|--request-id|--limit|--offset|--where|--parameters|--bound) return 0 ;;
   esac
 
   # The command is the first word that is not an option or an option's value.
@@ -70,7 +73,7 @@ _foid() {
     fi
   else
     case "$command" in
-      model|run|submit|export) COMPREPLY=($(compgen -f -- "$cur")) ;;
+      model|run|submit|export|plot|report) COMPREPLY=($(compgen -f -- "$cur")) ;;
     esac
   fi
   return 0

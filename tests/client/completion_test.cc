@@ -61,6 +61,7 @@ TEST(FoidCompletion, CompletesPartialWords) {
   EXPECT_EQ(Complete("foid ex"), (std::set<std::string>{"export"}));
   EXPECT_EQ(Complete("foid s"), (std::set<std::string>{"submit", "status", "security"}));
   EXPECT_EQ(Complete("foid security a"), (std::set<std::string>{"add-client"}));
+  EXPECT_EQ(Complete("foid plot r.json --what el"), (std::set<std::string>{"ellipses"}));
   EXPECT_EQ(Complete("foid security add-client DIR NAME --role v"), (std::set<std::string>{"viewer"}));
   EXPECT_EQ(Complete("foid --security DIR su"), (std::set<std::string>{"submit"}));
   EXPECT_EQ(Complete("foid help qu"), (std::set<std::string>{"query"}));
