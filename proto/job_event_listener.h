@@ -12,7 +12,8 @@ namespace foid::transport {
 
 // The events of one job, as a client sees them. The reader is TRANSIENT_LOCAL and filtered to
 // the job id, so a listener created after the job started still receives its latest state
-// first. One thread at a time; destroy it before its Participant.
+// first while that is among the daemon's latest kJobEventHistory events (proto/qos.h); for an
+// older job, ask for its status. One thread at a time; destroy it before its Participant.
 class JobEventListener {
  public:
   JobEventListener(const Participant& participant, std::string job_id);

@@ -65,11 +65,6 @@ DdsEntity CreateTopic(EntityHandle participant, const dds_topic_descriptor_t& de
                             std::string("dds_create_topic(") + name + ")"));
 }
 
-void UnregisterAfterWrite(EntityHandle writer, const void* sample, const char* call) {
-  const dds_return_t rc = dds_unregister_instance(writer, sample);
-  if (rc != DDS_RETCODE_TIMEOUT) CheckDds(rc, call);
-}
-
 void TakeEach(EntityHandle reader, const std::function<void(const void* sample)>& on_sample) {
   constexpr int32_t kBatch = 16;
   for (;;) {

@@ -27,13 +27,6 @@ JobEventMessage FromWire(const foid_wire_JobEvent& sample);
 DdsEntity CreateTopic(EntityHandle participant, const dds_topic_descriptor_t& descriptor,
                       const char* name);
 
-// Unregisters the instance of `sample`, just written by `writer`. An unregister is a write
-// too, so right after a large sample it waits for flow control like one; when that outlasts
-// max_blocking_time (DDS_RETCODE_TIMEOUT) the data is still on its way and only the instance
-// stays registered (a few hundred bytes until the writer goes), so that is not an error.
-// Throws DdsError naming `call` for any other failure.
-void UnregisterAfterWrite(EntityHandle writer, const void* sample, const char* call);
-
 // Takes every sample `reader` holds (loaned from Cyclone, returned before this returns) and
 // calls on_sample with each one that carries data; dispose/unregister notices are skipped.
 void TakeEach(EntityHandle reader, const std::function<void(const void* sample)>& on_sample);
