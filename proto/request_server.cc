@@ -1,8 +1,5 @@
 #include "proto/request_server.h"
 
-#include <deque>
-#include <mutex>
-#include <set>
 #include <string>
 #include <utility>
 
