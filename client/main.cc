@@ -21,6 +21,7 @@
 #include "client/export/export_command.h"
 #include "client/foid_version.h"
 #include "client/plot/plot_command.h"
+#include "client/result_source.h"
 #include "client/security/security_cli.h"
 #include "client/service_commands.h"
 #include "client/spec_file.h"
@@ -245,14 +246,16 @@ int main(int argc, char** argv) {
   if (*global.domain_option) service.connection.domain_id = global.domain;
   plots.json_output = global.json_output;
   plots.connection = service.connection;
-  if (const auto code = foid::client::RunPlotCommands(plots)) return *code;
   try {
+    if (const auto code = foid::client::RunPlotCommands(plots)) return *code;
     if (*help) return PrintHelp(app, help_command, options);
     if (security.Selected()) return security.Run(global.json_output);
     for (const auto& [sub, command] : service_commands)
       if (*sub) return command(service);
     if (*model) return RunModel(options);
     return RunJobInProcess(options);
+  } catch (const foid::client::ResultSourceError& error) {
+    return ReportError(options, error.field(), error.rule(), error.exit_code());
   } catch (const foid::InvalidArgument& error) {
     return ReportError(options, error.field(), error.rule(), kExitInvalidInput);
   } catch (const foid::client::NoDaemonError& error) {

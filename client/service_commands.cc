@@ -23,20 +23,6 @@ using Clock = std::chrono::steady_clock;
 // poll covers a daemon restart (its new event writer starts empty).
 constexpr std::chrono::seconds kStatusPollInterval(5);
 
-int ExitCodeOf(ReplyStatus status) {
-  switch (status) {
-    case ReplyStatus::kOk: return kExitSuccess;
-    case ReplyStatus::kJobFailed: return kExitJobFailed;
-    case ReplyStatus::kInvalidRequest: return kExitInvalidInput;
-    case ReplyStatus::kInternalError: return kExitInternalError;
-    case ReplyStatus::kNotFound: return kExitNotFound;
-    case ReplyStatus::kUnavailable: return kExitNotFinished;
-    case ReplyStatus::kNotPermitted: return kExitNotPermitted;
-  }
-  return kExitInternalError;
-}
-
-
 bool IsTerminal(const std::string& state) {
   return state == "done" || state == "failed" || state == "cancelled";
 }

@@ -1,32 +1,20 @@
 #include "client/export/export_command.h"
 
-#include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <sstream>
 
 #include "client/exit_codes.h"
 #include "client/export/csv_export.h"
 #include "client/export/export_data.h"
 #include "client/export/json_export.h"
 #include "client/export/mat_export.h"
-#include "client/result_fetch.h"
+#include "client/result_source.h"
 #include "core/invalid_argument.h"
 
 namespace foid::client {
 namespace {
 
 using nlohmann::json;
-
-json ReadResultFile(const std::string& path) {
-  std::ifstream file(path);
-  Require(file.good(), "RESULT", "cannot read " + path);
-  std::stringstream text;
-  text << file.rdbuf();
-  json document = json::parse(text.str(), nullptr, /*allow_exceptions=*/false);
-  Require(!document.is_discarded(), "RESULT", path + " is not JSON (expected the output of `foid run --json`)");
-  return document;
-}
 
 std::vector<std::string> Write(const ExportData& data, const ServiceCommandOptions& options) {
   if (options.format == "csv") return WriteExportCsv(data, options.out_path);
@@ -45,18 +33,8 @@ std::vector<std::string> Write(const ExportData& data, const ServiceCommandOptio
 }  // namespace
 
 int ExportCommand(const ServiceCommandOptions& options) {
-  json document;
-  if (std::filesystem::is_regular_file(options.job_id)) {
-    document = ReadResultFile(options.job_id);
-  } else {
-    Require(options.job_id.find('/') == std::string::npos && !options.job_id.ends_with(".json"),
-            "RESULT", "no such file: " + options.job_id);
-    ServiceConnection connection(options.connection);
-    ServiceReply reply = FetchResult(connection, options.job_id);
-    if (reply.status != transport::ReplyStatus::kOk && reply.status != transport::ReplyStatus::kJobFailed)
-      return ReportFailure(options, reply);
-    document = std::move(reply.body);
-  }
+  const json document =
+      LoadResultDocument(options.job_id, options.connection, FailedJobDocument::kAccept);
   ExportData data;
   try {
     data = ExportDataFromResult(document);

@@ -6,6 +6,7 @@
 #include "client/exit_codes.h"
 #include "client/plot/figures.h"
 #include "client/report/html_report.h"
+#include "client/result_source.h"
 #include "core/invalid_argument.h"
 #include "core/job/json_text.h"
 
@@ -52,12 +53,6 @@ int Report(const PlotCli& cli) {
   return kExitSuccess;
 }
 
-int Fail(const PlotCli& cli, const std::string& field, const std::string& rule, int code) {
-  if (cli.json_output) std::cout << DumpJson(ErrorDocument(field, rule), 2) << "\n";
-  else std::cerr << "foid: error: " << field << ": " << rule << "\n";
-  return code;
-}
-
 }  // namespace
 
 void AddPlotCommands(CLI::App& app, PlotCli& cli) {
@@ -81,19 +76,9 @@ void AddPlotCommands(CLI::App& app, PlotCli& cli) {
 }
 
 std::optional<int> RunPlotCommands(PlotCli& cli) {
-  const bool plot = cli.plot->parsed(), report = cli.report->parsed();
-  if (!plot && !report) return std::nullopt;
-  try {
-    return plot ? Plot(cli) : Report(cli);
-  } catch (const ResultSourceError& error) {
-    return Fail(cli, error.field(), error.rule(), error.exit_code());
-  } catch (const InvalidArgument& error) {
-    return Fail(cli, error.field(), error.rule(), kExitInvalidInput);
-  } catch (const NoDaemonError& error) {
-    return Fail(cli, "foidd", error.what(), kExitNoDaemon);
-  } catch (const std::exception& error) {
-    return Fail(cli, "(internal)", error.what(), kExitInternalError);
-  }
+  if (cli.plot->parsed()) return Plot(cli);
+  if (cli.report->parsed()) return Report(cli);
+  return std::nullopt;
 }
 
 }  // namespace foid::client

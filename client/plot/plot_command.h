@@ -27,7 +27,8 @@ struct PlotCli {
 void AddPlotCommands(CLI::App& app, PlotCli& cli);
 
 /// Runs whichever of the two the command line chose and returns its exit code; nullopt if
-/// neither was chosen. Errors are reported here (text, or JSON with --json), never thrown.
+/// neither was chosen. Errors are thrown, as every command's are, for main to report:
+/// ResultSourceError, InvalidArgument (a bad option or result), NoDaemonError.
 std::optional<int> RunPlotCommands(PlotCli& cli);
 
 }  // namespace foid::client

@@ -1,10 +1,7 @@
 #include "client/plot/plot_input.h"
 
-#include <filesystem>
-#include <fstream>
+#include <cstdio>
 
-#include "client/exit_codes.h"
-#include "client/result_fetch.h"
 #include "core/invalid_argument.h"
 #include "core/job/job_spec.h"
 
@@ -12,7 +9,6 @@ namespace foid::client {
 namespace {
 
 using nlohmann::json;
-using transport::ReplyStatus;
 
 const json& Field(const json& object, const std::string& key, const std::string& path) {
   Require(object.is_object() && object.contains(key), path + "." + key,
@@ -53,37 +49,7 @@ DesignRow RowOf(const json& row, const json& design, const std::string& path) {
   return out;
 }
 
-int ExitCodeOf(ReplyStatus status) {
-  switch (status) {
-    case ReplyStatus::kNotFound: return kExitNotFound;
-    case ReplyStatus::kInvalidRequest: return kExitInvalidInput;
-    case ReplyStatus::kJobFailed: return kExitJobFailed;
-    default: return kExitInternalError;
-  }
-}
-
 }  // namespace
-
-json LoadResultDocument(const std::string& source, const ConnectionOptions& connection) {
-  if (std::filesystem::exists(source)) {
-    std::ifstream in(source);
-    json document = json::parse(in, nullptr, /*allow_exceptions=*/false);
-    if (document.is_discarded())
-      throw ResultSourceError(source, "is not JSON (give a file of `foid run --json` or a job id)",
-                              kExitInvalidInput);
-    return document;
-  }
-  ServiceConnection service(connection);
-  const ServiceReply reply = FetchResult(service, source);
-  if (reply.status == ReplyStatus::kOk) return reply.body;
-  const json& error = reply.body.contains("error") ? reply.body["error"] : json();
-  const std::string rule = error.is_object() ? error.value("rule", "no result") : "no result";
-  throw ResultSourceError(error.is_object() ? error.value("field", "JOB") : "JOB",
-                          reply.status == ReplyStatus::kNotFound
-                              ? "no file and no job named '" + source + "'"
-                              : rule,
-                          ExitCodeOf(reply.status));
-}
 
 std::string PlotInput::ParameterName(int index) const {
   static const char* const kSubscripts[] = {"₀", "₁", "₂", "₃", "₄", "₅", "₆", "₇", "₈", "₉"};

@@ -2,37 +2,15 @@
 
 #include <cstdint>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <Eigen/Dense>
 #include <nlohmann/json.hpp>
 
-#include "client/service_connection.h"
 #include "core/job/job_runner.h"
 
 namespace foid::client {
-
-/// The result could not be had: no such job, not finished, failed, or foidd refused. Carries
-/// the exit code (client/exit_codes.h) and the error as "field: rule".
-class ResultSourceError : public std::runtime_error {
- public:
-  ResultSourceError(std::string field, std::string rule, int exit_code)
-      : std::runtime_error(field + ": " + rule), field_(std::move(field)), rule_(std::move(rule)),
-        exit_code_(exit_code) {}
-  const std::string& field() const { return field_; }
-  const std::string& rule() const { return rule_; }
-  int exit_code() const { return exit_code_; }
-
- private:
-  std::string field_, rule_;
-  int exit_code_;
-};
-
-/// A result document from `foid run --json` (a file) or, when `source` names no file, the
-/// result of the job of that id fetched from foidd. Throws ResultSourceError.
-nlohmann::json LoadResultDocument(const std::string& source, const ConnectionOptions& connection);
 
 /// One designed input: a design job's result, or one power bound of an experiment.
 struct DesignRow {
