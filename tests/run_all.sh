@@ -5,11 +5,16 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 bash .ci/install_dependencies.sh
-bash .ci/build.sh build -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFOID_BUILD_TESTS=ON \
+# Line tables only (-g1): failures, sanitizer reports and backtraces still name file:line,
+# and the two builds take a third less time than with full -g (CI's budget is mostly
+# compiling: core/design/fisher_information.cc took 31 s with -O2 -g and 20 s with -O2 -g1,
+# 202 s and 135 s under ASan + UBSan).
+line_tables=("-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG")
+bash .ci/build.sh build -DCMAKE_BUILD_TYPE=RelWithDebInfo "${line_tables[@]}" -DFOID_BUILD_TESTS=ON \
   -DFOID_BUILD_BENCHMARKS=ON
 ctest --test-dir build --output-on-failure -j "$(nproc)"
 
-bash .ci/build.sh build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFOID_SANITIZE=ON -DFOID_BUILD_TESTS=ON \
+bash .ci/build.sh build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo "${line_tables[@]}" -DFOID_SANITIZE=ON -DFOID_BUILD_TESTS=ON \
   -DFOID_BUILD_BENCHMARKS=OFF
 # The large-result test at a size that still spans several frames and pages (ASan is slow).
 FOID_LARGE_RESULT_SAMPLES=300000 \
