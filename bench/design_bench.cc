@@ -1,10 +1,11 @@
 // Input-design solve time and iterations against the FIR length m (issue 3), on the
 // paper's α = 1 A-optimal problem (δ = 1, two free parameters; E-optimal at m = 20 and 80),
 // for both backends, through DesignInput's default path (the recovery ladder's first step,
-// issue 16); issue 16's α = 1, application set constrained, δ = 7.2 (where DSDP's first
-// attempt ended in a numerical error until the application block was divided by N; it now
-// solves first time, so this no longer measures a recovery); and a 100-run Monte-Carlo
-// experiment.
+// issue 16); a design the recovery ladder rescues (DSDP's first attempt ends in a numerical
+// error, CSDP solves it); and a 100-run Monte-Carlo experiment.
+#include <cmath>
+#include <vector>
+
 #include <benchmark/benchmark.h>
 
 #include "core/model/continuous_model.h"
@@ -54,18 +55,23 @@ void BM_DesignECsdp(benchmark::State& state) {
 BENCHMARK(BM_DesignEDsdp)->ArgName("m")->Arg(20)->Arg(80)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DesignECsdp)->ArgName("m")->Arg(20)->Arg(80)->Unit(benchmark::kMillisecond);
 
-// The recovery path: DSDP's first attempt fails, the ladder's later steps solve it.
+// The recovery path: the paper's α = 0.9 model (numerator free), A-optimal at m = 40 with
+// the application set constrained, δ = 287.15 (a point of the design sweep's 200-bound grid,
+// 8 % above P* = 266.05): DSDP's first attempt ends in a numerical error, CSDP (the ladder's
+// second step) solves it. Its counter `attempts` says 2 while this still measures a recovery.
 void BM_DesignRecovery(benchmark::State& state) {
   const foid::DiscreteOeModel model = foid::OeModelFromStateSpace(foid::DiscretizeZeroOrderHold(
-      foid::ApproximateFractionalPlant(foid::FractionalInertialPlant(1, 1, 1.0), {}).state_space,
+      foid::ApproximateFractionalPlant(foid::FractionalInertialPlant(1, 1, 0.9), {}).state_space,
       0.05));
-  const foid::FisherInformationBasis basis = foid::ComputeFisherInformationBasis(model, {0, 1}, 0.1, 20);
+  std::vector<int> numerator;
+  for (int i = 0; i < model.numerator_terms(); ++i) numerator.push_back(i);
+  const foid::FisherInformationBasis basis = foid::ComputeFisherInformationBasis(model, numerator, 0.1, 40);
   foid::InputDesignProblem problem;
   problem.objective = foid::DesignObjective::kAOptimal;
-  problem.power_bound = 7.2;
+  problem.power_bound = 0.1 * std::pow(2e4, 160 / 199.0);  // 287.15
   problem.application = foid::ApplicationRequirement{
       100.0, 0.95,
-      foid::ApplicationHessian(model, {0, 1}, foid::ApplicationCriterion::kRelativeFrequencyError)};
+      foid::ApplicationHessian(model, numerator, foid::ApplicationCriterion::kRelativeFrequencyError)};
   std::size_t attempts = 0;
   for (auto _ : state) {
     const foid::InputDesign design = foid::DesignInput(basis, problem);
