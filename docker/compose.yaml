@@ -1,13 +1,15 @@
 # foid on Docker Compose: the daemon foidd with its SQLite database on a named volume, and a
 # client service (profile "client", so `up` leaves it alone) for one-off foid commands.
 # From the repository root:
-#   docker compose -f docker/compose.yaml up -d --build      # build the image, start foidd
-#   docker compose -f docker/compose.yaml run --rm client foid submit /examples/design_alpha_1.0.json --wait
-#   docker compose -f docker/compose.yaml run --rm client foid list
-#   docker compose -f docker/compose.yaml down               # SIGTERM: a clean stop; the volume stays
+#   docker compose -p foid -f docker/compose.yaml up -d --build      # build the image, start foidd
+#   docker compose -p foid -f docker/compose.yaml run --rm client foid submit /examples/design_alpha_1.0.json --wait
+#   docker compose -p foid -f docker/compose.yaml run --rm client foid list
+#   docker compose -p foid -f docker/compose.yaml down               # SIGTERM: a clean stop; the volume stays
 # Both services use docker/cyclonedds.xml from the image: unicast discovery to the service
 # name "foidd", no multicast.
-name: foid
+# No top-level `name:`: Debian bookworm's docker-compose (1.29) rejects it; `-p foid` names the
+# project (so the volume is foid_foid-data) under every Compose. docker/smoke_test.sh (in CI)
+# checks this file with that docker-compose.
 
 x-foid-image: &foid-image
   image: foid:latest

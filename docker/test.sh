@@ -20,65 +20,9 @@ network=$run
 volume=$run-data
 daemon=$run-foidd
 spec=design_alpha_1.0.json
-started=$SECONDS
-
-log() { printf '[docker/test.sh %4d s] %s\n' $((SECONDS - started)) "$*"; }
-fail() {
-  log "FAIL: $*"
-  exit 1
-}
-
-# podman without systemd or syslog: drop its complaints that it cannot set up health-check
-# timers (the test runs the HEALTHCHECK by hand) or that aardvark-dns cannot reach syslog.
-podman() {
-  command podman "$@" 2> >(grep -v -e 'unable to get systemd connection' \
-    -e 'failed to connect to syslog' >&2)
-}
-
-install_packages() {
-  # netavark runs iptables to set up the container network; --no-install-recommends leaves
-  # it out, and the first RUN of the build then fails with "netavark: No such file or
-  # directory".
-  local packages=(podman buildah debootstrap runc uidmap fuse-overlayfs slirp4netns netavark
-                  aardvark-dns iptables) missing=() package
-  for package in "${packages[@]}"; do
-    dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" ||
-      missing+=("$package")
-  done
-  ((${#missing[@]})) || return 0
-  [[ $(id -u) -eq 0 ]] || fail "missing packages: ${missing[*]}; run as root"
-  log "installing ${missing[*]}"
-  export DEBIAN_FRONTEND=noninteractive
-  apt-get update -qq
-  apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
-}
-
-# runc and low ulimits as ../shared/CONTAINERS.md says; no systemd or journald here, so
-# cgroupfs and plain log files; netavark with aardvark-dns so that containers on a network
-# find each other by name, as under docker compose.
-configure_podman() {
-  mkdir -p "$cache/networks"
-  cat >"$cache/containers.conf" <<EOF
-[containers]
-default_ulimits = ["nofile=4096:4096", "nproc=4096:4096"]
-log_driver = "k8s-file"
-[engine]
-runtime = "runc"
-cgroup_manager = "cgroupfs"
-events_logger = "file"
-events_logfile_path = "$cache/events.log"
-[network]
-network_backend = "netavark"
-network_config_dir = "$cache/networks"
-EOF
-  cat >"$cache/storage.conf" <<EOF
-[storage]
-driver = "overlay"
-graphroot = "$cache/storage"
-runroot = "$cache/run"
-EOF
-  export CONTAINERS_CONF=$cache/containers.conf CONTAINERS_STORAGE_CONF=$cache/storage.conf
-}
+log_tag=docker/test.sh
+# shellcheck source=docker/podman.sh
+source "$repo/docker/podman.sh"
 
 # The first bookworm URI of /etc/apt/sources.list or sources.list.d (one-line or deb822 form)
 # whose suite is "$1".
@@ -215,8 +159,10 @@ report() {
     "realized sample power = $(json_number "$2" signal sample_power)"
 }
 
-install_packages
-configure_podman
+install_packages "${podman_packages[@]}"
+blockers=$(container_blockers)
+[[ -z $blockers ]] || fail "this machine cannot run containers: ${blockers//$'\n'/; }"
+configure_podman "$cache"
 trap cleanup EXIT
 trap 'exit 130' INT TERM
 make_base_image

@@ -1,10 +1,15 @@
 #!/usr/bin/env bash
-# Every test: install, build (RelWithDebInfo, then AddressSanitizer + UBSan), run CTest
-# in both builds, then the libFuzzer targets in their short setting (tests/run_fuzzers.sh).
+# Every test: install, the container check (docker/smoke_test.sh: podman's chain, a build and
+# a run, docker/compose.yaml; about a minute; it skips only on a machine that cannot run
+# containers; the full image test is `bash docker/test.sh`), build (RelWithDebInfo, then
+# AddressSanitizer + UBSan), run CTest in both builds, then the libFuzzer targets in their
+# short setting (tests/run_fuzzers.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 bash .ci/install_dependencies.sh
+# First: a broken container chain fails in a minute, not after the builds.
+bash docker/smoke_test.sh
 bash .ci/build.sh build -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFOID_BUILD_TESTS=ON \
   -DFOID_BUILD_BENCHMARKS=ON
 ctest --test-dir build --output-on-failure -j "$(nproc)"
