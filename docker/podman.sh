@@ -81,8 +81,13 @@ EOF
 # Why this machine cannot run a container at all, or nothing if it can: the kernel features
 # a rootful podman container needs, each probed directly. Prints one reason per line.
 container_blockers() {
-  unshare --mount --uts --ipc --pid --fork true 2>/dev/null ||
-    echo "cannot create mount/UTS/IPC/PID namespaces (unshare: $(unshare --mount --pid --fork true 2>&1 | head -n 1))"
+  if ! unshare --mount --uts --ipc --pid --fork true 2>/dev/null; then
+    local why
+    why="cannot create mount/UTS/IPC/PID namespaces ($(unshare --mount --pid --fork true 2>&1 | head -n 1))"
+    # In a chroot whose directory is no mount point, making / private fails with EINVAL.
+    mountpoint -q / || why+="; / is not a mount point (a chroot? bind-mount its directory onto itself)"
+    echo "$why"
+  fi
   unshare --net true 2>/dev/null ||
     echo "cannot create a network namespace (unshare --net: $(unshare --net true 2>&1 | head -n 1))"
   grep -qw overlay /proc/filesystems 2>/dev/null || modprobe overlay 2>/dev/null ||

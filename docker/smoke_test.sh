@@ -124,10 +124,15 @@ daemon=$(podman ps --filter "label=com.docker.compose.project=$run" \
   --filter "label=com.docker.compose.service=foidd" --format '{{.Names}}')
 healthy=false
 for _ in $(seq 20); do
-  podman healthcheck run "$daemon" >/dev/null 2>&1 && { healthy=true; break; }
+  podman healthcheck run "$daemon" >"$work/health.log" 2>&1 && { healthy=true; break; }
   sleep 0.5
 done
-$healthy || fail "foidd's stand-in did not become healthy"
+$healthy || {
+  cat "$work/health.log"
+  podman ps --all --filter "label=com.docker.compose.project=$run"
+  podman logs "$daemon"
+  fail "foidd's stand-in ($daemon) did not become healthy"
+}
 timeout 60 "${compose[@]}" --profile client run --rm client >"$work/run.log" 2>&1 ||
   { cat "$work/run.log"; fail "docker-compose run client failed (name foidd, TCP, /examples)"; }
 received=

@@ -30,11 +30,13 @@ apt_uri() {
   local suite=$1
   # shellcheck disable=SC2086  # the globs may match nothing
   {
-    cat /etc/apt/sources.list /etc/apt/sources.list.d/*.list 2>/dev/null |
+    # A missing file is no error (a minimal bookworm has no sources.list.d/*.sources, and
+    # under pipefail cat's failure would end the script).
+    { cat /etc/apt/sources.list /etc/apt/sources.list.d/*.list 2>/dev/null || true; } |
       awk -v suite="$suite" '$1 == "deb" {
         for (i = 2; i < NF; i++) if ($i ~ /^[a-z+]+:\/\//) { if ($(i + 1) == suite) print $i; break }
       }'
-    cat /etc/apt/sources.list.d/*.sources 2>/dev/null |
+    { cat /etc/apt/sources.list.d/*.sources 2>/dev/null || true; } |
       awk -v suite="$suite" 'BEGIN { RS = "" } {
         uris = ""; matched = 0; n = split($0, lines, "\n")
         for (j = 1; j <= n; j++) {
