@@ -16,6 +16,7 @@ packages=(
   # bookworm lacks (the fuzz build's configure fails with "Could NOT find OpenMP_C").
   libomp-14-dev
   gnuplot-nox chromium libpng-dev  # foid plot / foid report, and the report's browser test
+  iproute2  # `ip netns`: the remote-host tests' network namespaces (a minimal bookworm lacks it)
 )
 
 missing=()

@@ -78,7 +78,8 @@ add_dependencies(loopback_test proto_test_service)
 
 # server: end-to-end tests of the real foidd (and the real foid client) over loopback DDS,
 # each test process on a DDS domain of its own and a fresh SQLite file.
-add_library(foid_daemon_harness STATIC server/daemon_harness.cc)
+# netns_hosts: separate network namespaces as hosts (tests/server/remote_hosts_test.cc).
+add_library(foid_daemon_harness STATIC server/daemon_harness.cc support/netns_hosts.cc)
 target_link_libraries(foid_daemon_harness PUBLIC foid_transport nlohmann_json::nlohmann_json)
 target_compile_definitions(foid_daemon_harness PUBLIC
   FOIDD="$<TARGET_FILE:foidd>"

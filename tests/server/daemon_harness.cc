@@ -122,6 +122,7 @@ void DaemonProcess::Start(const std::vector<std::string>& extra_arguments) {
   arguments.insert(arguments.end(), {"--worker-memory-mib", "0"});
 #endif
   arguments.insert(arguments.end(), extra_arguments.begin(), extra_arguments.end());
+  if (launcher_) arguments = launcher_(arguments);
   std::vector<char*> argv = Argv(arguments);
   const std::string log = folder_.File("foidd.log");
   pid_ = fork();
@@ -132,14 +133,14 @@ void DaemonProcess::Start(const std::vector<std::string>& extra_arguments) {
     execv(argv[0], argv.data());
     _exit(127);
   }
-  if (!participant_) {
+  if (!participant_ && !healthy_) {
     participant_.emplace(domain_, security_folder_);
     client_.emplace(*participant_, transport::RandomUuid());
   }
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
   while (std::chrono::steady_clock::now() < deadline) {
     if (!Running()) throw std::runtime_error("foidd exited at start-up: " + Log());
-    if (Call("health", "{}", std::chrono::seconds(2)).status == 0) return;
+    if (healthy_ ? healthy_() : Call("health", "{}", std::chrono::seconds(2)).status == 0) return;
   }
   throw std::runtime_error("foidd did not answer health within 30 s: " + Log());
 }

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -52,6 +53,16 @@ class DaemonProcess {
   /// Start's health check use); empty, the default: none. Call before the first Start.
   void UseSecurity(std::string identity_folder) { security_folder_ = std::move(identity_folder); }
 
+  /// foidd started as `launcher` followed by its command line (e.g. NetnsHosts::Command, to run
+  /// it on another network namespace), and `healthy` asked instead of this process's own
+  /// participant whether it answers (that participant cannot reach another namespace).
+  /// Call before Start.
+  void UseLauncher(std::function<std::vector<std::string>(std::vector<std::string>)> launcher,
+                   std::function<bool()> healthy) {
+    launcher_ = std::move(launcher);
+    healthy_ = std::move(healthy);
+  }
+
   /// Starts foidd and waits until it answers `health`. Extra arguments are appended.
   void Start(const std::vector<std::string>& extra_arguments = {});
   /// SIGTERM, and waits for a clean exit; returns the exit status.
@@ -79,6 +90,8 @@ class DaemonProcess {
   test_support::TempDirectory folder_{"foidd-test"};  // removed after foidd is stopped
   pid_t pid_ = -1;
   std::string security_folder_;
+  std::function<std::vector<std::string>(std::vector<std::string>)> launcher_;
+  std::function<bool()> healthy_;
   std::optional<transport::Participant> participant_;
   std::optional<transport::RequestClient> client_;
 };
