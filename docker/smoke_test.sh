@@ -105,7 +105,9 @@ EOF
   fail "docker/compose.yaml should have exactly the profile client"
 log "docker-compose config: docker/compose.yaml is valid, profile client"
 
-podman system service --time 0 "unix://$work/podman.sock" >"$work/service.log" 2>&1 &
+# `command`: the podman function would put a subshell between $! and the service, and the
+# cleanup's kill would leave the service running.
+command podman system service --time 0 "unix://$work/podman.sock" >"$work/service.log" 2>&1 &
 service=$!
 export DOCKER_HOST=unix://$work/podman.sock
 for _ in $(seq 50); do [[ -S $work/podman.sock ]] && break; sleep 0.1; done
