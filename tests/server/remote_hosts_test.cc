@@ -32,16 +32,18 @@ ProgramRun RunClientOn(const NetnsHosts& hosts, std::size_t host, const std::str
   return RunProgram(hosts.Command(host, dds_config, arguments));
 }
 
-// foidd on host A with `daemon_config`; its health asked by `foid health` on host B with
-// `client_config` (the test process itself is on neither host).
-void StartDaemonOn(DaemonProcess& daemon, const NetnsHosts& hosts,
-                   const std::string& daemon_config, const std::string& client_config) {
+// foidd on `host` with `daemon_config`; its health asked by `foid health` on `probe_host` with
+// `probe_config` (the test process itself is on no host). One call per daemon, so several
+// hosts with a daemon each are a loop.
+void StartDaemonOn(DaemonProcess& daemon, const NetnsHosts& hosts, std::size_t host,
+                   const std::string& daemon_config, std::size_t probe_host,
+                   const std::string& probe_config) {
   daemon.UseLauncher(
-      [&hosts, daemon_config](std::vector<std::string> argv) {
-        return hosts.Command(kDaemonHost, daemon_config, argv);
+      [&hosts, host, daemon_config](std::vector<std::string> argv) {
+        return hosts.Command(host, daemon_config, argv);
       },
-      [&hosts, &daemon, client_config] {
-        return RunClientOn(hosts, kClientHost, client_config, {"health", "--timeout", "3"},
+      [&hosts, &daemon, probe_host, probe_config] {
+        return RunClientOn(hosts, probe_host, probe_config, {"health", "--timeout", "3"},
                            daemon.domain())
                    .exit_code == 0;
       });
@@ -61,7 +63,7 @@ TEST_F(RemoteHosts, ClientOnAnotherHostSubmitsWaitsListsAndQueries) {
   const std::string daemon_config = hosts.WriteDdsConfig(kDaemonHost);
   const std::string client_config = hosts.WriteDdsConfig(kClientHost);
   DaemonProcess daemon;
-  StartDaemonOn(daemon, hosts, daemon_config, client_config);
+  StartDaemonOn(daemon, hosts, kDaemonHost, daemon_config, kClientHost, client_config);
   const std::uint32_t domain = daemon.domain();
   const auto client = [&](std::vector<std::string> arguments) {
     return RunClientOn(hosts, kClientHost, client_config, std::move(arguments), domain);
@@ -103,7 +105,7 @@ TEST_F(RemoteHosts, WithoutPeersAndMulticastTheClientFindsNoDaemon) {
   // The daemon is known to be up through the unicast configuration on host B...
   const std::string reachable_config = hosts.WriteDdsConfig(kClientHost);
   DaemonProcess daemon;
-  StartDaemonOn(daemon, hosts, daemon_config, reachable_config);
+  StartDaemonOn(daemon, hosts, kDaemonHost, daemon_config, kClientHost, reachable_config);
   // ...and a client without the peer list, multicast off, finds nothing.
   const ProgramRun health =
       RunClientOn(hosts, kClientHost, client_config, {"health", "--timeout", "3"}, daemon.domain());
