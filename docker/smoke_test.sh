@@ -135,11 +135,20 @@ $healthy || {
   podman logs "$daemon"
   fail "foidd's stand-in ($daemon) did not become healthy"
 }
-timeout 60 "${compose[@]}" --profile client run --rm client >"$work/run.log" 2>&1 ||
-  { cat "$work/run.log"; fail "docker-compose run client failed (name foidd, TCP, /examples)"; }
+# Detached: an attached `run` needs the `docker` program (or an attach that podman 4.3's Docker
+# API does not give docker-compose 1.29); the client's exit code comes from `podman wait`.
+client=$(timeout 60 "${compose[@]}" --profile client run -d client 2>"$work/run.log" | tail -n 1) ||
+  { cat "$work/run.log"; fail "docker-compose run client failed to start it"; }
+[[ -n $client ]] || { cat "$work/run.log"; fail "docker-compose run -d printed no container"; }
+code=$(timeout 60 podman wait "$client") || fail "the client container $client did not end"
+if [[ $code != 0 ]]; then
+  podman logs "$client" || true
+  fail "the client service failed (exit $code: name foidd, TCP, /examples)"
+fi
+podman rm "$client" >/dev/null
 received=
 for _ in $(seq 10); do
-  received=$("${compose[@]}" exec -T foidd cat /var/lib/foid/received 2>/dev/null || true)
+  received=$(podman exec "$daemon" cat /var/lib/foid/received 2>/dev/null || true)
   [[ $received == from-client ]] && break
   sleep 0.5
 done
