@@ -177,6 +177,7 @@ bool DaemonProcess::Running() {
 
 DaemonProcess::Reply DaemonProcess::Call(const std::string& method, const std::string& body,
                                          std::chrono::milliseconds timeout) {
+  if (!client_) throw std::logic_error("DaemonProcess::Call: no participant of its own (UseLauncher)");
   Reply reply;
   const auto message = client_->Call(method, body, timeout, std::chrono::milliseconds(500));
   if (!message) return reply;

@@ -71,7 +71,8 @@ class DaemonProcess {
   void Kill();
   bool Running();
 
-  /// A raw request over DDS (the tests of malformed input need to send what `foid` refuses).
+  /// A raw request over DDS (the tests of malformed input need to send what `foid` refuses);
+  /// not with UseLauncher, which leaves this process without a participant (throws).
   struct Reply {
     int status = -1;  // ReplyStatus, -1: no reply
     std::string error;

@@ -5,17 +5,19 @@
 
 #include <cerrno>
 #include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
 
 #include "tests/support/run_command.h"
 
 namespace foid::test_support {
 namespace {
 
-constexpr const char* kPrefix = "foidnet-";
+constexpr std::string_view kPrefix = "foidnet-";
 constexpr int kCapNetAdmin = 12;  // linux/capability.h
 constexpr int kCapSysAdmin = 21;
 
@@ -50,7 +52,7 @@ void RemoveLeftovers() {
   for (const auto& entry : std::filesystem::directory_iterator("/run/netns", error)) {
     const std::string name = entry.path().filename().string();
     if (name.rfind(kPrefix, 0) != 0) continue;
-    const pid_t owner = static_cast<pid_t>(std::atol(name.c_str() + std::char_traits<char>::length(kPrefix)));
+    const pid_t owner = static_cast<pid_t>(std::atol(name.c_str() + kPrefix.size()));
     if (owner > 0 && kill(owner, 0) != 0 && errno == ESRCH) Remove(name);
   }
 }
@@ -75,7 +77,7 @@ std::string NetnsUnavailableReason() {
 }
 
 NetnsHosts::NetnsHosts(std::size_t count)
-    : prefix_(kPrefix + std::to_string(getpid()) + "-"), switch_(prefix_ + "switch") {
+    : prefix_(std::string(kPrefix) + std::to_string(getpid()) + "-"), switch_(prefix_ + "switch") {
   if (count == 0 || count > 200) throw std::invalid_argument("NetnsHosts: count must be 1..200");
   RemoveLeftovers();
   // Also what a previous NetnsHosts of this same process may have left.
