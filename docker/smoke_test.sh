@@ -7,9 +7,10 @@
 #   2. a base image from Debian's busybox-static (no registry), a `podman build` whose RUN needs
 #      the container network, and a `podman run` of the result on a bridge network;
 #   3. docker/compose.yaml through Debian's docker-compose on podman's Docker API: `config`,
-#      then `up` (the client profile must stay down), `run` of the client service, which waits
-#      for foidd to be healthy, resolves the service name foidd and reaches it over TCP; the
-#      named volume foid-data and the examples mount checked; `down`.
+#      then `up` (the client profile must stay down), `run -d` of the client service, which
+#      waits for foidd to be healthy, resolves the service name foidd and reaches it over TCP;
+#      the named volume foid-data and the examples mount checked; `down`. No `docker` program
+#      is needed (docker-compose's attached run and exec would need one).
 #      The services run busybox commands instead of foidd (an override file names the image
 #      and commands); everything else — profiles, volumes, network, names — is the file's own.
 # A machine that cannot run containers at all (no namespaces, no overlay, no cgroups) prints
