@@ -43,3 +43,8 @@ if(TARGET foid_daemon_harness)
   add_executable(foid_security_bench security_bench.cc)
   target_link_libraries(foid_security_bench PRIVATE foid_daemon_harness)
 endif()
+
+# foid_compare_probe: foid's side of bench/compare (the design SDP exported for cvxopt, and
+# per-call CPU times of the design and of one Monte-Carlo run).
+add_executable(foid_compare_probe compare/compare_probe.cc)
+target_link_libraries(foid_compare_probe PRIVATE foid_job)

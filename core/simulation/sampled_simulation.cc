@@ -177,19 +177,25 @@ FailedCall ConfigureCvode(void* mem, N_Vector state, SUNLinearSolver linear_solv
   return {};
 }
 
-// Integrates `state` from t_start to t_end with the input held at its current value, and adds
-// the interval's counters to `diagnostics`.
-FailedCall IntegrateSample(void* mem, N_Vector state, double t_start, double t_end,
+// Integrates `state` from t_start to t_end with the input held at its current value. A
+// restart (CVodeReInit) is needed only where the held input changed: there x' jumps, and
+// BDF's history from the previous interval would straddle the kink (without the restart
+// CVODE's error test fails repeatedly at the first step past it at the default tolerances).
+// Where u(k) = u(k−1) the solution is smooth across t_start and CVODE goes on with its
+// history, order and step size. The counters cover the integration since the last restart,
+// which resets them, so they are added to `diagnostics` before each restart and, by the
+// caller, at the end.
+FailedCall IntegrateSample(void* mem, N_Vector state, double t_start, double t_end, bool restart,
                            SimulationDiagnostics& diagnostics) {
   int flag = 0;
-  // The held input jumps at every sample; restarting there lets CVODE begin with a
-  // fresh low-order step instead of stepping across the discontinuity.
-  if ((flag = CVodeReInit(mem, t_start, state)) < 0) return {"CVodeReInit", flag};
-  // Never evaluate the right-hand side beyond the next sample, where u is different.
+  if (restart) {
+    if (const char* call = AccumulateCounters(mem, diagnostics, flag)) return {call, flag};
+    if ((flag = CVodeReInit(mem, t_start, state)) < 0) return {"CVodeReInit", flag};
+  }
+  // Never evaluate the right-hand side beyond the next sample, where u may be different.
   if ((flag = CVodeSetStopTime(mem, t_end)) < 0) return {"CVodeSetStopTime", flag};
   sunrealtype t_reached = t_start;
   const int solve_flag = CVode(mem, t_end, state, &t_reached, CV_NORMAL);
-  if (const char* call = AccumulateCounters(mem, diagnostics, flag)) return {call, flag};
   if (solve_flag < 0) return {"CVode", solve_flag};
   return {};
 }
@@ -237,13 +243,22 @@ bool SimulateWithCvode(const StateSpace& plant, const std::vector<double>& input
     if (k + 1 == count) break;
     const double t_start = static_cast<double>(k) * sampling_period_s;
     const double t_end = static_cast<double>(k + 1) * sampling_period_s;
+    // CVodeInit has just started the integration at t = 0 for k = 0; later samples restart
+    // only where the held input jumps (an exact comparison: any change is a kink).
+    const bool restart = k > 0 && input[k] != input[k - 1];
     system.held_input = input[k];
     if (const FailedCall failed = IntegrateSample(cvode.get(), state.get(), t_start, t_end,
-                                                  diagnostics);
+                                                  restart, diagnostics);
         failed.call) {
+      int flag = 0;
+      AccumulateCounters(cvode.get(), diagnostics, flag);  // best effort: the failure is reported
       return failure(failed, "at sample " + std::to_string(k) + " (t = " + FormatValue(t_start) +
                                  " to " + FormatValue(t_end) + " s)");
     }
+  }
+  int flag = 0;
+  if (const char* call = AccumulateCounters(cvode.get(), diagnostics, flag)) {
+    return failure({call, flag}, "after the last sample");
   }
   return true;
 }

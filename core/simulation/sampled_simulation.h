@@ -10,7 +10,7 @@ namespace foid {
 
 /// How the continuous plant is integrated between samples.
 enum class SimulationMethod {
-  kCvode = 0,           ///< SUNDIALS CVODE (BDF, dense direct solver), re-initialized per sample.
+  kCvode = 0,           ///< SUNDIALS CVODE (BDF, dense direct solver), restarted where u jumps.
   kExactRecursion = 1,  ///< The exact ZOH recursion x(k+1) = Ad x(k) + Bd u(k): the fast path.
 };
 
@@ -47,8 +47,8 @@ struct SampledSimulation {
 ///   x(0) = 0,  x' = A x + B u(k) on [k·Ts, (k+1)·Ts),  y(k) = C x(k·Ts) + D u(k) + e(k),
 /// so y(0) = D u(0) + e(0). e = WhiteGaussianNoise(N, noise_variance, noise_seed).
 ///
-/// kCvode integrates each sample interval separately (CVodeReInit at k·Ts, stop time
-/// (k+1)·Ts) because u jumps at every sample; the exact recursion uses Ad, Bd from
+/// kCvode integrates up to each sample with a stop time there, restarting (CVodeReInit at
+/// k·Ts) only where u(k) ≠ u(k−1), since only there x' jumps; the exact recursion uses Ad, Bd from
 /// DiscretizeZeroOrderHold. A plant without states is y = D u for either method.
 ///
 /// Throws InvalidArgument on "sampling_time" (finite, > 0), "noise_variance" (finite, ≥ 0),

@@ -108,6 +108,28 @@ TEST(SimulateSampled, FirstOrderStepResponseMatchesClosedForm) {
   }
 }
 
+// CVODE restarts only where the held input jumps: under a step (one jump, at t = 0) it keeps
+// its history across every later sample, so it takes several times fewer steps than under
+// white noise (a jump at every sample, measured ≈ 38 steps a sample), with the same accuracy.
+TEST(SimulateSampled, CvodeRestartsOnlyWhereTheInputJumps) {
+  const StateSpace plant = InertialPlant(0.9, 1, 0.1, 100.0);
+  const std::vector<double> step = GenerateTestInput(TestInputType::kStep, kSamples, 1.0, 0);
+  const std::vector<double> white = GenerateTestInput(TestInputType::kWhite, kSamples, 1.0, 17);
+  const SimulationOptions cvode = Method(SimulationMethod::kCvode);
+  const SampledSimulation held = SimulateSampled(plant, step, kSamplingPeriodS, 0.0, 1, cvode);
+  const SampledSimulation jumping = SimulateSampled(plant, white, kSamplingPeriodS, 0.0, 1, cvode);
+  const SampledSimulation exact = SimulateSampled(plant, step, kSamplingPeriodS, 0.0, 1,
+                                                  Method(SimulationMethod::kExactRecursion));
+  ASSERT_TRUE(held.diagnostics.succeeded) << held.diagnostics.message;
+  ASSERT_TRUE(jumping.diagnostics.succeeded) << jumping.diagnostics.message;
+  EXPECT_LE(RelativeDifference(exact.noiseless_output, held.noiseless_output), 1e-6);
+  // The stop time at every sample ends one step there at least.
+  EXPECT_GE(held.diagnostics.internal_steps, static_cast<long>(kSamples - 1));
+  EXPECT_LT(4 * held.diagnostics.internal_steps, jumping.diagnostics.internal_steps);
+  RecordProperty("step_input_steps", std::to_string(held.diagnostics.internal_steps));
+  RecordProperty("white_input_steps", std::to_string(jumping.diagnostics.internal_steps));
+}
+
 // The α = 0.9 ORA plant is biproper: its output jumps with the input at t = 0.
 TEST(SimulateSampled, FirstSampleIsTheFeedthroughOfTheFirstInput) {
   const StateSpace plant = InertialPlant(0.9, 1, 0.1, 100.0);

@@ -1,0 +1,197 @@
+// foid_compare_probe — foid's side of bench/compare (a plain main; bench/compare/run.sh drives it).
+//
+//   foid_compare_probe design M OBJECTIVE SDP_OUT.json
+//     Builds the design SDP of the paper's α = 1 model (one ORA pair on [0.1, 100] rad/s,
+//     Ts = 0.05 s, b free, λ0 = 0.1; δ = 1 for A, D, E; min-power under the application set
+//     γ = 100, 95 %, relative frequency error, N = 500) with FIR length M, writes it in the
+//     solver-neutral form (block sizes, LP flags, C, A_i, b; 0-based upper-triangle entries)
+//     so that cvxopt solves the identical program, and prints one JSON line: the optimum
+//     ⟨C, X⟩ of each backend and the CPU and wall seconds per call of
+//       basis  ComputeFisherInformationBasis,
+//       build  BuildDesignProgram,
+//       solve  the backend's Solve of that program alone,
+//       design DesignInput end to end, basis excluded (its default path and backend).
+//   foid_compare_probe run METHOD
+//     One Monte-Carlo run of the paper's α = 0.9 experiment (500 samples, Ts = 0.05 s, λ0 = 0.1,
+//     b free, the A-optimal design for δ = 170, m = 20), METHOD exact or cvode: CPU and wall seconds per run, and the
+//     largest |y_cvode − y_exact| / max |y_exact| of the run's simulation.
+//
+// Every time is the mean over repeats until at least 0.3 s of CPU have passed; CPU time
+// (CLOCK_PROCESS_CPUTIME_ID) is the figure to compare on a shared machine.
+#include <time.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "core/design/design_program.h"
+#include "core/design/input_design.h"
+#include "core/experiment/monte_carlo.h"
+#include "core/model/continuous_model.h"
+#include "core/model/zero_order_hold.h"
+#include "core/sdp/csdp_solver.h"
+#include "core/sdp/dsdp_solver.h"
+#include "core/simulation/input_realization.h"
+
+namespace {
+
+using nlohmann::json;
+
+double Seconds(clockid_t clock) {
+  timespec now{};
+  clock_gettime(clock, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
+
+// {cpu, wall} seconds per call of `work`, averaged over repeats until 0.3 s of CPU.
+json Time(const std::function<void()>& work, double minimum_cpu_s = 0.3) {
+  const double cpu0 = Seconds(CLOCK_PROCESS_CPUTIME_ID);
+  const double wall0 = Seconds(CLOCK_MONOTONIC);
+  long repeats = 0;
+  do {
+    work();
+    ++repeats;
+  } while (Seconds(CLOCK_PROCESS_CPUTIME_ID) - cpu0 < minimum_cpu_s);
+  const double n = static_cast<double>(repeats);
+  return {{"cpu_s", (Seconds(CLOCK_PROCESS_CPUTIME_ID) - cpu0) / n},
+          {"wall_s", (Seconds(CLOCK_MONOTONIC) - wall0) / n},
+          {"repeats", repeats}};
+}
+
+foid::DiscreteOeModel PaperModel(double alpha) {
+  return foid::OeModelFromStateSpace(foid::DiscretizeZeroOrderHold(
+      foid::ApproximateFractionalPlant(foid::FractionalInertialPlant(1, 1, alpha), {}).state_space,
+      0.05));
+}
+
+foid::DesignObjective ParseObjective(const std::string& name) {
+  if (name == "A") return foid::DesignObjective::kAOptimal;
+  if (name == "D") return foid::DesignObjective::kDOptimal;
+  if (name == "E") return foid::DesignObjective::kEOptimal;
+  if (name == "min-power") return foid::DesignObjective::kMinPower;
+  throw std::invalid_argument("objective must be A, D, E or min-power (got " + name + ")");
+}
+
+json Entries(const std::vector<foid::SdpEntry>& entries) {
+  json rows = json::array();
+  for (const foid::SdpEntry& e : entries) rows.push_back({e.block, e.row, e.column, e.value});
+  return rows;
+}
+
+int Design(int m, const std::string& objective_name, const std::string& sdp_path) {
+  const foid::DiscreteOeModel model = PaperModel(1.0);
+  const std::vector<int> free{0, 1};
+  foid::InputDesignProblem problem;
+  problem.objective = ParseObjective(objective_name);
+  problem.samples = 500;
+  if (problem.objective == foid::DesignObjective::kMinPower) {
+    problem.application = foid::ApplicationRequirement{
+        100.0, 0.95,
+        foid::ApplicationHessian(model, free, foid::ApplicationCriterion::kRelativeFrequencyError)};
+  } else {
+    problem.power_bound = 1.0;
+  }
+  foid::FisherInformationBasis basis;
+  const json basis_time = Time([&] { basis = foid::ComputeFisherInformationBasis(model, free, 0.1, m); });
+  foid::DesignProgram program;
+  const json build_time = Time([&] { program = foid::BuildDesignProgram(basis, problem); });
+
+  const foid::SemidefiniteProgram& sdp = program.sdp;
+  json constraints = json::array();
+  for (const auto& row : sdp.constraints) constraints.push_back(Entries(row));
+  json diagonal = json::array();
+  for (const bool flag : sdp.diagonal_blocks) diagonal.push_back(flag);
+  std::ofstream(sdp_path) << json{{"block_sizes", sdp.block_sizes},
+                                  {"diagonal_blocks", diagonal},
+                                  {"objective", Entries(sdp.objective)},
+                                  {"constraints", constraints},
+                                  {"rhs", sdp.rhs}}
+                                 .dump();
+
+  json report{{"m", m}, {"objective", objective_name}, {"constraints", sdp.rhs.size()},
+              {"block_sizes", sdp.block_sizes}, {"basis", basis_time}, {"build", build_time}};
+  for (const bool csdp : {false, true}) {
+    const auto solver = csdp ? foid::MakeCsdpSolver() : foid::MakeDsdpSolver();
+    foid::SdpSolution solution;
+    json solve_time = Time([&] { solution = solver->Solve(sdp); });
+    solve_time["status"] = foid::ToString(solution.status);
+    solve_time["optimum"] = solution.primal_objective;
+    solve_time["dual_optimum"] = solution.dual_objective;
+    solve_time["iterations"] = solution.iterations;
+    report[csdp ? "csdp" : "dsdp"] = solve_time;
+  }
+  foid::InputDesign design;
+  json design_time = Time([&] { design = foid::DesignInput(basis, problem); });
+  design_time["solver"] = design.solver;
+  design_time["status"] = foid::ToString(design.status);
+  design_time["attempts"] = design.attempts.size();
+  report["design"] = design_time;
+  std::cout << report.dump() << "\n";
+  return 0;
+}
+
+int Run(const std::string& method) {
+  // The paper's α = 0.9 setup as a job builds it: the plant is the ORA model itself.
+  const foid::StateSpace plant =
+      foid::ApproximateFractionalPlant(foid::FractionalInertialPlant(1, 1, 0.9), {}).state_space;
+  const foid::DiscreteOeModel model = PaperModel(0.9);
+  const std::vector<int> free{0, 1};
+  foid::InputDesignProblem problem;
+  problem.power_bound = 170.0;
+  const foid::InputDesign design =
+      foid::DesignInput(foid::ComputeFisherInformationBasis(model, free, 0.1, 20), problem);
+  foid::MonteCarloSetup setup;
+  setup.spectrum = design.c;
+  setup.plant = plant;
+  setup.model = model;
+  setup.free = free;
+  setup.simulation.method =
+      method == "exact" ? foid::SimulationMethod::kExactRecursion : foid::SimulationMethod::kCvode;
+  int index = 0;
+  const json run_time = Time([&] { foid::RunMonteCarloTrial(setup, index++); }, 1.0);
+
+  // The simulation error of this method against the exact recursion on run 0's input.
+  const foid::RealizedInput input = foid::RealizeInput(setup.spectrum, setup.samples, 7);
+  foid::SimulationOptions exact = setup.simulation;
+  exact.method = foid::SimulationMethod::kExactRecursion;
+  const auto reference =
+      foid::SimulateSampled(setup.plant, input.u, setup.sampling_period_s, 0.0, 1, exact);
+  const auto simulated =
+      foid::SimulateSampled(setup.plant, input.u, setup.sampling_period_s, 0.0, 1, setup.simulation);
+  if (!simulated.diagnostics.succeeded) std::cerr << simulated.diagnostics.message << "\n";
+  double error = 0.0;
+  double scale = 0.0;
+  for (std::size_t k = 0; k < reference.output.size(); ++k) {
+    error = std::max(error, std::abs(simulated.output[k] - reference.output[k]));
+    scale = std::max(scale, std::abs(reference.output[k]));
+  }
+  json report{{"method", method}, {"run", run_time},
+              {"relative_error_vs_exact", error / scale},
+              {"cvode_steps", simulated.diagnostics.internal_steps},
+              {"samples", setup.samples}};
+  std::cout << report.dump() << "\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    const std::string command = argc > 1 ? argv[1] : "";
+    if (command == "design" && argc == 5) return Design(std::stoi(argv[2]), argv[3], argv[4]);
+    if (command == "run" && argc == 3) return Run(argv[2]);
+  } catch (const std::exception& error) {
+    std::cerr << "foid_compare_probe: " << error.what() << "\n";
+    return 2;
+  }
+  std::cerr << "usage: foid_compare_probe design M A|D|E|min-power SDP_OUT.json\n"
+               "       foid_compare_probe run exact|cvode\n";
+  return 2;
+}
