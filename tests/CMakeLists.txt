@@ -21,6 +21,7 @@ foid_add_test_directory(core/simulation foid_simulation)
 foid_add_test_directory(core/identification foid_identification)
 foid_add_test_directory(core/sdp foid_sdp)
 foid_add_test_directory(core/design foid_design)
+foid_add_test_directory(core/experiment foid_experiment)
 foid_add_test_directory(core/job foid_job)
 # Tests that draw their signals from the simulation stage (seeded noise, a realized input).
 foreach(test oe_identification_test oe_predictor_test input_design_test)

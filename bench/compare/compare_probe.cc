@@ -154,8 +154,15 @@ int Run(const std::string& method) {
   setup.free = free;
   setup.simulation.method =
       method == "exact" ? foid::SimulationMethod::kExactRecursion : foid::SimulationMethod::kCvode;
+  // As a job runs them: a block of runs sharing the input's spectral factor (25 is foidd's
+  // default unit; foid run takes all runs of a power bound as one block).
+  constexpr int kBlock = 25;
+  int first = 0;
+  json run_time = Time([&] { foid::RunMonteCarloTrials(setup, (first += kBlock), kBlock); }, 1.0);
+  run_time["cpu_s"] = run_time["cpu_s"].get<double>() / kBlock;
+  run_time["wall_s"] = run_time["wall_s"].get<double>() / kBlock;
   int index = 0;
-  const json run_time = Time([&] { foid::RunMonteCarloTrial(setup, index++); }, 1.0);
+  const json single_time = Time([&] { foid::RunMonteCarloTrial(setup, index++); }, 0.5);
 
   // The simulation error of this method against the exact recursion on run 0's input.
   const foid::RealizedInput input = foid::RealizeInput(setup.spectrum, setup.samples, 7);
@@ -172,7 +179,7 @@ int Run(const std::string& method) {
     error = std::max(error, std::abs(simulated.output[k] - reference.output[k]));
     scale = std::max(scale, std::abs(reference.output[k]));
   }
-  json report{{"method", method}, {"run", run_time},
+  json report{{"method", method}, {"run", run_time}, {"single_run", single_time},
               {"relative_error_vs_exact", error / scale},
               {"cvode_steps", simulated.diagnostics.internal_steps},
               {"samples", setup.samples}};

@@ -25,12 +25,12 @@ bool InsideApplication(const MonteCarloSetup& setup, const std::vector<double>& 
   return deviation.dot(*setup.application_hessian * deviation) <= 2.0 / setup.gamma;
 }
 
-}  // namespace
-
-MonteCarloRun RunMonteCarloTrial(const MonteCarloSetup& setup, int index) {
+// Run `index` with the input filter h = SpectralFactor(setup.spectrum) given.
+MonteCarloRun RunTrialWithFilter(const MonteCarloSetup& setup, const std::vector<double>& filter,
+                                 int index) {
   const std::uint64_t stream = SplitMix64(setup.seed ^ SplitMix64(static_cast<std::uint64_t>(index)));
-  const RealizedInput input =
-      RealizeInput(setup.spectrum, static_cast<std::size_t>(setup.samples), SplitMix64(stream));
+  const RealizedInput input = RealizeInputFromFactor(
+      filter, static_cast<std::size_t>(setup.samples), SplitMix64(stream));
   const SampledSimulation data =
       SimulateSampled(setup.plant, input.u, setup.sampling_period_s, setup.noise_variance,
                       SplitMix64(stream + 1), setup.simulation);
@@ -46,6 +46,23 @@ MonteCarloRun RunMonteCarloTrial(const MonteCarloSetup& setup, int index) {
   run.status = estimate.status;
   run.inside_application = InsideApplication(setup, run.theta);
   return run;
+}
+
+}  // namespace
+
+MonteCarloRun RunMonteCarloTrial(const MonteCarloSetup& setup, int index) {
+  return RunTrialWithFilter(setup, SpectralFactor(setup.spectrum), index);
+}
+
+std::vector<MonteCarloRun> RunMonteCarloTrials(const MonteCarloSetup& setup, int first_run,
+                                               int run_count) {
+  std::vector<MonteCarloRun> runs;
+  if (run_count <= 0) return runs;
+  const std::vector<double> filter = SpectralFactor(setup.spectrum);
+  runs.reserve(static_cast<std::size_t>(run_count));
+  for (int index = first_run; index < first_run + run_count; ++index)
+    runs.push_back(RunTrialWithFilter(setup, filter, index));
+  return runs;
 }
 
 MonteCarloSummary SummarizeMonteCarlo(const MonteCarloSetup& setup,

@@ -47,6 +47,11 @@ struct MonteCarloRun {
 /// several workers can share one experiment).
 MonteCarloRun RunMonteCarloTrial(const MonteCarloSetup& setup, int index);
 
+/// Runs first_run … first_run + run_count − 1, each exactly RunMonteCarloTrial(setup, index),
+/// with the input's spectral factor computed once for all of them (it is the same spectrum).
+std::vector<MonteCarloRun> RunMonteCarloTrials(const MonteCarloSetup& setup, int first_run,
+                                               int run_count);
+
 struct MonteCarloSummary {
   int runs = 0;
   int failed_runs = 0;                 ///< Simulation failures (excluded from the statistics).

@@ -206,8 +206,8 @@ json RunExperimentBound(const JobSpec& spec, const PlantModel& model, const std:
       row["signal"] = SignalJson(spec, design);
     const MonteCarloSetup setup =
         MonteCarloSetupOf(spec, design.c, plant.continuous.state_space, model.oe, free, hessian);
-    for (int r = first_run; r < first_run + run_count; ++r)
-      runs.push_back(ToJson(RunMonteCarloTrial(setup, r)));
+    for (const MonteCarloRun& run : RunMonteCarloTrials(setup, first_run, run_count))
+      runs.push_back(ToJson(run));
   }
   return {{"bound_index", bound_index},
           {"first_run", first_run},

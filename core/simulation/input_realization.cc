@@ -185,8 +185,16 @@ RealizedInput RealizeInput(const std::vector<double>& c, std::size_t samples,
                            std::uint64_t seed) {
   Require(samples >= 1 && samples <= kMaxSamples, "samples",
           "must be in 1..10^7 (got " + std::to_string(samples) + ")");
+  return RealizeInputFromFactor(SpectralFactor(c), samples, seed);
+}
+
+RealizedInput RealizeInputFromFactor(const std::vector<double>& filter, std::size_t samples,
+                                     std::uint64_t seed) {
+  Require(samples >= 1 && samples <= kMaxSamples, "samples",
+          "must be in 1..10^7 (got " + std::to_string(samples) + ")");
+  Require(!filter.empty(), "spectrum.filter", "must hold at least h_0");
   RealizedInput input;
-  input.filter = SpectralFactor(c);
+  input.filter = filter;
   const std::size_t m = input.filter.size();
   // e[t + m − 1] is the noise at time t; the leading m − 1 samples fill the filter memory.
   const std::vector<double> noise = WhiteGaussianNoise(samples + m - 1, 1.0, seed);

@@ -60,4 +60,13 @@ struct RealizedInput {
 RealizedInput RealizeInput(const std::vector<double>& c, std::size_t samples,
                            std::uint64_t seed);
 
+/// The same realization from a spectral factor h computed before (h = SpectralFactor(c)):
+/// RealizeInput(c, N, seed) equals RealizeInputFromFactor(SpectralFactor(c), N, seed), number
+/// for number. The factor is the costly part of a realization (a Newton iteration and the
+/// spectrum's minimum, about 80 % of a 500-sample Monte-Carlo run), so runs that share a
+/// spectrum compute it once. Throws InvalidArgument on "samples" (1..10^7) and on
+/// "spectrum.filter" if h is empty.
+RealizedInput RealizeInputFromFactor(const std::vector<double>& filter, std::size_t samples,
+                                     std::uint64_t seed);
+
 }  // namespace foid

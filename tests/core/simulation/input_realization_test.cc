@@ -233,6 +233,24 @@ TEST(SpectralFactor, RejectsInvalidSpectra) {
   EXPECT_THROW(SpectrumMaximum({}), InvalidArgument);
 }
 
+// A realization from a factor computed before is the same realization, number for number.
+TEST(RealizeInputFromFactor, EqualsRealizeInputOfTheSpectrum) {
+  const std::vector<double> c = Autocorrelation({1.0, 0.4, -0.3});
+  const std::vector<double> filter = SpectralFactor(c);
+  const RealizedInput direct = RealizeInput(c, 500, 7);
+  const RealizedInput shared = RealizeInputFromFactor(filter, 500, 7);
+  EXPECT_EQ(shared.u, direct.u);
+  EXPECT_EQ(shared.filter, direct.filter);
+  EXPECT_EQ(shared.sample_power, direct.sample_power);
+  EXPECT_EQ(shared.max_instantaneous_power, direct.max_instantaneous_power);
+  try {
+    RealizeInputFromFactor({}, 10, 1);
+    ADD_FAILURE() << "an empty filter was accepted";
+  } catch (const InvalidArgument& error) {
+    EXPECT_EQ(error.field(), "spectrum.filter");
+  }
+}
+
 TEST(RealizeInput, RejectsInvalidSampleCounts) {
   for (std::size_t samples : {std::size_t{0}, std::size_t{10'000'001}}) {
     try {
