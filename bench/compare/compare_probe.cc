@@ -16,8 +16,9 @@
 //     b free, the A-optimal design for δ = 170, m = 20), METHOD exact or cvode: CPU and wall seconds per run, and the
 //     largest |y_cvode − y_exact| / max |y_exact| of the run's simulation.
 //
-// Every time is the mean over repeats until at least 0.3 s of CPU have passed; CPU time
-// (CLOCK_PROCESS_CPUTIME_ID) is the figure to compare on a shared machine.
+// Every time is the mean over repeats until at least 0.3 s of CPU have passed (or exactly
+// FOID_PROBE_REPEATS calls, for callgrind); CPU time (CLOCK_PROCESS_CPUTIME_ID) is the figure
+// to compare on a shared machine.
 #include <time.h>
 
 #include <algorithm>
@@ -54,11 +55,15 @@ double Seconds(clockid_t clock) {
 json Time(const std::function<void()>& work, double minimum_cpu_s = 0.3) {
   const double cpu0 = Seconds(CLOCK_PROCESS_CPUTIME_ID);
   const double wall0 = Seconds(CLOCK_MONOTONIC);
+  // FOID_PROBE_REPEATS=N: exactly N calls, for instruction counts under callgrind.
+  const char* fixed = std::getenv("FOID_PROBE_REPEATS");
+  const long fixed_repeats = fixed ? std::atol(fixed) : 0;
   long repeats = 0;
   do {
     work();
     ++repeats;
-  } while (Seconds(CLOCK_PROCESS_CPUTIME_ID) - cpu0 < minimum_cpu_s);
+  } while (fixed_repeats > 0 ? repeats < fixed_repeats
+                             : Seconds(CLOCK_PROCESS_CPUTIME_ID) - cpu0 < minimum_cpu_s);
   const double n = static_cast<double>(repeats);
   return {{"cpu_s", (Seconds(CLOCK_PROCESS_CPUTIME_ID) - cpu0) / n},
           {"wall_s", (Seconds(CLOCK_MONOTONIC) - wall0) / n},
