@@ -75,7 +75,7 @@ def plot(series, out_dir):
             with open(path, "w") as stream:
                 for m, seconds in points:
                     stream.write(f"{m} {seconds}\n")
-            title = f"{objective}, {name}: m^{slope(points):.2f}"
+            title = f"{objective}, {name}: m^{{{slope(points):.2f}}}"
             commands.append(f"'{path}' using 1:2 with linespoints title \"{title}\"")
         script = "\n".join([
             "set terminal svg size 900,600 dynamic enhanced font 'sans,11'",

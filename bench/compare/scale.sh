@@ -1,0 +1,80 @@
+#!/usr/bin/env bash
+# bench/compare/scale.sh — how foid run grows with the record length N, the Monte-Carlo runs R,
+# the ORA pairs and the FIR length m (issue 10 item 3): wall and CPU seconds and peak RSS
+# (/usr/bin/time) of `foid run` of one job per size, one at a time, and the log-log slope of CPU
+# time against the size.
+#
+#   bash bench/compare/scale.sh [--build DIR] [--full]
+#     default: N up to 10^6, R up to 10^4, 20 ORA pairs, m up to 400 (several minutes)
+#     --full:  m up to 1000 as well (DSDP at m = 1000 takes minutes to hours: see README)
+#
+# Every case is the α = 0.9 experiment of the paper (A-optimal, δ = 170, b free, exact
+# recursion) with one size changed from N = 500, R = 100, m = 20 and a simulated plant of one
+# ORA pair (plant_ora on [1e-3, 1e3] rad/s; the identified model stays the paper's one pair:
+# an OE model of 20 pairs with a free numerator is not identifiable, its white-input FIM is
+# singular); the m cases are design jobs (α = 1, δ = 1).
+set -euo pipefail
+
+repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+build_dir=$repo/build
+full=0
+while (($#)); do
+  case $1 in
+    --build) build_dir=$(cd "$2" && pwd); shift ;;
+    --full) full=1 ;;
+    *) echo "scale.sh: unknown option $1 (--build DIR, --full)" >&2; exit 2 ;;
+  esac
+  shift
+done
+cmake --build "$build_dir" --target foid --parallel 2 > /dev/null
+foid=$build_dir/client/foid
+export OPENBLAS_NUM_THREADS=1
+scratch=$(mktemp -d /tmp/foid-scale-XXXXXX)
+trap 'rm -rf "$scratch"' EXIT
+
+# $1 series, $2 size, $3 spec (JSON text). Prints one table row and keeps "size cpu" for the fit.
+run_case() {
+  local series=$1 size=$2
+  printf '%s\n' "$3" > "$scratch/spec.json"
+  if ! /usr/bin/time -f '%e %U %S %M' -o "$scratch/time" "$foid" run --json "$scratch/spec.json" \
+       > "$scratch/out.json" 2> "$scratch/err"; then
+    echo "| $series | $size | failed: $(head -c 200 "$scratch/err") | | |"
+    return
+  fi
+  read -r wall user system rss_kb < "$scratch/time"
+  local cpu
+  cpu=$(awk -v u="$user" -v s="$system" 'BEGIN { printf "%.2f", u + s }')
+  printf '| %s | %s | %.2f s | %s s | %d MiB |\n' "$series" "$size" "$wall" "$cpu" $((rss_kb / 1024))
+  echo "$size $cpu" >> "$scratch/$series.fit"
+}
+
+experiment() {  # $1 samples, $2 runs, $3 ORA pairs of the simulated plant (plant_ora)
+  printf '{"kind": "experiment", "plant": {"alpha": 0.9}, "plant_ora": {"band": [1e-3, 1e3], "pairs": %s},
+  "samples": %s, "noise_variance": 0.1, "model": {"free": "numerator"},
+  "design": {"objective": "A", "fir_length": 20}, "simulation": {"method": "exact"},
+  "experiment": {"runs": %s, "seed": 1, "power_bounds": [170]}}' "$3" "$1" "$2"
+}
+design() {  # $1 fir length
+  printf '{"kind": "design", "plant": {"alpha": 1.0}, "noise_variance": 0.1,
+  "model": {"free": "numerator"}, "design": {"objective": "A", "fir_length": %s, "power_bound": 1}}' "$1"
+}
+
+echo "foid run, one job per size, $(date -u +%H:%M) UTC, load average $(cut -d' ' -f1-3 /proc/loadavg)"
+echo
+echo "| series | size | wall | CPU | peak RSS |"
+echo "|---|---|---|---|---|"
+for n in 10000 100000 1000000; do run_case N "$n" "$(experiment "$n" 2 1)"; done
+for r in 100 1000 10000; do run_case R "$r" "$(experiment 500 "$r" 1)"; done
+for p in 1 5 10 20; do run_case plant_ora_pairs "$p" "$(experiment 500 20 "$p")"; done
+sizes=(50 100 200 400)
+((full)) && sizes+=(1000)
+for m in "${sizes[@]}"; do run_case m "$m" "$(design "$m")"; done
+echo
+for series in N R plant_ora_pairs m; do
+  [[ -f $scratch/$series.fit ]] || continue
+  awk -v series="$series" '
+    $2 > 0 { x = log($1); y = log($2); n++; sx += x; sy += y; sxx += x * x; sxy += x * y }
+    END { if (n > 1) printf "CPU time grows as %s^%.2f (least-squares slope over %d sizes)\n",
+                     series, (n * sxy - sx * sy) / (n * sxx - sx * sx), n }' "$scratch/$series.fit"
+done
+echo "load average at the end $(cut -d' ' -f1-3 /proc/loadavg)"
