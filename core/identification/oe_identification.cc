@@ -33,11 +33,7 @@ void ValidateCoefficients(const std::vector<double>& coefficients, const std::st
 void ValidateArguments(const std::vector<double>& input, const std::vector<double>& output,
                        const DiscreteOeModel& initial, const std::vector<int>& free,
                        const IdentificationOptions& options) {
-  ValidateSignal(input, "data.u");
-  ValidateSignal(output, "data.y");
-  Require(input.size() == output.size(), "data.y",
-          "must have as many samples as data.u (data.u has " + std::to_string(input.size()) +
-              ", data.y has " + std::to_string(output.size()) + ")");
+  ValidateIdentificationData(input, output);
 
   Require(!initial.b.empty(), "model.b", "must have at least one coefficient");
   Require(!initial.f.empty() && initial.f[0] == 1.0, "model.f",
@@ -163,6 +159,14 @@ OeEstimate RunLevenbergMarquardt(const Eigen::VectorXd& input, const Eigen::Vect
 }
 
 }  // namespace
+
+void ValidateIdentificationData(const std::vector<double>& input, const std::vector<double>& output) {
+  ValidateSignal(input, "data.u");
+  ValidateSignal(output, "data.y");
+  Require(input.size() == output.size(), "data.y",
+          "must have as many samples as data.u (data.u has " + std::to_string(input.size()) +
+              ", data.y has " + std::to_string(output.size()) + ")");
+}
 
 OeEstimate IdentifyOutputError(const std::vector<double>& input, const std::vector<double>& output,
                                const DiscreteOeModel& initial, const std::vector<int>& free,

@@ -23,6 +23,10 @@ struct OeEstimate {
   IdentificationStatus status = IdentificationStatus::kConverged;
 };
 
+/// Throws InvalidArgument unless "data.u" and "data.y" are non-empty, of equal length, at
+/// most 10^7 samples and finite (the field names the first bad index, e.g. "data.y[12]").
+void ValidateIdentificationData(const std::vector<double>& input, const std::vector<double>& output);
+
 /// Prediction-error estimate of an OE model (paper eqs. 15-18). `initial` fixes the
 /// structure (nb, nf, nk), the values of parameters that are not free, and the starting
 /// point. The predictor ŷ = q^{−nk} B/F u starts from zero initial conditions (as
