@@ -23,7 +23,7 @@ foid_add_test_directory(core/sdp foid_sdp)
 foid_add_test_directory(core/design foid_design)
 foid_add_test_directory(core/job foid_job)
 # Tests that draw their signals from the simulation stage (seeded noise, a realized input).
-foreach(test oe_identification_test oe_initialization_test oe_predictor_test input_design_test)
+foreach(test oe_identification_test oe_initialization_test fractional_order_fit_test oe_predictor_test input_design_test)
   target_link_libraries(${test} PRIVATE foid_simulation)
 endforeach()
 foid_add_test_directory(client foid_client_lib)

@@ -2,6 +2,7 @@
 add_library(foid_identification
   identification_options.cc
   oe_identification.cc
+  fractional_order_fit.cc
   oe_initialization.cc
   oe_levenberg_marquardt.cc
   oe_predictor.cc
