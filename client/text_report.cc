@@ -54,6 +54,45 @@ void PrintSimulation(const json& result, std::ostream& out) {
   if (!solver["succeeded"].get<bool>()) out << "  FAILED: " << solver["message"].get<std::string>() << "\n";
 }
 
+// How a structure-only fit started (model.structure): ARX → SRIV → PEM with each loss.
+void PrintInitialization(const json& estimate, std::ostream& out) {
+  const json& start = estimate["initialization"];
+  out << "  started from the data alone (" << start["method"].get<std::string>()
+      << "): ARX loss " << Number(start["arx"]["loss"].get<double>()) << ", SRIV ("
+      << start["instrumental_iterations"].get<int>() << " passes) loss "
+      << Number(start["instrumental"]["loss"].get<double>()) << ", PEM loss "
+      << Number(estimate["loss"].get<double>()) << " (output units)^2"
+      << (start["stabilized"].get<bool>() ? "; unstable roots were reflected" : "") << "\n";
+}
+
+// The direct fit of k/(T s^α + 1) (identification.estimate), each value ± σ, and the bias
+// that the model's ORA puts on it.
+void PrintFractionalFit(const json& fit, std::ostream& out) {
+  const json& ora = fit["model_ora"];
+  const json& bias = fit["ora_bias"];
+  out << "Fractional fit of k/(T s^alpha + 1) (model ORA " << ora["pairs"].get<int>()
+      << " pairs on [" << Number(ora["band"][0].get<double>()) << ", "
+      << Number(ora["band"][1].get<double>()) << "] rad/s): " << fit["status"].get<std::string>()
+      << " after " << fit["iterations"].get<int>() << " iterations\n";
+  const char* rows[][3] = {{"gain", "gain k         ", ""},
+                           {"time_constant", "time constant T", " s"},
+                           {"alpha", "order alpha    ", ""}};
+  for (const auto& row : rows) {
+    out << "  " << row[1] << " = " << Number(fit[row[0]].get<double>()) << " +- "
+        << Number(fit["standard_deviation"][row[0]].get<double>(), "%.3g") << row[2]
+        << "   (ORA bias " << Number(bias[row[0]].get<double>(), "%+.3g") << row[2] << ")\n";
+  }
+  const json& reference = bias["reference_ora"];
+  out << "  loss V = " << Number(fit["loss"].get<double>()) << " (output units)^2, noise variance "
+      << Number(fit["noise_variance"].get<double>()) << "; bias measured against a "
+      << reference["pairs"].get<int>() << "-pair ORA on [" << Number(reference["band"][0].get<double>())
+      << ", " << Number(reference["band"][1].get<double>()) << "] rad/s\n";
+  if (bias.value("at_integer_order", false)) {
+    out << "  warning: alpha settled at an integer order, where the ORA model is exact; the bias\n"
+           "  estimate cannot see a coarse ORA there (try more model_ora pairs or a wider band)\n";
+  }
+}
+
 void PrintEstimate(const json& result, std::ostream& out) {
   const json& model = result["model"];
   const json& estimate = result["estimate"];
@@ -63,7 +102,10 @@ void PrintEstimate(const json& result, std::ostream& out) {
   const std::vector<double> deviation = estimate["standard_deviation"];
   out << "OE identification: " << estimate["status"].get<std::string>() << " after "
       << estimate["iterations"].get<int>() << " iterations\n";
-  out << "  parameter      nominal θ0     estimate θ̂     std. dev.\n";
+  // A structure-only fit has no nominal model: its θ0 is where the data put the start.
+  out << (estimate.contains("initialization")
+              ? "  parameter   SRIV start θ0     estimate θ̂     std. dev.\n"
+              : "  parameter      nominal θ0     estimate θ̂     std. dev.\n");
   const int nb = static_cast<int>(model["b"].size());
   for (std::size_t i = 0; i < theta.size(); ++i) {
     const int index = static_cast<int>(i);
@@ -84,6 +126,8 @@ void PrintEstimate(const json& result, std::ostream& out) {
       << " (output units)^2, noise variance estimate "
       << Number(estimate["noise_variance"].get<double>()) << ", fit "
       << Number(estimate["fit"].get<double>(), "%.2f") << " %\n";
+  if (estimate.contains("initialization")) PrintInitialization(estimate, out);
+  if (estimate.contains("fractional")) PrintFractionalFit(estimate["fractional"], out);
 }
 
 std::string ApplicationText(const json& application) {

@@ -7,6 +7,7 @@
 #include "core/invalid_argument.h"
 #include "core/job/json_matrix.h"
 #include "core/job/design_jobs.h"
+#include "core/job/identify_jobs.h"
 #include "core/simulation/sampled_simulation.h"
 #include "core/model/zero_order_hold.h"
 
@@ -21,10 +22,6 @@ json ComplexList(const std::vector<std::complex<double>>& values) {
   return list;
 }
 
-
-json OeModelJson(const DiscreteOeModel& model) {
-  return {{"b", model.b}, {"f", model.f}, {"nk", model.delay}, {"ts", model.sampling_period_s}};
-}
 
 // The "model" object of every job result: the OE structure, θ0 and the free set, and the
 // continuous ORA model and the discrete state space behind it. The last two are a few dozen
@@ -47,13 +44,6 @@ json TermsJson(const std::vector<FractionalTerm>& terms) {
   json list = json::array();
   for (const FractionalTerm& term : terms) list.push_back({term.coefficient, term.order});
   return list;
-}
-
-json OraJson(const OraOptions& ora) {
-  json out = {{"band", {ora.band_low_rad_s, ora.band_high_rad_s}}, {"pairs", ora.pairs}};
-  if (ora.method == OraMethod::kRefinedOustaloup)
-    out.update({{"method", "refined"}, {"refined_b", ora.refined_b}, {"refined_d", ora.refined_d}});
-  return out;
 }
 
 // The spec's model section and the numbers a plot or report of the result needs (the plant,
@@ -115,19 +105,8 @@ json RunSimulate(const JobSpec& spec, const PlantModel& model, const std::vector
 json RunIdentify(const JobSpec& spec, const PlantModel& model, const std::vector<int>& free) {
   const OeEstimate estimate =
       IdentifyOutputError(spec.data_u, spec.data_y, model.oe, free, spec.identification);
-  std::vector<double> deviations;
-  for (Eigen::Index i = 0; i < estimate.covariance.rows(); ++i)
-    deviations.push_back(std::sqrt(std::max(0.0, estimate.covariance(i, i))));
-  json estimate_json = OeModelJson(estimate.model);
-  estimate_json.update({{"theta", estimate.theta},
-                        {"free", estimate.free},
-                        {"covariance", MatrixJson(estimate.covariance)},
-                        {"standard_deviation", deviations},
-                        {"noise_variance", estimate.noise_variance},
-                        {"loss", estimate.loss},
-                        {"fit", estimate.fit_percent},
-                        {"iterations", estimate.iterations},
-                        {"status", ToString(estimate.status)}});
+  json estimate_json = OeEstimateJson(estimate);
+  if (!spec.fractional_estimate.empty()) estimate_json["fractional"] = FractionalEstimateJson(spec);
   return {{"kind", "identify"},
           {"status", "done"},
           {"error", nullptr},
@@ -193,6 +172,7 @@ json ModelReport(const JobSpec& spec) {
 }
 
 json RunJob(const JobSpec& spec) {
+  if (spec.structure) return RunStructureIdentify(spec);  // no plant, so no PlantModel
   const PlantModel model = BuildPlantModel(spec.plant, spec.model_ora, spec.sampling_period_s);
   const std::vector<int> free = ResolveFreeParameters(spec, model.oe);
   json out;

@@ -4,6 +4,7 @@
 
 #include "core/invalid_argument.h"
 #include "core/job/design_section.h"
+#include "core/job/identify_section.h"
 #include "core/job/job_work_bounds.h"
 #include "core/job/json_reader.h"
 
@@ -74,6 +75,13 @@ OraOptions ReadOra(JsonObjectReader ora, const std::string& field, OraOptions op
   return options;
 }
 
+void ReadSamplingTime(JsonObjectReader& root, JobSpec& spec) {
+  if (auto ts = root.OptionalNumber("sampling_time")) {
+    Require(*ts > 0.0, "sampling_time", "must be > 0 seconds (got " + FormatValue(*ts) + ")");
+    spec.sampling_period_s = *ts;
+  }
+}
+
 void ReadCommonModel(JsonObjectReader& root, JobSpec& spec) {
   ReadPlant(root.Object("plant"), spec);
   spec.model_ora = root.Has("model_ora") ? ReadOra(root.Object("model_ora"), "model_ora", {})
@@ -83,14 +91,27 @@ void ReadCommonModel(JsonObjectReader& root, JobSpec& spec) {
                        ? ReadOra(root.Object("plant_ora"), "plant_ora", spec.model_ora)
                        : spec.model_ora;
   root.Accept("plant_ora");
-  if (auto ts = root.OptionalNumber("sampling_time")) {
-    Require(*ts > 0.0, "sampling_time", "must be > 0 seconds (got " + FormatValue(*ts) + ")");
-    spec.sampling_period_s = *ts;
-  }
+  ReadSamplingTime(root, spec);
+}
+
+// An identify job with "model": {"structure": …} has no plant, hence no ORA: only Ts.
+void ReadStructureOnlyModel(JsonObjectReader& root, JobSpec& spec) {
+  Require(spec.kind == JobKind::kIdentify, "model.structure",
+          "is for identify jobs (other kinds need a plant)");
+  Require(!root.Has("plant"), "plant", "give either a plant or model.structure, not both");
+  Require(!root.Has("model_ora"), "model_ora",
+          "is for a plant's model; model.structure fits the OE orders from the data");
+  ReadSamplingTime(root, spec);
 }
 
 void ReadFree(JsonObjectReader model, JobSpec& spec) {
   spec.free_name = "all";
+  if (model.Has("structure")) {
+    spec.structure = ReadModelStructure(model.Object("structure"));
+    Require(!model.Has("free") || model.Value("free") == "all", "model.free",
+            "model.structure fits all of θ from the data; give no free list or \"all\"");
+  }
+  model.Accept("structure");
   if (model.Has("free")) {
     const nlohmann::json& free = model.Value("free");
     if (free.is_string()) {
@@ -167,6 +188,8 @@ void ReadIdentificationOptions(JsonObjectReader identification, JobSpec& spec) {
     Require(*tolerance > 0.0 && *tolerance < 1.0, "identification.tolerance", "must be in (0, 1)");
     spec.identification.tolerance = *tolerance;
   }
+  if (identification.Has("estimate"))
+    spec.fractional_estimate = ReadFractionalEstimate(identification.Value("estimate"));
   identification.Finish();
 }
 
@@ -352,7 +375,8 @@ JobSpec ParseJobSpec(const nlohmann::json& document) {
   JobSpec spec;
   spec.kind = ReadKind(root);
   RejectFieldsTheKindIgnores(root, spec.kind);
-  ReadCommonModel(root, spec);
+  if (HasModelStructure(document)) ReadStructureOnlyModel(root, spec);
+  else ReadCommonModel(root, spec);
   ReadNoise(root, spec);
   if (root.Has("model")) ReadFree(root.Object("model"), spec);
   else spec.free_name = "all";
@@ -369,6 +393,7 @@ JobSpec ParseJobSpec(const nlohmann::json& document) {
   if (root.Has("limits")) ReadLimits(root.Object("limits"), spec);
   root.Accept("limits");
   root.Finish();
+  RequireIdentifySectionsFit(spec);
   RequireBoundedWork(spec);
   return spec;
 }

@@ -11,7 +11,9 @@
 #include "core/design/input_design.h"
 #include "core/design/fisher_information.h"
 #include "core/model/fractional_plant.h"
+#include "core/identification/fractional_order_fit.h"
 #include "core/identification/oe_identification.h"
+#include "core/identification/oe_initialization.h"
 #include "core/model/ora.h"
 #include "core/simulation/sampled_simulation.h"
 #include "core/simulation/test_input.h"
@@ -80,6 +82,10 @@ struct JobSpec {
   std::uint64_t noise_seed = 1;
   std::vector<int> free;       ///< Indices into θ = [b…, f_1…]; resolved against the model.
   std::string free_name;       ///< "all", "numerator", "denominator" or "indices".
+  /// "model.structure" of an identify job without a plant: fit these orders from the data.
+  std::optional<OeStructure> structure;
+  /// "identification.estimate": the parameters of k/(T s^α + 1) fitted directly (empty: none).
+  std::vector<FractionalParameter> fractional_estimate;
   InputSpec input;
   SimulationOptions simulation;
   IdentificationOptions identification;
