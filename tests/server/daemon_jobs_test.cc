@@ -45,16 +45,32 @@ TEST(DaemonJobs, TheDaemonsResultEqualsFoidRunForEveryKind) {
   const std::string data = (daemon.folder() / "simulated.csv").string();
   ASSERT_EQ(RunProgram({FOID_CLI, "run", std::string(FOID_EXAMPLES) + "/simulate_alpha_0.9.json",
                         "--data-out", data}).exit_code, 0);
+  // The fractional-order fits read data of the high-fidelity (20-pair) plant.
+  const std::string high_fidelity = (daemon.folder() / "simulated_high_fidelity.csv").string();
+  ASSERT_EQ(RunProgram({FOID_CLI, "run",
+                        std::string(FOID_EXAMPLES) + "/simulate_alpha_0.9_high_fidelity.json",
+                        "--data-out", high_fidelity}).exit_code, 0);
   for (const std::string example :
        {"paper_experiment_alpha_0.9.json", "design_alpha_1.0.json", "simulate_alpha_0.9.json",
-        "identify_alpha_0.9.json"}) {
+        "identify_alpha_0.9.json", "identify_structure_alpha_0.9.json",
+        "identify_order_alpha_0.9.json", "identify_order_alpha_0.9_paper_ora.json"}) {
     const std::string path = std::string(FOID_EXAMPLES) + "/" + example;
     std::vector<std::string> extra;
-    if (example == "identify_alpha_0.9.json") extra = {"--data", data};
+    if (example.starts_with("identify_order")) extra = {"--data", high_fidelity};
+    else if (example.starts_with("identify")) extra = {"--data", data};
     const json served = SubmitAndWait(daemon, path, extra);
     EXPECT_EQ(served["status"], "done") << example;
     EXPECT_TRUE(served["job"].is_string()) << example;
     EXPECT_EQ(WithoutTimes(served), WithoutTimes(RunInProcess(path, extra))) << example;
+    if (example.starts_with("identify_structure")) {
+      EXPECT_EQ(served["result"]["estimate"]["initialization"]["method"], "arx+sriv");
+      EXPECT_EQ(served["result"]["model"]["structure"]["nf"], 1);
+    }
+    if (example.starts_with("identify_order")) {
+      const json& fractional = served["result"]["estimate"]["fractional"];
+      EXPECT_GT(fractional["standard_deviation"]["alpha"].get<double>(), 0.0) << example;
+      EXPECT_TRUE(fractional["ora_bias"].contains("alpha")) << example;
+    }
   }
 }
 
