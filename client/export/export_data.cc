@@ -107,6 +107,9 @@ ExportData ExportDataFromResult(const json& document) {
   data.free = Field(model, "free", "result.model").get<std::vector<int>>();
   Require(data.delay >= 0 && !data.oe_f.empty(), "result.model", "nk must be >= 0 and f non-empty");
 
+  Require(!model.contains("structure"), "result.model.structure",
+          "a structure-only identification has no plant model to export (its OE estimate is "
+          "result.estimate)");
   const json& continuous = Field(model, "continuous", "result.model");
   data.continuous.num = Numbers(Field(continuous, "num", "result.model.continuous"), "result.model.continuous.num");
   data.continuous.den = Numbers(Field(continuous, "den", "result.model.continuous"), "result.model.continuous.den");

@@ -117,6 +117,9 @@ PlotInput ReadPlotInput(const json& document) {
   input.theta0 = Field(model, "theta0", "result.model").get<std::vector<double>>();
   input.free = Field(model, "free", "result.model").get<std::vector<int>>();
   input.numerator_terms = static_cast<int>(Field(model, "b", "result.model").size());
+  Require(!model.contains("structure"), "result.model.structure",
+          "a structure-only identification has no plant model to plot (its OE estimate is "
+          "result.estimate)");
   const json& setup = Field(result, "setup", "result");
   input.setup = ParseModelSpec(setup);
   input.model = BuildPlantModel(input.setup.plant, input.setup.model_ora, input.setup.sampling_period_s);

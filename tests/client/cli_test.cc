@@ -55,6 +55,37 @@ TEST(FoidCli, SimulateThenIdentifyThroughCsv) {
   EXPECT_GT(result["timing"]["seconds"].get<double>(), 0.0);
 }
 
+// The identify jobs beyond the paper print what they add in text and carry it in --json: how
+// a structure-only fit started, and the direct fit of k, T, α with σ's and the ORA's bias.
+TEST(FoidCli, StructureOnlyAndFractionalOrderFitsShowTheirFields) {
+  const std::string csv = TempFile("structure.csv");
+  ASSERT_EQ(RunFoid("run " + Example("simulate_alpha_0.9.json") + " --data-out " + csv).exit_code, 0);
+  const Outcome structure = RunFoid("run " + Example("identify_structure_alpha_0.9.json") + " --data " + csv);
+  ASSERT_EQ(structure.exit_code, 0) << structure.output;
+  EXPECT_NE(structure.output.find("started from the data alone (arx+sriv)"), std::string::npos)
+      << structure.output;
+  EXPECT_NE(structure.output.find("SRIV start θ0"), std::string::npos) << structure.output;
+
+  const std::string high_fidelity = TempFile("high_fidelity.csv");
+  ASSERT_EQ(RunFoid("run " + Example("simulate_alpha_0.9_high_fidelity.json") + " --data-out " +
+                    high_fidelity).exit_code, 0);
+  const Outcome text = RunFoid("run " + Example("identify_order_alpha_0.9.json") + " --data " + high_fidelity);
+  ASSERT_EQ(text.exit_code, 0) << text.output;
+  EXPECT_NE(text.output.find("order alpha     = 0.89"), std::string::npos) << text.output;
+  EXPECT_NE(text.output.find("(ORA bias"), std::string::npos) << text.output;
+  const Outcome json_run =
+      RunFoid("run --json " + Example("identify_order_alpha_0.9.json") + " --data " + high_fidelity);
+  ASSERT_EQ(json_run.exit_code, 0) << json_run.output;
+  const nlohmann::json fractional =
+      nlohmann::json::parse(json_run.output)["result"]["estimate"]["fractional"];
+  EXPECT_EQ(fractional["estimated"], nlohmann::json({"gain", "time_constant", "alpha"}));
+  EXPECT_FALSE(fractional["ora_bias"]["at_integer_order"].get<bool>());
+  const Outcome paper = RunFoid("run " + Example("identify_order_alpha_0.9_paper_ora.json") +
+                                " --data " + high_fidelity);
+  EXPECT_NE(paper.output.find("warning: alpha settled at an integer order"), std::string::npos)
+      << paper.output;
+}
+
 TEST(FoidCli, BadInputExitsWithTwoAndNamesTheField) {
   const std::string spec = TempFile(
       "bad.json", R"({"kind": "simulate", "plant": {"alpha": -0.5}, "sampling_time": 0.05})");
