@@ -29,6 +29,16 @@ echo "=== Simulate the alpha = 0.9 plant with CVODE (500 samples, white input, n
 echo
 echo "=== Identify the OE model from those data (numerator free, as in the paper)"
 "$foid" run examples/identify_alpha_0.9.json --data build-release/simulated_alpha_0.9.csv
+echo
+echo "=== Beyond the paper: the same data with no plant at all (ARX -> SRIV -> PEM, orders 2/1/0)"
+"$foid" run examples/identify_structure_alpha_0.9.json --data build-release/simulated_alpha_0.9.csv
+echo
+echo "=== Beyond the paper: fit k, T and alpha directly, on data of a 20-pair plant (9-pair model, then the paper's 1 pair)"
+"$foid" run examples/simulate_alpha_0.9_high_fidelity.json \
+  --data-out build-release/simulated_alpha_0.9_high_fidelity.csv >/dev/null
+"$foid" run examples/identify_order_alpha_0.9.json --data build-release/simulated_alpha_0.9_high_fidelity.csv
+"$foid" run examples/identify_order_alpha_0.9_paper_ora.json \
+  --data build-release/simulated_alpha_0.9_high_fidelity.csv
 
 # The daemon: loopback DDS (unless CYCLONEDDS_URI says otherwise), a DDS domain of this run's
 # own so that no other foidd on the machine answers, a fresh database in build-release/.
