@@ -92,6 +92,14 @@ TEST(IdentifySection, RejectsBadEstimatesByName) {
   EXPECT_EQ(RejectedField(With(s, "/plant/alpha"_json_pointer, 2.5)), "plant.alpha");
   EXPECT_EQ(RejectedField(With(s, "/plant"_json_pointer, {{"num", {{1, 0}}}, {"den", {{1, 0.5}, {1, 0}}}})),
             "identification.estimate");
+  json experiment = {{"kind", "experiment"},
+                     {"plant", {{"alpha", 0.9}}},
+                     {"noise_variance", 0.1},
+                     {"design", {{"objective", "A"}, {"power_bound", 1.0}}},
+                     {"identification", {{"estimate", {"alpha"}}}}};
+  EXPECT_EQ(RejectedField(experiment), "identification.estimate");
+  experiment.erase("identification");
+  EXPECT_EQ(RejectedField(experiment), "");
   json structure = StructureSpec();
   structure["identification"] = {{"estimate", {"alpha"}}};
   EXPECT_EQ(RejectedField(structure), "identification.estimate");
