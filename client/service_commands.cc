@@ -44,9 +44,11 @@ bool IsTerminal(const std::string& state) {
 // A finished job's result, printed as `foid run` prints it.
 int PrintResult(const ServiceCommandOptions& options, ServiceConnection& connection,
                 const std::string& job_id) {
-  const ServiceReply reply = FetchResult(connection, job_id);
+  ServiceReply reply = FetchResult(connection, job_id);
   if (reply.status != ReplyStatus::kOk && reply.status != ReplyStatus::kJobFailed)
     return ReportFailure(options, reply);
+  // Where it ran: the daemon holding the job (several may serve, README "Several daemons").
+  if (reply.body.is_object() && !reply.daemon.empty()) reply.body["daemon"] = reply.daemon;
   if (options.json_output) std::cout << reply.body.dump(2) << "\n";
   else PrintJobResult(reply.body, std::cout);
   return reply.body.value("status", "") == "done" ? kExitSuccess : kExitJobFailed;
@@ -127,8 +129,9 @@ int SubmitCommand(const ServiceCommandOptions& options) {
 
 int StatusCommand(const ServiceCommandOptions& options) {
   ServiceConnection connection(options.connection);
-  const ServiceReply reply = connection.Call("status", {{"job", options.job_id}});
+  ServiceReply reply = connection.Call("status", {{"job", options.job_id}});
   if (reply.status != ReplyStatus::kOk) return ReportFailure(options, reply);
+  reply.body["daemon"] = reply.daemon;
   if (options.json_output) std::cout << reply.body.dump(2) << "\n";
   else PrintJobStatus(reply.body, std::cout);
   return kExitSuccess;

@@ -2,12 +2,15 @@
 
 #include <chrono>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "proto/daemon_presence.h"
 #include "proto/participant.h"
 #include "proto/reply_status.h"
 #include "proto/request_client.h"
@@ -20,6 +23,9 @@ struct ConnectionOptions {
   double timeout_s = 10.0;                 ///< For discovering the daemon and for each call.
   /// Non-empty: a DDS Security identity folder (`foid security init|add-client`).
   std::string security_folder;
+  /// submit: the id of the daemon to submit to (`foid submit --daemon`); empty: the least
+  /// loaded live daemon.
+  std::string daemon;
 };
 
 /// No daemon answered: none runs on the domain, or it is on another domain or network
@@ -33,10 +39,15 @@ class NoDaemonError : public std::runtime_error {
 struct ServiceReply {
   transport::ReplyStatus status = transport::ReplyStatus::kOk;
   nlohmann::json body;
+  std::string daemon{};  ///< the daemon that answered (for a job: the one holding it)
 };
 
-/// One client's connection to foidd: a participant and a request client, waiting for the
-/// daemon to be discovered before the first call.
+/// One client's connection to the service: a participant, a request client and the directory
+/// of live daemons (their announcements), waiting for them to be discovered before the first
+/// call. Several daemons look like one service (README "Several daemons"): a submit goes to
+/// one live daemon (ConnectionOptions::daemon, else the least loaded); status, result and
+/// cancel to every daemon, answered by the one holding the job (remembered for the next
+/// calls); list, query and health to every daemon, their replies merged (client/daemon_merge.h).
 class ServiceConnection {
  public:
   explicit ServiceConnection(const ConnectionOptions& options);
@@ -53,12 +64,28 @@ class ServiceConnection {
   const transport::Participant& participant() const { return participant_; }
   std::string DomainDescription() const;
 
+  /// The live daemons, sorted by id (after discovering them, as a call would).
+  std::vector<transport::DaemonAnnouncementMessage> LiveDaemons();
+
  private:
   void EnsureService();
+  std::string SubmitTarget();
+  std::vector<std::string> LiveIds() const;
+  ServiceReply CallOne(const std::string& target, const std::string& method,
+                       const std::string& body, const std::string& request_id);
+  std::map<std::string, ServiceReply> CallEach(const std::string& method, const std::string& body,
+                                               const std::string& request_id);
+  ServiceReply CallAboutJob(const std::string& method, const std::string& body,
+                            const std::string& request_id);
+  ServiceReply CallForPage(const std::string& method, const std::string& body,
+                           const std::string& request_id);
+  [[noreturn]] void ThrowNoAnswer(const std::string& method) const;
 
   ConnectionOptions options_;
   transport::Participant participant_;
   transport::RequestClient client_;
+  transport::DaemonDirectory directory_;
+  std::map<std::string, std::string> owners_;  // job id → daemon id, as learnt from replies
   bool service_seen_ = false;
 };
 

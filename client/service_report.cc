@@ -1,6 +1,7 @@
 #include "client/service_report.h"
 
 #include <cstdio>
+#include <set>
 #include <string>
 
 namespace foid::client {
@@ -62,6 +63,8 @@ void PrintJobStatus(const json& status, std::ostream& out) {
       << "started    " << Text(status["started_at"]) << "\n"
       << "finished   " << Text(status["finished_at"]) << "\n"
       << "attempts   " << status["attempts"].get<int>() << "\n";
+  if (status.contains("daemon") && status["daemon"].is_string())
+    out << "daemon     " << Text(status["daemon"]) << "\n";
   if (status["alpha"].is_number()) out << "alpha      " << Number(status["alpha"]) << "\n";
   if (status["objective"].is_string()) out << "objective  " << Text(status["objective"]) << "\n";
   if (status["power_bound"]["min"].is_number())
@@ -71,6 +74,11 @@ void PrintJobStatus(const json& status, std::ostream& out) {
 }
 
 void PrintJobTable(const json& page, std::ostream& out) {
+  // Rows of several daemons (README "Several daemons") name theirs at the end of the line.
+  std::set<std::string> daemons;
+  for (const json& row : page["jobs"])
+    if (row.contains("daemon") && row["daemon"].is_string()) daemons.insert(row["daemon"].get<std::string>());
+  const bool name_daemons = daemons.size() > 1;
   char line[256];
   std::snprintf(line, sizeof line, "%-16s  %-10s  %-9s  %8s  %6s  %-9s  %-13s  %-24s  %s\n",
                 "JOB", "KIND", "STATE", "PROGRESS", "ALPHA", "OBJECTIVE", "POWER BOUND",
@@ -82,7 +90,9 @@ void PrintJobTable(const json& page, std::ostream& out) {
                   Percent(row["progress"]).c_str(), Number(row["alpha"]).c_str(),
                   Text(row["objective"]).c_str(), PowerRange(row["power_bound"]).c_str(),
                   Text(row["created_at"]).c_str(), Headline(row).c_str());
-    out << line;
+    std::string text = line;
+    if (name_daemons) text.insert(text.size() - 1, "  [" + Text(row["daemon"]) + "]");
+    out << text;
   }
   const int total = page["total"].get<int>();
   const int offset = page["offset"].get<int>();
@@ -96,7 +106,9 @@ void PrintJobTable(const json& page, std::ostream& out) {
   out << "\n";
 }
 
-void PrintHealth(const json& health, std::ostream& out) {
+namespace {
+
+void PrintDaemonHealth(const json& health, std::ostream& out) {
   const json& daemon = health["daemon"];
   const json& jobs = health["jobs"];
   out << "foidd " << Text(daemon["version"]) << "  id " << Text(daemon["id"]) << "  pid "
@@ -109,6 +121,27 @@ void PrintHealth(const json& health, std::ostream& out) {
       << "jobs       " << jobs["queued"].get<int>() << " queued, " << jobs["running"].get<int>()
       << " running, " << jobs["done"].get<int>() << " done, " << jobs["failed"].get<int>()
       << " failed, " << jobs["cancelled"].get<int>() << " cancelled\n";
+}
+
+}  // namespace
+
+void PrintHealth(const json& health, std::ostream& out) {
+  if (!health.contains("daemons") || health["daemons"].size() <= 1) {
+    PrintDaemonHealth(health, out);
+    return;
+  }
+  // Several daemons: each one, then the service as a whole.
+  for (const json& daemon : health["daemons"]) {
+    PrintDaemonHealth(daemon, out);
+    out << "\n";
+  }
+  const json& service = health["service"];
+  const json& jobs = service["jobs"];
+  out << "service    " << service["daemons"].get<int>() << " daemons, "
+      << service["workers"]["busy"].get<int>() << " of " << service["workers"]["total"].get<int>()
+      << " workers busy; jobs " << jobs["queued"].get<int>() << " queued, "
+      << jobs["running"].get<int>() << " running, " << jobs["done"].get<int>() << " done, "
+      << jobs["failed"].get<int>() << " failed, " << jobs["cancelled"].get<int>() << " cancelled\n";
 }
 
 }  // namespace foid::client

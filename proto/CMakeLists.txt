@@ -3,6 +3,7 @@
 idlc_generate(TARGET foid_wire FILES foid.idl)
 
 add_library(foid_transport
+  daemon_presence.cc
   dds_entity.cc
   dds_error.cc
   filtered_reader.cc

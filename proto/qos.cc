@@ -55,4 +55,23 @@ Qos JobEventWriterQos() {
 // that job's latest event.
 Qos JobEventReaderQos() { return JobEventQos(1); }
 
+namespace {
+
+Qos DaemonAnnouncementQos() {
+  Qos qos = JobEventQos(1);  // reliable, TRANSIENT_LOCAL, KEEP_LAST 1 (per instance: per daemon)
+  dds_qset_resource_limits(qos.get(), DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED, 1);
+  dds_qset_liveliness(qos.get(), DDS_LIVELINESS_AUTOMATIC, kDaemonLease);
+  return qos;
+}
+
+}  // namespace
+
+Qos DaemonAnnouncementWriterQos() {
+  Qos qos = DaemonAnnouncementQos();
+  dds_qset_writer_data_lifecycle(qos.get(), true);
+  return qos;
+}
+
+Qos DaemonAnnouncementReaderQos() { return DaemonAnnouncementQos(); }
+
 }  // namespace foid::transport

@@ -36,4 +36,13 @@ inline constexpr int32_t kJobEventHistory = 256;
 Qos JobEventWriterQos();
 Qos JobEventReaderQos();
 
+// Daemon announcements: reliable, TRANSIENT_LOCAL, KEEP_LAST 1 per daemon id, AUTOMATIC
+// liveliness with this lease: a daemon that dies without withdrawing (SIGKILL, a lost host) is
+// NOT_ALIVE_NO_WRITERS on every reader within about this long. Cyclone asserts the liveliness
+// of a participant's AUTOMATIC writers from its own lease thread, so a busy daemon stays alive.
+inline constexpr dds_duration_t kDaemonLease = DDS_SECS(3);
+// The writer disposes its instance when it is unregistered (a clean stop withdraws the daemon).
+Qos DaemonAnnouncementWriterQos();
+Qos DaemonAnnouncementReaderQos();
+
 }  // namespace foid::transport

@@ -128,35 +128,69 @@ std::optional<ReplyMessage> RequestClient::Call(const std::string& request_id,
                                                 const std::string& method,
                                                 const std::string& body,
                                                 std::chrono::milliseconds timeout,
-                                                std::chrono::milliseconds resend_interval) {
+                                                std::chrono::milliseconds resend_interval,
+                                                const std::string& target) {
+  std::optional<ReplyMessage> reply;
+  Exchange(request_id, method, body, target, timeout, resend_interval,
+           [&reply](ReplyMessage answer) {
+             reply = std::move(answer);
+             return true;
+           }, [] { return false; });
+  return reply;
+}
+
+std::map<std::string, ReplyMessage> RequestClient::CallEach(
+    const std::string& request_id, const std::string& method, const std::string& body,
+    std::chrono::milliseconds timeout, const std::function<std::vector<std::string>()>& expected,
+    std::chrono::milliseconds resend_interval) {
+  std::map<std::string, ReplyMessage> replies;
+  const auto all_answered = [&] {
+    for (const std::string& id : expected())
+      if (!replies.count(id)) return false;
+    return true;
+  };
+  Exchange(request_id, method, body, /*target=*/"", timeout, resend_interval,
+           [&](ReplyMessage answer) {
+             std::string daemon = answer.daemon;
+             replies.emplace(std::move(daemon), std::move(answer));  // a resend's answer: kept first
+             return all_answered();
+           }, all_answered);
+  return replies;
+}
+
+void RequestClient::Exchange(const std::string& request_id, const std::string& method,
+                             const std::string& body, const std::string& target,
+                             std::chrono::milliseconds timeout,
+                             std::chrono::milliseconds resend_interval,
+                             const std::function<bool(ReplyMessage)>& on_reply,
+                             const std::function<bool()>& done_without_reply) {
   CheckPermitted(method);
   const bool control = IsControlMethod(method);
   const EntityHandle writer = control ? impl_->control.writer.get() : impl_->requests.writer.get();
-  const RequestMessage request{request_id, impl_->client_id, method, body, control};
+  const RequestMessage request{request_id, impl_->client_id, method, body, control, target};
   const foid_wire_Request sample = ToWire(request);
   const Clock::time_point deadline = DeadlineAfter(timeout);
   const auto resend_step = std::max(resend_interval, std::chrono::milliseconds(1));
 
   WriteRequest(writer, sample);
   Clock::time_point next_resend = DeadlineAfter(resend_step);
-  std::optional<ReplyMessage> reply;
+  bool done = false;
   for (;;) {
     TakeEach(impl_->replies.reader(), [&](const void* taken) {
       const auto& candidate = *static_cast<const foid_wire_Reply*>(taken);
-      if (!reply && candidate.request_id != nullptr && request_id == candidate.request_id) {
-        reply = FromWire(candidate);
-      }
+      if (!done && candidate.request_id != nullptr && request_id == candidate.request_id)
+        done = on_reply(FromWire(candidate));
     });
-    if (reply) break;
+    if (done || done_without_reply()) return;
     const Clock::time_point now = Clock::now();
-    if (now >= deadline) break;
+    if (now >= deadline) return;
     if (now >= next_resend) {
       WriteRequest(writer, sample);
       next_resend = DeadlineAfter(resend_step);
     }
+    // Woken by a reply; the resend step also bounds how long a death goes unnoticed.
     impl_->replies.WaitForSamples(std::min(deadline, next_resend));
   }
-  return reply;
 }
 
 }  // namespace foid::transport

@@ -1,10 +1,13 @@
 #pragma once
 
 #include <chrono>
+#include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "proto/participant.h"
 #include "proto/wire_messages.h"
@@ -53,13 +56,33 @@ class RequestClient {
       std::chrono::milliseconds resend_interval = std::chrono::milliseconds(1000));
 
   // The same with a request_id chosen by the caller (to resend a call across restarts of the
-  // client, or to prove that the daemon treats duplicates idempotently).
+  // client, or to prove that the daemon treats duplicates idempotently), addressed to the
+  // daemon with id `target` (empty: any daemon; the first reply is returned).
   std::optional<ReplyMessage> Call(
       const std::string& request_id, const std::string& method, const std::string& body,
       std::chrono::milliseconds timeout,
+      std::chrono::milliseconds resend_interval = std::chrono::milliseconds(1000),
+      const std::string& target = "");
+
+  // One call to every daemon: sent once with an empty target (resent while some expected
+  // daemon has not answered), and the replies collected by the answering daemon's id until
+  // every id that `expected()` returns has answered or `timeout` passes. expected() is asked
+  // again at each wake-up, so a daemon that dies during the call (its announcement no longer
+  // alive) stops being waited for. Replies of daemons not expected are kept too.
+  std::map<std::string, ReplyMessage> CallEach(
+      const std::string& request_id, const std::string& method, const std::string& body,
+      std::chrono::milliseconds timeout, const std::function<std::vector<std::string>()>& expected,
       std::chrono::milliseconds resend_interval = std::chrono::milliseconds(1000));
 
  private:
+  // Writes the request (again at each resend_interval) and hands each reply with its id to
+  // on_reply until on_reply or done_without_reply returns true, or `timeout` passes.
+  void Exchange(const std::string& request_id, const std::string& method, const std::string& body,
+                const std::string& target, std::chrono::milliseconds timeout,
+                std::chrono::milliseconds resend_interval,
+                const std::function<bool(ReplyMessage)>& on_reply,
+                const std::function<bool()>& done_without_reply);
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -15,8 +15,9 @@ namespace foid::transport {
 // Members are destroyed in reverse order: conditions before their readers, all before the
 // waitset goes; the participant (not owned) outlives them all.
 struct RequestServer::Impl {
-  explicit Impl(EntityHandle participant);
+  Impl(EntityHandle participant, std::string id);
 
+  std::string daemon_id;
   DdsEntity request_topic;
   DdsEntity request_reader;
   DdsEntity control_topic;   // submit and cancel (kControlTopic)
@@ -31,8 +32,9 @@ struct RequestServer::Impl {
   DdsEntity wake_condition;
 };
 
-RequestServer::Impl::Impl(EntityHandle participant)
-    : request_topic(CreateTopic(participant, foid_wire_Request_desc, kRequestTopic)),
+RequestServer::Impl::Impl(EntityHandle participant, std::string id)
+    : daemon_id(std::move(id)),
+      request_topic(CreateTopic(participant, foid_wire_Request_desc, kRequestTopic)),
       request_reader(CheckDds(
           dds_create_reader(participant, request_topic.get(), RequestReaderQos().get(), nullptr),
           "dds_create_reader(foid_request)")),
@@ -62,8 +64,8 @@ RequestServer::Impl::Impl(EntityHandle participant)
   waitset.Attach(wake_condition.get());
 }
 
-RequestServer::RequestServer(const Participant& participant)
-    : impl_(std::make_unique<Impl>(participant.handle())) {}
+RequestServer::RequestServer(const Participant& participant, std::string daemon_id)
+    : impl_(std::make_unique<Impl>(participant.handle(), std::move(daemon_id))) {}
 
 RequestServer::~RequestServer() = default;
 RequestServer::RequestServer(RequestServer&&) noexcept = default;
@@ -77,9 +79,13 @@ std::vector<RequestMessage> RequestServer::WaitForRequests(std::chrono::millisec
   std::vector<RequestMessage> requests;
   for (const bool control : {true, false}) {
     TakeEach(control ? impl_->control_reader.get() : impl_->request_reader.get(),
-             [&requests, control](const void* sample) {
-               requests.push_back(FromWire(*static_cast<const foid_wire_Request*>(sample)));
-               requests.back().on_control_topic = control;
+             [this, &requests, control](const void* sample) {
+               RequestMessage request = FromWire(*static_cast<const foid_wire_Request*>(sample));
+               if (!impl_->daemon_id.empty() && !request.target.empty() &&
+                   request.target != impl_->daemon_id)
+                 return;
+               request.on_control_topic = control;
+               requests.push_back(std::move(request));
              });
   }
   return requests;
@@ -89,7 +95,8 @@ void RequestServer::Wake() {
   CheckDds(dds_set_guardcondition(impl_->wake_condition.get(), true), "dds_set_guardcondition");
 }
 
-void RequestServer::SendReply(const ReplyMessage& reply) {
+void RequestServer::SendReply(ReplyMessage reply) {
+  reply.daemon = impl_->daemon_id;
   const foid_wire_Reply sample = ToWire(reply);
   CheckDds(dds_write(impl_->reply_writer.get(), &sample), "dds_write(foid_reply)");
 }

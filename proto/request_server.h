@@ -13,16 +13,21 @@ namespace foid::transport {
 //
 // Wake, SendReply and PublishJobEvent may be called from any thread; WaitForRequests from one
 // thread at a time. Destroy the server before its Participant.
+//
+// daemon_id: this daemon's id. A request whose target is another daemon's id is dropped (it is
+// that daemon's); an empty target is for any daemon. Every reply carries daemon_id. A server
+// without an id (a test service) takes every request.
 class RequestServer {
  public:
-  explicit RequestServer(const Participant& participant);
+  explicit RequestServer(const Participant& participant, std::string daemon_id = "");
   ~RequestServer();
   RequestServer(RequestServer&&) noexcept;
   RequestServer& operator=(RequestServer&&) noexcept;
 
   // Blocks until requests arrive, Wake() is called, or `timeout` passes; returns every request
   // taken (possibly none: after a Wake, a timeout, or only an unregister notice), from
-  // kControlTopic (on_control_topic set) and kRequestTopic. A Wake that
+  // kControlTopic (on_control_topic set) and kRequestTopic, addressed to this daemon or to
+  // any. A Wake that
   // came while no one was waiting makes the next call return at once.
   std::vector<RequestMessage> WaitForRequests(std::chrono::milliseconds timeout);
 
@@ -36,7 +41,8 @@ class RequestServer {
   // held the write for the reliable max_blocking_time (1 s): some reader has not acknowledged
   // more than Cyclone's Internal/Watermarks/WhcHigh bytes (default 500 kB), e.g. a large reply
   // still in flight or a client that died mid-transfer and whose lease has not yet expired.
-  void SendReply(const ReplyMessage& reply);
+  // The reply's daemon field is set to this daemon's id.
+  void SendReply(ReplyMessage reply);
 
   // A job's new state, on the keyless JobEvent topic: the writer keeps the latest
   // kJobEventHistory events of all jobs (TRANSIENT_LOCAL), so a listener that joins while its

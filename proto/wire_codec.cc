@@ -26,14 +26,15 @@ foid_wire_Request ToWire(const RequestMessage& message) {
   return {WireString(message.request_id, "request.request_id"),
           WireString(message.client_id, "request.client_id"),
           WireString(message.method, "request.method"),
-          WireString(message.body, "request.body")};
+          WireString(message.body, "request.body"),
+          WireString(message.target, "request.target")};
 }
 
 foid_wire_Reply ToWire(const ReplyMessage& message) {
   return {WireString(message.request_id, "reply.request_id"),
           WireString(message.client_id, "reply.client_id"),
           static_cast<int32_t>(message.status), WireString(message.error, "reply.error"),
-          WireString(message.body, "reply.body")};
+          WireString(message.body, "reply.body"), WireString(message.daemon, "reply.daemon")};
 }
 
 foid_wire_JobEvent ToWire(const JobEventMessage& message) {
@@ -44,14 +45,15 @@ foid_wire_JobEvent ToWire(const JobEventMessage& message) {
 
 RequestMessage FromWire(const foid_wire_Request& sample) {
   return {FromWireString(sample.request_id), FromWireString(sample.client_id),
-          FromWireString(sample.method), FromWireString(sample.body)};
+          FromWireString(sample.method), FromWireString(sample.body),
+          /*on_control_topic=*/false, FromWireString(sample.target)};
 }
 
 ReplyMessage FromWire(const foid_wire_Reply& sample) {
   // Every int32 is a valid ReplyStatus (fixed underlying type); ToString names unknown ones.
   return {FromWireString(sample.request_id), FromWireString(sample.client_id),
           static_cast<ReplyStatus>(sample.status), FromWireString(sample.error),
-          FromWireString(sample.body)};
+          FromWireString(sample.body), FromWireString(sample.daemon)};
 }
 
 JobEventMessage FromWire(const foid_wire_JobEvent& sample) {
@@ -83,6 +85,18 @@ void TakeEach(EntityHandle reader, const std::function<void(const void* sample)>
     CheckDds(dds_return_loan(reader, samples, taken), "dds_return_loan");
     if (taken < kBatch) return;
   }
+}
+
+
+foid_wire_DaemonAnnouncement ToWire(const DaemonAnnouncementMessage& message) {
+  return {WireString(message.id, "daemon.id"), WireString(message.host, "daemon.host"),
+          message.workers, message.queue_length, message.running,
+          WireString(message.version, "daemon.version"), message.started};
+}
+
+DaemonAnnouncementMessage FromWire(const foid_wire_DaemonAnnouncement& sample) {
+  return {FromWireString(sample.id), FromWireString(sample.host), sample.workers,
+          sample.queue_length, sample.running, FromWireString(sample.version), sample.started};
 }
 
 }  // namespace foid::transport

@@ -17,11 +17,13 @@ namespace foid::transport {
 foid_wire_Request ToWire(const RequestMessage& message);
 foid_wire_Reply ToWire(const ReplyMessage& message);
 foid_wire_JobEvent ToWire(const JobEventMessage& message);
+foid_wire_DaemonAnnouncement ToWire(const DaemonAnnouncementMessage& message);
 
 // Copies; a null string (never written by foid, but legal for another writer) reads as "".
 RequestMessage FromWire(const foid_wire_Request& sample);
 ReplyMessage FromWire(const foid_wire_Reply& sample);
 JobEventMessage FromWire(const foid_wire_JobEvent& sample);
+DaemonAnnouncementMessage FromWire(const foid_wire_DaemonAnnouncement& sample);
 
 // A new topic entity of `participant` (a participant may hold several of one topic).
 DdsEntity CreateTopic(EntityHandle participant, const dds_topic_descriptor_t& descriptor,

@@ -15,6 +15,8 @@ inline constexpr const char* kRequestTopic = "foid_request";
 inline constexpr const char* kControlTopic = "foid_control";
 inline constexpr const char* kReplyTopic = "foid_reply";
 inline constexpr const char* kJobEventTopic = "foid_job_event";
+// Each daemon's announcement (keyed by daemon id): who serves on the domain, with what load.
+inline constexpr const char* kDaemonTopic = "foid_daemon";
 
 // The largest request or reply body the service accepts. The transport carries larger ones
 // (so that the daemon can refuse them with a reply); enforcing the limit is the daemon's job.
@@ -34,6 +36,7 @@ struct RequestMessage {
   std::string body;        // JSON
   // Not on the wire: set by RequestServer to the topic the request was read from.
   bool on_control_topic = false;
+  std::string target{};    // the daemon addressed; empty: any ({} : no -Wextra warning)
 };
 
 struct ReplyMessage {
@@ -42,6 +45,7 @@ struct ReplyMessage {
   ReplyStatus status = ReplyStatus::kOk;
   std::string error;       // "field: rule" when status != kOk
   std::string body;        // JSON
+  std::string daemon{};    // the answering daemon's id (RequestServer sets it)
 };
 
 struct JobEventMessage {
@@ -49,6 +53,16 @@ struct JobEventMessage {
   std::string state;       // queued | running | done | failed | cancelled
   double progress = 0.0;   // 0..1
   std::string message;
+};
+
+struct DaemonAnnouncementMessage {
+  std::string id;          // key: the daemon id (foidd --daemon-id)
+  std::string host;
+  int workers = 0;
+  int queue_length = 0;    // queued jobs
+  int running = 0;         // running jobs
+  std::string version;
+  double started = 0;      // unix seconds
 };
 
 }  // namespace foid::transport

@@ -4,9 +4,12 @@
 #include <string>
 #include <vector>
 
+#include "proto/daemon_presence.h"
 #include "proto/participant.h"
 #include "proto/request_server.h"
 #include "proto/uuid.h"
+#include "server/daemon_id.h"
+#include "server/peer_reconcile.h"
 #include "server/request_handlers.h"
 #include "server/scheduler.h"
 #include "server/store/database_lock.h"
@@ -26,25 +29,37 @@ int RequeueAtStart(store::JobStore& store) {
   return requeued;
 }
 
+std::string ChosenId(const DaemonOptions& options) {
+  if (options.daemon_id.empty()) return DefaultDaemonId(options.database_path);
+  CheckDaemonId(options.daemon_id);
+  return options.daemon_id;
+}
+
+// How often a changed load is announced at most, and (the request loop's wait) at least.
+constexpr std::chrono::milliseconds kAnnounceInterval(250);
+
 }  // namespace
 
 // Declaration order is construction order: the lock before any connection, the participant
 // before the entities below it, the scheduler (and its workers) before the handlers that use it.
 struct Daemon::Parts {
   explicit Parts(const DaemonOptions& options)
-      : lock(options.database_path),
+      : id(ChosenId(options)),
+        started(UnixNow()),
+        lock(options.database_path),
         store(store::JobStore::Open(options.database_path)),
         requeued(RequeueAtStart(store)),
         participant(options.domain_id, options.security_folder),
-        server(participant),
+        server(participant, id),
+        announcer(participant),
+        directory(participant),
         scheduler(options.database_path,
                   SchedulerOptions{WorkerPoolOptions{options.workers, options.worker_executable,
                                                      options.worker_memory_limit_mib}},
                   [this](const transport::JobEventMessage& event) { Publish(event); }),
         handlers(store, scheduler,
                  AdmissionPolicy{options.runs_per_unit, options.default_time_limit_s},
-                 DaemonIdentity{transport::RandomUuid(), options.database_path,
-                                options.domain_id.value_or(0), UnixNow()},
+                 DaemonIdentity{id, options.database_path, host, options.domain_id.value_or(0), started},
                  [this](const transport::JobEventMessage& event) { Publish(event); },
                  [this](const transport::ReplyMessage& reply) { server.SendReply(reply); }) {}
 
@@ -58,13 +73,49 @@ struct Daemon::Parts {
     }
   }
 
+  // Announces the load if it changed (at most every kAnnounceInterval unless forced). On the
+  // request front's thread: it reads that thread's store connection.
+  void Announce(bool force) {
+    const auto now = std::chrono::steady_clock::now();
+    if (!force && now - last_announced < kAnnounceInterval) return;
+    last_announced = now;
+    const store::StateCounts counts = store.Counts();
+    transport::DaemonAnnouncementMessage announcement{
+        id, host, scheduler.workers(), counts.queued, counts.running, FOID_VERSION, started};
+    if (!force && announcement.queue_length == announced.queue_length &&
+        announcement.running == announced.running)
+      return;
+    try {
+      announcer.Publish(announcement);
+      announced = std::move(announcement);
+    } catch (const std::exception& error) {
+      // Advisory like events: clients then see the previous load until the next change.
+      std::cerr << "foidd: could not announce the load: " << error.what() << "\n";
+    }
+  }
+
+  // An untargeted submit (a client that does not address daemons) is taken by the live
+  // daemon whose id sorts first, so that several daemons do not all admit it.
+  bool YieldsUntargetedSubmit() const {
+    for (const transport::DaemonAnnouncementMessage& peer : directory.Live())
+      if (peer.id < id) return true;
+    return false;
+  }
+
+  std::string id;
+  std::string host = HostName();
+  double started;
   store::DatabaseLock lock;
   store::JobStore store;  // the request front's connection
   int requeued;
   transport::Participant participant;
   transport::RequestServer server;
+  transport::DaemonAnnouncer announcer;
+  transport::DaemonDirectory directory;  // the peers (and this daemon itself)
   Scheduler scheduler;
   RequestHandlers handlers;
+  transport::DaemonAnnouncementMessage announced;
+  std::chrono::steady_clock::time_point last_announced{};
 };
 
 Daemon::Daemon(DaemonOptions options) : parts_(std::make_unique<Parts>(options)) {
@@ -73,7 +124,17 @@ Daemon::Daemon(DaemonOptions options) : parts_(std::make_unique<Parts>(options))
   if (options.domain_id) std::cerr << " on DDS domain " << *options.domain_id;
   if (!options.security_folder.empty())
     std::cerr << " with DDS Security (" << options.security_folder << ")";
-  std::cerr << " (" << parts_->requeued << " interrupted jobs re-queued)\n";
+  std::cerr << " as daemon " << parts_->id << " (" << parts_->requeued
+            << " interrupted jobs re-queued)\n";
+  parts_->Announce(/*force=*/true);
+  // Before anything runs: a copy of a request that a peer already holds is superseded.
+  const int superseded = SupersedeCopiesHeldByPeers(
+      parts_->store, parts_->directory, parts_->participant, PeerSelf{parts_->id, parts_->started},
+      std::chrono::milliseconds(static_cast<long long>(options.peer_discovery_s * 1000)));
+  if (superseded > 0) {
+    std::cerr << "foidd: " << superseded << " jobs superseded by peers' copies\n";
+    parts_->Announce(/*force=*/true);
+  }
   parts_->scheduler.Start();
 }
 
@@ -82,7 +143,9 @@ Daemon::~Daemon() = default;
 void Daemon::Serve() {
   while (!stop_requested_.load()) {
     for (transport::RequestMessage& request :
-         parts_->server.WaitForRequests(std::chrono::milliseconds(500))) {
+         parts_->server.WaitForRequests(std::chrono::milliseconds(kAnnounceInterval * 2))) {
+      if (request.method == "submit" && request.target.empty() && parts_->YieldsUntargetedSubmit())
+        continue;
       // nullopt: a submit, answered by the admission queue's thread.
       const std::optional<transport::ReplyMessage> reply =
           parts_->handlers.Handle(std::move(request));

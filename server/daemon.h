@@ -11,6 +11,12 @@ namespace foid::server {
 /// foidd's configuration: the command line (`foidd --help`) maps onto these one to one.
 struct DaemonOptions {
   std::string database_path = "foid.sqlite";
+  /// This daemon's id among several on one domain; empty: DefaultDaemonId(database_path)
+  /// (server/daemon_id.h), stable across restarts.
+  std::string daemon_id;
+  /// At a start with unfinished jobs: how long to wait for peers' announcements before
+  /// asking them for copies of those jobs (server/peer_reconcile.h).
+  double peer_discovery_s = 1.0;
   int workers = 2;
   std::optional<std::uint32_t> domain_id;  ///< Unset: CYCLONEDDS_URI's domain (default 0).
   /// Non-empty: the daemon's DDS Security identity folder (`foid security init DIR` writes

@@ -23,6 +23,7 @@
 #include <CLI/CLI.hpp>
 
 #include "server/daemon.h"
+#include "server/daemon_id.h"
 
 namespace {
 
@@ -57,6 +58,13 @@ int main(int argc, char** argv) {
                "fractional-order systems), serving requests over Cyclone DDS"};
   app.add_option("--db", options.database_path, "SQLite database file (created if missing)")
       ->capture_default_str();
+  app.add_option("--daemon-id", options.daemon_id,
+                 "this daemon's id among several on one DDS domain (default: HOST-HASH, the host "
+                 "name and a hash of the database path, stable across restarts)");
+  app.add_option("--peer-discovery", options.peer_discovery_s,
+                 "s to wait for peers at a start with unfinished jobs (duplicate check)")
+      ->check(CLI::Range(0.0, 60.0))
+      ->capture_default_str();
   app.add_option("--workers", options.workers, "worker processes running jobs in parallel")
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
@@ -87,6 +95,14 @@ int main(int argc, char** argv) {
     return app.exit(error) == 0 ? 0 : 2;
   }
   if (*domain_option) options.domain_id = domain;
+  if (!options.daemon_id.empty()) {
+    try {
+      foid::server::CheckDaemonId(options.daemon_id);
+    } catch (const std::exception& error) {
+      std::cerr << "foidd: " << error.what() << "\n";
+      return 2;
+    }
+  }
   if (options.worker_executable.empty())
     options.worker_executable = (SelfDirectory() / "foid-worker").string();
 

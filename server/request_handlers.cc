@@ -43,7 +43,8 @@ RequestHandlers::RequestHandlers(store::JobStore& store, Scheduler& scheduler,
       handlers_{{"submit", &RequestHandlers::Submit}, {"status", &RequestHandlers::Status},
                 {"result", &RequestHandlers::Result}, {"list", &RequestHandlers::List},
                 {"query", &RequestHandlers::Query},   {"cancel", &RequestHandlers::Cancel},
-                {"health", &RequestHandlers::Health}},
+                {"health", &RequestHandlers::Health},
+                {"find_requests", &RequestHandlers::FindRequests}},
       submit_store_(&store_) {
   if (!send_later) return;
   admission_store_.emplace(store::JobStore::Open(identity_.database_path));
@@ -68,7 +69,7 @@ std::optional<transport::ReplyMessage> RequestHandlers::Handle(
                              transport::kControlTopic + " topic";
     return transport::ReplyMessage{request.request_id, request.client_id,
                                    ReplyStatus::kNotPermitted, "method: " + rule,
-                                   DumpJson(ErrorDocument("method", rule))};
+                                   DumpJson(ErrorDocument("method", rule)), /*daemon=*/""};
   }
   if (std::optional<transport::ReplyMessage> earlier =
           recent_errors_.Find(request.request_id, request.client_id))
@@ -100,7 +101,8 @@ transport::ReplyMessage RequestHandlers::Answer(const transport::RequestMessage&
   try {
     const auto handler = handlers_.find(request.method);
     Require(handler != handlers_.end(), "method",
-            "must be submit, status, result, list, query, cancel or health (got \"" +
+            "must be submit, status, result, list, query, cancel, health or find_requests "
+            "(got \"" +
                 request.method + "\")");
     if (request.method == "submit") {
       // A resend (the client repeats a submit every second until answered) is answered from
@@ -243,6 +245,7 @@ RequestHandlers::Outcome RequestHandlers::Health(const transport::RequestMessage
           {{"daemon",
             {{"id", identity_.daemon_id},
              {"pid", static_cast<long>(getpid())},
+             {"host", identity_.host},
              {"version", FOID_VERSION},
              {"domain", identity_.domain_id},
              {"database", identity_.database_path},
@@ -255,6 +258,28 @@ RequestHandlers::Outcome RequestHandlers::Health(const transport::RequestMessage
              {"done", counts.done},
              {"failed", counts.failed},
              {"cancelled", counts.cancelled}}}}};
+}
+
+RequestHandlers::Outcome RequestHandlers::FindRequests(const transport::RequestMessage&,
+                                                       const json& body) {
+  constexpr std::size_t kMaxRequestIds = 1000;  // one indexed lookup each
+  Require(body.is_object() && body.contains("request_ids") && body["request_ids"].is_array(),
+          "request_ids", "must be an array of request ids");
+  const json& ids = body["request_ids"];
+  Require(ids.size() <= kMaxRequestIds, "request_ids",
+          "must hold at most " + std::to_string(kMaxRequestIds) + " ids (got " +
+              std::to_string(ids.size()) + ")");
+  json jobs = json::array();
+  for (const json& id : ids) {
+    Require(id.is_string() && !id.get<std::string>().empty(), "request_ids",
+            "must hold non-empty strings");
+    if (const std::optional<store::JobRecord> job =
+            store_.FindByRequestId(id.get<std::string>(), /*with_documents=*/false))
+      jobs.push_back({{"request_id", job->request_id},
+                      {"job", job->id},
+                      {"state", store::ToString(job->state)}});
+  }
+  return {ReplyStatus::kOk, {{"jobs", jobs}}};
 }
 
 }  // namespace foid::server

@@ -22,12 +22,13 @@ class Scheduler;
 struct DaemonIdentity {
   std::string daemon_id;
   std::string database_path;
+  std::string host;
   std::uint32_t domain_id = 0;
   double started_at = 0;  ///< unix seconds
 };
 
 /// The service's methods as data: a name → handler table (submit, status, result, list,
-/// query, cancel, health). Handle never throws: every failure becomes a reply status with an
+/// query, cancel, health, find_requests). Handle never throws: every failure becomes a reply status with an
 /// error that names the field and the rule, so nothing thrown crosses DDS.
 ///
 /// Runs on the request front's thread with that thread's own store connection. Given
@@ -69,6 +70,9 @@ class RequestHandlers {
   Outcome Query(const transport::RequestMessage& request, const nlohmann::json& body);
   Outcome Cancel(const transport::RequestMessage& request, const nlohmann::json& body);
   Outcome Health(const transport::RequestMessage& request, const nlohmann::json& body);
+  /// {"request_ids": [...]} → {"jobs": [{"request_id", "job", "state"}]}: which of these
+  /// requests this daemon holds (a restarting peer asks, server/peer_reconcile.h).
+  Outcome FindRequests(const transport::RequestMessage& request, const nlohmann::json& body);
 
   store::JobStore& store_;
   Scheduler& scheduler_;

@@ -36,9 +36,14 @@ struct Grants {
 Grants GrantsOf(Role role) {
   using namespace transport;
   switch (role) {
-    case Role::kDaemon: return {{kReplyTopic, kJobEventTopic}, {kRequestTopic, kControlTopic}};
-    case Role::kSubmitter: return {{kRequestTopic, kControlTopic}, {kReplyTopic, kJobEventTopic}};
-    case Role::kViewer: return {{kRequestTopic}, {kReplyTopic, kJobEventTopic}};
+    // A daemon also asks its peers (find_requests on kRequestTopic, their replies) at start,
+    // and announces itself and reads the others' announcements (kDaemonTopic).
+    case Role::kDaemon:
+      return {{kReplyTopic, kJobEventTopic, kDaemonTopic, kRequestTopic},
+              {kRequestTopic, kControlTopic, kDaemonTopic, kReplyTopic}};
+    case Role::kSubmitter:
+      return {{kRequestTopic, kControlTopic}, {kReplyTopic, kJobEventTopic, kDaemonTopic}};
+    case Role::kViewer: return {{kRequestTopic}, {kReplyTopic, kJobEventTopic, kDaemonTopic}};
   }
   return {};
 }

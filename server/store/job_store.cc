@@ -380,11 +380,12 @@ bool JobStore::Finish(const std::string& job_id, JobState final_state,
   return true;
 }
 
-std::optional<JobState> JobStore::Cancel(const std::string& job_id) {
+std::optional<JobState> JobStore::Cancel(const std::string& job_id, const std::string& error_json) {
   Transaction transaction(database_);
   const std::optional<JobState> state = ReadState(job_id);
   if (!state || IsTerminal(*state)) return state;
-  FinishInTransaction(job_id, JobState::kCancelled, "", std::string(kCancelledByRequest));
+  FinishInTransaction(job_id, JobState::kCancelled, "",
+                      error_json.empty() ? std::string(kCancelledByRequest) : error_json);
   transaction.Commit();
   return JobState::kCancelled;
 }

@@ -104,9 +104,10 @@ class JobStore {
   bool Finish(const std::string& job_id, JobState final_state, const std::string& result_json,
               const std::string& error_json);
 
-  /// Queued or running → cancelled, with error {"field":"job","rule":"cancelled by request"}.
+  /// Queued or running → cancelled, with error {"field":"job","rule":"cancelled by request"}
+  /// or, given, `error_json` (a superseded copy names the job that replaces it).
   /// Returns the state after the call (unchanged if already terminal); nullopt if no such job.
-  std::optional<JobState> Cancel(const std::string& job_id);
+  std::optional<JobState> Cancel(const std::string& job_id, const std::string& error_json = "");
 
   /// Replaces the job's progress line. Throws std::invalid_argument for an unknown job.
   void SetMessage(const std::string& job_id, const std::string& message);

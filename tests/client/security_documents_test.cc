@@ -28,15 +28,18 @@ TEST(SecurityDocuments, EachRoleMayPublishAndSubscribeExactlyItsTopics) {
   const std::string viewer = PermissionsXml("v", "C=ZZ,O=foid,CN=v", Role::kViewer, 0, 10);
   EXPECT_EQ(Element(viewer, "publish"), "<topics><topic>foid_request</topic></topics>");
   EXPECT_EQ(Element(viewer, "subscribe"),
-            "<topics><topic>foid_reply</topic><topic>foid_job_event</topic></topics>");
+            "<topics><topic>foid_reply</topic><topic>foid_job_event</topic>"
+            "<topic>foid_daemon</topic></topics>");
   const std::string submitter = PermissionsXml("s", "C=ZZ,O=foid,CN=s", Role::kSubmitter, 0, 10);
   EXPECT_EQ(Element(submitter, "publish"),
             "<topics><topic>foid_request</topic><topic>foid_control</topic></topics>");
   const std::string daemon = PermissionsXml("d", "C=ZZ,O=foid,CN=d", Role::kDaemon, 0, 10);
   EXPECT_EQ(Element(daemon, "subscribe"),
-            "<topics><topic>foid_request</topic><topic>foid_control</topic></topics>");
+            "<topics><topic>foid_request</topic><topic>foid_control</topic>"
+            "<topic>foid_daemon</topic><topic>foid_reply</topic></topics>");
   EXPECT_EQ(Element(daemon, "publish"),
-            "<topics><topic>foid_reply</topic><topic>foid_job_event</topic></topics>");
+            "<topics><topic>foid_reply</topic><topic>foid_job_event</topic>"
+            "<topic>foid_daemon</topic><topic>foid_request</topic></topics>");
   for (const std::string& document : {viewer, submitter, daemon}) {
     EXPECT_EQ(Element(document, "default"), "DENY");
     EXPECT_EQ(Element(document, "max"), "230");

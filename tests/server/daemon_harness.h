@@ -38,8 +38,8 @@ nlohmann::json ReadExample(const std::string& name);
 std::string WriteSpec(const std::filesystem::path& folder, const std::string& name,
                       const nlohmann::json& spec);
 
-/// A result without what differs between two runs of the same spec: the job id, wall-clock
-/// timing, and the SDP solver's own time.
+/// A result without what differs between two runs of the same spec: the job id, the daemon
+/// that ran it, wall-clock timing, and the SDP solver's own time.
 nlohmann::json WithoutTimes(nlohmann::json result);
 
 class DaemonProcess {
