@@ -159,6 +159,12 @@ void Daemon::Serve() {
                   << error.what() << "\n";
       }
     }
+    parts_->Announce(/*force=*/false);
+  }
+  try {
+    parts_->announcer.Withdraw();  // clients stop choosing this daemon at once
+  } catch (const std::exception& error) {
+    std::cerr << "foidd: could not withdraw the announcement: " << error.what() << "\n";
   }
   parts_->scheduler.Stop();
   std::cerr << "foidd: stopped\n";

@@ -122,6 +122,7 @@ void DaemonProcess::Start(const std::vector<std::string>& extra_arguments) {
   // AddressSanitizer reserves terabytes of address space: an RLIMIT_AS stops its workers.
   arguments.insert(arguments.end(), {"--worker-memory-mib", "0"});
 #endif
+  if (!daemon_id_.empty()) arguments.insert(arguments.end(), {"--daemon-id", daemon_id_});
   arguments.insert(arguments.end(), extra_arguments.begin(), extra_arguments.end());
   std::vector<char*> argv = Argv(arguments);
   const std::string log = folder_.File("foidd.log");
@@ -178,7 +179,8 @@ bool DaemonProcess::Running() {
 DaemonProcess::Reply DaemonProcess::Call(const std::string& method, const std::string& body,
                                          std::chrono::milliseconds timeout) {
   Reply reply;
-  const auto message = client_->Call(method, body, timeout, std::chrono::milliseconds(500));
+  const auto message = client_->Call(transport::RandomUuid(), method, body, timeout,
+                                     std::chrono::milliseconds(500), daemon_id_);
   if (!message) return reply;
   reply.status = static_cast<int>(message->status);
   reply.error = message->error;

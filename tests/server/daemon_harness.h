@@ -52,6 +52,12 @@ class DaemonProcess {
   /// Start's health check use); empty, the default: none. Call before the first Start.
   void UseSecurity(std::string identity_folder) { security_folder_ = std::move(identity_folder); }
 
+  /// Runs foidd as `--daemon-id ID`, and addresses Call and Start's health check to that id,
+  /// so that several DaemonProcess on one domain (tests/server/multi_daemon_*) each reach
+  /// their own. Empty, the default: foidd's default id, calls to any daemon.
+  void UseDaemonId(std::string id) { daemon_id_ = std::move(id); }
+  const std::string& daemon_id() const { return daemon_id_; }
+
   /// Starts foidd and waits until it answers `health`. Extra arguments are appended.
   void Start(const std::vector<std::string>& extra_arguments = {});
   /// SIGTERM, and waits for a clean exit; returns the exit status.
@@ -79,6 +85,7 @@ class DaemonProcess {
   test_support::TempDirectory folder_{"foidd-test"};  // removed after foidd is stopped
   pid_t pid_ = -1;
   std::string security_folder_;
+  std::string daemon_id_;
   std::optional<transport::Participant> participant_;
   std::optional<transport::RequestClient> client_;
 };

@@ -1,0 +1,196 @@
+// Three foidd on one DDS domain (loopback, each its own database and --daemon-id), reached
+// through the real `foid`: jobs go to the least loaded daemon or the one named, list, query
+// and health merge every daemon's replies, a result names the daemon that ran it; a daemon
+// killed with SIGKILL leaves the service answering, loses nothing it acknowledged, and a
+// request resubmitted elsewhere meanwhile is not run twice (README "Several daemons").
+
+#include <functional>
+#include <map>
+#include <set>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "proto/daemon_presence.h"
+#include "tests/server/daemon_harness.h"
+
+namespace foid::testing {
+namespace {
+
+using nlohmann::json;
+using Clock = std::chrono::steady_clock;
+
+json ClientJson(std::vector<std::string> arguments, std::uint32_t domain) {
+  arguments.push_back("--json");
+  const ProgramRun run = RunClient(arguments, domain);
+  EXPECT_EQ(run.exit_code, 0) << arguments[0] << ": " << run.out;
+  return json::parse(run.out, nullptr, /*allow_exceptions=*/false);
+}
+
+// An experiment of many small units: `runs` 400 keeps two workers busy for about a second,
+// 3000 for far longer than the test looks at it.
+json LongExperiment(int seed, int runs = 400) {
+  json spec = ReadExample("paper_experiment_alpha_0.9.json");
+  spec["simulation"]["method"] = "exact";
+  spec["experiment"] = {{"runs", runs}, {"seed", seed}, {"power_bounds", {10, 1000}}};
+  return spec;
+}
+
+json Simulation(int seed) {
+  json spec = ReadExample("simulate_alpha_0.9.json");
+  spec["noise_seed"] = seed;
+  return spec;
+}
+
+struct ThreeDaemons {
+  ThreeDaemons() {
+    for (int i = 0; i < 3; ++i) {
+      daemons[i].UseDaemonId("d" + std::to_string(i + 1));
+      daemons[i].Start(arguments);
+    }
+  }
+  std::uint32_t domain() const { return daemons[0].domain(); }
+  const std::filesystem::path& folder() const { return daemons[0].folder(); }
+  std::vector<std::string> arguments = {"--runs-per-unit", "4"};
+  DaemonProcess daemons[3];
+};
+
+// Waits until the announcements a fresh reader sees satisfy `ready` (10 s at most).
+bool AnnouncementsBecome(std::uint32_t domain,
+                         const std::function<bool(const std::vector<transport::DaemonEntry>&)>& ready) {
+  transport::Participant participant(domain);
+  transport::DaemonDirectory directory(participant);
+  const auto deadline = Clock::now() + std::chrono::seconds(10);
+  std::vector<transport::DaemonEntry> entries;
+  while (Clock::now() < deadline) {
+    entries = directory.Entries();
+    if (ready(entries)) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  for (const transport::DaemonEntry& entry : entries)
+    std::printf("[ daemons  ] %s alive %d queued %d running %d\n", entry.announcement.id.c_str(),
+                entry.alive, entry.announcement.queue_length, entry.announcement.running);
+  return false;
+}
+
+int LoadOf(const std::vector<transport::DaemonEntry>& entries, const std::string& id) {
+  for (const transport::DaemonEntry& entry : entries)
+    if (entry.announcement.id == id && entry.alive)
+      return entry.announcement.queue_length + entry.announcement.running;
+  return -1;
+}
+
+TEST(MultiDaemon, ThreeDaemonsLookLikeOneService) {
+  ThreeDaemons service;
+  const std::uint32_t domain = service.domain();
+  const json health = ClientJson({"health"}, domain);
+  ASSERT_EQ(health["daemons"].size(), 3u) << health.dump();
+  EXPECT_EQ(health["service"]["workers"]["total"], 6);
+  std::set<std::string> ids;
+  for (const json& daemon : health["daemons"]) ids.insert(daemon["daemon"]["id"].get<std::string>());
+  EXPECT_EQ(ids, (std::set<std::string>{"d1", "d2", "d3"}));
+
+  // d1 and d2 busy: the least loaded is d3, once their announcements say so.
+  const std::string long_spec = WriteSpec(service.folder(), "long.json", LongExperiment(1, 3000));
+  const std::string long1 = ClientJson({"submit", long_spec, "--daemon", "d1"}, domain)["job"];
+  const std::string long2 = ClientJson({"submit", long_spec, "--daemon", "d2"}, domain)["job"];
+  ASSERT_TRUE(AnnouncementsBecome(domain, [](const auto& entries) {
+    return LoadOf(entries, "d1") > 0 && LoadOf(entries, "d2") > 0 && LoadOf(entries, "d3") == 0;
+  }));
+  const std::string least_loaded =
+      ClientJson({"submit", WriteSpec(service.folder(), "s0.json", Simulation(10))}, domain)["job"];
+  EXPECT_EQ(ClientJson({"status", least_loaded}, domain)["daemon"], "d3");
+  // cancel reaches the daemon holding the job, wherever it is (and frees d1 and d2).
+  for (const std::string& job : {long1, long2}) {
+    EXPECT_TRUE(ClientJson({"cancel", job}, domain)["cancelled"].get<bool>());
+  }
+
+  // One short job on each daemon: each result names where it ran and equals `foid run`'s.
+  std::map<std::string, std::string> short_jobs;  // job → daemon
+  for (int i = 1; i <= 3; ++i) {
+    const std::string path = WriteSpec(service.folder(), "s" + std::to_string(i) + ".json", Simulation(i));
+    const std::string daemon = "d" + std::to_string(i);
+    short_jobs[ClientJson({"submit", path, "--daemon", daemon}, domain)["job"]] = daemon;
+  }
+  for (const auto& [job, daemon] : short_jobs) {
+    const json result = ClientJson({"wait", job, "--max-wait", "60"}, domain);
+    EXPECT_EQ(result["daemon"], daemon) << result.dump();
+    EXPECT_EQ(result["job"], job);
+  }
+  const std::string path1 = (service.folder() / "s1.json").string();
+  const ProgramRun run = RunProgram({FOID_CLI, "run", path1, "--json"});
+  ASSERT_EQ(run.exit_code, 0);
+  for (const auto& [job, daemon] : short_jobs) {
+    if (daemon == "d1") {
+      EXPECT_EQ(WithoutTimes(ClientJson({"result", job}, domain)), WithoutTimes(json::parse(run.out)));
+    }
+  }
+
+  // list and query: every daemon's jobs in one page, newest first, each naming its daemon.
+  const json all = ClientJson({"list", "--limit", "50"}, domain);
+  EXPECT_EQ(all["total"], 6) << all.dump();
+  ASSERT_EQ(all["jobs"].size(), 6u);
+  std::multiset<std::string> daemons_of_rows;
+  for (std::size_t i = 0; i < all["jobs"].size(); ++i) {
+    daemons_of_rows.insert(all["jobs"][i]["daemon"].get<std::string>());
+    if (i > 0) {
+      EXPECT_GE(all["jobs"][i - 1]["created_at"], all["jobs"][i]["created_at"]);
+    }
+  }
+  EXPECT_EQ(daemons_of_rows, (std::multiset<std::string>{"d1", "d1", "d2", "d2", "d3", "d3"}));
+  const json page = ClientJson({"list", "--limit", "2", "--offset", "1"}, domain);
+  ASSERT_EQ(page["jobs"].size(), 2u);
+  EXPECT_EQ(page["jobs"][0]["job"], all["jobs"][1]["job"]);
+  EXPECT_EQ(page["jobs"][1]["job"], all["jobs"][2]["job"]);
+  EXPECT_EQ(page["total"], 6);
+  const json experiments = ClientJson({"query", "--kind", "experiment"}, domain);
+  EXPECT_EQ(experiments["total"], 2) << experiments.dump();
+
+  const ProgramRun text = RunClient({"health"}, domain);
+  EXPECT_NE(text.out.find("service    3 daemons"), std::string::npos) << text.out;
+}
+
+TEST(MultiDaemon, AKilledDaemonLosesNothingAndAResubmittedRequestRunsOnce) {
+  ThreeDaemons service;
+  const std::uint32_t domain = service.domain();
+  DaemonProcess& d2 = service.daemons[1];
+  const std::string spec_a = WriteSpec(service.folder(), "a.json", LongExperiment(2));
+  const std::string spec_b = WriteSpec(service.folder(), "b.json", LongExperiment(3));
+  const std::string request = "00000000-0000-4000-8000-000000000012";
+  const json acknowledged_a =
+      ClientJson({"submit", spec_a, "--daemon", "d2", "--request-id", request}, domain);
+  const std::string job_b = ClientJson({"submit", spec_b, "--daemon", "d2"}, domain)["job"];
+  d2.Kill();  // mid-run: both acknowledged, neither finished
+
+  // The others keep answering: DDS liveliness drops d2 within its lease, and the merged list
+  // holds d1's and d3's jobs (none) without waiting for d2 beyond that.
+  ASSERT_TRUE(AnnouncementsBecome(domain, [](const auto& entries) { return LoadOf(entries, "d2") < 0; }));
+  const json during = ClientJson({"list"}, domain);
+  EXPECT_EQ(during["total"], 0) << during.dump();
+  EXPECT_EQ(ClientJson({"health"}, domain)["daemons"].size(), 2u);
+
+  // The client resubmits request A elsewhere; d2 returns and finds d1 holding it.
+  const json resubmitted =
+      ClientJson({"submit", spec_a, "--daemon", "d1", "--request-id", request}, domain);
+  EXPECT_FALSE(resubmitted["duplicate"].get<bool>());
+  d2.Start(service.arguments);
+
+  const json superseded = ClientJson({"status", acknowledged_a["job"]}, domain);
+  EXPECT_EQ(superseded["daemon"], "d2");
+  EXPECT_EQ(superseded["state"], "cancelled") << superseded.dump();
+  EXPECT_NE(superseded["message"].get<std::string>().find(resubmitted["job"].get<std::string>()),
+            std::string::npos) << superseded.dump();
+  // Nothing acknowledged is lost: B finishes on d2, A once, on d1, with `foid run`'s numbers.
+  const json result_b = ClientJson({"wait", job_b, "--max-wait", "120"}, domain);
+  EXPECT_EQ(result_b["daemon"], "d2");
+  const json result_a = ClientJson({"wait", resubmitted["job"], "--max-wait", "120"}, domain);
+  EXPECT_EQ(result_a["daemon"], "d1");
+  const ProgramRun run = RunProgram({FOID_CLI, "run", spec_b, "--json"});
+  ASSERT_EQ(run.exit_code, 0);
+  EXPECT_EQ(WithoutTimes(result_b), WithoutTimes(json::parse(run.out)));
+  const json done = ClientJson({"list", "--status", "done"}, domain);
+  EXPECT_EQ(done["total"], 2) << done.dump();
+}
+
+}  // namespace
+}  // namespace foid::testing
