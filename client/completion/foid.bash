@@ -7,7 +7,7 @@ _foid_command_options() {
   case "$1" in
     model)  echo "" ;;
     run)    echo "--data-out --data" ;;
-    submit) echo "--data --wait --max-wait --request-id" ;;
+    submit) echo "--data --wait --max-wait --request-id --daemon" ;;
     wait)   echo "--max-wait" ;;
     status|result|cancel|health) echo "" ;;
     list)   echo "--kind --status --limit --offset" ;;
@@ -36,7 +36,7 @@ _foid() {
     --role) COMPREPLY=($(compgen -W "submitter viewer" -- "$cur")); return 0 ;;
     --out|--data|--data-out) COMPREPLY=($(compgen -f -- "$cur")); return 0 ;;
     --security) COMPREPLY=($(compgen -d -- "$cur")); return 0 ;;
-    --domain|--timeout|--max-wait|--request-id|--limit|--offset|--where|--parameters|--bound) return 0 ;;
+    --domain|--timeout|--max-wait|--request-id|--daemon|--limit|--offset|--where|--parameters|--bound) return 0 ;;
   esac
 
   # The command is the first word that is not an option or an option's value.

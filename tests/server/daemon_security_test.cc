@@ -183,7 +183,9 @@ TEST_F(DaemonSecurity, AViewersSubmitWrittenOnTheRequestTopicIsRefusedByTheDaemo
     std::string request_id = "raw-viewer-" + method;
     std::string client_id = "raw-viewer";
     std::string method_text = method;
-    foid_wire_Request sample{request_id.data(), client_id.data(), method_text.data(), body->data()};
+    std::string any_daemon;  // target: empty, any daemon
+    foid_wire_Request sample{request_id.data(), client_id.data(), method_text.data(), body->data(),
+                             any_daemon.data()};
     int status = -1;
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
     while (status < 0 && std::chrono::steady_clock::now() < deadline) {
