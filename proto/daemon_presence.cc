@@ -27,12 +27,13 @@ DaemonAnnouncer::DaemonAnnouncer(const Participant& participant)
 }
 
 DaemonAnnouncer::~DaemonAnnouncer() {
-  // Deleting the writer would unregister (and so dispose) too; saying it keeps the intent.
+  // Deleting the writer only unregisters (no autodispose, proto/qos.cc): dispose first.
   if (impl_) {
     try {
       Withdraw();
     } catch (const std::exception&) {
-      // The writer's deletion below unregisters its instances all the same.
+      // The writer's deletion below unregisters its instance all the same (then readers see
+      // NOT_ALIVE_NO_WRITERS, as after a death).
     }
   }
 }
@@ -86,7 +87,8 @@ std::vector<DaemonEntry> DaemonDirectory::Entries() const {
     if (!infos[i].valid_data) continue;  // a dispose or unregister notice: its key only
     entries.push_back(
         {FromWire(*static_cast<const foid_wire_DaemonAnnouncement*>(samples[i])),
-         infos[i].instance_state == DDS_IST_ALIVE});
+         infos[i].instance_state == DDS_IST_ALIVE,
+         infos[i].instance_state == DDS_IST_NOT_ALIVE_DISPOSED});
   }
   if (read > 0) CheckDds(dds_return_loan(impl_->reader.get(), samples.data(), read),
                          "dds_return_loan(foid_daemon)");

@@ -12,7 +12,7 @@ namespace foid::transport {
 
 // A daemon's side of the announcement topic (kDaemonTopic, proto/foid.idl): its latest id,
 // host and load, kept TRANSIENT_LOCAL for readers that join later. Destroying it (or
-// Withdraw) unregisters and so disposes the daemon's instance: readers see it leave at once.
+// Withdraw) disposes and unregisters the daemon's instance: readers see it leave at once.
 // A daemon that dies without that is marked NOT_ALIVE_NO_WRITERS by DDS liveliness after
 // kDaemonLease (proto/qos.h). Thread-safe as Cyclone's writes are.
 class DaemonAnnouncer {
@@ -38,6 +38,9 @@ struct DaemonEntry {
   // False once the daemon withdrew (NOT_ALIVE_DISPOSED) or its writer's liveliness lapsed
   // (NOT_ALIVE_NO_WRITERS: it died, or its host went away).
   bool alive = false;
+  // True when it withdrew (a clean stop: NOT_ALIVE_DISPOSED); false with !alive: its writer's
+  // liveliness lapsed (NOT_ALIVE_NO_WRITERS).
+  bool withdrawn = false;
 };
 
 // Everyone's view of the announcement topic: which daemons serve on the domain.

@@ -68,7 +68,9 @@ Qos DaemonAnnouncementQos() {
 
 Qos DaemonAnnouncementWriterQos() {
   Qos qos = DaemonAnnouncementQos();
-  dds_qset_writer_data_lifecycle(qos.get(), true);
+  // No autodispose: Cyclone 0.10.2 then reports a writer lost to liveliness as DISPOSED too,
+  // and readers could not tell a death from a clean stop. DaemonAnnouncer::Withdraw disposes.
+  dds_qset_writer_data_lifecycle(qos.get(), false);
   return qos;
 }
 

@@ -41,7 +41,8 @@ Qos JobEventReaderQos();
 // NOT_ALIVE_NO_WRITERS on every reader within about this long. Cyclone asserts the liveliness
 // of a participant's AUTOMATIC writers from its own lease thread, so a busy daemon stays alive.
 inline constexpr dds_duration_t kDaemonLease = DDS_SECS(3);
-// The writer disposes its instance when it is unregistered (a clean stop withdraws the daemon).
+// The writer does not autodispose: a clean stop disposes explicitly (DaemonAnnouncer::Withdraw),
+// so readers tell a withdrawal (NOT_ALIVE_DISPOSED) from a death (NOT_ALIVE_NO_WRITERS).
 Qos DaemonAnnouncementWriterQos();
 Qos DaemonAnnouncementReaderQos();
 

@@ -148,6 +148,19 @@ TEST(MultiDaemon, ThreeDaemonsLookLikeOneService) {
 
   const ProgramRun text = RunClient({"health"}, domain);
   EXPECT_NE(text.out.find("service    3 daemons"), std::string::npos) << text.out;
+
+  // A clean stop withdraws d3: a reader that knew it sees it disposed at once, not after a lease.
+  transport::Participant observer(domain);
+  transport::DaemonDirectory directory(observer);
+  ASSERT_TRUE(directory.WaitForDaemons(std::chrono::seconds(10)));
+  ASSERT_EQ(service.daemons[2].Stop(), 0);
+  bool withdrawn = false;
+  for (int i = 0; i < 250 && !withdrawn; ++i) {  // 5 s, the shutdown's own time included
+    for (const transport::DaemonEntry& entry : directory.Entries())
+      withdrawn = withdrawn || (entry.announcement.id == "d3" && !entry.alive && entry.withdrawn);
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  EXPECT_TRUE(withdrawn);
 }
 
 TEST(MultiDaemon, AKilledDaemonLosesNothingAndAResubmittedRequestRunsOnce) {
@@ -160,11 +173,29 @@ TEST(MultiDaemon, AKilledDaemonLosesNothingAndAResubmittedRequestRunsOnce) {
   const json acknowledged_a =
       ClientJson({"submit", spec_a, "--daemon", "d2", "--request-id", request}, domain);
   const std::string job_b = ClientJson({"submit", spec_b, "--daemon", "d2"}, domain)["job"];
+  // A reader that knew d2 alive before the kill sees DDS liveliness drop it.
+  transport::Participant observer(domain);
+  transport::DaemonDirectory directory(observer);
+  ASSERT_TRUE(directory.WaitForDaemons(std::chrono::seconds(10)));
+  for (int i = 0; i < 500 && LoadOf(directory.Entries(), "d2") <= 0; ++i)  // its next announcement
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ASSERT_GT(LoadOf(directory.Entries(), "d2"), 0);
+  const auto killed_at = Clock::now();
   d2.Kill();  // mid-run: both acknowledged, neither finished
+  bool lapsed = false;
+  while (!lapsed && Clock::now() - killed_at < std::chrono::seconds(20)) {
+    for (const transport::DaemonEntry& entry : directory.Entries())
+      if (entry.announcement.id == "d2" && !entry.alive) {
+        EXPECT_FALSE(entry.withdrawn);  // NOT_ALIVE_NO_WRITERS: it did not withdraw
+        lapsed = true;
+      }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ASSERT_TRUE(lapsed);
+  std::printf("[ lease    ] d2 not alive %.1f s after SIGKILL\n",
+              std::chrono::duration<double>(Clock::now() - killed_at).count());
 
-  // The others keep answering: DDS liveliness drops d2 within its lease, and the merged list
-  // holds d1's and d3's jobs (none) without waiting for d2 beyond that.
-  ASSERT_TRUE(AnnouncementsBecome(domain, [](const auto& entries) { return LoadOf(entries, "d2") < 0; }));
+  // The others keep answering: the merged list holds d1's and d3's jobs (none).
   const json during = ClientJson({"list"}, domain);
   EXPECT_EQ(during["total"], 0) << during.dump();
   EXPECT_EQ(ClientJson({"health"}, domain)["daemons"].size(), 2u);
