@@ -55,4 +55,25 @@ Qos JobEventWriterQos() {
 // that job's latest event.
 Qos JobEventReaderQos() { return JobEventQos(1); }
 
+namespace {
+
+Qos DaemonAnnouncementQos() {
+  Qos qos = JobEventQos(1);  // reliable, TRANSIENT_LOCAL, KEEP_LAST 1 (per instance: per daemon)
+  dds_qset_resource_limits(qos.get(), DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED, 1);
+  dds_qset_liveliness(qos.get(), DDS_LIVELINESS_AUTOMATIC, kDaemonLease);
+  return qos;
+}
+
+}  // namespace
+
+Qos DaemonAnnouncementWriterQos() {
+  Qos qos = DaemonAnnouncementQos();
+  // No autodispose: Cyclone 0.10.2 then reports a writer lost to liveliness as DISPOSED too,
+  // and readers could not tell a death from a clean stop. DaemonAnnouncer::Withdraw disposes.
+  dds_qset_writer_data_lifecycle(qos.get(), false);
+  return qos;
+}
+
+Qos DaemonAnnouncementReaderQos() { return DaemonAnnouncementQos(); }
+
 }  // namespace foid::transport

@@ -36,4 +36,14 @@ inline constexpr int32_t kJobEventHistory = 256;
 Qos JobEventWriterQos();
 Qos JobEventReaderQos();
 
+// Daemon announcements: reliable, TRANSIENT_LOCAL, KEEP_LAST 1 per daemon id, AUTOMATIC
+// liveliness with this lease: a daemon that dies without withdrawing (SIGKILL, a lost host) is
+// NOT_ALIVE_NO_WRITERS on every reader within about this long. Cyclone asserts the liveliness
+// of a participant's AUTOMATIC writers from its own lease thread, so a busy daemon stays alive.
+inline constexpr dds_duration_t kDaemonLease = DDS_SECS(3);
+// The writer does not autodispose: a clean stop disposes explicitly (DaemonAnnouncer::Withdraw),
+// so readers tell a withdrawal (NOT_ALIVE_DISPOSED) from a death (NOT_ALIVE_NO_WRITERS).
+Qos DaemonAnnouncementWriterQos();
+Qos DaemonAnnouncementReaderQos();
+
 }  // namespace foid::transport

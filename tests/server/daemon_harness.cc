@@ -90,6 +90,7 @@ std::string WriteSpec(const std::filesystem::path& folder, const std::string& na
 
 json WithoutTimes(json result) {
   result.erase("job");
+  result.erase("daemon");  // where it ran (README "Several daemons")
   result.erase("timing");
   json& body = result["result"];
   // The solver's time, in total and per attempt of the recovery ladder.
@@ -121,6 +122,7 @@ void DaemonProcess::Start(const std::vector<std::string>& extra_arguments) {
   // AddressSanitizer reserves terabytes of address space: an RLIMIT_AS stops its workers.
   arguments.insert(arguments.end(), {"--worker-memory-mib", "0"});
 #endif
+  if (!daemon_id_.empty()) arguments.insert(arguments.end(), {"--daemon-id", daemon_id_});
   arguments.insert(arguments.end(), extra_arguments.begin(), extra_arguments.end());
   if (launcher_) arguments = launcher_(arguments);
   std::vector<char*> argv = Argv(arguments);
@@ -179,7 +181,8 @@ DaemonProcess::Reply DaemonProcess::Call(const std::string& method, const std::s
                                          std::chrono::milliseconds timeout) {
   if (!client_) throw std::logic_error("DaemonProcess::Call: no participant of its own (UseLauncher)");
   Reply reply;
-  const auto message = client_->Call(method, body, timeout, std::chrono::milliseconds(500));
+  const auto message = client_->Call(transport::RandomUuid(), method, body, timeout,
+                                     std::chrono::milliseconds(500), daemon_id_);
   if (!message) return reply;
   reply.status = static_cast<int>(message->status);
   reply.error = message->error;

@@ -39,8 +39,8 @@ nlohmann::json ReadExample(const std::string& name);
 std::string WriteSpec(const std::filesystem::path& folder, const std::string& name,
                       const nlohmann::json& spec);
 
-/// A result without what differs between two runs of the same spec: the job id, wall-clock
-/// timing, and the SDP solver's own time.
+/// A result without what differs between two runs of the same spec: the job id, the daemon
+/// that ran it, wall-clock timing, and the SDP solver's own time.
 nlohmann::json WithoutTimes(nlohmann::json result);
 
 class DaemonProcess {
@@ -62,6 +62,12 @@ class DaemonProcess {
     launcher_ = std::move(launcher);
     healthy_ = std::move(healthy);
   }
+
+  /// Runs foidd as `--daemon-id ID`, and addresses Call and Start's health check to that id,
+  /// so that several DaemonProcess on one domain (tests/server/multi_daemon_*) each reach
+  /// their own. Empty, the default: foidd's default id, calls to any daemon.
+  void UseDaemonId(std::string id) { daemon_id_ = std::move(id); }
+  const std::string& daemon_id() const { return daemon_id_; }
 
   /// Starts foidd and waits until it answers `health`. Extra arguments are appended.
   void Start(const std::vector<std::string>& extra_arguments = {});
@@ -93,6 +99,8 @@ class DaemonProcess {
   std::string security_folder_;
   std::function<std::vector<std::string>(std::vector<std::string>)> launcher_;
   std::function<bool()> healthy_;
+
+  std::string daemon_id_;
   std::optional<transport::Participant> participant_;
   std::optional<transport::RequestClient> client_;
 };
