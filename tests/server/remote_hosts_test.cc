@@ -3,10 +3,16 @@
 // unicast discovery to the other hosts' addresses. A client on host B submits the paper's
 // design example to foidd on host A, waits, lists and queries; and without the peer list the
 // client finds no daemon, so it is the unicast configuration that makes the first test work.
+// Three daemons on three hosts and a client on a fourth look like one service; one of them
+// killed mid-run leaves the others answering and loses nothing it acknowledged.
 // Needs CAP_NET_ADMIN and CAP_SYS_ADMIN; skips, naming them, without.
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <thread>
+
+#include <set>
 #include <string>
 #include <vector>
 
@@ -37,7 +43,8 @@ ProgramRun RunClientOn(const NetnsHosts& hosts, std::size_t host, const std::str
 // hosts with a daemon each are a loop.
 void StartDaemonOn(DaemonProcess& daemon, const NetnsHosts& hosts, std::size_t host,
                    const std::string& daemon_config, std::size_t probe_host,
-                   const std::string& probe_config) {
+                   const std::string& probe_config,
+                   const std::vector<std::string>& extra_arguments = {}) {
   daemon.UseLauncher(
       [&hosts, host, daemon_config](std::vector<std::string> argv) {
         return hosts.Command(host, daemon_config, argv);
@@ -47,7 +54,7 @@ void StartDaemonOn(DaemonProcess& daemon, const NetnsHosts& hosts, std::size_t h
                            daemon.domain())
                    .exit_code == 0;
       });
-  daemon.Start();
+  daemon.Start(extra_arguments);
 }
 
 class RemoteHosts : public ::testing::Test {
@@ -111,6 +118,73 @@ TEST_F(RemoteHosts, WithoutPeersAndMulticastTheClientFindsNoDaemon) {
       RunClientOn(hosts, kClientHost, client_config, {"health", "--timeout", "3"}, daemon.domain());
   EXPECT_NE(health.exit_code, 0) << health.out;
   EXPECT_EQ(daemon.Stop(), 0);
+}
+
+// Issue 12's three hosts: a daemon each (ids h1, h2, h3), the client on a fourth host. Jobs
+// addressed to each run there and the merged list names all three; h2 is killed while it
+// runs an acknowledged experiment: health and list keep answering from h1 and h3, and when
+// h2 returns (same database) the experiment finishes there with `foid run`'s numbers.
+TEST_F(RemoteHosts, ThreeDaemonsOnThreeHostsAreOneServiceAndSurviveAKill) {
+  NetnsHosts hosts(4);
+  constexpr std::size_t kClient = 3;
+  const std::string client_config = hosts.WriteDdsConfig(kClient);
+  DaemonProcess daemons[3];
+  std::string configs[3];
+  for (std::size_t i = 0; i < 3; ++i) {
+    configs[i] = hosts.WriteDdsConfig(i);
+    daemons[i].UseDaemonId("h" + std::to_string(i + 1));
+  }
+  const std::uint32_t domain = daemons[0].domain();  // every harness of a process: one domain
+  for (std::size_t i = 0; i < 3; ++i) {
+    StartDaemonOn(daemons[i], hosts, i, configs[i], kClient, client_config,
+                  {"--runs-per-unit", "4"});
+  }
+  const auto client = [&](std::vector<std::string> arguments) {
+    arguments.push_back("--json");
+    const ProgramRun run = RunClientOn(hosts, kClient, client_config, std::move(arguments), domain);
+    EXPECT_EQ(run.exit_code, 0) << arguments[0] << ": " << run.out;
+    return json::parse(run.out, nullptr, /*allow_exceptions=*/false);
+  };
+  ASSERT_EQ(client({"health"})["daemons"].size(), 3u);
+
+  const std::string design = std::string(FOID_EXAMPLES) + "/design_alpha_1.0.json";
+  std::vector<std::string> jobs;
+  for (const std::string daemon : {"h1", "h2", "h3"}) {
+    jobs.push_back(client({"submit", design, "--daemon", daemon})["job"].get<std::string>());
+  }
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    EXPECT_EQ(client({"wait", jobs[i], "--max-wait", "120"})["daemon"], "h" + std::to_string(i + 1));
+  }
+  const json listed = client({"list"});
+  EXPECT_EQ(listed["total"], 3);
+  std::set<std::string> ran_on;
+  for (const json& row : listed["jobs"]) ran_on.insert(row["daemon"].get<std::string>());
+  EXPECT_EQ(ran_on, (std::set<std::string>{"h1", "h2", "h3"}));
+
+  // An experiment of many small units keeps h2 busy for seconds; kill it once it runs.
+  json experiment = ReadExample("paper_experiment_alpha_0.9.json");
+  experiment["simulation"]["method"] = "exact";
+  experiment["experiment"] = {{"runs", 400}, {"seed", 5}, {"power_bounds", {10, 1000}}};
+  const std::string spec = WriteSpec(daemons[0].folder(), "experiment.json", experiment);
+  const std::string long_job = client({"submit", spec, "--daemon", "h2"})["job"].get<std::string>();
+  for (int i = 0; i < 200 && client({"status", long_job})["state"] != "running"; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  daemons[1].Kill();
+  EXPECT_EQ(client({"list"})["total"], 2);  // h1's and h3's designs; h2's jobs are away with it
+  for (int i = 0; i < 100 && client({"health"})["daemons"].size() != 2u; ++i)  // its lease lapses
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  EXPECT_EQ(client({"health"})["daemons"].size(), 2u);
+
+  StartDaemonOn(daemons[1], hosts, 1, configs[1], kClient, client_config,
+                {"--runs-per-unit", "4"});
+  const json finished = client({"wait", long_job, "--max-wait", "180"});
+  EXPECT_EQ(finished["status"], "done") << finished.dump();
+  EXPECT_EQ(finished["daemon"], "h2");
+  const ProgramRun local = RunProgram({FOID_CLI, "run", spec, "--json"});
+  ASSERT_EQ(local.exit_code, 0) << local.out;
+  EXPECT_EQ(WithoutTimes(finished), WithoutTimes(json::parse(local.out)));
+  EXPECT_EQ(client({"list"})["total"], 4);
+  for (DaemonProcess& daemon : daemons) EXPECT_EQ(daemon.Stop(), 0);
 }
 
 }  // namespace
