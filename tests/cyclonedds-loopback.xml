@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Cyclone DDS for foid's tests: loopback only, unicast discovery (lo has no multicast here).
-     Each test process picks its own domain id (1 + pid % 230), so parallel runs never meet;
+     Each test process claims its own domain id (tests/proto/loopback_domain.h: the first free
+     of 1..230 from 1 + pid % 230, held by a lock file), so parallel runs never meet;
      the id must stay <= 232 for the DDSI port numbers (7400 + 250 * domain + 2 * index + 11)
      to fit in 16 bits with up to MaxAutoParticipantIndex + 1 processes per domain. -->
 <CycloneDDS xmlns="https://cdds.io/config">

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "proto/uuid.h"
+#include "tests/proto/loopback_domain.h"
 
 namespace foid::testing {
 namespace {
@@ -38,10 +39,7 @@ std::vector<char*> Argv(std::vector<std::string>& arguments) {
 
 }  // namespace
 
-std::uint32_t UseLoopbackDomain() {
-  setenv("CYCLONEDDS_URI", "file://" FOID_CYCLONEDDS_LOOPBACK_XML, /*overwrite=*/1);
-  return 1 + static_cast<std::uint32_t>(getpid()) % 230;
-}
+std::uint32_t UseLoopbackDomain() { return transport::test_support::UseLoopbackDomain(); }
 
 ProgramRun RunProgram(const std::vector<std::string>& arguments) {
   int pipe_fds[2];
