@@ -4,8 +4,15 @@
 # graph): the short CI setting then builds in about a minute.
 set(foid_fuzz_parser_sources
   core/invalid_argument.cc core/job/json_text.cc core/job/json_reader.cc core/job/job_spec.cc
-  core/job/design_section.cc core/job/job_work_bounds.cc core/design/design_objective.cc
-  core/model/fractional_plant.cc core/model/ora.cc core/model/state_space.cc)
+  core/job/design_section.cc core/job/identify_section.cc core/job/job_work_bounds.cc
+  core/design/design_objective.cc
+  core/model/fractional_plant.cc core/model/ora.cc core/model/state_space.cc
+  # model.structure and identification.estimate are validated by the identification stage
+  core/identification/oe_initialization.cc core/identification/fractional_order_fit.cc
+  core/identification/oe_identification.cc core/identification/oe_levenberg_marquardt.cc
+  core/identification/oe_predictor.cc core/identification/identification_options.cc
+  core/model/polynomial.cc core/model/continuous_model.cc core/model/zero_order_hold.cc
+  core/model/discrete_oe_model.cc)
 set(foid_fuzz_decoder_sources
   server/request_decoder.cc server/time_format.cc server/store/job_state.cc)
 list(TRANSFORM foid_fuzz_parser_sources PREPEND ${PROJECT_SOURCE_DIR}/)
