@@ -7,8 +7,8 @@
 # Prints: every submit answered or not; submit latency p50/p99 (process start, discovery of
 # the daemon, the durable commit; what a user's script sees); throughput (jobs done per second
 # from the first submit to the last job done); foidd's RSS before the load, after it, and its
-# peak (finished jobs' events are disposed of 60 s after their end, so what a daemon holds does
-# not grow with the jobs it has finished). Each job is a small simulation (500 samples, exact
+# peak (the event writer keeps only the latest 256 job events, proto/qos.h kJobEventHistory,
+# so what a daemon holds does not grow with the jobs it has finished). Each job is a small simulation (500 samples, exact
 # recursion) with its own noise seed.
 set -euo pipefail
 build=$(realpath "${1:-build}")

@@ -97,7 +97,10 @@ TEST(EstimateOraBias, MatchesTheBiasOfACoarseOraOnNoiseFreeData) {
   const FractionalFit fit =
       FitFractionalInertialPlant(data.input, data.output, kStart, kAll, coarse, kSamplingPeriodS);
   const double true_bias = fit.parameters.alpha - kTruth.alpha;
-  EXPECT_GT(true_bias, 0.01);  // five times the 9-pair model's bias: a coarse ORA's
+  // A precondition on α (dimensionless, not a time): on noise-free data the fit's whole
+  // error is the 3-pair ORA's bias, which must stand clear of zero (+0.022 measured, five
+  // times the 9-pair model's) for the comparison below to test a bias estimate.
+  EXPECT_GT(true_bias, 0.01);
   const FractionalOraBias bias = EstimateOraBias(data.input, fit, coarse, kSamplingPeriodS);
   EXPECT_NEAR(bias.bias.alpha, true_bias, 0.25 * std::abs(true_bias));
   EXPECT_EQ(bias.reference.pairs, 16);
