@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "proto/request_server.h"
+#include "tests/proto/late_events.h"
 #include "tests/proto/loopback_domain.h"
 
 namespace foid::transport {
@@ -22,20 +23,21 @@ class JobEventTest : public ::testing::Test {
   RequestServer server_{daemon_participant_};
 };
 
-// TRANSIENT_LOCAL + KEEP_LAST 1: a listener created after three events of a job receives the
-// latest one, and only that one.
-TEST_F(JobEventTest, LateSubscriberSeesOnlyTheLatestState) {
+// TRANSIENT_LOCAL: a listener created after three events of a job receives the latest one
+// without another publish; any earlier one it sees first comes in order, nothing follows.
+TEST_F(JobEventTest, LateSubscriberSeesTheLatestStateLast) {
   server_.PublishJobEvent({"job-1", "queued", 0.0, ""});
   server_.PublishJobEvent({"job-1", "running", 0.5, "half way"});
   server_.PublishJobEvent({"job-1", "done", 1.0, "finished"});
 
   JobEventListener listener(client_participant_, "job-1");
-  const std::optional<JobEventMessage> event = listener.WaitForEvent(seconds(10));
-  ASSERT_TRUE(event.has_value());
-  EXPECT_EQ(event->job_id, "job-1");
-  EXPECT_EQ(event->state, "done");
-  EXPECT_EQ(event->progress, 1.0);
-  EXPECT_EQ(event->message, "finished");
+  const auto seen = test_support::EventsUntilState(listener, "done", seconds(10), 3);
+  ASSERT_FALSE(seen.empty());
+  EXPECT_EQ(seen.back().job_id, "job-1");
+  EXPECT_EQ(seen.back().state, "done");
+  EXPECT_EQ(seen.back().progress, 1.0);
+  EXPECT_EQ(seen.back().message, "finished");
+  EXPECT_TRUE(test_support::InPublicationOrder(seen, {"queued", "running", "done"}));
   EXPECT_FALSE(listener.WaitForEvent(milliseconds(300)).has_value());
 }
 

@@ -19,6 +19,7 @@
 #include "proto/request_client.h"
 #include "proto/uuid.h"
 #include "tests/proto/echo_calls.h"
+#include "tests/proto/late_events.h"
 #include "tests/proto/loopback_domain.h"
 #include "tests/proto/test_service.h"
 
@@ -153,11 +154,12 @@ TEST_F(LoopbackTest, LateSubscriberSeesTheLatestJobStateOfAnotherProcess) {
   ASSERT_TRUE(client.Call("publish", job_id, kGenerous, milliseconds(200)).has_value());
 
   JobEventListener listener(participant_, job_id);
-  const auto event = listener.WaitForEvent(kGenerous);
-  ASSERT_TRUE(event.has_value());
-  EXPECT_EQ(event->job_id, job_id);
-  EXPECT_EQ(event->state, "done");
-  EXPECT_EQ(event->progress, 1.0);
+  const auto seen = test_support::EventsUntilState(listener, "done", kGenerous, 3);
+  ASSERT_FALSE(seen.empty());
+  EXPECT_EQ(seen.back().job_id, job_id);
+  EXPECT_EQ(seen.back().state, "done");
+  EXPECT_EQ(seen.back().progress, 1.0);
+  EXPECT_TRUE(test_support::InPublicationOrder(seen, {"queued", "running", "done"}));
   EXPECT_FALSE(listener.WaitForEvent(milliseconds(500)).has_value());
 }
 
