@@ -33,6 +33,12 @@ JobUnit JobUnitFromJson(const nlohmann::json& document) {
 
 std::vector<JobUnit> PlanJobUnits(const JobSpec& spec, int runs_per_unit) {
   Require(runs_per_unit >= 1, "runs_per_unit", "must be ≥ 1");
+  if (spec.placement.part) {
+    std::vector<JobUnit> units;
+    for (const PartUnit& unit : spec.placement.part->units)
+      units.push_back({unit.bound_index, unit.first_run, unit.run_count});
+    return units;
+  }
   if (spec.kind != JobKind::kExperiment) return {JobUnit{}};
   std::vector<JobUnit> units;
   const int bound_count = static_cast<int>(ExperimentPowerBounds(spec).size());
@@ -55,6 +61,15 @@ nlohmann::json RunJobUnit(const JobSpec& spec, const JobUnit& unit) {
 
 nlohmann::json MergeJobUnits(const JobSpec& spec, const std::vector<nlohmann::json>& outputs) {
   Require(!outputs.empty(), "units", "a job needs the output of at least one unit");
+  if (spec.placement.part) {
+    const JobPart& part = *spec.placement.part;
+    Require(outputs.size() == part.units.size(), "units", "a part needs every unit it names");
+    return {{"kind", ToString(spec.kind)},
+            {"status", "done"},
+            {"part", {{"job", part.parent_job}, {"coordinator", part.coordinator},
+                      {"index", part.index}}},
+            {"units", outputs}};
+  }
   const bool whole_job = outputs.size() == 1 && outputs.front().contains("kind");
   if (whole_job) return outputs.front();
   Require(spec.kind == JobKind::kExperiment, "units", "only an experiment is split into units");

@@ -23,7 +23,8 @@ nlohmann::json ToJson(const JobUnit& unit);
 JobUnit JobUnitFromJson(const nlohmann::json& document);
 
 /// Splits a job into units of at most `runs_per_unit` Monte-Carlo runs (experiments), or one
-/// whole-job unit (every other kind). runs_per_unit ≥ 1.
+/// whole-job unit (every other kind). runs_per_unit ≥ 1. A part of a spread experiment
+/// (placement.part) is the units it names, as its coordinator planned them.
 std::vector<JobUnit> PlanJobUnits(const JobSpec& spec, int runs_per_unit);
 
 /// Runs one unit. For a whole-job unit this is RunJob(spec); for an experiment unit it is the
@@ -31,7 +32,9 @@ std::vector<JobUnit> PlanJobUnits(const JobSpec& spec, int runs_per_unit);
 nlohmann::json RunJobUnit(const JobSpec& spec, const JobUnit& unit);
 
 /// Combines the outputs of every unit of PlanJobUnits (any order) into the job's result,
-/// exactly what RunJob(spec) returns. Throws InvalidArgument if a unit is missing.
+/// exactly what RunJob(spec) returns. Throws InvalidArgument if a unit is missing. A part's
+/// result is not merged: {"kind", "status": "done", "part": {job, coordinator, index},
+/// "units": [outputs in the part's order]}, which its coordinator merges with its other units.
 nlohmann::json MergeJobUnits(const JobSpec& spec, const std::vector<nlohmann::json>& outputs);
 
 }  // namespace foid

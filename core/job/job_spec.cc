@@ -218,6 +218,22 @@ void ReadLimits(JsonObjectReader limits, JobSpec& spec) {
   limits.Finish();
 }
 
+// A part names blocks of this experiment's plan (PlanJobUnits): a row that exists and runs
+// within experiment.runs, so its work is bounded by the experiment's own (RequireBoundedWork).
+void RequirePartFitsExperiment(const JobSpec& spec) {
+  Require(spec.kind == JobKind::kExperiment, "placement.part", "is for experiment jobs");
+  const std::size_t rows = std::max<std::size_t>(1, spec.experiment.power_bounds.size());
+  for (std::size_t i = 0; i < spec.placement.part->units.size(); ++i) {
+    const PartUnit& unit = spec.placement.part->units[i];
+    const std::string path = "placement.part.units[" + std::to_string(i) + "]";
+    Require(static_cast<std::size_t>(unit.bound_index) < rows, path + ".bound_index",
+            "must name a row of the experiment (it has " + std::to_string(rows) + ")");
+    Require(static_cast<std::int64_t>(unit.first_run) + unit.run_count <= spec.experiment.runs,
+            path + ".run_count", "first_run + run_count must not exceed experiment.runs (" +
+                                     std::to_string(spec.experiment.runs) + ")");
+  }
+}
+
 // The enumerators whose names ToString gives; FromName and QuotedNames go through them, so
 // the names themselves are written only in the ToString functions.
 constexpr JobKind kJobKinds[] = {JobKind::kSimulate, JobKind::kIdentify, JobKind::kDesign,
@@ -392,7 +408,10 @@ JobSpec ParseJobSpec(const nlohmann::json& document) {
   }
   if (root.Has("limits")) ReadLimits(root.Object("limits"), spec);
   root.Accept("limits");
+  if (root.Has("placement")) spec.placement = ReadPlacementSection(root.Object("placement"));
+  root.Accept("placement");
   root.Finish();
+  if (spec.placement.part) RequirePartFitsExperiment(spec);
   RequireIdentifySectionsFit(spec);
   RequireBoundedWork(spec);
   return spec;

@@ -14,6 +14,7 @@
 #include "core/identification/fractional_order_fit.h"
 #include "core/identification/oe_identification.h"
 #include "core/identification/oe_initialization.h"
+#include "core/job/placement_section.h"
 #include "core/model/ora.h"
 #include "core/simulation/sampled_simulation.h"
 #include "core/simulation/test_input.h"
@@ -94,6 +95,7 @@ struct JobSpec {
   DesignSpec design;
   ExperimentSpec experiment;
   double time_limit_s = 0.0;  ///< "limits.time_s": the daemon stops the job after this; 0 = none.
+  PlacementSpec placement;    ///< "placement": spread over daemons, or a part of a spread job.
 };
 
 /// Parses and validates a job. Throws InvalidArgument naming the field and the rule for
