@@ -4,6 +4,7 @@ add_library(foid_store
   database_lock.cc
   document_pieces.cc
   job_filter.cc
+  job_parts.cc
   job_rows.cc
   job_state.cc
   job_store.cc

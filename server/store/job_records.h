@@ -8,6 +8,13 @@
 
 namespace foid::store {
 
+/// Units [first_unit, first_unit + unit_count) of a spread job, handed to the peer `daemon`.
+struct NewPart {
+  int first_unit = 0;
+  int unit_count = 1;
+  std::string daemon{};
+};
+
 /// What the daemon stores for an accepted submit: the spec's text plus the few fields that
 /// list and query filter on, already extracted from it.
 struct NewJob {
@@ -23,6 +30,17 @@ struct NewJob {
   std::optional<double> power_bound_min{}, power_bound_max{};
   double time_limit_s = 0;           // 0 = none
   std::vector<std::string> units{};  // ≥ 1 unit payloads (JSON text), executed independently
+  // Contiguous, disjoint unit ranges run by peers (a spread experiment); the rest run here.
+  std::vector<NewPart> parts{};
+};
+
+/// A part of a spread job as stored (schema.cc, job_parts): its index, units and peer.
+struct PartRecord {
+  std::string job_id;
+  int index = 0;
+  int first_unit = 0, unit_count = 1;
+  std::string daemon, peer_job;  // peer_job empty until the peer accepted the part
+  int state = 0;                 // 0 placed, 2 done, 3 taken back, 4 cancelled
 };
 
 /// A job as stored.

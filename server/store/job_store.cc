@@ -25,6 +25,13 @@ constexpr std::string_view kNextQueuedUnit =
 
 int State(JobState state) { return static_cast<int>(state); }
 
+// A running unit that a placed part covers runs on a peer, not in a worker of this daemon: a
+// restart or shutdown leaves it running, so that the coordinator waits for the peer's result.
+constexpr std::string_view kNotOnAPeer =
+    "NOT EXISTS (SELECT 1 FROM job_parts p WHERE p.job_id = job_units.job_id AND p.state = 0"
+    " AND job_units.unit_index >= p.first_unit"
+    " AND job_units.unit_index < p.first_unit + p.unit_count)";
+
 std::string RandomJobId() {
   std::random_device device;
   const std::uint64_t value = (std::uint64_t{device()} << 32) | std::uint64_t{device()};
@@ -89,13 +96,17 @@ SubmitOutcome JobStore::Submit(const NewJob& job) {
       .Bind(":spec", job.spec_json);
   insert_job.Run();
 
+  // A unit a peer runs is running here from the start: never claimed by this daemon's workers.
+  std::vector<bool> remote(job.units.size(), false);
+  InsertParts(id, job, remote);
   Statement insert_unit(database_, R"sql(
       INSERT INTO job_units (job_id, unit_index, job_seq, state, payload)
-      VALUES (:job_id, :unit_index, :job_seq, :queued, :payload))sql");
-  insert_unit.Bind(":job_id", id).Bind(":job_seq", seq).Bind(":queued", State(JobState::kQueued));
+      VALUES (:job_id, :unit_index, :job_seq, :state, :payload))sql");
+  insert_unit.Bind(":job_id", id).Bind(":job_seq", seq);
   for (std::size_t index = 0; index < job.units.size(); ++index) {
     insert_unit.Reset();
     insert_unit.Bind(":unit_index", static_cast<std::int64_t>(index))
+        .Bind(":state", State(remote[index] ? JobState::kRunning : JobState::kQueued))
         .Bind(":payload", job.units[index]);
     insert_unit.Run();
   }
@@ -199,7 +210,8 @@ int JobStore::RequeueInterrupted(std::vector<std::string>* refused) {
     try {
       Transaction transaction(database_);
       Statement units(database_, "UPDATE job_units SET state = :queued"
-                                 " WHERE job_id = :job_id AND state = :running");
+                                 " WHERE job_id = :job_id AND state = :running AND " +
+                                     std::string(kNotOnAPeer));
       units.Bind(":queued", State(JobState::kQueued))
           .Bind(":running", State(JobState::kRunning))
           .Bind(":job_id", job_id)
@@ -217,7 +229,8 @@ int JobStore::RequeueInterrupted(std::vector<std::string>* refused) {
 
 int JobStore::RequeueAllInterrupted() {
   Transaction transaction(database_);
-  Statement units(database_, "UPDATE job_units SET state = :queued WHERE state = :running");
+  Statement units(database_, "UPDATE job_units SET state = :queued WHERE state = :running AND " +
+                                 std::string(kNotOnAPeer));
   units.Bind(":queued", State(JobState::kQueued)).Bind(":running", State(JobState::kRunning)).Run();
   Statement jobs(database_, "UPDATE jobs SET state = :queued WHERE state = :running");
   jobs.Bind(":queued", State(JobState::kQueued)).Bind(":running", State(JobState::kRunning)).Run();

@@ -109,6 +109,22 @@ class JobStore {
   /// Returns the state after the call (unchanged if already terminal); nullopt if no such job.
   std::optional<JobState> Cancel(const std::string& job_id, const std::string& error_json = "");
 
+  /// The parts (job_parts) that are placed on a peer and not yet done, oldest job first.
+  std::vector<PartRecord> PlacedParts();
+  /// Parts taken back whose peer accepted a copy (peer_job set): to be cancelled there once
+  /// the peer is alive again.
+  std::vector<PartRecord> StaleParts();
+  /// The job's parts, by index.
+  std::vector<PartRecord> Parts(const std::string& job_id);
+  /// Records the peer's job id for a placed part.
+  void SetPartPeerJob(const std::string& job_id, int index, const std::string& peer_job);
+  /// The part's peer is lost or refused it: the part is taken back (state 3) and its units that
+  /// are not done go back to the local queue, in one transaction.
+  void TakeBackPart(const std::string& job_id, int index);
+  /// A placed part ends without taking back its units: 2 (its outputs were recorded with
+  /// CompleteUnit) or 4 (cancelled with its parent). A part no longer placed is left alone.
+  void ClosePart(const std::string& job_id, int index, int state);
+
   /// Replaces the job's progress line. Throws std::invalid_argument for an unknown job.
   void SetMessage(const std::string& job_id, const std::string& message);
 
@@ -119,6 +135,8 @@ class JobStore {
   std::optional<JobState> ReadState(const std::string& job_id);
   void RequireUnit(const std::string& job_id, int index);
   std::string UnusedJobId();
+  // Inside Submit's transaction: job.parts' rows, marking the units they cover in `remote`.
+  void InsertParts(const std::string& job_id, const NewJob& job, std::vector<bool>& remote);
   void FinishInTransaction(const std::string& job_id, JobState final_state,
                            const std::string& result_json, const std::string& error_json);
 

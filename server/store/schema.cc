@@ -104,7 +104,27 @@ ALTER TABLE jobs DROP COLUMN result;
 ALTER TABLE job_units DROP COLUMN result;
 )sql";
 
-constexpr std::array<std::string_view, 2> kMigrations = {kCreateStore, kDocumentPieces};
+// Version 2 → 3: the parts of spread experiments (README "Several daemons"). The units a part
+// covers are running here while a peer runs them; a part that is placed (state 0) keeps them
+// out of RequeueInterrupted, so a restarted coordinator waits for the peer instead of running
+// them again. States: 0 placed, 2 done (outputs stored as the units'), 3 taken back (run here
+// after the peer was lost or refused it), 4 cancelled with its parent.
+constexpr std::string_view kJobParts = R"sql(
+CREATE TABLE job_parts (
+  job_id     TEXT NOT NULL REFERENCES jobs (id),
+  part_index INTEGER NOT NULL CHECK (part_index >= 0),
+  first_unit INTEGER NOT NULL CHECK (first_unit >= 0),
+  unit_count INTEGER NOT NULL CHECK (unit_count >= 1),
+  daemon     TEXT NOT NULL,                 -- the peer that holds it
+  peer_job   TEXT NOT NULL DEFAULT '',      -- its job id there, once the peer accepted it
+  state      INTEGER NOT NULL DEFAULT 0 CHECK (state IN (0, 2, 3, 4)),
+  PRIMARY KEY (job_id, part_index)
+);
+CREATE INDEX job_parts_placed ON job_parts (job_id) WHERE state = 0;
+)sql";
+
+constexpr std::array<std::string_view, 3> kMigrations = {kCreateStore, kDocumentPieces,
+                                                         kJobParts};
 
 int ReadPragmaInt(SqliteDatabase& database, std::string_view pragma) {
   Statement statement(database, "PRAGMA " + std::string(pragma));
