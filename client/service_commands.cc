@@ -91,7 +91,10 @@ int ReportFailure(const ServiceCommandOptions& options, const ServiceReply& repl
 }
 
 int SubmitCommand(const ServiceCommandOptions& options) {
-  const json spec = LoadSpecFile(options.spec_path, options.data_path);
+  json spec = LoadSpecFile(options.spec_path, options.data_path);
+  // README "Several daemons"; a placement that is not an object is the daemon's to refuse.
+  if (options.spread && (!spec.contains("placement") || spec["placement"].is_object()))
+    spec["placement"]["spread"] = true;
   ServiceConnection connection(options.connection);
   const ServiceReply reply = connection.CallWithText("submit", spec.dump(), options.request_id);
   if (reply.status != ReplyStatus::kOk) return ReportFailure(options, reply);

@@ -15,6 +15,7 @@ struct ServiceCommandOptions {
   std::string spec_path;  ///< submit
   std::string data_path;  ///< submit: identify data from CSV
   bool wait = false;      ///< submit --wait
+  bool spread = false;    ///< submit --spread: "placement": {"spread": true}
   std::string job_id;     ///< status, wait, result, cancel
   double max_wait_s = 0;  ///< wait: give up after this long (0 = never)
   std::string request_id; ///< submit: resend an earlier submit idempotently

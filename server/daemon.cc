@@ -12,6 +12,8 @@
 #include "server/peer_reconcile.h"
 #include "server/request_handlers.h"
 #include "server/scheduler.h"
+#include "server/spread_coordinator.h"
+#include "server/spread_plan.h"
 #include "server/store/database_lock.h"
 #include "server/store/job_store.h"
 #include "server/time_format.h"
@@ -57,11 +59,17 @@ struct Daemon::Parts {
                   SchedulerOptions{WorkerPoolOptions{options.workers, options.worker_executable,
                                                      options.worker_memory_limit_mib}},
                   [this](const transport::JobEventMessage& event) { Publish(event); }),
+        spread(options.database_path, participant, id, scheduler,
+               [this](const transport::JobEventMessage& event) { Publish(event); }),
         handlers(store, scheduler,
                  AdmissionPolicy{options.runs_per_unit, options.default_time_limit_s},
                  DaemonIdentity{id, options.database_path, host, options.domain_id.value_or(0), started},
                  [this](const transport::JobEventMessage& event) { Publish(event); },
-                 [this](const transport::ReplyMessage& reply) { server.SendReply(reply); }) {}
+                 [this](const transport::ReplyMessage& reply) { server.SendReply(reply); }) {
+    handlers.SetPartPlanner([this](std::size_t unit_count) {
+      return PlanParts(unit_count, scheduler.workers(), spread.LivePeers());
+    });
+  }
 
   void Publish(const transport::JobEventMessage& event) {
     try {
@@ -113,6 +121,7 @@ struct Daemon::Parts {
   transport::DaemonAnnouncer announcer;
   transport::DaemonDirectory directory;  // the peers (and this daemon itself)
   Scheduler scheduler;
+  SpreadCoordinator spread;  // before the handlers, whose admission thread plans with it
   RequestHandlers handlers;
   transport::DaemonAnnouncementMessage announced;
   std::chrono::steady_clock::time_point last_announced{};
@@ -136,6 +145,7 @@ Daemon::Daemon(DaemonOptions options) : parts_(std::make_unique<Parts>(options))
     parts_->Announce(/*force=*/true);
   }
   parts_->scheduler.Start();
+  parts_->spread.Start();
 }
 
 Daemon::~Daemon() = default;
@@ -166,6 +176,7 @@ void Daemon::Serve() {
   } catch (const std::exception& error) {
     std::cerr << "foidd: could not withdraw the announcement: " << error.what() << "\n";
   }
+  parts_->spread.Stop();
   parts_->scheduler.Stop();
   std::cerr << "foidd: stopped\n";
 }

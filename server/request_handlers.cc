@@ -169,10 +169,15 @@ RequestHandlers::Outcome RequestHandlers::Submit(const transport::RequestMessage
   // Only a spec that names its data is rebuilt; any other is admitted as parsed, not copied.
   const bool names_data = body.is_object() && body.contains("data_from");
   store::JobStore& store = *submit_store_;
-  const store::SubmitOutcome submitted = store.Submit(
+  store::NewJob job =
       names_data ? AdmitJob(ResolveDataFrom(store, body), request.request_id, request.client_id,
                             policy_)
-                 : AdmitJob(body, request.request_id, request.client_id, policy_));
+                 : AdmitJob(body, request.request_id, request.client_id, policy_);
+  // Valid by now (AdmitJob parsed it): "placement": {"spread": true} asks for peers' help.
+  const json* placement = body.contains("placement") ? &body["placement"] : nullptr;
+  if (plan_parts_ && placement && placement->value("spread", false))
+    job.parts = plan_parts_(job.units.size());
+  const store::SubmitOutcome submitted = store.Submit(job);
   // Acknowledged only now: Submit returns after the commit (synchronous=FULL).
   if (!submitted.duplicate) {
     publish_event_({submitted.job.id, "queued", 0.0, ""});

@@ -44,6 +44,11 @@ class RequestHandlers {
                   SendReply send_later = nullptr);
   ~RequestHandlers();
 
+  /// Given, a spread experiment's units are shared with peers at admission: the planner returns
+  /// the parts for a job of this many units (server/spread_plan.h). Set before serving.
+  using PartPlanner = std::function<std::vector<store::NewPart>(std::size_t unit_count)>;
+  void SetPartPlanner(PartPlanner planner) { plan_parts_ = std::move(planner); }
+
   /// The reply, or nullopt when it will come through `send_later` (a submit queued for
   /// admission, or a resend of one in admission). A submit whose request id the store knows
   /// is answered at once, before its body is read; a resend of a request refused lately
@@ -80,6 +85,7 @@ class RequestHandlers {
   DaemonIdentity identity_;
   std::function<void(const transport::JobEventMessage&)> publish_event_;
   std::map<std::string, Handler> handlers_;
+  PartPlanner plan_parts_;
   RecentReplies recent_errors_;
   std::optional<store::JobStore> admission_store_;  // the admission thread's connection
   store::JobStore* submit_store_;                    // admission_store_ if set, else &store_

@@ -121,6 +121,15 @@ void Scheduler::Notify() {
   wake_.notify_one();
 }
 
+void Scheduler::FinishJob(const std::string& job_id) {
+  {
+    std::lock_guard lock(mutex_);
+    finish_requests_.push_back(job_id);
+    notified_ = true;
+  }
+  wake_.notify_one();
+}
+
 void Scheduler::CancelJob(const std::string& job_id) { pool_.CancelJob(job_id); }
 
 void Scheduler::Stop() {
@@ -145,14 +154,17 @@ void Scheduler::Stop() {
 void Scheduler::Run() {
   while (true) {
     std::deque<TaskOutcome> outcomes;
+    std::vector<std::string> finish;
     {
       std::unique_lock lock(mutex_);
       wake_.wait_for(lock, kPollInterval,
                      [this] { return stopping_ || notified_ || !outcomes_.empty(); });
       if (stopping_) return;
       outcomes.swap(outcomes_);
+      finish.swap(finish_requests_);
       notified_ = false;
     }
+    awaiting_finish_.insert(finish.begin(), finish.end());
     for (TaskOutcome& outcome : outcomes) unrecorded_.push_back(std::move(outcome));
     RecordOutcomes();
     RequeueStranded();
@@ -281,7 +293,7 @@ void Scheduler::HandleCrash(const TaskOutcome& outcome) {
 
 void Scheduler::FinishFromUnits(const std::string& job_id) {
   const std::optional<store::JobRecord> job = store_.Find(job_id);
-  if (!job || store::IsTerminal(job->state)) return;
+  if (!job || store::IsTerminal(job->state) || job->units_done < job->units_total) return;
   json merged;
   try {
     std::vector<json> outputs;

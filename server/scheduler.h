@@ -47,6 +47,9 @@ class Scheduler {
   void Start();
   /// New work was committed: claim it now rather than at the next poll.
   void Notify();
+  /// Every unit of the job is done in the store (a spread job's last part arrived through
+  /// another connection): assemble and store its result on the scheduler's thread.
+  void FinishJob(const std::string& job_id);
   /// The job was cancelled in the store: kill the workers running its units.
   void CancelJob(const std::string& job_id);
   /// Kills running workers (their units are re-queued in the store) and joins the thread.
@@ -82,6 +85,7 @@ class Scheduler {
   std::mutex mutex_;
   std::condition_variable wake_;
   std::deque<TaskOutcome> outcomes_;
+  std::vector<std::string> finish_requests_;
   bool notified_ = false;
   bool stopping_ = false;
 

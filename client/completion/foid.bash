@@ -7,7 +7,7 @@ _foid_command_options() {
   case "$1" in
     model)  echo "" ;;
     run)    echo "--data-out --data" ;;
-    submit) echo "--data --wait --max-wait --request-id --daemon" ;;
+    submit) echo "--data --wait --max-wait --request-id --daemon --spread" ;;
     wait)   echo "--max-wait" ;;
     status|result|cancel|health) echo "" ;;
     list)   echo "--kind --status --limit --offset" ;;

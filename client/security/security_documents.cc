@@ -37,9 +37,10 @@ Grants GrantsOf(Role role) {
   using namespace transport;
   switch (role) {
     // A daemon also asks its peers (find_requests on kRequestTopic, their replies) at start,
-    // and announces itself and reads the others' announcements (kDaemonTopic).
+    // and announces itself and reads the others' announcements (kDaemonTopic); a coordinator of
+    // a spread experiment submits and cancels its parts on peers (kControlTopic).
     case Role::kDaemon:
-      return {{kReplyTopic, kJobEventTopic, kDaemonTopic, kRequestTopic},
+      return {{kReplyTopic, kJobEventTopic, kDaemonTopic, kRequestTopic, kControlTopic},
               {kRequestTopic, kControlTopic, kDaemonTopic, kReplyTopic}};
     case Role::kSubmitter:
       return {{kRequestTopic, kControlTopic}, {kReplyTopic, kJobEventTopic, kDaemonTopic}};

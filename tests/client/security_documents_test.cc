@@ -39,7 +39,8 @@ TEST(SecurityDocuments, EachRoleMayPublishAndSubscribeExactlyItsTopics) {
             "<topic>foid_daemon</topic><topic>foid_reply</topic></topics>");
   EXPECT_EQ(Element(daemon, "publish"),
             "<topics><topic>foid_reply</topic><topic>foid_job_event</topic>"
-            "<topic>foid_daemon</topic><topic>foid_request</topic></topics>");
+            "<topic>foid_daemon</topic><topic>foid_request</topic><topic>foid_control</topic>"
+            "</topics>");
   for (const std::string& document : {viewer, submitter, daemon}) {
     EXPECT_EQ(Element(document, "default"), "DENY");
     EXPECT_EQ(Element(document, "max"), "230");

@@ -12,7 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "proto/daemon_presence.h"
-#include "tests/server/daemon_harness.h"
+#include "tests/server/multi_daemon_helpers.h"
 
 namespace foid::testing {
 namespace {
@@ -20,40 +20,11 @@ namespace {
 using nlohmann::json;
 using Clock = std::chrono::steady_clock;
 
-json ClientJson(std::vector<std::string> arguments, std::uint32_t domain) {
-  arguments.push_back("--json");
-  const ProgramRun run = RunClient(arguments, domain);
-  EXPECT_EQ(run.exit_code, 0) << arguments[0] << ": " << run.out;
-  return json::parse(run.out, nullptr, /*allow_exceptions=*/false);
-}
-
-// An experiment of many small units: `runs` 400 keeps two workers busy for about a second,
-// 3000 for far longer than the test looks at it.
-json LongExperiment(int seed, int runs = 400) {
-  json spec = ReadExample("paper_experiment_alpha_0.9.json");
-  spec["simulation"]["method"] = "exact";
-  spec["experiment"] = {{"runs", runs}, {"seed", seed}, {"power_bounds", {10, 1000}}};
-  return spec;
-}
-
 json Simulation(int seed) {
   json spec = ReadExample("simulate_alpha_0.9.json");
   spec["noise_seed"] = seed;
   return spec;
 }
-
-struct ThreeDaemons {
-  ThreeDaemons() {
-    for (int i = 0; i < 3; ++i) {
-      daemons[i].UseDaemonId("d" + std::to_string(i + 1));
-      daemons[i].Start(arguments);
-    }
-  }
-  std::uint32_t domain() const { return daemons[0].domain(); }
-  const std::filesystem::path& folder() const { return daemons[0].folder(); }
-  std::vector<std::string> arguments = {"--runs-per-unit", "4"};
-  DaemonProcess daemons[3];
-};
 
 // Waits until the announcements a fresh reader sees satisfy `ready` (10 s at most).
 bool AnnouncementsBecome(std::uint32_t domain,
