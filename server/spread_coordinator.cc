@@ -247,13 +247,11 @@ void SpreadCoordinator::Record(const store::PartRecord& part, const json& result
         output["first_run"] != payload["first_run"])
       return TakeBack(part, "its result from daemon " + part.daemon + " names other units");
   }
-  for (int i = 0; i < part.unit_count; ++i)
-    store_.CompleteUnit(part.job_id, part.first_unit + i,
-                        DumpJson(result["units"][std::size_t(i)]));
-  store_.ClosePart(part.job_id, part.index, 2);
+  std::vector<std::string> outputs;
+  for (const json& output : result["units"]) outputs.push_back(DumpJson(output));
+  const bool last = store_.CompletePart(part.job_id, part.index, outputs);
   part_status_[{part.job_id, part.index}] = "done";
-  const std::optional<store::JobRecord> parent = store_.FindStatus(part.job_id);
-  if (parent && parent->units_done == parent->units_total) scheduler_.FinishJob(part.job_id);
+  if (last) scheduler_.FinishJob(part.job_id);
 }
 
 void SpreadCoordinator::TakeBack(const store::PartRecord& part, const std::string& why) {

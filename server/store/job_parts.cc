@@ -2,6 +2,7 @@
 // coordinator's record of them survives its own restart.
 #include <cstdint>
 
+#include "server/store/document_pieces.h"
 #include "server/store/job_rows.h"
 #include "server/store/job_store.h"
 #include "server/store/sqlite_statement.h"
@@ -102,6 +103,46 @@ void JobStore::TakeBackPart(const std::string& job_id, int index) {
       .Bind(":end", first + count)
       .Run();
   transaction.Commit();
+}
+
+bool JobStore::CompletePart(const std::string& job_id, int index,
+                            const std::vector<std::string>& outputs) {
+  Transaction transaction(database_);
+  Statement part(database_, "UPDATE job_parts SET state = 2 WHERE job_id = :job_id"
+                            " AND part_index = :part_index AND state = :placed"
+                            " RETURNING first_unit, unit_count");
+  part.Bind(":placed", kPlaced).Bind(":job_id", job_id).Bind(":part_index", index);
+  if (!part.Step()) return false;
+  const int first = part.ColumnInt(0), count = part.ColumnInt(1);
+  part.Step();  // runs the statement to its end
+  RequireJobArgument(outputs.size() == static_cast<std::size_t>(count), "outputs",
+                     "must hold one output per unit of the part");
+  Statement complete(database_, R"sql(
+      UPDATE job_units SET state = :done
+      WHERE job_id = :job_id AND unit_index = :unit_index AND state = :running)sql");
+  int completed = 0;
+  for (int i = 0; i < count; ++i) {
+    complete.Reset();
+    complete.Bind(":done", static_cast<int>(JobState::kDone))
+        .Bind(":running", static_cast<int>(JobState::kRunning))
+        .Bind(":job_id", job_id)
+        .Bind(":unit_index", first + i)
+        .Run();
+    if (database_.Changes() == 0) continue;
+    WriteDocument(database_, job_id, first + i, outputs[std::size_t(i)]);
+    ++completed;
+  }
+  Statement counts(database_, R"sql(
+      UPDATE jobs SET units_done = units_done + :completed,
+                      progress = CAST(units_done + :completed AS REAL) / units_total
+      WHERE id = :job_id
+      RETURNING units_done = units_total)sql");
+  counts.Bind(":completed", completed).Bind(":job_id", job_id);
+  const bool row = counts.Step();
+  const bool last = row && counts.ColumnInt(0) != 0;
+  if (row) counts.Step();  // runs the statement to its end
+  transaction.Commit();
+  return last;
 }
 
 void JobStore::ClosePart(const std::string& job_id, int index, int state) {

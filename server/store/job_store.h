@@ -121,6 +121,11 @@ class JobStore {
   /// The part's peer is lost or refused it: the part is taken back (state 3) and its units that
   /// are not done go back to the local queue, in one transaction.
   void TakeBackPart(const std::string& job_id, int index);
+  /// A placed part's outputs (one per unit, in order) become its units' results and the part
+  /// is done, in one transaction (one commit, not one per unit). Units no longer running are
+  /// left as they are. Returns true when the job has no unfinished unit left. A part that is
+  /// not placed (taken back, cancelled) records nothing and returns false.
+  bool CompletePart(const std::string& job_id, int index, const std::vector<std::string>& outputs);
   /// A placed part ends without taking back its units: 2 (its outputs were recorded with
   /// CompleteUnit) or 4 (cancelled with its parent). A part no longer placed is left alone.
   void ClosePart(const std::string& job_id, int index, int state);

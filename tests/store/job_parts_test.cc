@@ -78,6 +78,25 @@ TEST_F(JobPartsTest, ATakenBackPartRunsHereAndItsCopyBecomesStale) {
   EXPECT_THROW(store_.ClosePart(job, 1, 3), std::invalid_argument);
 }
 
+// A part's outputs arrive at once: one commit for all its units, the part closed with them.
+TEST_F(JobPartsTest, CompletePartRecordsEveryOutputAndSaysWhenTheJobIsWhole) {
+  const std::string job = SubmitSpread();
+  EXPECT_THROW(store_.CompletePart(job, 0, {"{}"}), std::invalid_argument);  // one of two
+  EXPECT_EQ(store_.Parts(job)[0].state, 0);  // rolled back
+  EXPECT_FALSE(store_.CompletePart(job, 0, {R"({"u":2})", R"({"u":3})"}));
+  EXPECT_EQ(store_.Units(job)[3].result_json, R"({"u":3})");
+  EXPECT_EQ(store_.Parts(job)[0].state, 2);
+  EXPECT_FALSE(store_.CompletePart(job, 0, {"{}", "{}"}));  // not placed any more
+  EXPECT_EQ(store_.Units(job)[3].result_json, R"({"u":3})");
+  for (int i = 0; i < 2; ++i) {
+    const std::optional<UnitRecord> unit = store_.ClaimNextUnit();
+    store_.CompleteUnit(job, unit->index, "{}");
+  }
+  EXPECT_TRUE(store_.CompletePart(job, 1, {"{}", "{}"}));
+  EXPECT_EQ(store_.Find(job)->units_done, 6);
+  EXPECT_DOUBLE_EQ(store_.Find(job)->progress, 1.0);
+}
+
 TEST_F(JobPartsTest, PartsMustBeDisjointRangesWithinTheJob) {
   NewJob job = DesignJob("bad", 4);
   job.parts = {{2, 3, "b"}};
