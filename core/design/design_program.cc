@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <utility>
 
 #include "core/invalid_argument.h"
@@ -97,6 +98,29 @@ void AddGeometricMeanTower(SemidefiniteProgram& sdp, std::vector<Expression> val
   builder.Equal(values[0], t, 0.0);
 }
 
+// An application LMI N M(c) ⪰ κV'' in whitened form: M̃_k = L⁻¹ M_k L⁻ᵀ and κṼ, L Lᵀ = M_0.
+struct WhitenedApplication {
+  std::vector<Eigen::MatrixXd> whitened;  // M̃_k
+  Eigen::MatrixXd requirement;            // κṼ
+};
+
+// L⁻¹ with L Lᵀ = M_0 of `basis`; `field` is blamed when M_0 is singular.
+Eigen::MatrixXd InverseWhiteFactor(const FisherInformationBasis& basis, const std::string& field) {
+  const Eigen::LLT<Eigen::MatrixXd> cholesky(basis.terms[0]);
+  Require(cholesky.info() == Eigen::Success, field,
+          "the free parameters are not identifiable (the white-input Fisher information is "
+          "singular)");
+  const auto n = static_cast<Eigen::Index>(basis.free.size());
+  return cholesky.matrixL().solve(Eigen::MatrixXd::Identity(n, n));
+}
+
+Eigen::MatrixXd WhitenedRequirement(const ApplicationRequirement& requirement, int parameters,
+                                    const Eigen::MatrixXd& inverse_factor) {
+  const Eigen::MatrixXd r = ApplicationScale(requirement, parameters) * inverse_factor *
+                            requirement.hessian * inverse_factor.transpose();
+  return 0.5 * (r + r.transpose());
+}
+
 // What every block builder needs: the whitened basis, the Gram block and the scale.
 struct Formulation {
   const FisherInformationBasis& basis;
@@ -106,11 +130,24 @@ struct Formulation {
   Eigen::VectorXd white_eigenvalues;      // of M_0
   Eigen::MatrixXd whitened_requirement;   // κṼ, empty without an application set
   const Eigen::MatrixXd* e_reference = nullptr;  // BuildDesignProgram's
+  std::vector<WhitenedApplication> scenarios = {};  // of problem.scenarios, each by its own M_0^i
   int m = 0;
   int n = 0;
   double sigma = 1.0;
   int gram = 0;
 };
+
+// S = M̃(c) − κṼ/(Nσ)  ⇔  S(p,q) − M̃(c)(p,q) = −κṼ(p,q)/(Nσ): N M̃(c) ⪰ κṼ/σ divided by N,
+// so that these right-hand sides are O(1) like the power row's. CSDP measures infeasibility
+// relative to ‖b‖; with κṼ/σ ∝ N in b, its point could overspend the power bound by 1e-6
+// (relative) and gain as much in E.
+void AddApplicationBlock(const Formulation& f, const WhitenedApplication& application,
+                         SemidefiniteProgram& sdp) {
+  const int s = sdp.AddBlock(static_cast<int>(application.requirement.rows()));
+  ProgramBuilder(sdp).MatrixEqual(
+      s, 0, application.whitened, f.gram, 1.0,
+      -application.requirement / (f.sigma * static_cast<double>(f.problem.samples)));
+}
 
 // The power, spectrum and application constraints (the objective-independent part).
 void AddConstraints(const Formulation& f, SemidefiniteProgram& sdp) {
@@ -133,13 +170,8 @@ void AddConstraints(const Formulation& f, SemidefiniteProgram& sdp) {
     }
   }
   if (f.problem.application) {
-    // S = M̃(c) − κṼ/(Nσ)  ⇔  S(p,q) − M̃(c)(p,q) = −κṼ(p,q)/(Nσ): N M̃(c) ⪰ κṼ/σ divided
-    // by N, so that these right-hand sides are O(1) like the power row's. CSDP measures
-    // infeasibility relative to ‖b‖; with κṼ/σ ∝ N in b, its point could overspend the
-    // power bound by 1e-6 (relative) and gain as much in E.
-    const int s = sdp.AddBlock(f.n);
-    builder.MatrixEqual(s, 0, f.whitened, f.gram, 1.0,
-                        -f.whitened_requirement / (f.sigma * static_cast<double>(f.problem.samples)));
+    AddApplicationBlock(f, {f.whitened, f.whitened_requirement}, sdp);
+    for (const WhitenedApplication& scenario : f.scenarios) AddApplicationBlock(f, scenario, sdp);
   }
 }
 
@@ -221,19 +253,21 @@ Formulation Whiten(const FisherInformationBasis& basis, const InputDesignProblem
   f.m = static_cast<int>(basis.terms.size());
   f.n = static_cast<int>(basis.free.size());
   const Eigen::MatrixXd& white = basis.terms[0];
-  const Eigen::LLT<Eigen::MatrixXd> cholesky(white);
-  Require(cholesky.info() == Eigen::Success, "model.free",
-          "the free parameters are not identifiable (the white-input Fisher information is "
-          "singular)");
-  f.inverse_factor = cholesky.matrixL().solve(Eigen::MatrixXd::Identity(f.n, f.n));  // L⁻¹
+  f.inverse_factor = InverseWhiteFactor(basis, "model.free");  // L⁻¹
   f.whitened = Whitened(basis.terms, f.inverse_factor);
   f.white_eigenvalues =
       Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(white, Eigen::EigenvaluesOnly).eigenvalues();
   if (problem.application) {
-    const Eigen::MatrixXd requirement = ApplicationScale(*problem.application, f.n) *
-                                        f.inverse_factor * problem.application->hessian *
-                                        f.inverse_factor.transpose();
-    f.whitened_requirement = 0.5 * (requirement + requirement.transpose());
+    f.whitened_requirement = WhitenedRequirement(*problem.application, f.n, f.inverse_factor);
+    for (std::size_t i = 0; i < problem.scenarios.size(); ++i) {
+      const ScenarioRequirement& scenario = problem.scenarios[i];
+      const Eigen::MatrixXd inverse = InverseWhiteFactor(
+          scenario.basis, "design.robust.scenarios[" + std::to_string(i) + "]");
+      f.scenarios.push_back(
+          {Whitened(scenario.basis.terms, inverse),
+           WhitenedRequirement(ScenarioApplication(*problem.application, scenario),
+                               static_cast<int>(scenario.basis.free.size()), inverse)});
+    }
   }
   return f;
 }

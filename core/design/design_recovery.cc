@@ -175,6 +175,7 @@ Verdict Ladder::CertifyByLeastCostlyPower() {
     least_costly.objective = DesignObjective::kMinPower;
     least_costly.samples = problem_.samples;
     least_costly.application = problem_.application;
+    least_costly.scenarios = problem_.scenarios;  // a robust set is closed under c → s·c too
     const InputDesign design = Ladder(basis_, least_costly, options_).Run();
     for (SolverAttempt attempt : design.attempts) {
       attempt.variant = "least-costly power: " + attempt.variant;

@@ -19,7 +19,26 @@ double MinEigenvalue(const Eigen::MatrixXd& symmetric) {
       .eigenvalues()(0);
 }
 
+// V'' over the free parameters of `basis`: square of their number, finite, symmetric, PSD.
+void RequireHessian(const Eigen::MatrixXd& hessian, const FisherInformationBasis& basis,
+                    const std::string& field) {
+  const auto n = static_cast<Eigen::Index>(basis.free.size());
+  Require(hessian.rows() == n && hessian.cols() == n, field,
+          "must be " + std::to_string(n) + "×" + std::to_string(n) +
+              " (one row and column per free parameter)");
+  Require(hessian.allFinite(), field, "must be finite");
+  Require((hessian - hessian.transpose()).norm() <= 1e-9 * (1.0 + hessian.norm()), field,
+          "must be symmetric");
+  Require(MinEigenvalue(hessian) >= -1e-9 * (1.0 + hessian.norm()), field,
+          "must be positive semidefinite");
+}
+
 }  // namespace
+
+ApplicationRequirement ScenarioApplication(const ApplicationRequirement& nominal,
+                                           const ScenarioRequirement& scenario) {
+  return {nominal.gamma, nominal.confidence, scenario.hessian};
+}
 
 void ValidateDesignProblem(const FisherInformationBasis& basis, const InputDesignProblem& problem) {
   Require(problem.samples >= 1 && problem.samples <= 10'000'000, "samples",
@@ -51,15 +70,17 @@ void ValidateDesignProblem(const FisherInformationBasis& basis, const InputDesig
     RequireFinite(app.confidence, "design.application.confidence");
     Require(app.confidence > 0.0 && app.confidence < 1.0, "design.application.confidence",
             "must be in (0, 1) (got " + FormatValue(app.confidence) + ")");
-    const auto n = static_cast<Eigen::Index>(basis.free.size());
-    Require(app.hessian.rows() == n && app.hessian.cols() == n, "design.application.hessian",
-            "must be " + std::to_string(n) + "×" + std::to_string(n) +
-                " (one row and column per free parameter)");
-    Require(app.hessian.allFinite(), "design.application.hessian", "must be finite");
-    Require((app.hessian - app.hessian.transpose()).norm() <= 1e-9 * (1.0 + app.hessian.norm()),
-            "design.application.hessian", "must be symmetric");
-    Require(MinEigenvalue(app.hessian) >= -1e-9 * (1.0 + app.hessian.norm()),
-            "design.application.hessian", "must be positive semidefinite");
+    RequireHessian(app.hessian, basis, "design.application.hessian");
+  }
+  Require(problem.scenarios.empty() || problem.application, "design.robust",
+          "needs design.application as a constraint (the scenarios extend its set)");
+  for (std::size_t i = 0; i < problem.scenarios.size(); ++i) {
+    const ScenarioRequirement& scenario = problem.scenarios[i];
+    const std::string field = "design.robust.scenarios[" + std::to_string(i) + "]";
+    Require(scenario.basis.terms.size() == basis.terms.size(), field,
+            "its FIM basis must have the nominal's " + std::to_string(basis.terms.size()) +
+                " terms (one per FIR coefficient)");
+    RequireHessian(scenario.hessian, scenario.basis, field + ".hessian");
   }
 }
 
@@ -131,6 +152,11 @@ InputDesign DesignFromSolution(const FisherInformationBasis& basis,
   }
   if (problem.application) {
     design.application = CheckApplication(basis, design.c, problem.samples, *problem.application);
+    for (const ScenarioRequirement& scenario : problem.scenarios) {
+      design.scenario_checks.push_back(CheckApplication(
+          scenario.basis, design.c, problem.samples,
+          ScenarioApplication(*problem.application, scenario)));
+    }
   }
   return design;
 }

@@ -8,6 +8,7 @@
 
 #include "core/design/design_objective.h"
 #include "core/design/fisher_information.h"
+#include "core/design/robust_requirement.h"
 #include "core/sdp/semidefinite_program.h"
 
 namespace foid {
@@ -46,7 +47,14 @@ struct InputDesignProblem {
   std::optional<double> power_bound;      ///< c_0 ≤ δ
   std::optional<double> spectrum_bound;   ///< Φu(ω) ≤ δ_ω for all ω
   std::optional<ApplicationRequirement> application;
+  /// Robust design: further models whose application sets the spectrum must satisfy too
+  /// (each with the application's γ and confidence); needs `application`.
+  std::vector<ScenarioRequirement> scenarios;
 };
+
+/// The requirement of a robust-design scenario: the nominal's γ and confidence, its V''.
+ApplicationRequirement ScenarioApplication(const ApplicationRequirement& nominal,
+                                           const ScenarioRequirement& scenario);
 
 /// One solve of the design SDP by one backend (a step of the recovery ladder).
 struct SolverAttempt {
@@ -86,6 +94,8 @@ struct InputDesign {
   Eigen::MatrixXd covariance_bound;  ///< M(c)⁻¹ / N
   double objective_value = 0.0;      ///< c_0, tr M⁻¹/N, log det M or λ_min M, from c.
   std::optional<ApplicationCheck> application;
+  /// CheckApplication of c on each of problem.scenarios, in order.
+  std::vector<ApplicationCheck> scenario_checks;
   double whitened_condition_number = 0.0;  ///< cond(M_0) before whitening.
   std::string solver;                ///< Backend of the accepted attempt (else the first).
   int iterations = 0;                ///< Of that attempt.
