@@ -1,5 +1,7 @@
 #include "client/text_report.h"
 
+#include "client/robust_report.h"
+
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -164,6 +166,7 @@ void PrintDesign(const json& design, std::ostream& out) {
         << Number(signal["max_instantaneous_power"].get<double>()) << " (input units)^2";
   }
   out << "\n  c = [" << List(design["spectrum"]["c"]) << "]\n";
+  if (design.contains("robust")) PrintRobustDesign(design["robust"], out);
 }
 
 void PrintMonteCarlo(const json& monte_carlo, std::ostream& out) {

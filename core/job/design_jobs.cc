@@ -1,6 +1,7 @@
 #include "core/job/design_jobs.h"
 
 #include <algorithm>
+#include <utility>
 #include <string>
 
 #include "core/design/input_design.h"
@@ -10,6 +11,7 @@
 #include "core/job/job_work_bounds.h"
 #include "core/job/json_matrix.h"
 #include "core/job/monte_carlo_json.h"
+#include "core/job/robust_jobs.h"
 #include "core/experiment/monte_carlo.h"
 
 namespace foid {
@@ -24,13 +26,15 @@ DesignSolverOptions SolverOptions(const JobSpec& spec) {
   return options;
 }
 
+ApplicationCriterion CriterionOf(const JobSpec& spec) {
+  return spec.design.criterion == "frequency-error" ? ApplicationCriterion::kFrequencyError
+                                                    : ApplicationCriterion::kRelativeFrequencyError;
+}
+
 Eigen::MatrixXd ApplicationHessianOf(const JobSpec& spec, const PlantModel& model,
                                      const std::vector<int>& free) {
   if (spec.design.criterion == "hessian") return spec.design.hessian;
-  return ApplicationHessian(model.oe, free,
-                            spec.design.criterion == "frequency-error"
-                                ? ApplicationCriterion::kFrequencyError
-                                : ApplicationCriterion::kRelativeFrequencyError);
+  return ApplicationHessian(model.oe, free, CriterionOf(spec));
 }
 
 ApplicationRequirement Requirement(const JobSpec& spec, const Eigen::MatrixXd& hessian) {
@@ -54,6 +58,17 @@ InputDesignProblem DesignProblemOf(const JobSpec& spec, const Eigen::MatrixXd& h
     problem.application = Requirement(spec, hessian);
   }
   return problem;
+}
+
+// DesignInput, or with design.robust the robust design beside its nominal twin: then
+// `robust` receives RobustJson (else it is left null).
+InputDesign SolveDesign(const JobSpec& spec, const FisherInformationBasis& basis,
+                        InputDesignProblem problem, json& robust) {
+  if (!spec.design.robust) return DesignInput(basis, problem, SolverOptions(spec));
+  problem.scenarios = RobustScenarios(spec, CriterionOf(spec));
+  RobustDesign design = DesignRobustInput(basis, problem, SolverOptions(spec));
+  robust = RobustJson(spec, design);
+  return std::move(design.robust);
 }
 
 json ApplicationJson(const std::optional<ApplicationCheck>& check) {
@@ -153,10 +168,11 @@ json RunDesignJob(const JobSpec& spec, const PlantModel& model, const std::vecto
   const Eigen::MatrixXd hessian = spec.design.has_application
                                       ? ApplicationHessianOf(spec, model, free)
                                       : Eigen::MatrixXd();
-  InputDesign design =
-      DesignInput(basis, DesignProblemOf(spec, hessian), SolverOptions(spec));
+  json robust;
+  InputDesign design = SolveDesign(spec, basis, DesignProblemOf(spec, hessian), robust);
   CheckIfUnconstrained(spec, basis, hessian, design);
   json result = DesignJson(design, spec.design.objective);
+  if (!robust.is_null()) result["robust"] = std::move(robust);
   if (spec.design.has_application) result["application_hessian"] = MatrixJson(hessian);
   if (Solved(design)) result["signal"] = SignalJson(spec, design);
   return Envelope("design", Solved(design), Solved(design) ? json(nullptr) : SolverError(design),
@@ -188,10 +204,12 @@ json RunExperimentBound(const JobSpec& spec, const PlantModel& model, const std:
   // to the runs, and it keeps units independent of each other.
   InputDesignProblem problem = DesignProblemOf(spec, hessian);
   problem.power_bound = bound;
-  InputDesign design = DesignInput(basis, problem, SolverOptions(spec));
+  json robust;
+  InputDesign design = SolveDesign(spec, basis, problem, robust);
   CheckIfUnconstrained(spec, basis, hessian, design);
   json row = {{"power_bound", bound ? json(*bound) : json(nullptr)},
               {"design", DesignJson(design, spec.design.objective)}};
+  if (!robust.is_null()) row["design"]["robust"] = std::move(robust);
   json runs = json::array();
   if (!Solved(design)) {
     row["error"] = SolverError(design);

@@ -3,6 +3,7 @@
 #include "core/job/design_section.h"
 
 #include "core/invalid_argument.h"
+#include "core/job/robust_section.h"
 
 namespace foid {
 
@@ -84,6 +85,8 @@ void ReadDesignSection(JsonObjectReader design, JobSpec& spec) {
     application.Finish();
   }
   design.Accept("application");
+  if (design.Has("robust")) ReadRobustSection(design.Object("robust"), spec);
+  design.Accept("robust");
   design.Finish();
 }
 

@@ -15,6 +15,7 @@
 #include "core/identification/oe_identification.h"
 #include "core/identification/oe_initialization.h"
 #include "core/model/ora.h"
+#include "core/job/robust_spec.h"
 #include "core/simulation/sampled_simulation.h"
 #include "core/simulation/test_input.h"
 
@@ -59,6 +60,7 @@ struct DesignSpec {
   Eigen::MatrixXd hessian;  ///< Only for criterion "hessian".
   std::string solver = "dsdp";  ///< or "csdp"
   std::uint64_t signal_seed = 1;  ///< Seed of the time signal realized from a design.
+  std::optional<RobustSpec> robust;  ///< "design.robust": scenarios of α (robust design).
 };
 
 /// The `experiment` section: Monte-Carlo runs, seed, and an optional sweep of δ.

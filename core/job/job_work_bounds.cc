@@ -4,6 +4,7 @@
 #include <set>
 
 #include "core/invalid_argument.h"
+#include "core/job/robust_section.h"
 
 namespace foid {
 namespace {
@@ -15,6 +16,25 @@ void RequireModelStates(const FractionalTransferFunction& plant, int pairs,
           "the model would have up to " + std::to_string(states) + " states (highest order + " +
               "2 × pairs per fractional order of the plant); at most " +
               std::to_string(kMaximumModelStates) + " are allowed, so use fewer pairs");
+}
+
+// A robust design builds one model per scenario: at most kMaximumRobustScenarios, each
+// within the model-size bound (its α may have another integer part than the nominal's).
+void RequireBoundedRobustDesign(const JobSpec& spec) {
+  if (!spec.design.robust) return;
+  const RobustSpec& robust = *spec.design.robust;
+  const long long count =
+      robust.interval ? robust.scenarios : static_cast<long long>(robust.alpha.size());
+  Require(count <= kMaximumRobustScenarios,
+          robust.interval ? "design.robust.scenarios" : "design.robust.alpha",
+          "a robust design takes at most " + std::to_string(kMaximumRobustScenarios) +
+              " scenarios (each adds a model and an LMI block; got " + std::to_string(count) +
+              ")");
+  const std::vector<double> alphas = RobustAlphas(robust);
+  for (std::size_t i = 0; i < alphas.size(); ++i) {
+    RequireModelStates(ScenarioPlant(spec, alphas[i]), spec.model_ora.pairs,
+                       "design.robust.alpha[" + std::to_string(i) + "]");
+  }
 }
 
 }  // namespace
@@ -38,6 +58,7 @@ void RequireBoundedWork(const JobSpec& spec) {
   RequireModelStates(spec.plant, spec.model_ora.pairs, "model_ora.pairs");
   if (spec.kind == JobKind::kSimulate || spec.kind == JobKind::kExperiment)
     RequireModelStates(spec.plant, spec.plant_ora.pairs, "plant_ora.pairs");
+  RequireBoundedRobustDesign(spec);
   if (spec.kind != JobKind::kExperiment) return;
   const std::int64_t rows = std::max<std::int64_t>(1, spec.experiment.power_bounds.size());
   const std::int64_t runs = static_cast<std::int64_t>(spec.experiment.runs) * rows;

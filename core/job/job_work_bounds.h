@@ -23,7 +23,9 @@ inline constexpr std::int64_t kMaximumExperimentSignalSamples = 10'000'000;
 int ModelStatesBound(const FractionalTransferFunction& plant, int pairs);
 
 /// Throws InvalidArgument naming the field and the bound a parsed spec exceeds:
-/// "model_ora.pairs" / "plant_ora.pairs" (model states), "experiment.runs" (Monte-Carlo
+/// "model_ora.pairs" / "plant_ora.pairs" (model states), "design.robust.scenarios" /
+/// "design.robust.alpha" (at most 16 scenarios) and "design.robust.alpha[i]" (each
+/// scenario's model states), "experiment.runs" (Monte-Carlo
 /// identifications), "samples" (samples simulated by an experiment).
 void RequireBoundedWork(const JobSpec& spec);
 
