@@ -98,6 +98,7 @@ foreach(source IN LISTS server_parts_tests)
   target_link_libraries(${name} PRIVATE foid_client_lib)
 endforeach()
 target_compile_definitions(job_admission_test PRIVATE FOID_EXAMPLES="${PROJECT_SOURCE_DIR}/examples")
+target_compile_definitions(robust_jobs_test PRIVATE FOID_EXAMPLES="${PROJECT_SOURCE_DIR}/examples")
 # The fault tests lock and edit the daemon's SQLite file directly.
 target_link_libraries(daemon_faults_test PRIVATE foid_store)
 target_link_libraries(daemon_kill_test PRIVATE foid_store)

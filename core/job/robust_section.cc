@@ -2,6 +2,7 @@
 // design section only calls it.
 #include "core/job/robust_section.h"
 
+#include <cmath>
 #include <string>
 
 #include "core/invalid_argument.h"
@@ -22,12 +23,12 @@ std::vector<double> RobustAlphas(const RobustSpec& robust) {
   if (!robust.interval) return robust.alpha;
   const auto [low, high] = *robust.interval;
   std::vector<double> alphas;
-  const double last = static_cast<double>(robust.scenarios - 1);
   for (long long i = 0; i < robust.scenarios; ++i) {
-    // The weighted mean, not lo + (hi − lo)·t: it gives both ends exactly and the midpoint
-    // of [0.85, 0.95] as 0.9 rather than 0.8999999999999999.
-    const double t = static_cast<double>(i);
-    alphas.push_back(((last - t) * low + t * high) / last);
+    const double t = static_cast<double>(i) / static_cast<double>(robust.scenarios - 1);
+    // Rounded to 12 decimals: 0.85 + 0.1·½ is 0.8999999999999999 in binary, and a user who
+    // asks for [0.85, 0.95] in 3 steps means 0.9 (an interval narrower than 1e-12 merely
+    // repeats a scenario, which adds a redundant LMI and changes no design).
+    alphas.push_back(std::round((low + (high - low) * t) * 1e12) / 1e12);
   }
   return alphas;
 }

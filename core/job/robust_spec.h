@@ -19,7 +19,8 @@ struct RobustSpec {
 /// Upper bound on a robust design's scenarios: each adds one LMI block and one model.
 inline constexpr long long kMaximumRobustScenarios = 16;
 
-/// The scenarios' α, in order: `alpha`, or ((K − 1 − i) lo + i hi)/(K − 1) for i = 0 … K−1.
+/// The scenarios' α, in order: `alpha`, or lo + (hi − lo) i/(K − 1) for i = 0 … K−1, rounded
+/// to 12 decimals (so [0.85, 0.95] in 3 gives 0.9, not 0.8999999999999999).
 std::vector<double> RobustAlphas(const RobustSpec& robust);
 
 }  // namespace foid
