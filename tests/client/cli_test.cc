@@ -86,6 +86,21 @@ TEST(FoidCli, StructureOnlyAndFractionalOrderFitsShowTheirFields) {
       << paper.output;
 }
 
+TEST(FoidCli, RobustDesignPrintsItsScenarioTableAndItsJsonTwin) {
+  const Outcome text = RunFoid("run " + Example("design_robust_alpha_0.9.json"));
+  ASSERT_EQ(text.exit_code, 0) << text.output;
+  EXPECT_NE(text.output.find("robust design over 3 scenarios of alpha"), std::string::npos)
+      << text.output;
+  EXPECT_NE(text.output.find("    0.85     | yes"), std::string::npos) << text.output;
+  EXPECT_NE(text.output.find("price of robustness 1.3"), std::string::npos) << text.output;
+  EXPECT_NE(text.output.find("nominal power 266.05"), std::string::npos) << text.output;
+  const Outcome json_run = RunFoid("run --json " + Example("design_robust_alpha_0.9.json"));
+  ASSERT_EQ(json_run.exit_code, 0) << json_run.output;
+  const nlohmann::json robust = nlohmann::json::parse(json_run.output)["result"]["robust"];
+  EXPECT_EQ(robust["scenarios"][0]["alpha"], 0.85);
+  EXPECT_FALSE(robust["scenarios"][0]["nominal"]["satisfied"].get<bool>());
+}
+
 TEST(FoidCli, BadInputExitsWithTwoAndNamesTheField) {
   const std::string spec = TempFile(
       "bad.json", R"({"kind": "simulate", "plant": {"alpha": -0.5}, "sampling_time": 0.05})");

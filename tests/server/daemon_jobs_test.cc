@@ -51,7 +51,8 @@ TEST(DaemonJobs, TheDaemonsResultEqualsFoidRunForEveryKind) {
                         std::string(FOID_EXAMPLES) + "/simulate_alpha_0.9_high_fidelity.json",
                         "--data-out", high_fidelity}).exit_code, 0);
   for (const std::string example :
-       {"paper_experiment_alpha_0.9.json", "design_alpha_1.0.json", "simulate_alpha_0.9.json",
+       {"paper_experiment_alpha_0.9.json", "design_alpha_1.0.json", "design_robust_alpha_0.9.json",
+        "simulate_alpha_0.9.json",
         "identify_alpha_0.9.json", "identify_structure_alpha_0.9.json",
         "identify_order_alpha_0.9.json", "identify_order_alpha_0.9_paper_ora.json"}) {
     const std::string path = std::string(FOID_EXAMPLES) + "/" + example;
@@ -65,6 +66,10 @@ TEST(DaemonJobs, TheDaemonsResultEqualsFoidRunForEveryKind) {
     if (example.starts_with("identify_structure")) {
       EXPECT_EQ(served["result"]["estimate"]["initialization"]["method"], "arx+sriv");
       EXPECT_EQ(served["result"]["model"]["structure"]["nf"], 1);
+    }
+    if (example.starts_with("design_robust")) {
+      EXPECT_GE(served["result"]["robust"]["price_of_robustness"].get<double>(), 1.0);
+      EXPECT_EQ(served["result"]["robust"]["scenarios"].size(), 3u);
     }
     if (example.starts_with("identify_order")) {
       const json& fractional = served["result"]["estimate"]["fractional"];
