@@ -151,7 +151,6 @@ void AddApplicationBlock(const Formulation& f, const WhitenedApplication& applic
 
 // The power, spectrum and application constraints (the objective-independent part).
 void AddConstraints(const Formulation& f, SemidefiniteProgram& sdp) {
-  ProgramBuilder builder(sdp);
   Expression power;
   AppendSpectrumCoefficient(power, f.gram, f.m, 0, 1.0);
   if (f.problem.power_bound) {
