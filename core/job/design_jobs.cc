@@ -9,6 +9,7 @@
 #include "core/invalid_argument.h"
 #include "core/job/job_work_bounds.h"
 #include "core/job/json_matrix.h"
+#include "core/job/min_power_jobs.h"
 #include "core/job/monte_carlo_json.h"
 #include "core/experiment/monte_carlo.h"
 
@@ -170,6 +171,30 @@ std::vector<std::optional<double>> ExperimentPowerBounds(const JobSpec& spec) {
   return bounds;
 }
 
+ExperimentInput DesignExperimentInput(const JobSpec& spec, const PlantModel& model,
+                                      const std::vector<int>& free,
+                                      const std::optional<double>& bound) {
+  const FisherInformationBasis basis =
+      ComputeFisherInformationBasis(model.oe, free, spec.noise_variance, spec.design.fir_length);
+  ExperimentInput input;
+  // Θapp is counted with the spec's criterion, or the default one if no requirement is set.
+  input.hessian = ApplicationHessianOf(spec, model, free);
+  const PlantModel plant = BuildPlantModel(spec.plant, spec.plant_ora, spec.sampling_period_s);
+  input.plant_states = plant.continuous.state_space.states();
+  InputDesignProblem problem = DesignProblemOf(spec, input.hessian);
+  problem.power_bound = bound;
+  input.design = DesignInput(basis, problem, SolverOptions(spec));
+  CheckIfUnconstrained(spec, basis, input.hessian, input.design);
+  input.design_json = DesignJson(input.design, spec.design.objective);
+  if (!Solved(input.design)) {
+    input.error = SolverError(input.design);
+    return input;
+  }
+  input.setup = MonteCarloSetupOf(spec, input.design.c, plant.continuous.state_space, model.oe,
+                                  free, input.hessian);
+  return input;
+}
+
 json RunExperimentBound(const JobSpec& spec, const PlantModel& model, const std::vector<int>& free,
                         int bound_index, int first_run, int run_count) {
   const std::vector<std::optional<double>> bounds = ExperimentPowerBounds(spec);
@@ -178,23 +203,13 @@ json RunExperimentBound(const JobSpec& spec, const PlantModel& model, const std:
   Require(first_run >= 0 && run_count >= 0 && first_run + run_count <= spec.experiment.runs,
           "unit.first_run", "the runs must lie within experiment.runs");
   const std::optional<double>& bound = bounds[bound_index];
-  const FisherInformationBasis basis =
-      ComputeFisherInformationBasis(model.oe, free, spec.noise_variance, spec.design.fir_length);
-  // Θapp is counted with the spec's criterion, or the default one if no requirement is set.
-  const Eigen::MatrixXd hessian = ApplicationHessianOf(spec, model, free);
-  const PlantModel plant = BuildPlantModel(spec.plant, spec.plant_ora, spec.sampling_period_s);
-
   // Every unit of a bound designs its input again: the SDP is deterministic and cheap next
   // to the runs, and it keeps units independent of each other.
-  InputDesignProblem problem = DesignProblemOf(spec, hessian);
-  problem.power_bound = bound;
-  InputDesign design = DesignInput(basis, problem, SolverOptions(spec));
-  CheckIfUnconstrained(spec, basis, hessian, design);
-  json row = {{"power_bound", bound ? json(*bound) : json(nullptr)},
-              {"design", DesignJson(design, spec.design.objective)}};
+  const ExperimentInput input = DesignExperimentInput(spec, model, free, bound);
+  json row = {{"power_bound", bound ? json(*bound) : json(nullptr)}, {"design", input.design_json}};
   json runs = json::array();
-  if (!Solved(design)) {
-    row["error"] = SolverError(design);
+  if (!input.error.is_null()) {
+    row["error"] = input.error;
   } else {
     // The input a user takes to the lab (and `foid export` to MATLAB); each Monte-Carlo run
     // draws its own realization from the same spectrum. Carried by the bound's first unit
@@ -203,18 +218,16 @@ json RunExperimentBound(const JobSpec& spec, const PlantModel& model, const std:
     // reach 10^9, and a result that size could not be stored or sent.
     if (first_run == 0 && static_cast<std::int64_t>(bounds.size()) * spec.samples <=
                               kMaximumExperimentSignalSamples)
-      row["signal"] = SignalJson(spec, design);
-    const MonteCarloSetup setup =
-        MonteCarloSetupOf(spec, design.c, plant.continuous.state_space, model.oe, free, hessian);
-    for (const MonteCarloRun& run : RunMonteCarloTrials(setup, first_run, run_count))
+      row["signal"] = SignalJson(spec, input.design);
+    for (const MonteCarloRun& run : RunMonteCarloTrials(input.setup, first_run, run_count))
       runs.push_back(ToJson(run));
   }
   return {{"bound_index", bound_index},
           {"first_run", first_run},
           {"row", row},
           {"runs", runs},
-          {"plant_states", plant.continuous.state_space.states()},
-          {"application_hessian", MatrixJson(hessian)}};
+          {"plant_states", input.plant_states},
+          {"application_hessian", MatrixJson(input.hessian)}};
 }
 
 json MergeExperimentBounds(const JobSpec& spec, const DiscreteOeModel& model,
@@ -277,6 +290,7 @@ json MergeExperimentBounds(const JobSpec& spec, const DiscreteOeModel& model,
 }
 
 json RunExperimentJob(const JobSpec& spec, const PlantModel& model, const std::vector<int>& free) {
+  if (spec.experiment.mode == ExperimentMode::kMinPower) return RunMinPowerExperiment(spec, model, free);
   std::vector<json> outputs;
   const int bound_count = static_cast<int>(ExperimentPowerBounds(spec).size());
   for (int b = 0; b < bound_count; ++b)

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/experiment/monte_carlo.h"
 #include "core/job/job_runner.h"
 
 namespace foid {
@@ -16,6 +17,21 @@ nlohmann::json RunDesignJob(const JobSpec& spec, const PlantModel& model,
 
 /// The power bounds an experiment sweeps: experiment.power_bounds, or design.power_bound alone.
 std::vector<std::optional<double>> ExperimentPowerBounds(const JobSpec& spec);
+
+/// The input of an experiment at one power bound: the design SDP (least-costly without a
+/// bound and with objective min-power), V''app over the free parameters, and the Monte-Carlo
+/// setup along the designed spectrum, simulating the plant at plant_ora.
+struct ExperimentInput {
+  InputDesign design;
+  Eigen::MatrixXd hessian;      ///< V''app by the spec's criterion (the default without one).
+  nlohmann::json design_json;   ///< The result's "design" object.
+  nlohmann::json error;         ///< {"field", "rule"} when the SDP found no design, else null.
+  MonteCarloSetup setup;        ///< Only when there is a design.
+  int plant_states = 0;
+};
+ExperimentInput DesignExperimentInput(const JobSpec& spec, const PlantModel& model,
+                                      const std::vector<int>& free,
+                                      const std::optional<double>& bound);
 
 /// One power bound of an experiment: its design and the Monte-Carlo runs
 /// [first_run, first_run + run_count): {"bound_index", "first_run", "row" (power_bound, design,

@@ -3,6 +3,7 @@
 #include "core/job/design_section.h"
 
 #include "core/invalid_argument.h"
+#include "core/job/min_power_section.h"
 
 namespace foid {
 
@@ -89,6 +90,7 @@ void ReadDesignSection(JsonObjectReader design, JobSpec& spec) {
 
 void ReadExperimentSection(JsonObjectReader experiment, JobSpec& spec) {
   ExperimentSpec& out = spec.experiment;
+  ReadMinPowerFields(experiment, spec);
   if (auto runs = experiment.OptionalInteger("runs")) {
     Require(*runs >= 1 && *runs <= 1'000'000, "experiment.runs",
             "must be from 1 to 10^6 (got " + std::to_string(*runs) + ")");

@@ -17,7 +17,7 @@ std::uint64_t ReadSeed(JsonObjectReader& reader, const std::string& key, std::ui
 /// The "design" section: objective, FIR length, bounds, signal seed, solver, application.
 void ReadDesignSection(JsonObjectReader design, JobSpec& spec);
 
-/// The "experiment" section: runs, seed, power bounds.
+/// The "experiment" section: runs, seed, power bounds, and the mode (ReadMinPowerFields).
 void ReadExperimentSection(JsonObjectReader experiment, JobSpec& spec);
 
 }  // namespace foid

@@ -33,7 +33,9 @@ JobUnit JobUnitFromJson(const nlohmann::json& document) {
 
 std::vector<JobUnit> PlanJobUnits(const JobSpec& spec, int runs_per_unit) {
   Require(runs_per_unit >= 1, "runs_per_unit", "must be ≥ 1");
-  if (spec.kind != JobKind::kExperiment) return {JobUnit{}};
+  // A minimum-power search is one unit: each power level decides the next.
+  if (spec.kind != JobKind::kExperiment || spec.experiment.mode == ExperimentMode::kMinPower)
+    return {JobUnit{}};
   std::vector<JobUnit> units;
   const int bound_count = static_cast<int>(ExperimentPowerBounds(spec).size());
   for (int b = 0; b < bound_count; ++b) {

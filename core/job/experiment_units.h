@@ -9,7 +9,8 @@
 namespace foid {
 
 /// A piece of a job that one worker runs alone. Simulate, identify and design jobs are one
-/// unit; an experiment is split into (power bound, block of Monte-Carlo runs) units, so
+/// unit; an experiment is split into (power bound, block of Monte-Carlo runs) units (one in
+/// mode "min-power", whose power levels run in sequence), so
 /// several workers can share it. Every run is deterministic by its index (RunMonteCarloTrial),
 /// so the merged result does not depend on how the runs were split or scheduled.
 struct JobUnit {

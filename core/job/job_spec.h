@@ -10,6 +10,7 @@
 
 #include "core/design/input_design.h"
 #include "core/design/fisher_information.h"
+#include "core/experiment/min_power_search.h"
 #include "core/model/fractional_plant.h"
 #include "core/identification/fractional_order_fit.h"
 #include "core/identification/oe_identification.h"
@@ -61,11 +62,17 @@ struct DesignSpec {
   std::uint64_t signal_seed = 1;  ///< Seed of the time signal realized from a design.
 };
 
+/// What an experiment computes: a table of Monte-Carlo rows, one per power bound, or the
+/// least power at which the estimates land in the application set (core/job/min_power_section.h).
+enum class ExperimentMode { kTable, kMinPower };
+
 /// The `experiment` section: Monte-Carlo runs, seed, and an optional sweep of δ.
 struct ExperimentSpec {
   int runs = 100;
   std::uint64_t seed = 1;
   std::vector<double> power_bounds;  ///< Empty: one row at design.power_bound.
+  ExperimentMode mode = ExperimentMode::kTable;
+  MinPowerSearchOptions min_power;   ///< Mode "min-power" only.
 };
 
 /// A validated job, parsed from the JSON contract of docs/design.md §4. One schema serves the

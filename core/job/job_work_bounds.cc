@@ -39,15 +39,19 @@ void RequireBoundedWork(const JobSpec& spec) {
   if (spec.kind == JobKind::kSimulate || spec.kind == JobKind::kExperiment)
     RequireModelStates(spec.plant, spec.plant_ora.pairs, "plant_ora.pairs");
   if (spec.kind != JobKind::kExperiment) return;
-  const std::int64_t rows = std::max<std::int64_t>(1, spec.experiment.power_bounds.size());
+  // A minimum-power search runs every run once per power level it evaluates.
+  const bool search = spec.experiment.mode == ExperimentMode::kMinPower;
+  const std::int64_t rows = search ? spec.experiment.min_power.max_steps
+                                   : std::max<std::int64_t>(1, spec.experiment.power_bounds.size());
+  const std::string per_row = search ? "experiment.max_steps" : "power bounds";
   const std::int64_t runs = static_cast<std::int64_t>(spec.experiment.runs) * rows;
   Require(runs <= kMaximumExperimentRuns, "experiment.runs",
-          "runs × power bounds must be at most 10^5 identifications (got " +
+          "runs × " + per_row + " must be at most 10^5 identifications (got " +
               std::to_string(spec.experiment.runs) + " × " + std::to_string(rows) + " = " +
               std::to_string(runs) + ")");
   const std::int64_t samples = runs * spec.samples;  // ≤ 10^5 · 10^7: no overflow
   Require(samples <= kMaximumSimulatedSamples, "samples",
-          "runs × power bounds × samples must be at most 10^9 simulated samples (got " +
+          "runs × " + per_row + " × samples must be at most 10^9 simulated samples (got " +
               std::to_string(runs) + " × " + std::to_string(spec.samples) + " = " +
               std::to_string(samples) + ")");
 }
