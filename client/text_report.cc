@@ -1,5 +1,7 @@
 #include "client/text_report.h"
 
+#include "client/min_power_report.h"
+
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -254,7 +256,10 @@ void PrintJobResult(const json& result, std::ostream& out) {
   if (body.contains("simulation")) PrintSimulation(body, out);
   if (body.contains("estimate")) PrintEstimate(body, out);
   if (body.contains("spectrum")) PrintDesign(body, out);
-  if (body.contains("monte_carlo")) PrintMonteCarlo(body["monte_carlo"], out);
+  if (body.contains("monte_carlo")) {
+    if (body["monte_carlo"].contains("min_power")) PrintMinPower(body["monte_carlo"], out);
+    else PrintMonteCarlo(body["monte_carlo"], out);
+  }
 }
 
 }  // namespace foid::client

@@ -5,6 +5,7 @@
 set(foid_fuzz_parser_sources
   core/invalid_argument.cc core/job/json_text.cc core/job/json_reader.cc core/job/job_spec.cc
   core/job/design_section.cc core/job/identify_section.cc core/job/job_work_bounds.cc
+  core/job/min_power_section.cc
   core/design/design_objective.cc
   core/model/fractional_plant.cc core/model/ora.cc core/model/state_space.cc
   # model.structure and identification.estimate are validated by the identification stage

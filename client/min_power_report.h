@@ -1,0 +1,14 @@
+#pragma once
+
+#include <ostream>
+
+#include <nlohmann/json.hpp>
+
+namespace foid::client {
+
+/// The text of an experiment in mode "min-power" (result.monte_carlo.min_power): the
+/// asymptotic and the Monte-Carlo answers in (input units)², their ratio, the share inside
+/// Θapp with its interval, and every power level the search evaluated.
+void PrintMinPower(const nlohmann::json& monte_carlo, std::ostream& out);
+
+}  // namespace foid::client
