@@ -99,6 +99,8 @@ json WithoutTimes(json result) {
   if (body.is_object() && body.contains("solver")) erase_seconds(body["solver"]);
   if (body.is_object() && body.contains("monte_carlo")) {
     for (json& row : body["monte_carlo"]["table"]) erase_seconds(row["design"]["solver"]);
+    if (body["monte_carlo"].contains("least_costly_design"))  // a min-power search
+      erase_seconds(body["monte_carlo"]["least_costly_design"]["solver"]);
   }
   return result;
 }

@@ -263,5 +263,20 @@ TEST(DaemonJobs, AnIdentifyJobTakesItsDataFromASimulateJob) {
   EXPECT_EQ(json::parse(refused.out)["error"]["field"], "data_from");
 }
 
+// A minimum-power search is one unit (its levels run in sequence): foidd's result is foid
+// run's, number for number. R = 40 keeps it short; the example itself runs R = 1000.
+TEST(DaemonJobs, AMinPowerExperimentEqualsFoidRun) {
+  DaemonProcess daemon;
+  daemon.Start();
+  json spec = ReadExample("experiment_min_power_alpha_1.0.json");
+  spec["experiment"]["runs"] = 40;
+  const std::string path = WriteSpec(daemon.folder(), "min_power.json", spec);
+  const json served = SubmitAndWait(daemon, path);
+  EXPECT_EQ(served["status"], "done");
+  EXPECT_TRUE(served["result"]["monte_carlo"]["min_power"]["found"].get<bool>());
+  const json in_process = WithoutTimes(RunInProcess(path));
+  EXPECT_TRUE(WithoutTimes(served) == in_process) << json::diff(in_process, WithoutTimes(served));
+}
+
 }  // namespace
 }  // namespace foid::testing
