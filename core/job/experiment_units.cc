@@ -39,7 +39,9 @@ std::vector<JobUnit> PlanJobUnits(const JobSpec& spec, int runs_per_unit) {
       units.push_back({unit.bound_index, unit.first_run, unit.run_count});
     return units;
   }
-  if (spec.kind != JobKind::kExperiment) return {JobUnit{}};
+  // A minimum-power search is one unit: each power level decides the next.
+  if (spec.kind != JobKind::kExperiment || spec.experiment.mode == ExperimentMode::kMinPower)
+    return {JobUnit{}};
   std::vector<JobUnit> units;
   const int bound_count = static_cast<int>(ExperimentPowerBounds(spec).size());
   for (int b = 0; b < bound_count; ++b) {
