@@ -1,4 +1,4 @@
-// foid — the command-line client. `model` and `run` work in-process; the service commands
+// foid — the command-line client. `model`, `run` and `advise` work in-process; the service commands
 // (submit, status, wait, result, list, query, cancel, health) talk to foidd over Cyclone DDS;
 // `export` reads a result file or fetches a job's result from foidd.
 // All translate the command line and print JSON (--json) or a readable report.
@@ -27,6 +27,7 @@
 #include "client/spec_file.h"
 #include "client/text_report.h"
 #include "core/invalid_argument.h"
+#include "core/job/advise_jobs.h"
 #include "core/job/job_runner.h"
 #include "core/job/job_spec.h"
 #include "core/job/json_text.h"
@@ -74,9 +75,12 @@ void UseOneBlasThread() {
     reinterpret_cast<SetThreads>(symbol)(1);
 }
 
-int RunJobInProcess(const Options& options) {
+// `foid advise` runs AsAdviseSpec(spec): an advise spec as it is, any other kind advised on
+// its model_ora.
+int RunJobInProcess(const Options& options, bool advise) {
   UseOneBlasThread();
-  const foid::JobSpec spec = foid::ParseJobSpec(foid::client::LoadSpecFile(options.spec_path, options.data_in));
+  foid::JobSpec spec = foid::ParseJobSpec(foid::client::LoadSpecFile(options.spec_path, options.data_in));
+  if (advise) spec = foid::AsAdviseSpec(std::move(spec));
   const auto start = std::chrono::steady_clock::now();
   json result = foid::RunJob(spec);
   const double seconds =
@@ -165,7 +169,7 @@ void AddServiceCommands(CLI::App& app, foid::client::ServiceCommandOptions& o,
   }
   for (CLI::App* sub : {AddServiceCommand(app, commands, "list", "List jobs, newest first", ListCommand),
                         AddServiceCommand(app, commands, "query", "Find stored jobs and results", QueryCommand)}) {
-    sub->add_option("--kind", o.kind, "simulate, identify, design or experiment");
+    sub->add_option("--kind", o.kind, "simulate, identify, design, experiment or advise");
     sub->add_option("--status", o.status, "queued, running, done, failed or cancelled");
     sub->add_option("--limit", o.limit, "jobs per page")->check(CLI::Range(1, 1000))->capture_default_str();
     sub->add_option("--offset", o.offset, "jobs to skip (paging)")->check(CLI::NonNegativeNumber);
@@ -223,7 +227,11 @@ int main(int argc, char** argv) {
                   "simulate: also write t,u,y to this CSV file (input for identify)");
   run->add_option("--data", options.data_in,
                   "identify: read u,y from this CSV file instead of the spec's data");
-  for (CLI::App* sub : {model, run}) sub->footer(kGlobalFooter);
+  CLI::App* advise = app.add_subcommand(
+      "advise", "Choose the ORA pairs and band whose bias is below the identification error (no daemon)");
+  advise->add_option("SPEC", options.spec_path, "Job spec (JSON): advise, design, experiment or simulate")
+      ->required();
+  for (CLI::App* sub : {model, run, advise}) sub->footer(kGlobalFooter);
 
   foid::client::ServiceCommandOptions service;
   ServiceCommands service_commands;
@@ -255,7 +263,7 @@ int main(int argc, char** argv) {
     for (const auto& [sub, command] : service_commands)
       if (*sub) return command(service);
     if (*model) return RunModel(options);
-    return RunJobInProcess(options);
+    return RunJobInProcess(options, advise->parsed());
   } catch (const foid::client::ResultSourceError& error) {
     return ReportError(options, error.field(), error.rule(), error.exit_code());
   } catch (const foid::InvalidArgument& error) {

@@ -1,5 +1,7 @@
 #include "client/text_report.h"
 
+#include "client/advice_report.h"
+
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -255,6 +257,7 @@ void PrintJobResult(const json& result, std::ostream& out) {
   if (body.contains("estimate")) PrintEstimate(body, out);
   if (body.contains("spectrum")) PrintDesign(body, out);
   if (body.contains("monte_carlo")) PrintMonteCarlo(body["monte_carlo"], out);
+  if (body.contains("advice")) PrintAdvice(body["advice"], out);
 }
 
 }  // namespace foid::client

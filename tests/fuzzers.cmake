@@ -5,7 +5,9 @@
 set(foid_fuzz_parser_sources
   core/invalid_argument.cc core/job/json_text.cc core/job/json_reader.cc core/job/job_spec.cc
   core/job/design_section.cc core/job/identify_section.cc core/job/job_work_bounds.cc
-  core/design/design_objective.cc
+  core/job/advise_section.cc
+  # the advise section checks plant_ora against the advisor's candidate bands
+  core/design/design_objective.cc core/design/ora_advisor.cc core/design/output_error_power.cc
   core/model/fractional_plant.cc core/model/ora.cc core/model/state_space.cc
   # model.structure and identification.estimate are validated by the identification stage
   core/identification/oe_initialization.cc core/identification/fractional_order_fit.cc

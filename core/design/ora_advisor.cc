@@ -97,7 +97,7 @@ std::vector<OraOptions> CandidateBands(const OraOptions& model_ora, double sampl
 }
 
 OraOptions DefaultReferenceOra(double sampling_period_s, std::int64_t samples) {
-  return WidenedDataBand(sampling_period_s, samples, 5.0, 50);
+  return WidenedDataBand(sampling_period_s, samples, 5.0, kDefaultReferencePairs);
 }
 
 bool IsFinerReference(const OraOptions& ora, const OraOptions& model_ora, double sampling_period_s,
@@ -161,7 +161,7 @@ OraAdvice AdviseOra(const OraAdviceProblem& problem) {
                        Scientific(own.ratio) + ")";
     if (advice.chosen) {
       const OraCandidate& chosen = advice.candidates[*advice.chosen];
-      text += ": use ≥ " + std::to_string(chosen.ora.pairs) + " pairs on " + BandText(chosen.ora);
+      text += ": use ≥ " + std::to_string(chosen.ora.pairs) + (chosen.ora.pairs == 1 ? " pair on " : " pairs on ") + BandText(chosen.ora);
     }
     advice.warnings.push_back(text);
   }

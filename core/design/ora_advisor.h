@@ -60,7 +60,8 @@ struct OraAdvice {
 std::vector<OraOptions> CandidateBands(const OraOptions& model_ora, double sampling_period_s,
                                        std::int64_t samples);
 
-/// The default reference: 50 pairs (Oustaloup) over the data band widened by 5 decades, two
+inline constexpr int kDefaultReferencePairs = 50;
+/// The default reference: kDefaultReferencePairs = 50 pairs (Oustaloup) over the data band widened by 5 decades, two
 /// more than the widest candidate band and 2.5 times the densest candidate's pairs.
 OraOptions DefaultReferenceOra(double sampling_period_s, std::int64_t samples);
 

@@ -1,7 +1,7 @@
 # Stage 4, the job layer: the JSON contract (parse + validate) and the in-process runner
 # shared by the CLI and the daemon. The numerics stay in the stages below; this adds JSON.
 add_library(foid_job json_reader.cc json_text.cc job_spec.cc job_work_bounds.cc design_section.cc
-  identify_section.cc identify_jobs.cc
+  identify_section.cc identify_jobs.cc advise_section.cc advise_jobs.cc
   job_runner.cc design_jobs.cc
   experiment_units.cc monte_carlo_json.cc)
 target_link_libraries(foid_job PUBLIC foid_experiment foid_design nlohmann_json::nlohmann_json)

@@ -6,6 +6,7 @@
 
 #include "core/invalid_argument.h"
 #include "core/job/json_matrix.h"
+#include "core/job/advise_jobs.h"
 #include "core/job/design_jobs.h"
 #include "core/job/identify_jobs.h"
 #include "core/simulation/sampled_simulation.h"
@@ -181,6 +182,7 @@ json RunJob(const JobSpec& spec) {
     case JobKind::kIdentify: out = RunIdentify(spec, model, free); break;
     case JobKind::kDesign: out = RunDesignJob(spec, model, free); break;
     case JobKind::kExperiment: out = RunExperimentJob(spec, model, free); break;
+    case JobKind::kAdvise: out = RunAdviseJob(spec, model, free); break;
   }
   AddJobModel(out, spec, model, free);
   return out;

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/invalid_argument.h"
+#include "core/job/advise_section.h"
 #include "core/job/design_section.h"
 #include "core/job/identify_section.h"
 #include "core/job/job_work_bounds.h"
@@ -221,7 +222,7 @@ void ReadLimits(JsonObjectReader limits, JobSpec& spec) {
 // The enumerators whose names ToString gives; FromName and QuotedNames go through them, so
 // the names themselves are written only in the ToString functions.
 constexpr JobKind kJobKinds[] = {JobKind::kSimulate, JobKind::kIdentify, JobKind::kDesign,
-                                 JobKind::kExperiment};
+                                 JobKind::kExperiment, JobKind::kAdvise};
 constexpr DesignObjective kDesignObjectives[] = {
     DesignObjective::kMinPower, DesignObjective::kAOptimal, DesignObjective::kDOptimal,
     DesignObjective::kEOptimal};
@@ -258,8 +259,10 @@ void RejectFieldsTheKindIgnores(const JsonObjectReader& root, JobKind kind) {
   const bool identifies = kind == JobKind::kIdentify || kind == JobKind::kExperiment;
   Require(kind == JobKind::kSimulate || !root.Has("noise_seed"), "noise_seed",
           "is for simulate jobs (an experiment draws its noise seeds from experiment.seed)");
-  Require(simulates || !root.Has("plant_ora"), "plant_ora",
-          "is for simulate and experiment jobs (the plant they simulate)");
+  Require(simulates || kind == JobKind::kAdvise || !root.Has("plant_ora"), "plant_ora",
+          "is for simulate and experiment jobs (the plant they simulate) and advise jobs "
+          "(the advisor's reference)");
+  Require(kind == JobKind::kAdvise || !root.Has("advise"), "advise", "is for advise jobs");
   Require(identifies || !root.Has("identification"), "identification",
           "is for identify and experiment jobs (the settings of the estimation)");
   Require(kind != JobKind::kIdentify || !root.Has("noise_variance"), "noise_variance",
@@ -278,6 +281,8 @@ void ReadNoise(JsonObjectReader& root, JobSpec& spec) {
                 (spec.kind == JobKind::kDesign ? "a design" : "an experiment") +
                 " (it sets the Fisher information)");
   }
+  Require(spec.kind != JobKind::kAdvise || spec.noise_variance > 0.0, "noise_variance",
+          "must be > 0 for an advise job (it sets the identification error λ n / N)");
 }
 
 // The "design" section of design and experiment jobs, and the "experiment" section of the
@@ -287,8 +292,11 @@ void ReadDesignAndExperiment(JsonObjectReader& root, JobSpec& spec) {
   if (spec.kind == JobKind::kDesign || spec.kind == JobKind::kExperiment) {
     Require(root.Has("design"), "design", "is required for " + kind + " jobs");
     ReadDesignSection(root.Object("design"), spec);
+  } else if (spec.kind == JobKind::kAdvise && root.Has("design")) {
+    ReadDesignSection(root.Object("design"), spec);  // optional: its design is the input
+    spec.advise.has_design = true;
   } else {
-    Require(!root.Has("design"), "design", "is for design and experiment jobs");
+    Require(!root.Has("design"), "design", "is for design, experiment and advise jobs");
   }
   root.Accept("design");
   if (spec.kind == JobKind::kExperiment) {
@@ -331,10 +339,10 @@ void ReadSimulatedSignal(JsonObjectReader& root, JobSpec& spec) {
   RequireSampleCount(spec.samples);
 }
 
-// A design job: only the length N of the experiment it designs for.
+// A design or advise job: only the length N of the experiment it designs or advises for.
 void ReadDesignLength(JsonObjectReader& root, JobSpec& spec) {
   Require(!root.Has("input") && !root.Has("data") && !root.Has("simulation"), "input",
-          "a design job takes no input, data or simulation settings");
+          "a design or advise job takes no input, data or simulation settings");
   if (auto samples = root.OptionalInteger("samples")) spec.samples = *samples;
   RequireSampleCount(spec.samples);
 }
@@ -357,6 +365,7 @@ const char* ToString(JobKind kind) {
     case JobKind::kIdentify: return "identify";
     case JobKind::kDesign: return "design";
     case JobKind::kExperiment: return "experiment";
+    case JobKind::kAdvise: return "advise";
   }
   return "unknown";
 }
@@ -387,9 +396,15 @@ JobSpec ParseJobSpec(const nlohmann::json& document) {
   switch (spec.kind) {
     case JobKind::kSimulate:
     case JobKind::kExperiment: ReadSimulatedSignal(root, spec); break;
-    case JobKind::kDesign: ReadDesignLength(root, spec); break;
+    case JobKind::kDesign:
+    case JobKind::kAdvise: ReadDesignLength(root, spec); break;
     case JobKind::kIdentify: ReadIdentificationData(root, spec); break;
   }
+  if (spec.kind == JobKind::kAdvise) {
+    if (root.Has("advise")) ReadAdviseSection(root.Object("advise"), spec);
+    if (root.Has("plant_ora")) RequireFinerReference(spec);
+  }
+  root.Accept("advise");
   if (root.Has("limits")) ReadLimits(root.Object("limits"), spec);
   root.Accept("limits");
   root.Finish();

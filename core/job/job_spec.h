@@ -21,7 +21,7 @@
 namespace foid {
 
 /// What a job computes. Persisted and sent over the wire by name, never by number.
-enum class JobKind { kSimulate, kIdentify, kDesign, kExperiment };
+enum class JobKind { kSimulate, kIdentify, kDesign, kExperiment, kAdvise };
 const char* ToString(JobKind kind);
 
 /// The kind named `name` (one of ToString's names), or nullopt.
@@ -68,6 +68,14 @@ struct ExperimentSpec {
   std::vector<double> power_bounds;  ///< Empty: one row at design.power_bound.
 };
 
+/// The `advise` section (core/job/advise_section.h): the ORA advisor's search and its input
+/// when the spec has no design.
+struct AdviseSpec {
+  int max_pairs = 20;        ///< P: candidates have 1 … P pairs.
+  double input_power = 1.0;  ///< Φu of a white input without a design, (input units)².
+  bool has_design = false;   ///< The spec's design section gives Φu (its designed c).
+};
+
 /// A validated job, parsed from the JSON contract of docs/design.md §4. One schema serves the
 /// CLI and the daemon.
 struct JobSpec {
@@ -93,6 +101,7 @@ struct JobSpec {
   std::vector<double> data_y;
   DesignSpec design;
   ExperimentSpec experiment;
+  AdviseSpec advise;
   double time_limit_s = 0.0;  ///< "limits.time_s": the daemon stops the job after this; 0 = none.
 };
 

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <set>
 
+#include "core/design/ora_advisor.h"
 #include "core/invalid_argument.h"
 
 namespace foid {
@@ -34,9 +35,20 @@ int ModelStatesBound(const FractionalTransferFunction& plant, int pairs) {
          2 * pairs * static_cast<int>(fractional_parts.size());
 }
 
+void RequireBoundedAdvice(const JobSpec& spec) {
+  RequireModelStates(spec.plant, spec.advise.max_pairs, "advise.max_pairs");
+  const int states = ModelStatesBound(spec.plant, kDefaultReferencePairs);
+  Require(states <= kMaximumModelStates, "plant",
+          "the advisor's reference (50 pairs) would have up to " + std::to_string(states) +
+              " states; at most " + std::to_string(kMaximumModelStates) +
+              " are allowed (a plant with this many fractional orders cannot be advised)");
+}
+
 void RequireBoundedWork(const JobSpec& spec) {
   RequireModelStates(spec.plant, spec.model_ora.pairs, "model_ora.pairs");
-  if (spec.kind == JobKind::kSimulate || spec.kind == JobKind::kExperiment)
+  if (spec.kind == JobKind::kAdvise) RequireBoundedAdvice(spec);
+  if (spec.kind == JobKind::kSimulate || spec.kind == JobKind::kExperiment ||
+      spec.kind == JobKind::kAdvise)
     RequireModelStates(spec.plant, spec.plant_ora.pairs, "plant_ora.pairs");
   if (spec.kind != JobKind::kExperiment) return;
   const std::int64_t rows = std::max<std::int64_t>(1, spec.experiment.power_bounds.size());

@@ -22,6 +22,10 @@ inline constexpr std::int64_t kMaximumExperimentSignalSamples = 10'000'000;
 /// and the inverse of the leading one). Cheap: no realization is built.
 int ModelStatesBound(const FractionalTransferFunction& plant, int pairs);
 
+/// The models an advise job builds: "advise.max_pairs" (the largest candidate) and "plant"
+/// (the default reference, kDefaultReferencePairs) within kMaximumModelStates.
+void RequireBoundedAdvice(const JobSpec& spec);
+
 /// Throws InvalidArgument naming the field and the bound a parsed spec exceeds:
 /// "model_ora.pairs" / "plant_ora.pairs" (model states), "experiment.runs" (Monte-Carlo
 /// identifications), "samples" (samples simulated by an experiment).
