@@ -7,6 +7,7 @@ _foid_command_options() {
   case "$1" in
     model)  echo "" ;;
     run)    echo "--data-out --data" ;;
+    advise) echo "" ;;
     submit) echo "--data --wait --max-wait --request-id --daemon" ;;
     wait)   echo "--max-wait" ;;
     status|result|cancel|health) echo "" ;;
@@ -24,13 +25,13 @@ _foid() {
   cur="${COMP_WORDS[COMP_CWORD]}"
   prev=""
   ((COMP_CWORD > 0)) && prev="${COMP_WORDS[COMP_CWORD - 1]}"
-  local commands="model run submit status wait result cancel list query health export plot report security help"
+  local commands="model run advise submit status wait result cancel list query health export plot report security help"
   local global="--json --domain --timeout --security --help --version"
 
   case "$prev" in
     --format) COMPREPLY=($(compgen -W "csv json mat" -- "$cur")); return 0 ;;
     --what) COMPREPLY=($(compgen -W "spectrum signal ellipses mape power bode step" -- "$cur")); return 0 ;;
-    --kind) COMPREPLY=($(compgen -W "simulate identify design experiment" -- "$cur")); return 0 ;;
+    --kind) COMPREPLY=($(compgen -W "simulate identify design experiment advise" -- "$cur")); return 0 ;;
     --status) COMPREPLY=($(compgen -W "queued running done failed cancelled" -- "$cur")); return 0 ;;
     --objective) COMPREPLY=($(compgen -W "min-power A D E" -- "$cur")); return 0 ;;
     --role) COMPREPLY=($(compgen -W "submitter viewer" -- "$cur")); return 0 ;;
@@ -73,7 +74,7 @@ _foid() {
     fi
   else
     case "$command" in
-      model|run|submit|export|plot|report) COMPREPLY=($(compgen -f -- "$cur")) ;;
+      model|run|advise|submit|export|plot|report) COMPREPLY=($(compgen -f -- "$cur")) ;;
     esac
   fi
   return 0

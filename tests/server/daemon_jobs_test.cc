@@ -53,7 +53,8 @@ TEST(DaemonJobs, TheDaemonsResultEqualsFoidRunForEveryKind) {
   for (const std::string example :
        {"paper_experiment_alpha_0.9.json", "design_alpha_1.0.json", "simulate_alpha_0.9.json",
         "identify_alpha_0.9.json", "identify_structure_alpha_0.9.json",
-        "identify_order_alpha_0.9.json", "identify_order_alpha_0.9_paper_ora.json"}) {
+        "identify_order_alpha_0.9.json", "identify_order_alpha_0.9_paper_ora.json",
+        "advise_alpha_0.9.json"}) {
     const std::string path = std::string(FOID_EXAMPLES) + "/" + example;
     std::vector<std::string> extra;
     if (example.starts_with("identify_order")) extra = {"--data", high_fidelity};
@@ -65,6 +66,12 @@ TEST(DaemonJobs, TheDaemonsResultEqualsFoidRunForEveryKind) {
     if (example.starts_with("identify_structure")) {
       EXPECT_EQ(served["result"]["estimate"]["initialization"]["method"], "arx+sriv");
       EXPECT_EQ(served["result"]["model"]["structure"]["nf"], 1);
+    }
+    if (example.starts_with("advise")) {  // `foid advise` runs the same job in-process
+      const ProgramRun advised = RunProgram({FOID_CLI, "advise", path, "--json"});
+      ASSERT_EQ(advised.exit_code, 0) << advised.out;
+      EXPECT_EQ(WithoutTimes(served), WithoutTimes(json::parse(advised.out)));
+      EXPECT_FALSE(served["result"]["advice"]["warnings"].empty());
     }
     if (example.starts_with("identify_order")) {
       const json& fractional = served["result"]["estimate"]["fractional"];

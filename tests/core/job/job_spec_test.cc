@@ -265,7 +265,8 @@ TEST(ParseJobSpec, RejectsFieldsTheKindIgnores) {
 
 TEST(ParseJobSpec, KindAndObjectiveNamesRoundTrip) {
   for (const JobKind kind :
-       {JobKind::kSimulate, JobKind::kIdentify, JobKind::kDesign, JobKind::kExperiment}) {
+       {JobKind::kSimulate, JobKind::kIdentify, JobKind::kDesign, JobKind::kExperiment,
+        JobKind::kAdvise}) {
     EXPECT_EQ(JobKindFromName(ToString(kind)), kind);
   }
   for (const DesignObjective objective :
@@ -275,7 +276,7 @@ TEST(ParseJobSpec, KindAndObjectiveNamesRoundTrip) {
   }
   EXPECT_EQ(JobKindFromName("Design"), std::nullopt);
   EXPECT_EQ(DesignObjectiveFromName("a"), std::nullopt);
-  EXPECT_EQ(JobKindNames(), R"("simulate", "identify", "design" or "experiment")");
+  EXPECT_EQ(JobKindNames(), R"("simulate", "identify", "design", "experiment" or "advise")");
   EXPECT_EQ(DesignObjectiveNames(), R"("min-power", "A", "D" or "E")");
 }
 
