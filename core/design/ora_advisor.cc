@@ -44,10 +44,17 @@ ModelOnGrid Evaluate(const OraAdviceProblem& problem, const OraOptions& ora,
   return out;
 }
 
-OraCandidate Compare(const OraAdviceProblem& problem, const OraOptions& ora,
-                     const FrequencyGrid& grid, const Response& reference) {
-  const ModelOnGrid model = Evaluate(problem, ora, grid.omega);
-  const OutputErrorPower bias = IntegrateOutputError(grid, reference, model.response, problem.spectrum);
+// The grid, Φu on it and the reference's response: shared by every candidate.
+struct Baseline {
+  FrequencyGrid grid;
+  std::vector<double> spectrum;
+  Response reference;
+};
+
+OraCandidate Compare(const OraAdviceProblem& problem, const OraOptions& ora, const Baseline& base) {
+  const ModelOnGrid model = Evaluate(problem, ora, base.grid.omega);
+  const OutputErrorPower bias =
+      IntegrateOutputErrorOnGrid(base.grid, base.reference, model.response, base.spectrum);
   OraCandidate out;
   out.ora = ora;
   out.states = model.states;
@@ -123,20 +130,22 @@ OraAdvice AdviseOra(const OraAdviceProblem& problem) {
   // The grid must resolve the lowest corner of any model compared (band edges in rad/sample).
   double lowest = std::min(advice.reference.band_low_rad_s, problem.model_ora.band_low_rad_s);
   for (const OraOptions& band : bands) lowest = std::min(lowest, band.band_low_rad_s);
-  const FrequencyGrid grid = MakeFrequencyGrid(
-      std::min(lowest * problem.sampling_period_s, 0.1), static_cast<int>(problem.spectrum.size()));
-  advice.grid_points = static_cast<int>(grid.omega.size());
-  const Response reference = Evaluate(problem, advice.reference, grid.omega).response;
+  Baseline base;
+  base.grid = MakeFrequencyGrid(std::min(lowest * problem.sampling_period_s, 0.1),
+                                static_cast<int>(problem.spectrum.size()));
+  advice.grid_points = static_cast<int>(base.grid.omega.size());
+  base.spectrum = SpectrumOnGrid(base.grid, problem.spectrum);
+  base.reference = Evaluate(problem, advice.reference, base.grid.omega).response;
 
   OraOptions coarser = WidenedDataBand(problem.sampling_period_s, problem.samples, 4.0, 40);
   coarser.method = advice.reference.method;
-  advice.reference_change = Compare(problem, coarser, grid, reference).bias_power;
+  advice.reference_change = Compare(problem, coarser, base).bias_power;
 
   for (const OraOptions& band : bands) {
     for (int pairs = 1; pairs <= problem.max_pairs; ++pairs) {
       OraOptions ora = band;
       ora.pairs = pairs;
-      advice.candidates.push_back(Compare(problem, ora, grid, reference));
+      advice.candidates.push_back(Compare(problem, ora, base));
     }
   }
   for (std::size_t i = 0; i < advice.candidates.size(); ++i) {
@@ -150,7 +159,7 @@ OraAdvice AdviseOra(const OraAdviceProblem& problem) {
       advice.chosen = i;
   }
 
-  advice.model_ora = Compare(problem, problem.model_ora, grid, reference);
+  advice.model_ora = Compare(problem, problem.model_ora, base);
   const OraCandidate& own = advice.model_ora;
   if (own.ratio > 1.0) {
     std::string text = "model_ora: " + std::to_string(own.ora.pairs) +

@@ -100,17 +100,31 @@ double FirSpectrum(const std::vector<double>& c, double omega) {
   return value;
 }
 
+std::vector<double> SpectrumOnGrid(const FrequencyGrid& grid, const std::vector<double>& c) {
+  std::vector<double> out(grid.omega.size());
+  for (std::size_t p = 0; p < out.size(); ++p) out[p] = FirSpectrum(c, grid.omega[p]);
+  return out;
+}
+
 OutputErrorPower IntegrateOutputError(const FrequencyGrid& grid,
                                       const std::vector<std::complex<double>>& response_a,
                                       const std::vector<std::complex<double>>& response_b,
                                       const std::vector<double>& c) {
-  Require(response_a.size() == grid.omega.size() && response_b.size() == grid.omega.size(),
-          "advise.frequency", "the responses must be evaluated on the grid's points");
+  return IntegrateOutputErrorOnGrid(grid, response_a, response_b, SpectrumOnGrid(grid, c));
+}
+
+OutputErrorPower IntegrateOutputErrorOnGrid(const FrequencyGrid& grid,
+                                            const std::vector<std::complex<double>>& response_a,
+                                            const std::vector<std::complex<double>>& response_b,
+                                            const std::vector<double>& spectrum_on_grid) {
+  Require(response_a.size() == grid.omega.size() && response_b.size() == grid.omega.size() &&
+              spectrum_on_grid.size() == grid.omega.size(),
+          "advise.frequency", "the responses and Φu must be evaluated on the grid's points");
   std::vector<double> kronrod(grid.panels, 0.0);
   std::vector<double> gauss(grid.panels, 0.0);
   for (std::size_t p = 0; p < grid.omega.size(); ++p) {
     // (1/2π)∫_{−π}^{π} = (1/π)∫_0^π: |ΔG|² and Φu are even in ω for real systems.
-    const double f = std::norm(response_a[p] - response_b[p]) * FirSpectrum(c, grid.omega[p]) / kPi;
+    const double f = std::norm(response_a[p] - response_b[p]) * spectrum_on_grid[p] / kPi;
     kronrod[grid.panel[p]] += grid.kronrod[p] * f;
     gauss[grid.panel[p]] += grid.gauss[p] * f;
   }

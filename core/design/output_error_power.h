@@ -46,5 +46,12 @@ OutputErrorPower IntegrateOutputError(const FrequencyGrid& grid,
                                       const std::vector<std::complex<double>>& response_a,
                                       const std::vector<std::complex<double>>& response_b,
                                       const std::vector<double>& c);
+/// The same with Φu already on the grid (SpectrumOnGrid): one spectrum, many models.
+OutputErrorPower IntegrateOutputErrorOnGrid(const FrequencyGrid& grid,
+                                            const std::vector<std::complex<double>>& response_a,
+                                            const std::vector<std::complex<double>>& response_b,
+                                            const std::vector<double>& spectrum_on_grid);
+/// Φu at every point of the grid.
+std::vector<double> SpectrumOnGrid(const FrequencyGrid& grid, const std::vector<double>& c);
 
 }  // namespace foid
