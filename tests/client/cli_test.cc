@@ -57,6 +57,29 @@ TEST(FoidCli, SimulateThenIdentifyThroughCsv) {
 
 // The identify jobs beyond the paper print what they add in text and carry it in --json: how
 // a structure-only fit started, and the direct fit of k, T, α with σ's and the ORA's bias.
+// `foid advise` on the paper's experiment spec: a table with units, the warning on the
+// one-pair model, the same advice in --json, and a bad field named with exit code 2.
+TEST(FoidCli, AdviseFlagsThePapersOnePairModel) {
+  const Outcome text = RunFoid("advise " + Example("paper_experiment_alpha_0.9.json"));
+  ASSERT_EQ(text.exit_code, 0) << text.output;
+  EXPECT_NE(text.output.find("warning: model_ora: 1 pair on [0.1, 1e+02] rad/s: bias power"),
+            std::string::npos) << text.output;
+  EXPECT_NE(text.output.find("band (rad/s)"), std::string::npos) << text.output;
+  EXPECT_NE(text.output.find("<- chosen"), std::string::npos) << text.output;
+  const Outcome json = RunFoid("advise --json " + Example("paper_experiment_alpha_0.9.json"));
+  ASSERT_EQ(json.exit_code, 0) << json.output;
+  const nlohmann::json advice = nlohmann::json::parse(json.output)["result"]["advice"];
+  EXPECT_EQ(advice["units"]["bias_power"], "(output units)^2");
+  EXPECT_FALSE(advice["warnings"].empty());
+  EXPECT_TRUE(advice["choice"]["meets"].get<bool>());
+  const std::string bad = TempFile("bad_advise.json",
+                                   R"({"kind": "advise", "plant": {"alpha": 0.9}, "noise_variance": 0.1,
+                                       "advise": {"max_pairs": 0}})");
+  const Outcome refused = RunFoid("advise " + bad);
+  EXPECT_EQ(refused.exit_code, 2) << refused.output;
+  EXPECT_NE(refused.output.find("advise.max_pairs"), std::string::npos) << refused.output;
+}
+
 TEST(FoidCli, StructureOnlyAndFractionalOrderFitsShowTheirFields) {
   const std::string csv = TempFile("structure.csv");
   ASSERT_EQ(RunFoid("run " + Example("simulate_alpha_0.9.json") + " --data-out " + csv).exit_code, 0);
