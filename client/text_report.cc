@@ -1,5 +1,6 @@
 #include "client/text_report.h"
 
+#include "client/advice_report.h"
 #include "client/min_power_report.h"
 #include "client/robust_report.h"
 
@@ -262,6 +263,7 @@ void PrintJobResult(const json& result, std::ostream& out) {
     if (body["monte_carlo"].contains("min_power")) PrintMinPower(body["monte_carlo"], out);
     else PrintMonteCarlo(body["monte_carlo"], out);
   }
+  if (body.contains("advice")) PrintAdvice(body["advice"], out);
 }
 
 }  // namespace foid::client

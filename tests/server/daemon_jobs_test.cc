@@ -54,7 +54,8 @@ TEST(DaemonJobs, TheDaemonsResultEqualsFoidRunForEveryKind) {
        {"paper_experiment_alpha_0.9.json", "design_alpha_1.0.json", "design_robust_alpha_0.9.json",
         "simulate_alpha_0.9.json",
         "identify_alpha_0.9.json", "identify_structure_alpha_0.9.json",
-        "identify_order_alpha_0.9.json", "identify_order_alpha_0.9_paper_ora.json"}) {
+        "identify_order_alpha_0.9.json", "identify_order_alpha_0.9_paper_ora.json",
+        "advise_alpha_0.9.json"}) {
     const std::string path = std::string(FOID_EXAMPLES) + "/" + example;
     std::vector<std::string> extra;
     if (example.starts_with("identify_order")) extra = {"--data", high_fidelity};
@@ -70,6 +71,12 @@ TEST(DaemonJobs, TheDaemonsResultEqualsFoidRunForEveryKind) {
     if (example.starts_with("design_robust")) {
       EXPECT_GE(served["result"]["robust"]["price_of_robustness"].get<double>(), 1.0);
       EXPECT_EQ(served["result"]["robust"]["scenarios"].size(), 3u);
+    }
+    if (example.starts_with("advise")) {  // `foid advise` runs the same job in-process
+      const ProgramRun advised = RunProgram({FOID_CLI, "advise", path, "--json"});
+      ASSERT_EQ(advised.exit_code, 0) << advised.out;
+      EXPECT_EQ(WithoutTimes(served), WithoutTimes(json::parse(advised.out)));
+      EXPECT_FALSE(served["result"]["advice"]["warnings"].empty());
     }
     if (example.starts_with("identify_order")) {
       const json& fractional = served["result"]["estimate"]["fractional"];
