@@ -31,8 +31,11 @@ int RequeueAtStart(store::JobStore& store) {
   return requeued;
 }
 
-std::string ChosenId(const DaemonOptions& options) {
-  if (options.daemon_id.empty()) return DefaultDaemonId(options.database_path);
+// --daemon-id as given, else the id kept in the database (the default one of its first start:
+// a restart in another container, with another host name, is still the same daemon).
+std::string ChosenId(const DaemonOptions& options, store::JobStore& store) {
+  if (options.daemon_id.empty())
+    return store.AdoptDaemonId(DefaultDaemonId(options.database_path));
   CheckDaemonId(options.daemon_id);
   return options.daemon_id;
 }
@@ -46,10 +49,10 @@ constexpr std::chrono::milliseconds kAnnounceInterval(250);
 // before the entities below it, the scheduler (and its workers) before the handlers that use it.
 struct Daemon::Parts {
   explicit Parts(const DaemonOptions& options)
-      : id(ChosenId(options)),
-        started(UnixNow()),
+      : started(UnixNow()),
         lock(options.database_path),
         store(store::JobStore::Open(options.database_path)),
+        id(ChosenId(options, store)),
         requeued(RequeueAtStart(store)),
         participant(options.domain_id, options.security_folder),
         server(participant, id),
@@ -110,11 +113,11 @@ struct Daemon::Parts {
     return false;
   }
 
-  std::string id;
   std::string host = HostName();
   double started;
   store::DatabaseLock lock;
   store::JobStore store;  // the request front's connection
+  std::string id;
   int requeued;
   transport::Participant participant;
   transport::RequestServer server;

@@ -102,6 +102,7 @@ target_compile_definitions(job_admission_test PRIVATE FOID_EXAMPLES="${PROJECT_S
 target_compile_definitions(robust_jobs_test PRIVATE FOID_EXAMPLES="${PROJECT_SOURCE_DIR}/examples")
 # The fault tests lock and edit the daemon's SQLite file directly.
 target_link_libraries(daemon_faults_test PRIVATE foid_store)
+target_link_libraries(daemon_identity_test PRIVATE foid_store)
 target_link_libraries(daemon_kill_test PRIVATE foid_store)
 # The security test writes a raw Request as a viewer (the generated C types of foid.idl).
 target_link_libraries(daemon_security_test PRIVATE foid_wire)

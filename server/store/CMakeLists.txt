@@ -5,6 +5,7 @@ add_library(foid_store
   document_pieces.cc
   job_filter.cc
   job_parts.cc
+  daemon_identity.cc
   job_rows.cc
   job_state.cc
   job_store.cc

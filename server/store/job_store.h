@@ -39,6 +39,10 @@ class JobStore {
   /// duplicate = true and writes nothing, whatever the rest of `job` says.
   SubmitOutcome Submit(const NewJob& job);
 
+  /// The daemon id kept in this database: the one stored by the first call, which stores
+  /// `proposed` (a later call's `proposed` is ignored). One transaction.
+  std::string AdoptDaemonId(const std::string& proposed);
+
   /// The job with every field, documents included; nullopt if there is none. The result is
   /// read whole: for state alone use FindStatus.
   std::optional<JobRecord> Find(const std::string& job_id);

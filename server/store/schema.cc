@@ -123,8 +123,20 @@ CREATE TABLE job_parts (
 CREATE INDEX job_parts_placed ON job_parts (job_id) WHERE state = 0;
 )sql";
 
-constexpr std::array<std::string_view, 3> kMigrations = {kCreateStore, kDocumentPieces,
-                                                         kJobParts};
+// Version 3 → 4: the daemon's id, kept with its jobs. It was derived at every start from the
+// host name and the database path, so a daemon in a new container (a new host name) on the
+// same volume answered for its jobs under another id (docker/test.sh caught it: the result
+// read back after the restart named another daemon). The file is the daemon: its first id
+// stays with it (JobStore::AdoptDaemonId).
+constexpr std::string_view kDaemonIdentity = R"sql(
+CREATE TABLE daemon_identity (
+  singleton INTEGER PRIMARY KEY CHECK (singleton = 0),
+  id        TEXT NOT NULL
+);
+)sql";
+
+constexpr std::array<std::string_view, 4> kMigrations = {kCreateStore, kDocumentPieces,
+                                                         kJobParts, kDaemonIdentity};
 
 int ReadPragmaInt(SqliteDatabase& database, std::string_view pragma) {
   Statement statement(database, "PRAGMA " + std::string(pragma));

@@ -31,6 +31,12 @@ class JobStoreTest : public ::testing::Test {
   JobStore store_;
 };
 
+TEST_F(JobStoreTest, TheFirstAdoptedDaemonIdIsKeptForGoodAndOnDisk) {
+  EXPECT_EQ(store_.AdoptDaemonId("host-a-00000001"), "host-a-00000001");
+  EXPECT_EQ(store_.AdoptDaemonId("host-b-00000002"), "host-a-00000001");
+  EXPECT_EQ(JobStore::Open(path_).AdoptDaemonId("host-c-00000003"), "host-a-00000001");
+}
+
 TEST_F(JobStoreTest, SubmitThenFindRoundTrips) {
   NewJob job = DesignJob("request-1", 2);
   job.client_id = "client-7";

@@ -36,15 +36,16 @@ TEST(Schema, FreshDatabaseIsAtTheCurrentVersion) {
   const std::string path = directory.File("jobs.sqlite");
   JobStore::Open(path);
   SqliteDatabase database = SqliteDatabase::Open(path);
-  EXPECT_EQ(CurrentSchemaVersion(), 3);
+  EXPECT_EQ(CurrentSchemaVersion(), 4);
   EXPECT_EQ(SchemaVersion(database), CurrentSchemaVersion());
   EXPECT_EQ(PragmaInt(database, "application_id"), kApplicationId);
   EXPECT_EQ(SchemaObjects(database),
             (std::vector<std::string>{"index job_parts_placed", "index job_units_queued",
                                       "index jobs_by_alpha", "index jobs_by_created",
                                       "index jobs_by_kind", "index jobs_by_objective",
-                                      "index jobs_by_state", "table document_pieces",
-                                      "table job_parts", "table job_units", "table jobs"}));
+                                      "index jobs_by_state", "table daemon_identity",
+                                      "table document_pieces", "table job_parts",
+                                      "table job_units", "table jobs"}));
 }
 
 TEST(Schema, MigratesVersionZeroToTheCurrentVersion) {
@@ -52,11 +53,11 @@ TEST(Schema, MigratesVersionZeroToTheCurrentVersion) {
   SqliteDatabase database = SqliteDatabase::Open(directory.File("jobs.sqlite"));
   ASSERT_EQ(SchemaVersion(database), 0);
   MigrateSchema(database);
-  EXPECT_EQ(SchemaVersion(database), 3);
-  EXPECT_EQ(SchemaObjects(database).size(), 11u);
+  EXPECT_EQ(SchemaVersion(database), 4);
+  EXPECT_EQ(SchemaObjects(database).size(), 12u);
   // A second run finds nothing to do.
   MigrateSchema(database);
-  EXPECT_EQ(SchemaVersion(database), 3);
+  EXPECT_EQ(SchemaVersion(database), 4);
 }
 
 TEST(Schema, RefusesADatabaseFromANewerFoidd) {
@@ -68,7 +69,7 @@ TEST(Schema, RefusesADatabaseFromANewerFoidd) {
     JobStore::Open(path);
     FAIL() << "opened a version 7 database";
   } catch (const StoreError& error) {
-    EXPECT_STREQ(error.what(), "database schema version 7 is newer than this foidd (3)");
+    EXPECT_STREQ(error.what(), "database schema version 7 is newer than this foidd (4)");
   }
   // Refusing changed nothing.
   SqliteDatabase database = SqliteDatabase::Open(path);
@@ -197,7 +198,7 @@ TEST(SchemaVersionTwo, MovesResultsIntoPiecesByteForByte) {
   EXPECT_EQ(store.Units("00000000000000bb")[0].result_json, "");
 
   SqliteDatabase database = SqliteDatabase::Open(path);
-  EXPECT_EQ(SchemaVersion(database), 3);  // and on to 2 → 3, which adds job_parts
+  EXPECT_EQ(SchemaVersion(database), 4);  // and on to 3 (job_parts) and 4 (daemon_identity)
   // 2 MiB + 1000 bytes and more: three pieces, the first two exactly one piece long.
   Statement pieces(database, R"sql(
       SELECT count(*), min(length(bytes)), max(length(bytes)) FROM document_pieces
