@@ -72,6 +72,12 @@ struct Daemon::Parts {
     handlers.SetPartPlanner([this](std::size_t unit_count) {
       return PlanParts(unit_count, scheduler.workers(), spread.LivePeers());
     });
+    handlers.SetPeerView([this] {
+      std::vector<std::string> peers;
+      for (const transport::DaemonAnnouncementMessage& peer : spread.LivePeers())
+        peers.push_back(peer.id);
+      return peers;
+    });
   }
 
   void Publish(const transport::JobEventMessage& event) {

@@ -48,6 +48,10 @@ class RequestHandlers {
   /// the parts for a job of this many units (server/spread_plan.h). Set before serving.
   using PartPlanner = std::function<std::vector<store::NewPart>(std::size_t unit_count)>;
   void SetPartPlanner(PartPlanner planner) { plan_parts_ = std::move(planner); }
+  /// Given, `health` lists the peers a spread experiment would be shared with now
+  /// (daemon.peers): what a user or a test waits on before spreading.
+  using PeerView = std::function<std::vector<std::string>()>;
+  void SetPeerView(PeerView view) { peer_view_ = std::move(view); }
 
   /// The reply, or nullopt when it will come through `send_later` (a submit queued for
   /// admission, or a resend of one in admission). A submit whose request id the store knows
@@ -86,6 +90,7 @@ class RequestHandlers {
   std::function<void(const transport::JobEventMessage&)> publish_event_;
   std::map<std::string, Handler> handlers_;
   PartPlanner plan_parts_;
+  PeerView peer_view_;
   RecentReplies recent_errors_;
   std::optional<store::JobStore> admission_store_;  // the admission thread's connection
   store::JobStore* submit_store_;                    // admission_store_ if set, else &store_

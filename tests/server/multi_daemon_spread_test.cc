@@ -46,12 +46,19 @@ json RunInProcess(const std::string& spec_path) {
 }
 
 // The coordinator learns its peers from their announcements (refreshed every 250 ms): wait
-// until the client sees all three, then for one more refresh of the coordinator's view.
+// until every daemon's health lists the other two as peers it would spread to (daemon.peers).
 void WaitForThreeDaemons(std::uint32_t domain) {
-  const auto deadline = Clock::now() + std::chrono::seconds(20);
-  while (Clock::now() < deadline && ClientJson({"health"}, domain)["daemons"].size() < 3)
+  const auto deadline = Clock::now() + std::chrono::seconds(30);
+  const auto all_see_two_peers = [](const json& health) {
+    if (!health.contains("daemons") || health["daemons"].size() < 3) return false;
+    for (const json& daemon : health["daemons"])
+      if (daemon["daemon"]["peers"].size() < 2) return false;
+    return true;
+  };
+  while (Clock::now() < deadline && !all_see_two_peers(ClientJson({"health"}, domain)))
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  std::this_thread::sleep_for(std::chrono::seconds(1));
+  ASSERT_TRUE(all_see_two_peers(ClientJson({"health"}, domain)))
+      << "the daemons never saw each other as peers";
 }
 
 TEST(SpreadExperiment, PartsRunOnPeersAndTheMergedTableEqualsFoidRun) {
