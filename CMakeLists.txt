@@ -15,6 +15,18 @@ option(FOID_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(FOID_BUILD_FUZZERS "Build the libFuzzer targets (clang; tests/run_fuzzers.sh)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# Most of the ~280 executables are test programs linked against the same static stages, and
+# GNU ld spends most of a build's link time on their debug information: relinking the whole
+# tree took 289 s with ld.bfd and 113 s with lld on 2 cores (README, "Layout"). lld is
+# Debian's `lld` package (.ci/install_dependencies.sh); without it the default linker is used.
+option(FOID_USE_LLD "Link with lld when the compiler accepts -fuse-ld=lld" ON)
+if(FOID_USE_LLD)
+  include(CheckLinkerFlag)
+  check_linker_flag(CXX "-fuse-ld=lld" FOID_LINKER_ACCEPTS_LLD)
+  if(FOID_LINKER_ACCEPTS_LLD)
+    add_link_options(-fuse-ld=lld)
+  endif()
+endif()
 if(FOID_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)

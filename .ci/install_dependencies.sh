@@ -5,6 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build pkg-config
+  lld  # links the test programs in a third of GNU ld's time (CMakeLists.txt, FOID_USE_LLD)
   libeigen3-dev libsundials-dev nlohmann-json3-dev libcli11-dev
   cyclonedds-dev cyclonedds-tools libsqlite3-dev libdsdp-dev libsdp-dev liblapack-dev
   libboost-dev libgtest-dev libgmock-dev libbenchmark-dev

@@ -12,9 +12,12 @@ COPY .ci/install_dependencies.sh /src/.ci/install_dependencies.sh
 RUN bash /src/.ci/install_dependencies.sh && apt-get clean && rm -rf /var/lib/apt/lists/*
 COPY . /src
 WORKDIR /src
-# RelWithDebInfo, the configuration CI tests (the debug information is stripped on install).
-RUN bash .ci/build.sh /build -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFOID_BUILD_TESTS=ON \
-      -DFOID_BUILD_BENCHMARKS=OFF
+# RelWithDebInfo with line tables only (-g1), exactly the configuration CI tests
+# (tests/run_all.sh): failures in the image's CTest still name file:line, the compile takes a
+# third less time than with full -g, and the debug information is stripped on install anyway.
+RUN bash .ci/build.sh /build -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+      "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG" \
+      -DFOID_BUILD_TESTS=ON -DFOID_BUILD_BENCHMARKS=OFF
 # Every test, the end-to-end ones too: foidd, its workers and the client over Cyclone DDS on
 # the build container's loopback interface (tests/cyclonedds-loopback.xml), 2-3 minutes.
 # On a fresh bookworm the -dev packages bring OpenBLAS (pthread), which the build links.
