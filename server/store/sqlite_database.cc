@@ -49,7 +49,17 @@ SqliteDatabase SqliteDatabase::Open(const std::string& path) {
         SQLITE_OK) {
       database.ThrowLastError("PRAGMA journal_mode = WAL");
     }
-    const int step = sqlite3_step(statement);
+    // Two connections opening a new file at once can each hold a shared lock and want the
+    // exclusive one; SQLite then answers SQLITE_BUSY at once, without the busy handler, to
+    // avoid a deadlock (JobStoreConcurrency.TwoConnectionsSubmitConcurrently failed so about
+    // one run in three on an idle machine). Retry for as long as the busy timeout would wait.
+    int step = sqlite3_step(statement);
+    for (int waited_ms = 0; (step & 0xff) == SQLITE_BUSY && waited_ms < kBusyTimeoutMs;
+         ++waited_ms) {
+      sqlite3_reset(statement);
+      sqlite3_sleep(1);
+      step = sqlite3_step(statement);
+    }
     const unsigned char* mode = step == SQLITE_ROW ? sqlite3_column_text(statement, 0) : nullptr;
     const std::string mode_text = mode != nullptr ? reinterpret_cast<const char*>(mode) : "";
     sqlite3_finalize(statement);
