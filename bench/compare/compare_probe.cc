@@ -11,14 +11,18 @@
 //       build  BuildDesignProgram,
 //       solve  the backend's Solve of that program alone,
 //       design DesignInput end to end, basis excluded (its default path and backend).
-//   foid_compare_probe run METHOD
-//     One Monte-Carlo run of the paper's α = 0.9 experiment (500 samples, Ts = 0.05 s, λ0 = 0.1,
-//     b free, the A-optimal design for δ = 170, m = 20), METHOD exact or cvode: CPU and wall seconds per run, and the
-//     largest |y_cvode − y_exact| / max |y_exact| of the run's simulation.
+//   foid_compare_probe run METHOD [SAMPLES]
+//     One Monte-Carlo run of the paper's α = 0.9 experiment (SAMPLES samples, 500 unless given,
+//     Ts = 0.05 s, λ0 = 0.1, b free, the A-optimal design for δ = 170, m = 20), METHOD exact or
+//     cvode: CPU and wall seconds per run, CVODE's steps, the largest
+//     |y_cvode − y_exact| / max |y_exact| of the run's simulation and the process's peak RSS
+//     (bench/compare/scale.sh's per-run table runs it at N up to 10^6).
 //
 // Every time is the mean over repeats until at least 0.3 s of CPU have passed (or exactly
 // FOID_PROBE_REPEATS calls, for callgrind); CPU time (CLOCK_PROCESS_CPUTIME_ID) is the figure
-// to compare on a shared machine.
+// to compare on a shared machine. The allocator is set up as in foid run (core/job/heap_retention.h)
+// unless FOID_PROBE_DEFAULT_HEAP=1.
+#include <sys/resource.h>
 #include <time.h>
 
 #include <algorithm>
@@ -34,6 +38,7 @@
 
 #include "core/design/design_program.h"
 #include "core/design/input_design.h"
+#include "core/job/heap_retention.h"
 #include "core/experiment/monte_carlo.h"
 #include "core/model/continuous_model.h"
 #include "core/model/zero_order_hold.h"
@@ -68,6 +73,12 @@ json Time(const std::function<void()>& work, double minimum_cpu_s = 0.3) {
   return {{"cpu_s", (Seconds(CLOCK_PROCESS_CPUTIME_ID) - cpu0) / n},
           {"wall_s", (Seconds(CLOCK_MONOTONIC) - wall0) / n},
           {"repeats", repeats}};
+}
+
+long PeakRssKib() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss;  // KiB on Linux
 }
 
 foid::DiscreteOeModel PaperModel(double alpha) {
@@ -142,7 +153,7 @@ int Design(int m, const std::string& objective_name, const std::string& sdp_path
   return 0;
 }
 
-int Run(const std::string& method) {
+int Run(const std::string& method, int samples) {
   // The paper's α = 0.9 setup as a job builds it: the plant is the ORA model itself.
   const foid::StateSpace plant =
       foid::ApproximateFractionalPlant(foid::FractionalInertialPlant(1, 1, 0.9), {}).state_space;
@@ -157,11 +168,13 @@ int Run(const std::string& method) {
   setup.plant = plant;
   setup.model = model;
   setup.free = free;
+  setup.samples = samples;
   setup.simulation.method =
       method == "exact" ? foid::SimulationMethod::kExactRecursion : foid::SimulationMethod::kCvode;
   // As a job runs them: a block of runs sharing the input's spectral factor (25 is foidd's
   // default unit; foid run takes all runs of a power bound as one block).
-  constexpr int kBlock = 25;
+  // Long records are timed in blocks of one run: 25 CVODE runs of 10^6 samples take minutes.
+  const int kBlock = samples <= 4000 ? 25 : 1;
   int first = 0;
   json run_time = Time([&] { foid::RunMonteCarloTrials(setup, (first += kBlock), kBlock); }, 1.0);
   run_time["cpu_s"] = run_time["cpu_s"].get<double>() / kBlock;
@@ -187,7 +200,7 @@ int Run(const std::string& method) {
   json report{{"method", method}, {"run", run_time}, {"single_run", single_time},
               {"relative_error_vs_exact", error / scale},
               {"cvode_steps", simulated.diagnostics.internal_steps},
-              {"samples", setup.samples}};
+              {"samples", setup.samples}, {"peak_rss_kib", PeakRssKib()}};
   std::cout << report.dump() << "\n";
   return 0;
 }
@@ -195,15 +208,20 @@ int Run(const std::string& method) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // As foid run and foid-worker do; FOID_PROBE_DEFAULT_HEAP=1 measures glibc's defaults.
+  const char* default_heap = std::getenv("FOID_PROBE_DEFAULT_HEAP");
+  if (default_heap == nullptr || std::string(default_heap) != "1") foid::RetainFreedHeapMemory();
   try {
     const std::string command = argc > 1 ? argv[1] : "";
     if (command == "design" && argc == 5) return Design(std::stoi(argv[2]), argv[3], argv[4]);
-    if (command == "run" && argc == 3) return Run(argv[2]);
+    if (command == "run" && (argc == 3 || argc == 4)) {
+      return Run(argv[2], argc == 4 ? std::stoi(argv[3]) : 500);
+    }
   } catch (const std::exception& error) {
     std::cerr << "foid_compare_probe: " << error.what() << "\n";
     return 2;
   }
   std::cerr << "usage: foid_compare_probe design M A|D|E|min-power SDP_OUT.json\n"
-               "       foid_compare_probe run exact|cvode\n";
+               "       foid_compare_probe run exact|cvode [SAMPLES]\n";
   return 2;
 }

@@ -32,9 +32,9 @@ def design_section(rows):
              "The paper's α = 1 model, b free, λ0 = 0.1; δ = 1 (A, D, E) or the application set "
              "(min-power, γ = 100, 95 %, N = 500). foid_compare_probe writes foid's SDP; cvxopt "
              "(`solvers.sdp`, abstol 1e-10, reltol 1e-9, feastol 1e-9) solves that same program. "
-             "CPU time per solve; *design* is foid's DesignInput end to end (default path: DSDP, "
+             "CPU time per solve; *design* is foid's DesignInput end to end (default path: CSDP, "
              "one attempt when it is accepted; FIM basis excluded: it is listed apart).", "",
-             "| objective | m | constraints | basis | SDP build | foid design (DSDP) | DSDP solve "
+             "| objective | m | constraints | basis | SDP build | foid design (CSDP, the default) | DSDP solve "
              "| CSDP solve | cvxopt | cvxopt / foid design | cvxopt / CSDP | optimum rel. diff. |",
              "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     table = []
@@ -60,7 +60,7 @@ def growth(rows):
     series = {}
     for r in rows:
         f, c = r["foid"], r["cvxopt"]
-        for name, seconds in (("foid design (DSDP)", f["design"]["cpu_s"]),
+        for name, seconds in (("foid design (CSDP)", f["design"]["cpu_s"]),
                               ("CSDP solve", f["csdp"]["cpu_s"]), ("cvxopt", c["cpu_s"])):
             series.setdefault((f["objective"], name), []).append((f["m"], seconds))
     return series

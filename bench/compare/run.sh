@@ -15,7 +15,7 @@
 # - design: foid_compare_probe builds foid's design SDP and writes it out; sdp_cvxopt.py gives
 #   cvxopt that very program (foid's dual is cvxopt's primal), so both solve the same SDP and
 #   the optimum must agree to 1e-6 relative. foid's times: DesignInput end to end (default
-#   backend, DSDP) and the bare solve of each backend.
+#   backend, CSDP) and the bare solve of each backend.
 # - Table 1: the α = 0.9 experiment (3 designs, 3 × 100 Monte-Carlo runs), `foid run` as a whole
 #   process, exact recursion and CVODE, against table1_numpy.py (spectral factor, lfilter,
 #   least_squares on foid's designs) as a whole process (interpreter start and imports included).

@@ -4,9 +4,15 @@
 # (/usr/bin/time) of `foid run` of one job per size, one at a time, and the log-log slope of CPU
 # time against the size.
 #
-#   bash bench/compare/scale.sh [--build DIR] [--full]
+#   bash bench/compare/scale.sh [--build DIR] [--full | --runs-only]
 #     default: N up to 10^6, R up to 10^4, 20 ORA pairs, m up to 400 (several minutes)
 #     --full:  m up to 1000 as well (DSDP at m = 1000 takes minutes to hours: see README)
+#     --runs-only: only the per-run table (below), about two minutes
+#
+# The per-run table times one Monte-Carlo run (foid_compare_probe run METHOD N: CPU per run,
+# CVODE steps, error against the exact recursion, peak RSS) at N = 500 … 10^6, the exact path
+# with the allocator as foid run sets it and with glibc's defaults (FOID_PROBE_DEFAULT_HEAP=1,
+# core/job/heap_retention.h says why that matters), CVODE up to N = 32000.
 #
 # Every case is the α = 0.9 experiment of the paper (A-optimal, δ = 170, b free, exact
 # recursion) with one size changed from N = 500, R = 100, m = 20 and a simulated plant of one
@@ -18,16 +24,19 @@ set -euo pipefail
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 build_dir=$repo/build
 full=0
+runs_only=0
 while (($#)); do
   case $1 in
     --build) build_dir=$(cd "$2" && pwd); shift ;;
     --full) full=1 ;;
-    *) echo "scale.sh: unknown option $1 (--build DIR, --full)" >&2; exit 2 ;;
+    --runs-only) runs_only=1 ;;
+    *) echo "scale.sh: unknown option $1 (--build DIR, --full, --runs-only)" >&2; exit 2 ;;
   esac
   shift
 done
-cmake --build "$build_dir" --target foid --parallel 2 > /dev/null
+cmake --build "$build_dir" --target foid foid_compare_probe --parallel 2 > /dev/null
 foid=$build_dir/client/foid
+probe=$build_dir/bench/foid_compare_probe
 export OPENBLAS_NUM_THREADS=1
 scratch=$(mktemp -d /tmp/foid-scale-XXXXXX)
 trap 'rm -rf "$scratch"' EXIT
@@ -58,6 +67,30 @@ design() {  # $1 fir length
   printf '{"kind": "design", "plant": {"alpha": 1.0}, "noise_variance": 0.1,
   "model": {"free": "numerator"}, "design": {"objective": "A", "fir_length": %s, "power_bound": 1}}' "$1"
 }
+
+# $1 method, $2 samples, $3 heap label (kept or glibc default). One table row.
+run_row() {
+  local default_heap=0
+  [[ $3 == "glibc default" ]] && default_heap=1
+  FOID_PROBE_DEFAULT_HEAP=$default_heap "$probe" run "$1" "$2" | python3 -c '
+import json, sys
+r = json.load(sys.stdin)
+cpu = r["single_run"]["cpu_s"]
+print("| %s | %d | %s | %.3g ms | %.0f ns | %d | %.1e | %d MiB |" % (
+    sys.argv[1], r["samples"], sys.argv[2], cpu * 1e3, cpu / r["samples"] * 1e9,
+    r["cvode_steps"], r["relative_error_vs_exact"], r["peak_rss_kib"] // 1024))' "$1" "$3"
+}
+
+echo "One Monte-Carlo run (foid_compare_probe), $(date -u +%H:%M) UTC, load average $(cut -d' ' -f1-3 /proc/loadavg)"
+echo
+echo "| method | N | heap | CPU a run | per sample | CVODE steps | max \|y − y_exact\| / max \|y_exact\| | peak RSS |"
+echo "|---|---|---|---|---|---|---|---|"
+for n in 500 4000 32000 100000 1000000; do
+  for heap in "glibc default" kept; do run_row exact "$n" "$heap"; done
+done
+for n in 500 4000 32000; do run_row cvode "$n" kept; done
+((runs_only)) && exit 0
+echo
 
 echo "foid run, one job per size, $(date -u +%H:%M) UTC, load average $(cut -d' ' -f1-3 /proc/loadavg)"
 echo

@@ -60,7 +60,7 @@ struct DesignSpec {
   double confidence = 0.95;
   std::string criterion = "relative-frequency-error";  ///< or "frequency-error", "hessian"
   Eigen::MatrixXd hessian;  ///< Only for criterion "hessian".
-  std::string solver = "dsdp";  ///< or "csdp"
+  std::string solver = "csdp";  ///< or "dsdp" (DesignSolverOptions says why CSDP first)
   std::uint64_t signal_seed = 1;  ///< Seed of the time signal realized from a design.
   std::optional<RobustSpec> robust;  ///< "design.robust": scenarios of α (robust design).
 };

@@ -68,11 +68,14 @@ TEST(RobustDesign, TheNominalAlphaAsItsOnlyScenarioGivesTheNominalDesign) {
   // A is strictly convex in M(c), not in c: with 2 free parameters M has 3 entries against
   // 20 coefficients, so many spectra share the optimal M and the backend may return any of
   // them (c differed by 0.4 % here). The FIM and the objective are unique, and compared;
-  // min-power: the least power is unique.
+  // min-power: the least power is unique. The objective is flat to first order at its
+  // optimum, so a solve held to 1e-6 in the objective fixes M(c) only to about √1e-6 (CSDP's
+  // two solves differed by 1.4e-5 relative in M and agreed to 1e-6 in the objective).
+  const double fim_tolerance = std::sqrt(kSolveTolerance);
   const RobustDesign a = DesignRobustInput(nominal.basis, Problem(DesignObjective::kAOptimal, nominal, {0.9}));
   ASSERT_EQ(a.robust.status, SdpStatus::kOptimal) << a.robust.reason;
   ASSERT_EQ(a.nominal.status, SdpStatus::kOptimal) << a.nominal.reason;
-  EXPECT_LT((a.robust.fim - a.nominal.fim).norm(), kSolveTolerance * a.nominal.fim.norm());
+  EXPECT_LT((a.robust.fim - a.nominal.fim).norm(), fim_tolerance * a.nominal.fim.norm());
   EXPECT_NEAR(a.robust.objective_value, a.nominal.objective_value,
               kSolveTolerance * a.nominal.objective_value);
   const RobustDesign p =
