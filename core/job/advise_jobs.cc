@@ -95,13 +95,13 @@ json RunAdviseJob(const JobSpec& spec, const PlantModel& model, const std::vecto
     problem.reference = spec.plant_ora;
   json design = nullptr;
   if (spec.advise.has_design) {
-    const json designed = RunDesignJob(spec, model, free);
-    if (designed["status"] != "done")
-      return {{"kind", "advise"}, {"status", "failed"}, {"error", designed["error"]},
-              {"result", {{"design", designed["result"]}}}};
-    problem.spectrum = designed["result"]["spectrum"]["c"].get<std::vector<double>>();
-    design = {{"spectrum", designed["result"]["spectrum"]},
-              {"objective", designed["result"]["objective"]},
+    const SpecDesign designed = DesignSpecInput(spec, model, free);
+    if (!designed.error.is_null())
+      return {{"kind", "advise"}, {"status", "failed"}, {"error", designed.error},
+              {"result", {{"design", designed.design_json}}}};
+    problem.spectrum = designed.design.c;
+    design = {{"spectrum", designed.design_json["spectrum"]},
+              {"objective", designed.design_json["objective"]},
               {"power_bound", spec.design.power_bound ? json(*spec.design.power_bound) : json(nullptr)}};
   } else {
     problem.spectrum = {spec.advise.input_power};

@@ -161,23 +161,39 @@ json SignalJson(const JobSpec& spec, const InputDesign& design) {
           {"filter", signal.filter}};
 }
 
+// The SDP of `problem` solved for the spec, checked and described as the design job reports
+// it: what the design job, the advisor and each power bound of an experiment share.
+SpecDesign SolveSpecDesign(const JobSpec& spec, const FisherInformationBasis& basis,
+                           const Eigen::MatrixXd& hessian, const InputDesignProblem& problem) {
+  json robust;
+  SpecDesign out;
+  out.design = SolveDesign(spec, basis, problem, robust);
+  CheckIfUnconstrained(spec, basis, hessian, out.design);
+  out.design_json = DesignJson(out.design, spec.design.objective);
+  if (!robust.is_null()) out.design_json["robust"] = std::move(robust);
+  if (!Solved(out.design)) out.error = SolverError(out.design);
+  return out;
+}
+
 }  // namespace
 
-json RunDesignJob(const JobSpec& spec, const PlantModel& model, const std::vector<int>& free) {
+SpecDesign DesignSpecInput(const JobSpec& spec, const PlantModel& model,
+                           const std::vector<int>& free) {
   const FisherInformationBasis basis =
       ComputeFisherInformationBasis(model.oe, free, spec.noise_variance, spec.design.fir_length);
   const Eigen::MatrixXd hessian = spec.design.has_application
                                       ? ApplicationHessianOf(spec, model, free)
                                       : Eigen::MatrixXd();
-  json robust;
-  InputDesign design = SolveDesign(spec, basis, DesignProblemOf(spec, hessian), robust);
-  CheckIfUnconstrained(spec, basis, hessian, design);
-  json result = DesignJson(design, spec.design.objective);
-  if (!robust.is_null()) result["robust"] = std::move(robust);
-  if (spec.design.has_application) result["application_hessian"] = MatrixJson(hessian);
-  if (Solved(design)) result["signal"] = SignalJson(spec, design);
-  return Envelope("design", Solved(design), Solved(design) ? json(nullptr) : SolverError(design),
-                  std::move(result));
+  SpecDesign out = SolveSpecDesign(spec, basis, hessian, DesignProblemOf(spec, hessian));
+  if (spec.design.has_application) out.design_json["application_hessian"] = MatrixJson(hessian);
+  return out;
+}
+
+json RunDesignJob(const JobSpec& spec, const PlantModel& model, const std::vector<int>& free) {
+  SpecDesign designed = DesignSpecInput(spec, model, free);
+  const bool solved = designed.error.is_null();
+  if (solved) designed.design_json["signal"] = SignalJson(spec, designed.design);
+  return Envelope("design", solved, designed.error, std::move(designed.design_json));
 }
 
 std::vector<std::optional<double>> ExperimentPowerBounds(const JobSpec& spec) {
@@ -199,15 +215,11 @@ ExperimentInput DesignExperimentInput(const JobSpec& spec, const PlantModel& mod
   input.plant_states = plant.continuous.state_space.states();
   InputDesignProblem problem = DesignProblemOf(spec, input.hessian);
   problem.power_bound = bound;
-  json robust;
-  input.design = SolveDesign(spec, basis, problem, robust);
-  CheckIfUnconstrained(spec, basis, input.hessian, input.design);
-  input.design_json = DesignJson(input.design, spec.design.objective);
-  if (!robust.is_null()) input.design_json["robust"] = std::move(robust);
-  if (!Solved(input.design)) {
-    input.error = SolverError(input.design);
-    return input;
-  }
+  SpecDesign designed = SolveSpecDesign(spec, basis, input.hessian, problem);
+  input.design = std::move(designed.design);
+  input.design_json = std::move(designed.design_json);
+  input.error = std::move(designed.error);
+  if (!input.error.is_null()) return input;
   input.setup = MonteCarloSetupOf(spec, input.design.c, plant.continuous.state_space, model.oe,
                                   free, input.hessian);
   return input;

@@ -10,6 +10,16 @@
 
 namespace foid {
 
+/// The design a spec asks for (the SDP at design.power_bound), without the realized signal:
+/// what the design job returns and what the ORA advisor evaluates candidates along.
+struct SpecDesign {
+  InputDesign design;
+  nlohmann::json design_json;  ///< The design job's result object, less "signal".
+  nlohmann::json error;        ///< {"field", "rule"} when the SDP found no design, else null.
+};
+SpecDesign DesignSpecInput(const JobSpec& spec, const PlantModel& model,
+                           const std::vector<int>& free);
+
 /// The `design` job: one SDP input design for the model of the spec (result keys:
 /// spectrum, fim, covariance_bound, objective, application, solver).
 nlohmann::json RunDesignJob(const JobSpec& spec, const PlantModel& model,
