@@ -28,6 +28,7 @@
 #include "client/text_report.h"
 #include "core/invalid_argument.h"
 #include "core/job/advise_jobs.h"
+#include "core/job/heap_retention.h"
 #include "core/job/job_runner.h"
 #include "core/job/job_spec.h"
 #include "core/job/json_text.h"
@@ -175,6 +176,8 @@ void AddServiceCommands(CLI::App& app, foid::client::ServiceCommandOptions& o,
     sub->add_option("--status", o.status, "queued, running, done, failed or cancelled");
     sub->add_option("--limit", o.limit, "jobs per page")->check(CLI::Range(1, 1000))->capture_default_str();
     sub->add_option("--offset", o.offset, "jobs to skip (paging)")->check(CLI::NonNegativeNumber);
+    sub->add_flag("--parts", o.include_parts,
+                  "also the parts of spread experiments, each naming its parent (part_of)");
   }
   CLI::App* query = commands.back().first;
   query->add_option("--where", o.where,
@@ -211,6 +214,7 @@ int PrintHelp(const CLI::App& app, const std::string& command, const Options& op
 }  // namespace
 
 int main(int argc, char** argv) {
+  foid::RetainFreedHeapMemory();  // foid run's Monte-Carlo runs reuse their buffers (heap_retention.h)
   CLI::App app{"foid: optimal input design and identification of fractional-order systems", "foid"};
   app.require_subcommand(1);
   app.fallthrough();  // before the subcommands: they inherit it

@@ -12,6 +12,7 @@
 #include <iostream>
 #include <string>
 
+#include "core/job/heap_retention.h"
 #include "server/worker/memory_limit.h"
 #include "server/worker/worker_loop.h"
 
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
     std::cerr << "foid-worker: usage: foid-worker [--memory-limit-mib M]\n";
     return 2;
   }
+  foid::RetainFreedHeapMemory();  // job units' runs reuse their buffers (heap_retention.h)
   // Before the limit, so that OpenBLAS never has to allocate its buffer under it.
   foid::server::ReserveBlasWorkBuffer();
   if (memory_limit_mib > 0) {
