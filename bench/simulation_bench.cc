@@ -5,9 +5,12 @@
 //
 // Medians: simulation_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <vector>
 
+#include <Eigen/Eigenvalues>
 #include <benchmark/benchmark.h>
 
 #include "core/model/continuous_model.h"
@@ -20,11 +23,11 @@ namespace {
 constexpr double kSamplingPeriodS = 0.05;
 constexpr std::size_t kSamples = 500;
 
-StateSpace Plant(int pairs) {
+StateSpace Plant(int pairs, double band_high_rad_s = 1e3) {
   OraOptions ora;
   if (pairs > 1) {
     ora.band_low_rad_s = 1e-3;
-    ora.band_high_rad_s = 1e3;
+    ora.band_high_rad_s = band_high_rad_s;
   }
   ora.pairs = pairs;
   return ApproximateFractionalPlant(FractionalInertialPlant(1.0, 1.0, 0.9), ora).state_space;
@@ -53,8 +56,9 @@ double SecondsPerSimulation(const StateSpace& plant, const std::vector<double>& 
   return elapsed.count() / static_cast<double>(repeats);
 }
 
-void BM_Simulate(benchmark::State& state, int pairs, SimulationMethod method) {
-  const StateSpace plant = Plant(pairs);
+void BM_Simulate(benchmark::State& state, int pairs, SimulationMethod method,
+                 double band_high_rad_s = 1e3) {
+  const StateSpace plant = Plant(pairs, band_high_rad_s);
   const std::vector<double> input = GenerateTestInput(TestInputType::kWhite, kSamples, 1.0, 17);
   const double recursion_seconds =
       method == SimulationMethod::kCvode
@@ -71,8 +75,24 @@ void BM_Simulate(benchmark::State& state, int pairs, SimulationMethod method) {
   const std::chrono::duration<double> loop = std::chrono::steady_clock::now() - start;
   if (!diagnostics.succeeded) state.SkipWithError(diagnostics.message.c_str());
   state.counters["states"] = plant.states();
+  // ρ(A)·Ts, which picks CVODE's method (core/simulation/sampled_simulation.cc).
+  state.counters["stiffness"] = plant.a.eigenvalues().cwiseAbs().maxCoeff() * kSamplingPeriodS;
   state.counters["cvode_steps"] = static_cast<double>(diagnostics.internal_steps);
   if (method == SimulationMethod::kCvode) {
+    // max |y − y_exact| / max |y_exact| against the exact ZOH recursion on the same input.
+    const std::vector<double> exact =
+        SimulateSampled(plant, input, kSamplingPeriodS, 0.0, 1,
+                        Options(SimulationMethod::kExactRecursion))
+            .output;
+    const std::vector<double> cvode =
+        SimulateSampled(plant, input, kSamplingPeriodS, 0.0, 1, Options(method)).output;
+    double error = 0.0;
+    double scale = 0.0;
+    for (std::size_t k = 0; k < exact.size() && k < cvode.size(); ++k) {
+      error = std::max(error, std::abs(cvode[k] - exact[k]));
+      scale = std::max(scale, std::abs(exact[k]));
+    }
+    state.counters["relative_error_vs_exact"] = error / scale;
     const double cvode_seconds = loop.count() / static_cast<double>(state.iterations());
     state.counters["cvode_over_recursion"] = cvode_seconds / recursion_seconds;
   }
@@ -85,6 +105,9 @@ BENCHMARK_CAPTURE(BM_Simulate, OnePair_Cvode, 1, SimulationMethod::kCvode)
 BENCHMARK_CAPTURE(BM_Simulate, EightPairs_Recursion, 8, SimulationMethod::kExactRecursion)
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Simulate, EightPairs_Cvode, 8, SimulationMethod::kCvode)
+    ->Unit(benchmark::kMicrosecond);
+// Stiff: poles up to ≈ 10^5 rad/s, 5000 times the sampling rate.
+BENCHMARK_CAPTURE(BM_Simulate, EightPairsTo1e5_Cvode, 8, SimulationMethod::kCvode, 1e5)
     ->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <memory>
 #include <type_traits>
 
+#include <Eigen/Eigenvalues>
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sunlinsol/sunlinsol_dense.h>
@@ -200,12 +201,28 @@ FailedCall IntegrateSample(void* mem, N_Vector state, double t_start, double t_e
   return {};
 }
 
+// Adams-Moulton while the plant's fastest mode is at most this many times the sampling
+// rate (spectral radius ρ(A)·Ts), BDF beyond. Every sample restarts the multistep method
+// from order 1 (the held input jumps), and Adams climbs to high order in fewer steps where its
+// smaller stability region does not bind. Measured on 500 white-input samples, Ts = 0.05 s,
+// rtol 1e-10 (bench/simulation_bench), Adams against BDF steps: the paper's one pair (ρTs =
+// 0.06) 7606 against 18580; 8 pairs to 10^3 rad/s (ρTs = 9.7) 43076 against 103864; 8 pairs to
+// 10^5 rad/s (ρTs = 561) 218140 against 216867; 8 pairs to 10^7 rad/s 2.1·10^6 against 296000.
+constexpr double kAdamsMaxStiffness = 500.0;
+
+bool PrefersAdams(const StateSpace& plant, double sampling_period_s) {
+  const Eigen::VectorXcd poles = plant.a.eigenvalues();
+  return poles.cwiseAbs().maxCoeff() * sampling_period_s <= kAdamsMaxStiffness;
+}
+
 // Fills output[0..] with y(k) = C x(k·Ts) + D u(k); on failure `output` holds the samples
 // reached and diagnostics say which call failed, with which flag, at which sample.
 bool SimulateWithCvode(const StateSpace& plant, const std::vector<double>& input,
                        double sampling_period_s, const SimulationOptions& options,
                        std::vector<double>& output, SimulationDiagnostics& diagnostics) {
   const int n = plant.states();
+  const bool adams = PrefersAdams(plant, sampling_period_s);
+  diagnostics.solver = adams ? "cvode-adams" : "cvode-bdf";
   // Both outlive the CVODE memory that points at them.
   std::string last_error;
   HeldInputSystem system{&plant, 0.0};
@@ -229,7 +246,8 @@ bool SimulateWithCvode(const StateSpace& plant, const std::vector<double>& input
   const MatrixHandle matrix(SUNDenseMatrix(n, n, context.get()));
   if (!state || !matrix) return Fail(diagnostics, "SUNDIALS allocation failed " + setup, "");
   const LinearSolverHandle linear_solver(SUNLinSol_Dense(state.get(), matrix.get(), context.get()));
-  const CvodeHandle cvode(CVodeCreate(CV_BDF, context.get()));
+  // Both with Newton iterations on the exact Jacobian A (one iteration: the system is linear).
+  const CvodeHandle cvode(CVodeCreate(adams ? CV_ADAMS : CV_BDF, context.get()));
   if (!linear_solver || !cvode) return Fail(diagnostics, "CVODE allocation failed " + setup, "");
   if (const FailedCall failed = ConfigureCvode(cvode.get(), state.get(), linear_solver.get(),
                                                matrix.get(), system, last_error, options);
@@ -295,7 +313,6 @@ SampledSimulation SimulateSampled(const StateSpace& continuous_plant,
     diagnostics.solver = "cvode-bdf";
     for (const double u : input) result.noiseless_output.push_back(continuous_plant.d * u);
   } else {
-    diagnostics.solver = "cvode-bdf";
     SimulateWithCvode(continuous_plant, input, sampling_period_s, options, result.noiseless_output,
                       diagnostics);
   }

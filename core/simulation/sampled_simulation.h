@@ -10,7 +10,7 @@ namespace foid {
 
 /// How the continuous plant is integrated between samples.
 enum class SimulationMethod {
-  kCvode = 0,           ///< SUNDIALS CVODE (BDF, dense direct solver), restarted where u jumps.
+  kCvode = 0,           ///< SUNDIALS CVODE (Adams or BDF, dense direct solver), restarted where u jumps.
   kExactRecursion = 1,  ///< The exact ZOH recursion x(k+1) = Ad x(k) + Bd u(k): the fast path.
 };
 
@@ -25,7 +25,7 @@ struct SimulationOptions {
 
 /// How the integration went. A failed integration is an outcome, reported here.
 struct SimulationDiagnostics {
-  std::string solver;             ///< "cvode-bdf" or "exact-zoh".
+  std::string solver;             ///< "cvode-adams", "cvode-bdf" or "exact-zoh".
   long internal_steps = 0;        ///< CVODE steps in all (0 for the recursion).
   long rhs_evaluations = 0;       ///< Right-hand-side evaluations in all (CVODE).
   long jacobian_evaluations = 0;  ///< Analytic Jacobian (= A) evaluations in all (CVODE).
@@ -48,7 +48,10 @@ struct SampledSimulation {
 /// so y(0) = D u(0) + e(0). e = WhiteGaussianNoise(N, noise_variance, noise_seed).
 ///
 /// kCvode integrates up to each sample with a stop time there, restarting (CVodeReInit at
-/// k·Ts) only where u(k) ≠ u(k−1), since only there x' jumps; the exact recursion uses Ad, Bd from
+/// k·Ts) only where u(k) ≠ u(k−1), since only there x' jumps. It uses CVODE's Adams-Moulton
+/// method ("cvode-adams") while the plant's spectral radius times Ts is at most 500, BDF
+/// ("cvode-bdf") for stiffer plants and for a plant without states; both use Newton iterations
+/// on the exact Jacobian A. The exact recursion uses Ad, Bd from
 /// DiscretizeZeroOrderHold. A plant without states is y = D u for either method.
 ///
 /// Throws InvalidArgument on "sampling_time" (finite, > 0), "noise_variance" (finite, ≥ 0),

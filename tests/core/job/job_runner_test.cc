@@ -40,7 +40,7 @@ TEST(RunJob, SimulateIsReproducibleBySeed) {
   EXPECT_NE(RunJob(ParseJobSpec(other))["result"]["simulation"]["y"],
             first["result"]["simulation"]["y"]);
   EXPECT_EQ(first["result"]["simulation"]["y"].size(), 500u);
-  EXPECT_EQ(first["result"]["simulation"]["solver"]["name"], "cvode-bdf");
+  EXPECT_EQ(first["result"]["simulation"]["solver"]["name"], "cvode-adams");
 }
 
 TEST(RunJob, CvodeAndExactRecursionAgree) {

@@ -44,32 +44,41 @@ double RelativeDifference(const std::vector<double>& reference, const std::vecto
   return largest_difference / largest_value;
 }
 
+// The shared fixture of both backends: the same plant and white input, noise-free.
+struct BothMethods {
+  SampledSimulation cvode;
+  SampledSimulation exact;
+};
+
+BothMethods SimulateWithBoth(const StateSpace& plant, std::size_t samples) {
+  const std::vector<double> input = GenerateTestInput(TestInputType::kWhite, samples, 1.0, 17);
+  return {SimulateSampled(plant, input, kSamplingPeriodS, 0.0, 1, Method(SimulationMethod::kCvode)),
+          SimulateSampled(plant, input, kSamplingPeriodS, 0.0, 1,
+                          Method(SimulationMethod::kExactRecursion))};
+}
+
 struct PlantCase {
   const char* name;
   double alpha;
   int pairs;
   double band_low;
   double band_high;
+  const char* solver;  // CVODE's method for this plant's stiffness ρ(A)·Ts
 };
 
 class CvodeAgainstRecursion : public testing::TestWithParam<PlantCase> {};
 
-// The shared fixture of both backends: the same plant and input, noise-free.
 TEST_P(CvodeAgainstRecursion, AgreeToOnePartPerMillion) {
   const PlantCase& plant_case = GetParam();
-  const StateSpace plant =
-      InertialPlant(plant_case.alpha, plant_case.pairs, plant_case.band_low, plant_case.band_high);
-  const std::vector<double> input = GenerateTestInput(TestInputType::kWhite, kSamples, 1.0, 17);
-  const SampledSimulation cvode =
-      SimulateSampled(plant, input, kSamplingPeriodS, 0.0, 1, Method(SimulationMethod::kCvode));
-  const SampledSimulation exact = SimulateSampled(plant, input, kSamplingPeriodS, 0.0, 1,
-                                                  Method(SimulationMethod::kExactRecursion));
+  const auto [cvode, exact] = SimulateWithBoth(
+      InertialPlant(plant_case.alpha, plant_case.pairs, plant_case.band_low, plant_case.band_high),
+      kSamples);
   ASSERT_TRUE(cvode.diagnostics.succeeded) << cvode.diagnostics.message;
   ASSERT_EQ(cvode.noiseless_output.size(), kSamples);
   ASSERT_EQ(exact.noiseless_output.size(), kSamples);
   const double difference = RelativeDifference(exact.noiseless_output, cvode.noiseless_output);
   EXPECT_LE(difference, 1e-6);
-  EXPECT_EQ(cvode.diagnostics.solver, "cvode-bdf");
+  EXPECT_EQ(cvode.diagnostics.solver, plant_case.solver);
   EXPECT_EQ(exact.diagnostics.solver, "exact-zoh");
   EXPECT_GE(cvode.diagnostics.internal_steps, static_cast<long>(kSamples - 1));
   EXPECT_GT(cvode.diagnostics.rhs_evaluations, cvode.diagnostics.internal_steps);
@@ -81,12 +90,36 @@ TEST_P(CvodeAgainstRecursion, AgreeToOnePartPerMillion) {
 
 INSTANTIATE_TEST_SUITE_P(
     PaperAndHighFidelityPlants, CvodeAgainstRecursion,
-    testing::Values(PlantCase{"alpha_1_0_one_pair", 1.0, 1, 0.1, 100.0},
-                    PlantCase{"alpha_0_9_one_pair", 0.9, 1, 0.1, 100.0},
-                    PlantCase{"alpha_1_1_one_pair", 1.1, 1, 0.1, 100.0},
-                    // Poles spread over [1e-3, 1e3] rad/s: stiff at Ts = 0.05 s.
-                    PlantCase{"alpha_0_9_eight_pairs", 0.9, 8, 1e-3, 1e3}),
+    testing::Values(PlantCase{"alpha_1_0_one_pair", 1.0, 1, 0.1, 100.0, "cvode-adams"},
+                    PlantCase{"alpha_0_9_one_pair", 0.9, 1, 0.1, 100.0, "cvode-adams"},
+                    PlantCase{"alpha_1_1_one_pair", 1.1, 1, 0.1, 100.0, "cvode-adams"},
+                    // Poles spread over [1e-3, 1e3] rad/s: mildly stiff at Ts = 0.05 s.
+                    PlantCase{"alpha_0_9_eight_pairs", 0.9, 8, 1e-3, 1e3, "cvode-adams"}),
     [](const testing::TestParamInfo<PlantCase>& info) { return std::string(info.param.name); });
+
+// The accuracy CVODE's defaults are tuned to: the paper's α = 0.9 plant (one ORA pair) under
+// 500 samples of white input, the case of bench/compare's Monte-Carlo run, within 1e-9 relative
+// of the exact recursion (measured 1.5e-10 with Adams, 1.4e-9 with BDF at the same tolerances).
+// Steps are deterministic for a fixed input and SUNDIALS build; the bound sits 15 % above the
+// 7606 measured with Debian's SUNDIALS 6.4.1, below BDF's 18580 on the same input.
+TEST(SimulateSampled, CvodeOnThePaperPlantIsAccurateInFewSteps) {
+  const auto [cvode, exact] = SimulateWithBoth(InertialPlant(0.9, 1, 0.1, 100.0), kSamples);
+  ASSERT_TRUE(cvode.diagnostics.succeeded) << cvode.diagnostics.message;
+  EXPECT_EQ(cvode.diagnostics.solver, "cvode-adams");
+  const double difference = RelativeDifference(exact.noiseless_output, cvode.noiseless_output);
+  EXPECT_LE(difference, 1e-9);
+  EXPECT_LE(cvode.diagnostics.internal_steps, 8750);
+  RecordProperty("relative_difference", FormatValue(difference));
+  RecordProperty("cvode_steps", std::to_string(cvode.diagnostics.internal_steps));
+}
+
+// Poles up to ≈ 10^5 rad/s (ρ(A)·Ts = 561 > 500): Adams' stability region binds, so BDF runs.
+TEST(SimulateSampled, CvodeUsesBdfOnAStiffPlant) {
+  const auto [cvode, exact] = SimulateWithBoth(InertialPlant(0.9, 8, 1e-3, 1e5), 60);
+  ASSERT_TRUE(cvode.diagnostics.succeeded) << cvode.diagnostics.message;
+  EXPECT_EQ(cvode.diagnostics.solver, "cvode-bdf");
+  EXPECT_LE(RelativeDifference(exact.noiseless_output, cvode.noiseless_output), 1e-6);
+}
 
 // 1/(s + 1) from rest under a unit step: y(k·Ts) = 1 − exp(−k·Ts) in closed form.
 TEST(SimulateSampled, FirstOrderStepResponseMatchesClosedForm) {
@@ -110,7 +143,7 @@ TEST(SimulateSampled, FirstOrderStepResponseMatchesClosedForm) {
 
 // CVODE restarts only where the held input jumps: under a step (one jump, at t = 0) it keeps
 // its history across every later sample, so it takes several times fewer steps than under
-// white noise (a jump at every sample, measured ≈ 38 steps a sample), with the same accuracy.
+// white noise (a jump at every sample, measured ≈ 15 steps a sample), with the same accuracy.
 TEST(SimulateSampled, CvodeRestartsOnlyWhereTheInputJumps) {
   const StateSpace plant = InertialPlant(0.9, 1, 0.1, 100.0);
   const std::vector<double> step = GenerateTestInput(TestInputType::kStep, kSamples, 1.0, 0);
