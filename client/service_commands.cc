@@ -144,6 +144,8 @@ json PagingBody(const ServiceCommandOptions& options) {
   if (!options.status.empty()) body["status"] = options.status;
   body["limit"] = options.limit;
   body["offset"] = options.offset;
+  // Only with --parts: a daemon older than the key refuses it, and absent means false.
+  if (options.include_parts) body["parts"] = true;
   return body;
 }
 

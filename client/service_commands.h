@@ -25,6 +25,7 @@ struct ServiceCommandOptions {
   int limit = 20;
   int offset = 0;
   bool include_results = false;
+  bool include_parts = false;  ///< list, query: the parts of spread experiments too
   // export
   std::string format;     ///< csv, json or mat
   std::string out_path;   ///< the file (json, mat) or directory (csv) to write

@@ -65,6 +65,8 @@ void PrintJobStatus(const json& status, std::ostream& out) {
       << "attempts   " << status["attempts"].get<int>() << "\n";
   if (status.contains("daemon") && status["daemon"].is_string())
     out << "daemon     " << Text(status["daemon"]) << "\n";
+  if (status.contains("part_of") && status["part_of"].is_string())
+    out << "part of    " << Text(status["part_of"]) << " (a part of that spread experiment)\n";
   if (status["alpha"].is_number()) out << "alpha      " << Number(status["alpha"]) << "\n";
   if (status["objective"].is_string()) out << "objective  " << Text(status["objective"]) << "\n";
   if (status["power_bound"]["min"].is_number())
@@ -92,6 +94,8 @@ void PrintJobTable(const json& page, std::ostream& out) {
                   Text(row["created_at"]).c_str(), Headline(row).c_str());
     std::string text = line;
     if (name_daemons) text.insert(text.size() - 1, "  [" + Text(row["daemon"]) + "]");
+    if (row.contains("part_of") && row["part_of"].is_string())
+      text.insert(text.size() - 1, "  part of " + Text(row["part_of"]));
     out << text;
   }
   const int total = page["total"].get<int>();

@@ -13,6 +13,7 @@ add_library(foid_transport
   reply_status.cc
   request_client.cc
   request_server.cc
+  result_paging.cc
   security_qos.cc
   uuid.cc
   wait_set.cc
@@ -21,4 +22,5 @@ add_library(foid_transport
 target_include_directories(foid_transport PUBLIC ${PROJECT_SOURCE_DIR})
 # foid_wire is an interface library carrying the generated foid.c: linked PRIVATE, foid.c is
 # compiled once, into foid_transport, and the generated header stays out of the public API.
-target_link_libraries(foid_transport PUBLIC CycloneDDS::ddsc PRIVATE foid_wire ${CMAKE_DL_LIBS})
+# result_paging.h speaks JSON (nlohmann, header-only).
+target_link_libraries(foid_transport PUBLIC CycloneDDS::ddsc nlohmann_json::nlohmann_json PRIVATE foid_wire ${CMAKE_DL_LIBS})

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 
+#include "core/invalid_argument.h"
 #include "core/job/design_jobs.h"
 #include "core/job/experiment_units.h"
 #include "core/job/job_spec.h"
 #include "core/job/json_text.h"
+#include "server/spread_plan.h"
 
 namespace foid::server {
 
@@ -35,6 +37,18 @@ store::NewJob AdmitJob(const nlohmann::json& spec_document, const std::string& r
   job.time_limit_s = spec.time_limit_s > 0 ? spec.time_limit_s : policy.default_time_limit_s;
   for (const JobUnit& unit : PlanJobUnits(spec, policy.runs_per_unit))
     job.units.push_back(ToJson(unit).dump());
+  // A part is known by its request id (list hides it and names its parent from it), so the id
+  // and the spec's placement.part must agree, and no other job may take a part's id.
+  if (const std::optional<JobPart>& part = spec.placement.part) {
+    const std::string expected = PartRequestId(part->coordinator, part->parent_job, part->index);
+    Require(request_id == expected, "placement.part",
+            "a part must be submitted with the request id " + expected + " (got \"" +
+                request_id + "\")");
+  } else {
+    Require(request_id.rfind(store::kPartRequestIdPrefix, 0) != 0, "request_id",
+            "must not begin with \"" + std::string(store::kPartRequestIdPrefix) +
+                "\", which only the parts of spread experiments use (got \"" + request_id + "\")");
+  }
   return job;
 }
 

@@ -1,5 +1,6 @@
 #include "server/job_views.h"
 
+#include "server/spread_plan.h"
 #include "server/store/job_state.h"
 #include "server/time_format.h"
 
@@ -24,6 +25,7 @@ json ErrorJson(const std::string& error_json) {
 }  // namespace
 
 json JobStatusJson(const store::JobRecord& job) {
+  const std::string part_of = PartOf(job.request_id);
   return {{"job", job.id},
           {"kind", job.kind},
           {"state", store::ToString(job.state)},
@@ -39,7 +41,8 @@ json JobStatusJson(const store::JobRecord& job) {
           {"objective", job.objective.empty() ? json(nullptr) : json(job.objective)},
           {"power_bound", {{"min", OptionalNumber(job.power_bound_min)},
                            {"max", OptionalNumber(job.power_bound_max)}}},
-          {"time_limit_s", job.time_limit_s > 0 ? json(job.time_limit_s) : json(nullptr)}};
+          {"time_limit_s", job.time_limit_s > 0 ? json(job.time_limit_s) : json(nullptr)},
+          {"part_of", part_of.empty() ? json(nullptr) : json(part_of)}};
 }
 
 json JobResultJson(const store::JobRecord& job) {

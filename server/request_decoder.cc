@@ -43,6 +43,13 @@ void ReadPaging(JsonObjectReader& reader, store::JobFilter& filter) {
             "must be ≥ 0 (got " + std::to_string(*offset) + ")");
     filter.offset = static_cast<int>(*offset);
   }
+  // The parts of spread experiments are their parents' business: shown only when asked for.
+  filter.include_parts = false;
+  if (reader.Has("parts")) {
+    const json& value = reader.Value("parts");
+    Require(value.is_boolean(), "parts", "must be true or false");
+    filter.include_parts = value.get<bool>();
+  }
 }
 
 std::optional<double> ReadTime(JsonObjectReader& reader, const std::string& key) {

@@ -37,7 +37,8 @@ struct JobQuery {
   bool include_results = false;
 };
 
-/// The body of list: {kind?, status?, limit?, offset?}.
+/// The body of list: {kind?, status?, limit?, offset?, parts?}; parts (default false) keeps
+/// the parts of spread experiments in the page.
 JobQuery ReadListBody(const nlohmann::json& body);
 
 /// The body of query: list's fields and alpha, alpha_min/max, objective, power_bound_min/max,

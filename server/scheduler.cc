@@ -30,6 +30,11 @@ std::string FormatSeconds(double seconds) {
 
 }  // namespace
 
+json TimeLimitError(double time_limit_s, const std::string& detail) {
+  return ErrorObject("limits.time_s", "the job ran longer than its limit of " +
+                                          FormatSeconds(time_limit_s) + " s" + detail);
+}
+
 Scheduler::Scheduler(const std::string& database_path, SchedulerOptions options,
                      JobEventSink events)
     : store_(store::JobStore::Open(database_path)),
@@ -132,6 +137,15 @@ void Scheduler::FinishJob(const std::string& job_id) {
 
 void Scheduler::CancelJob(const std::string& job_id) { pool_.CancelJob(job_id); }
 
+void Scheduler::FailJob(const std::string& job_id, json error) {
+  {
+    std::lock_guard lock(mutex_);
+    fail_requests_.emplace_back(job_id, std::move(error));
+    notified_ = true;
+  }
+  wake_.notify_one();
+}
+
 void Scheduler::Stop() {
   {
     std::lock_guard lock(mutex_);
@@ -155,6 +169,7 @@ void Scheduler::Run() {
   while (true) {
     std::deque<TaskOutcome> outcomes;
     std::vector<std::string> finish;
+    std::vector<std::pair<std::string, json>> failures;
     {
       std::unique_lock lock(mutex_);
       wake_.wait_for(lock, kPollInterval,
@@ -162,7 +177,17 @@ void Scheduler::Run() {
       if (stopping_) return;
       outcomes.swap(outcomes_);
       finish.swap(finish_requests_);
+      failures.swap(fail_requests_);
       notified_ = false;
+    }
+    for (const auto& [job_id, error] : failures) {
+      try {
+        const std::optional<store::JobRecord> job = store_.FindStatus(job_id);
+        if (job && !store::IsTerminal(job->state)) Fail(job_id, error);
+      } catch (const std::exception& failure) {
+        // Its asker (the spread coordinator) asks again while the job has not ended.
+        Complain("fail", "could not fail job " + job_id + ": " + failure.what());
+      }
     }
     awaiting_finish_.insert(finish.begin(), finish.end());
     for (TaskOutcome& outcome : outcomes) unrecorded_.push_back(std::move(outcome));
@@ -223,8 +248,7 @@ void Scheduler::Dispatch(const store::UnitRecord& unit) {
   task.payload_json = R"({"spec":)" + job->spec_json + R"(,"unit":)" + unit.payload_json + "}";
   task.deadline = DeadlineOf(*job);
   if (task.deadline <= Clock::now()) {
-    Fail(job->id, ErrorObject("limits.time_s", "the job ran longer than its limit of " +
-                                             FormatSeconds(job->time_limit_s) + " s"));
+    Fail(job->id, TimeLimitError(job->time_limit_s));
     return;
   }
   pool_.Start(std::move(task));
@@ -239,8 +263,7 @@ void Scheduler::Handle(const TaskOutcome& outcome) {
       break;
     case TaskOutcomeKind::kTimedOut: {
       const std::optional<store::JobRecord> job = store_.FindStatus(job_id);
-      Fail(job_id, ErrorObject("limits.time_s", "the job ran longer than its limit of " +
-                                              FormatSeconds(job ? job->time_limit_s : 0) + " s"));
+      Fail(job_id, TimeLimitError(job ? job->time_limit_s : 0));
       break;
     }
     case TaskOutcomeKind::kCrashed:

@@ -30,6 +30,10 @@ struct SchedulerOptions {
 /// Called with every state or progress change of a job (from the scheduler's thread).
 using JobEventSink = std::function<void(const transport::JobEventMessage&)>;
 
+/// The error of a job that ran past its limit: {"field": "limits.time_s", "rule": "the job
+/// ran longer than its limit of N s" + detail}.
+nlohmann::json TimeLimitError(double time_limit_s, const std::string& detail = "");
+
 /// Runs queued units on the worker pool and turns their outcomes into job results.
 ///
 /// The database is the queue: the scheduler thread claims a unit only when a worker is idle,
@@ -52,6 +56,10 @@ class Scheduler {
   void FinishJob(const std::string& job_id);
   /// The job was cancelled in the store: kill the workers running its units.
   void CancelJob(const std::string& job_id);
+  /// Fails the job with `error` ({"field", "rule"}) on the scheduler's thread, its running
+  /// units killed, unless it has ended by then (a spread job past its time limit while a part
+  /// is still out, server/spread_coordinator.h).
+  void FailJob(const std::string& job_id, nlohmann::json error);
   /// Kills running workers (their units are re-queued in the store) and joins the thread.
   void Stop();
 
@@ -86,6 +94,7 @@ class Scheduler {
   std::condition_variable wake_;
   std::deque<TaskOutcome> outcomes_;
   std::vector<std::string> finish_requests_;
+  std::vector<std::pair<std::string, nlohmann::json>> fail_requests_;
   bool notified_ = false;
   bool stopping_ = false;
 

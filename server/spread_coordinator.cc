@@ -5,9 +5,11 @@
 #include <iostream>
 
 #include "core/job/json_text.h"
+#include "proto/result_paging.h"
 #include "proto/uuid.h"
 #include "server/spread_plan.h"
 #include "server/store/job_state.h"
+#include "server/store/unix_time.h"
 
 namespace foid::server {
 namespace {
@@ -23,6 +25,15 @@ constexpr std::chrono::seconds kDiscoveryGrace(3);
 constexpr std::chrono::milliseconds kCallTimeout(3000), kResend(500);
 // A part's result is the raw outputs of its units: bounded like any stored result document.
 constexpr std::int64_t kMaxPartResultBytes = std::int64_t{1} << 30;
+
+// `object[key]`, or null when `object` is not an object or lacks it: a peer's reply is read
+// through this, since operator[] of a const json is undefined for a missing key.
+const json& Member(const json& object, const char* key) {
+  static const json kNone;
+  if (!object.is_object()) return kNone;
+  const auto found = object.find(key);
+  return found == object.end() ? kNone : *found;
+}
 
 json ParseReplyBody(const transport::ReplyMessage& reply) {
   return json::parse(reply.body, nullptr, /*allow_exceptions=*/false);
@@ -140,6 +151,17 @@ void SpreadCoordinator::Drive(const store::PartRecord& part, const std::vector<s
     }
     return;
   }
+  // The parent's time limit covers its parts: counted, like its local units', from when its
+  // first unit started here (started_at; after a restart the local units get their full time
+  // again, a part not). Failing it cancels the part next round (the terminal branch above).
+  if (parent->time_limit_s > 0 && parent->started_at &&
+      store::UnixNow() > *parent->started_at + parent->time_limit_s) {
+    scheduler_.FailJob(part.job_id,
+                       TimeLimitError(parent->time_limit_s,
+                                      " (part " + std::to_string(part.index) + " on daemon " +
+                                          part.daemon + " had not finished)"));
+    return;
+  }
   if (!alive) {
     if (Clock::now() - started_ < kDiscoveryGrace) return;
     TakeBack(part, "daemon " + part.daemon + " is not alive");
@@ -178,11 +200,11 @@ void SpreadCoordinator::Submit(const store::PartRecord& part) {
   }
   if (!reply) return;  // resent next round with the same request id
   const json body = ParseReplyBody(*reply);
-  if (reply->status != ReplyStatus::kOk || !body.is_object() || !body["job"].is_string()) {
+  if (reply->status != ReplyStatus::kOk || !Member(body, "job").is_string()) {
     TakeBack(part, "daemon " + part.daemon + " refused it (" + reply->error + ")");
     return;
   }
-  store_.SetPartPeerJob(part.job_id, part.index, body["job"].get<std::string>());
+  store_.SetPartPeerJob(part.job_id, part.index, Member(body, "job").get<std::string>());
   part_status_[{part.job_id, part.index}] = "queued";
 }
 
@@ -191,13 +213,14 @@ void SpreadCoordinator::Poll(const store::PartRecord& part) {
       Ask(part, "status", {{"job", part.peer_job}});
   if (!reply) return;  // the peer's liveliness decides whether it is lost
   const json status = ParseReplyBody(*reply);
-  if (reply->status != ReplyStatus::kOk || !status.is_object() || !status["state"].is_string()) {
+  if (reply->status != ReplyStatus::kOk || !Member(status, "state").is_string()) {
     TakeBack(part, "daemon " + part.daemon + " no longer holds job " + part.peer_job);
     return;
   }
-  const std::string state = status["state"].get<std::string>();
+  const std::string state = Member(status, "state").get<std::string>();
   if (state == "queued" || state == "running") {
-    const double progress = status["progress"].is_number() ? status["progress"].get<double>() : 0;
+    const json& progress_value = Member(status, "progress");
+    const double progress = progress_value.is_number() ? progress_value.get<double>() : 0;
     part_status_[{part.job_id, part.index}] =
         state + " " + std::to_string(static_cast<int>(progress * 100)) + " %";
     return;
@@ -206,49 +229,46 @@ void SpreadCoordinator::Poll(const store::PartRecord& part) {
     TakeBack(part, "its copy on daemon " + part.daemon + " ended " + state);
     return;
   }
-  // The result, page by page as the client fetches it (server/result_pages.h).
-  std::optional<transport::ReplyMessage> page = Ask(part, "result", {{"job", part.peer_job}});
-  if (!page || page->status != ReplyStatus::kOk) return;
-  json body = ParseReplyBody(*page);
-  if (body.is_object() && body.contains("page")) {
-    std::string text;
-    while (true) {
-      const json& piece = body["page"];
-      if (!piece.is_object() || !piece["text"].is_string() || !piece["bytes"].is_number_integer() ||
-          !piece["next_offset"].is_number_integer() || piece["bytes"] > kMaxPartResultBytes ||
-          piece.value("offset", std::int64_t{-1}) != static_cast<std::int64_t>(text.size()))
-        return TakeBack(part, "its result pages from daemon " + part.daemon + " do not fit");
-      text += piece["text"].get<std::string>();
-      const std::int64_t next = piece["next_offset"], bytes = piece["bytes"];
-      if (next != static_cast<std::int64_t>(text.size()) || next > bytes)
-        return TakeBack(part, "its result pages from daemon " + part.daemon + " do not fit");
-      if (next == bytes) break;
-      page = Ask(part, "result", {{"job", part.peer_job}, {"offset", next}});
-      if (!page || page->status != ReplyStatus::kOk) return;  // fetched again next round
-      body = ParseReplyBody(*page);
-    }
-    body = json::parse(text, nullptr, /*allow_exceptions=*/false);
+  // The result, page by page as the client fetches it (proto/result_paging.h).
+  const transport::FetchedResult fetched = transport::FetchResultPages(
+      [&](std::int64_t offset) -> std::optional<json> {
+        json request = {{"job", part.peer_job}};
+        if (offset > 0) request["offset"] = offset;
+        const std::optional<transport::ReplyMessage> page = Ask(part, "result", request);
+        if (!page || page->status != ReplyStatus::kOk) return std::nullopt;
+        return ParseReplyBody(*page);
+      },
+      kMaxPartResultBytes);
+  switch (fetched.outcome) {
+    case transport::FetchedResult::Outcome::kNoReply:
+      return;  // fetched again next round
+    case transport::FetchedResult::Outcome::kBroken:
+      return TakeBack(part, "its result pages from daemon " + part.daemon + " do not fit (" +
+                                fetched.rule + ")");
+    case transport::FetchedResult::Outcome::kComplete:
+      break;
   }
-  Record(part, body);
+  Record(part, fetched.document);
 }
 
 void SpreadCoordinator::Record(const store::PartRecord& part, const json& result) {
-  const bool shaped = result.is_object() && result["part"].is_object() &&
-                      result["part"]["job"] == part.job_id &&
-                      result["part"]["index"] == part.index && result["units"].is_array() &&
-                      result["units"].size() == static_cast<std::size_t>(part.unit_count);
+  const json& about = Member(result, "part");
+  const json& outputs_sent = Member(result, "units");
+  const bool shaped = Member(about, "job") == part.job_id && Member(about, "index") == part.index &&
+                      outputs_sent.is_array() &&
+                      outputs_sent.size() == static_cast<std::size_t>(part.unit_count);
   if (!shaped) return TakeBack(part, "its result from daemon " + part.daemon + " is malformed");
   const std::vector<store::UnitRecord> units = store_.Units(part.job_id);
   // Each output must be of the unit it stands for (RunExperimentBound names its block).
   for (int i = 0; i < part.unit_count; ++i) {
     const json payload = json::parse(units.at(std::size_t(part.first_unit + i)).payload_json);
-    const json& output = result["units"][std::size_t(i)];
-    if (!output.is_object() || output["bound_index"] != payload["bound_index"] ||
-        output["first_run"] != payload["first_run"])
+    const json& output = outputs_sent[std::size_t(i)];
+    if (Member(output, "bound_index") != payload["bound_index"] ||
+        Member(output, "first_run") != payload["first_run"])
       return TakeBack(part, "its result from daemon " + part.daemon + " names other units");
   }
   std::vector<std::string> outputs;
-  for (const json& output : result["units"]) outputs.push_back(DumpJson(output));
+  for (const json& output : outputs_sent) outputs.push_back(DumpJson(output));
   const bool last = store_.CompletePart(part.job_id, part.index, outputs);
   part_status_[{part.job_id, part.index}] = "done";
   if (last) scheduler_.FinishJob(part.job_id);

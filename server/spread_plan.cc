@@ -35,7 +35,15 @@ std::vector<store::NewPart> PlanParts(std::size_t unit_count, int own_workers,
 }
 
 std::string PartRequestId(const std::string& coordinator, const std::string& job_id, int index) {
-  return "part:" + coordinator + ":" + job_id + ":" + std::to_string(index);
+  return std::string(store::kPartRequestIdPrefix) + coordinator + ":" + job_id + ":" +
+         std::to_string(index);
+}
+
+std::string PartOf(const std::string& request_id) {
+  const std::string_view prefix = store::kPartRequestIdPrefix;
+  const std::size_t index_colon = request_id.rfind(':');
+  if (request_id.rfind(prefix, 0) != 0 || index_colon <= prefix.size()) return "";
+  return request_id.substr(prefix.size(), index_colon - prefix.size());
 }
 
 }  // namespace foid::server

@@ -21,4 +21,8 @@ std::vector<store::NewPart> PlanParts(std::size_t unit_count, int own_workers,
 /// restart or a lost reply, so a resubmission returns the peer's existing copy.
 std::string PartRequestId(const std::string& coordinator, const std::string& job_id, int index);
 
+/// The parent a part's request id names, "COORDINATOR:JOB" (what `list` shows as part_of);
+/// empty for a request id that is not a part's.
+std::string PartOf(const std::string& request_id);
+
 }  // namespace foid::server

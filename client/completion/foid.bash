@@ -11,8 +11,8 @@ _foid_command_options() {
     submit) echo "--data --wait --max-wait --request-id --daemon --spread" ;;
     wait)   echo "--max-wait" ;;
     status|result|cancel|health) echo "" ;;
-    list)   echo "--kind --status --limit --offset" ;;
-    query)  echo "--kind --status --limit --offset --where --objective --results" ;;
+    list)   echo "--kind --status --limit --offset --parts" ;;
+    query)  echo "--kind --status --limit --offset --parts --where --objective --results" ;;
     export) echo "--format --out" ;;
     plot)   echo "--what --out --parameters --bound" ;;
     report) echo "--out" ;;

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "server/store/job_records.h"
+
 namespace foid::store {
 namespace {
 
@@ -37,6 +39,9 @@ std::string WhereClause(const JobFilter& filter) {
   add(filter.power_bound_max.has_value(), "power_bound_min <= :power_bound_max");
   add(filter.created_after.has_value(), "created_at > :created_after");
   add(filter.created_before.has_value(), "created_at < :created_before");
+  // substr, not LIKE: LIKE ignores case, and request ids are compared exactly everywhere else.
+  static_assert(kPartRequestIdPrefix == "part:", "the condition below spells the prefix out");
+  add(!filter.include_parts, "substr(request_id, 1, 5) <> 'part:'");
   return where;
 }
 

@@ -22,6 +22,9 @@ struct JobFilter {
   // missing end is unbounded). Jobs without a power bound never match.
   std::optional<double> power_bound_min{}, power_bound_max{};
   std::optional<double> created_after{}, created_before{};  // unix seconds, both exclusive
+  // false: leave out the parts of spread experiments (request id kPartRequestIdPrefix…), as
+  // `foid list` does unless --parts.
+  bool include_parts = true;
   int limit = 20;                                           // ≥ 0; paging
   int offset = 0;                                           // ≥ 0
   // Query fills spec_json and result_json only when set: documents can be megabytes (an

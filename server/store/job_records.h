@@ -2,11 +2,17 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "server/store/job_state.h"
 
 namespace foid::store {
+
+/// How every part of a spread experiment's request id begins (server/spread_plan.h's
+/// PartRequestId, "part:COORDINATOR:JOB:INDEX"); admission keeps it for parts alone, so it
+/// tells a part from any other job (JobFilter::include_parts, `foid list --parts`).
+inline constexpr std::string_view kPartRequestIdPrefix = "part:";
 
 /// Units [first_unit, first_unit + unit_count) of a spread job, handed to the peer `daemon`.
 struct NewPart {

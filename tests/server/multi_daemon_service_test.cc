@@ -62,7 +62,7 @@ TEST(MultiDaemon, ThreeDaemonsLookLikeOneService) {
   EXPECT_EQ(ids, (std::set<std::string>{"d1", "d2", "d3"}));
 
   // d1 and d2 busy: the least loaded is d3, once their announcements say so.
-  const std::string long_spec = WriteSpec(service.folder(), "long.json", LongExperiment(1, 3000));
+  const std::string long_spec = WriteSpec(service.folder(), "long.json", BusyExperiment());
   const std::string long1 = ClientJson({"submit", long_spec, "--daemon", "d1"}, domain)["job"];
   const std::string long2 = ClientJson({"submit", long_spec, "--daemon", "d2"}, domain)["job"];
   ASSERT_TRUE(AnnouncementsBecome(domain, [](const auto& entries) {

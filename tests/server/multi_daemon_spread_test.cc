@@ -1,10 +1,8 @@
 // One experiment spread over three foidd on one DDS domain (loopback), through the real
 // `foid`: the coordinator keeps the parent job and hands parts to its peers, each stored where
 // it runs; the merged table equals `foid run`'s; a part holder killed with SIGKILL costs
-// nothing but time; without peers a spread job runs locally; a malformed part is refused
+// nothing but time; the parent's time limit covers its parts; without peers a spread job runs locally; a malformed part is refused
 // naming its field (README "Several daemons").
-
-#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -15,56 +13,11 @@ namespace foid::testing {
 namespace {
 
 using nlohmann::json;
-using Clock = std::chrono::steady_clock;
-
-// Until `ready` holds for the job's status (60 s at most); the last status seen.
-json StatusUntil(const std::string& job, std::uint32_t domain,
-                 const std::function<bool(const json&)>& ready) {
-  const auto deadline = Clock::now() + std::chrono::seconds(60);
-  json status;
-  while (Clock::now() < deadline) {
-    status = ClientJson({"status", job}, domain);
-    if (ready(status)) return status;
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  }
-  ADD_FAILURE() << "status never became ready: " << status.dump();
-  return status;
-}
-
-// Every daemon's jobs of one kind, by daemon.
-std::map<std::string, int> ExperimentsByDaemon(std::uint32_t domain) {
-  std::map<std::string, int> counts;
-  const json page = ClientJson({"list", "--kind", "experiment", "--limit", "50"}, domain);
-  for (const json& row : page["jobs"]) ++counts[row["daemon"].get<std::string>()];
-  return counts;
-}
-
-json RunInProcess(const std::string& spec_path) {
-  const ProgramRun run = RunProgram({FOID_CLI, "run", spec_path, "--json"});
-  EXPECT_EQ(run.exit_code, 0) << run.out;
-  return json::parse(run.out, nullptr, /*allow_exceptions=*/false);
-}
-
-// The coordinator learns its peers from their announcements (refreshed every 250 ms): wait
-// until every daemon's health lists the other two as peers it would spread to (daemon.peers).
-void WaitForThreeDaemons(std::uint32_t domain) {
-  const auto deadline = Clock::now() + std::chrono::seconds(30);
-  const auto all_see_two_peers = [](const json& health) {
-    if (!health.contains("daemons") || health["daemons"].size() < 3) return false;
-    for (const json& daemon : health["daemons"])
-      if (daemon["daemon"]["peers"].size() < 2) return false;
-    return true;
-  };
-  while (Clock::now() < deadline && !all_see_two_peers(ClientJson({"health"}, domain)))
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  ASSERT_TRUE(all_see_two_peers(ClientJson({"health"}, domain)))
-      << "the daemons never saw each other as peers";
-}
 
 TEST(SpreadExperiment, PartsRunOnPeersAndTheMergedTableEqualsFoidRun) {
   ThreeDaemons service;
   const std::uint32_t domain = service.domain();
-  WaitForThreeDaemons(domain);
+  WaitForPeers(LoopbackClient(domain), 3);
   const std::string spec = WriteSpec(service.folder(), "spread.json", LongExperiment(5, 200));
   const json submitted = ClientJson({"submit", spec, "--spread", "--daemon", "d1"}, domain);
   EXPECT_EQ(submitted["units"], 100);  // 2 bounds × 200 runs / 4 runs per unit
@@ -72,8 +25,20 @@ TEST(SpreadExperiment, PartsRunOnPeersAndTheMergedTableEqualsFoidRun) {
   EXPECT_EQ(result["daemon"], "d1");
   EXPECT_EQ(result["status"], "done") << result.dump();
   // One part on each peer, stored there as a job of its own; the parent on d1.
-  EXPECT_EQ(ExperimentsByDaemon(domain),
+  EXPECT_EQ(ExperimentsByDaemon(LoopbackClient(domain)),
             (std::map<std::string, int>{{"d1", 1}, {"d2", 1}, {"d3", 1}}));
+  // `list` shows the parent alone; with --parts each part names it, in JSON and in the table.
+  const std::string job = submitted["job"];
+  EXPECT_EQ(ClientJson({"list"}, domain)["total"], 1);
+  const json all = ClientJson({"list", "--parts"}, domain);
+  EXPECT_EQ(all["total"], 3);
+  for (const json& row : all["jobs"])
+    EXPECT_EQ(row["part_of"], row["daemon"] == "d1" ? json(nullptr) : json("d1:" + job)) << row;
+  const ProgramRun table = RunClient({"list", "--parts"}, domain);
+  std::size_t named = 0;
+  for (std::size_t at = 0; (at = table.out.find("part of d1:" + job, at)) != std::string::npos; ++at)
+    ++named;
+  EXPECT_EQ(named, 2u) << table.out;
   EXPECT_EQ(WithoutTimes(result), WithoutTimes(RunInProcess(spec)));
 }
 
@@ -82,16 +47,13 @@ TEST(SpreadExperiment, AKilledPartHolderCostsOnlyTime) {
   const std::uint32_t domain = service.domain();
   DaemonProcess& d3 = service.daemons[2];
   // d3 busy for far longer than the test: its part waits there, acknowledged, behind this job.
-  const std::string busy = WriteSpec(service.folder(), "busy.json", LongExperiment(1, 3000));
+  const std::string busy = WriteSpec(service.folder(), "busy.json", BusyExperiment());
   ClientJson({"submit", busy, "--daemon", "d3"}, domain);
-  WaitForThreeDaemons(domain);
+  WaitForPeers(LoopbackClient(domain), 3);
   const std::string spec = WriteSpec(service.folder(), "spread.json", LongExperiment(6, 200));
   const std::string job = ClientJson({"submit", spec, "--spread", "--daemon", "d1"}, domain)["job"];
-  StatusUntil(job, domain, [](const json& status) {
-    const std::string message = status["message"].get<std::string>();
-    return message.find("on d3: queued") != std::string::npos ||
-           message.find("on d3: running") != std::string::npos;
-  });
+  StatusUntil(LoopbackClient(domain), job,
+              [](const json& status) { return PartWaitsOn(status, "d3"); });
   d3.Kill();  // its part acknowledged and unfinished
   const json result = ClientJson({"wait", job, "--max-wait", "120"}, domain);
   EXPECT_EQ(result["status"], "done") << result.dump();
@@ -102,16 +64,34 @@ TEST(SpreadExperiment, AKilledPartHolderCostsOnlyTime) {
   // d3 returns with its copy of the part still queued: the coordinator cancels it, and the
   // parent's result stays as it is.
   d3.Start(service.arguments);
-  const auto deadline = Clock::now() + std::chrono::seconds(30);
-  json cancelled;
-  while (Clock::now() < deadline && cancelled.empty()) {
-    const json page = ClientJson({"list", "--status", "cancelled"}, domain);
-    for (const json& row : page["jobs"])
-      if (row["daemon"] == "d3") cancelled = row;
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  }
+  const json cancelled = CancelledJobOn(LoopbackClient(domain), "d3");
   EXPECT_FALSE(cancelled.empty()) << "d3's stale copy of the part was not cancelled";
   EXPECT_EQ(WithoutTimes(ClientJson({"result", job}, domain)), WithoutTimes(result));
+}
+
+// The parent's time limit covers its parts: d3 is busy, so its part waits there, queued, past
+// the parent's limit; the parent fails naming the limit and that part, and d3's copy is
+// cancelled. (Its own units and d2's part take well under a second: only the part can be late.)
+TEST(SpreadExperiment, TheParentsTimeLimitCoversItsParts) {
+  ThreeDaemons service;
+  const std::uint32_t domain = service.domain();
+  // d3's part must still wait behind this job when the parent's 5 s run out.
+  const std::string busy = WriteSpec(service.folder(), "busy.json", BusyExperiment());
+  ClientJson({"submit", busy, "--daemon", "d3"}, domain);
+  WaitForPeers(LoopbackClient(domain), 3);
+  json limited = LongExperiment(8, 24);
+  limited["limits"] = {{"time_s", 5}};
+  const std::string spec = WriteSpec(service.folder(), "limited.json", limited);
+  const std::string job = ClientJson({"submit", spec, "--spread", "--daemon", "d1"}, domain)["job"];
+  const ProgramRun waited = RunClient({"wait", job, "--max-wait", "60", "--json"}, domain);
+  const json result = json::parse(waited.out, nullptr, /*allow_exceptions=*/false);
+  EXPECT_EQ(result["status"], "failed") << waited.out;
+  EXPECT_EQ(result["error"]["field"], "limits.time_s") << waited.out;
+  EXPECT_NE(result["error"]["rule"].get<std::string>().find("on daemon d3 had not finished"),
+            std::string::npos)
+      << waited.out;
+  const json cancelled = CancelledJobOn(LoopbackClient(domain), "d3");
+  EXPECT_EQ(cancelled["part_of"], "d1:" + job) << cancelled.dump();
 }
 
 TEST(SpreadExperiment, WithoutPeersItRunsHereAndMalformedPartsAreRefused) {

@@ -4,7 +4,8 @@
 // design example to foidd on host A, waits, lists and queries; and without the peer list the
 // client finds no daemon, so it is the unicast configuration that makes the first test work.
 // Three daemons on three hosts and a client on a fourth look like one service; one of them
-// killed mid-run leaves the others answering and loses nothing it acknowledged.
+// killed mid-run leaves the others answering and loses nothing it acknowledged; an experiment
+// spread from one of them puts parts on the other two hosts, and survives a part holder killed.
 // Needs CAP_NET_ADMIN and CAP_SYS_ADMIN; skips, naming them, without.
 
 #include <gtest/gtest.h>
@@ -18,7 +19,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "tests/server/daemon_harness.h"
+#include "tests/server/multi_daemon_helpers.h"
 #include "tests/support/netns_hosts.h"
 
 namespace foid::testing {
@@ -120,31 +121,43 @@ TEST_F(RemoteHosts, WithoutPeersAndMulticastTheClientFindsNoDaemon) {
   EXPECT_EQ(daemon.Stop(), 0);
 }
 
-// Issue 12's three hosts: a daemon each (ids h1, h2, h3), the client on a fourth host. Jobs
-// addressed to each run there and the merged list names all three; h2 is killed while it
-// runs an acknowledged experiment: health and list keep answering from h1 and h3, and when
-// h2 returns (same database) the experiment finishes there with `foid run`'s numbers.
-TEST_F(RemoteHosts, ThreeDaemonsOnThreeHostsAreOneServiceAndSurviveAKill) {
-  NetnsHosts hosts(4);
-  constexpr std::size_t kClient = 3;
+// Issue 12's three hosts: a daemon each (ids h1, h2, h3, host i+1 runs h{i+1}), all with
+// --runs-per-unit 4, and the client on a fourth host.
+struct ThreeHostService {
+  ThreeHostService() {
+    for (std::size_t i = 0; i < 3; ++i) {
+      configs[i] = hosts.WriteDdsConfig(i);
+      daemons[i].UseDaemonId("h" + std::to_string(i + 1));
+    }
+    for (std::size_t i = 0; i < 3; ++i) Start(i);
+  }
+  void Start(std::size_t i) {
+    StartDaemonOn(daemons[i], hosts, i, configs[i], kClient, client_config, {"--runs-per-unit", "4"});
+  }
+  // `foid ARGUMENTS --json` on the client's host, expected to succeed.
+  ClientCall client() const {
+    return [this](std::vector<std::string> arguments) {
+      arguments.push_back("--json");
+      const ProgramRun run = RunClientOn(hosts, kClient, client_config, arguments, domain);
+      EXPECT_EQ(run.exit_code, 0) << arguments[0] << ": " << run.out;
+      return json::parse(run.out, nullptr, /*allow_exceptions=*/false);
+    };
+  }
+  static constexpr std::size_t kClient = 3;
+  NetnsHosts hosts{4};  // before the daemons: foidd goes before its namespace
   const std::string client_config = hosts.WriteDdsConfig(kClient);
-  DaemonProcess daemons[3];
   std::string configs[3];
-  for (std::size_t i = 0; i < 3; ++i) {
-    configs[i] = hosts.WriteDdsConfig(i);
-    daemons[i].UseDaemonId("h" + std::to_string(i + 1));
-  }
+  DaemonProcess daemons[3];
   const std::uint32_t domain = daemons[0].domain();  // every harness of a process: one domain
-  for (std::size_t i = 0; i < 3; ++i) {
-    StartDaemonOn(daemons[i], hosts, i, configs[i], kClient, client_config,
-                  {"--runs-per-unit", "4"});
-  }
-  const auto client = [&](std::vector<std::string> arguments) {
-    arguments.push_back("--json");
-    const ProgramRun run = RunClientOn(hosts, kClient, client_config, std::move(arguments), domain);
-    EXPECT_EQ(run.exit_code, 0) << arguments[0] << ": " << run.out;
-    return json::parse(run.out, nullptr, /*allow_exceptions=*/false);
-  };
+};
+
+// Jobs addressed to each daemon run there and the merged list names all three; h2 is killed
+// while it runs an acknowledged experiment: health and list keep answering from h1 and h3, and
+// when h2 returns (same database) the experiment finishes there with `foid run`'s numbers.
+TEST_F(RemoteHosts, ThreeDaemonsOnThreeHostsAreOneServiceAndSurviveAKill) {
+  ThreeHostService service;
+  const ClientCall client = service.client();
+  DaemonProcess(&daemons)[3] = service.daemons;
   ASSERT_EQ(client({"health"})["daemons"].size(), 3u);
 
   const std::string design = std::string(FOID_EXAMPLES) + "/design_alpha_1.0.json";
@@ -162,10 +175,7 @@ TEST_F(RemoteHosts, ThreeDaemonsOnThreeHostsAreOneServiceAndSurviveAKill) {
   EXPECT_EQ(ran_on, (std::set<std::string>{"h1", "h2", "h3"}));
 
   // An experiment of many small units keeps h2 busy for seconds; kill it once it runs.
-  json experiment = ReadExample("paper_experiment_alpha_0.9.json");
-  experiment["simulation"]["method"] = "exact";
-  experiment["experiment"] = {{"runs", 400}, {"seed", 5}, {"power_bounds", {10, 1000}}};
-  const std::string spec = WriteSpec(daemons[0].folder(), "experiment.json", experiment);
+  const std::string spec = WriteSpec(daemons[0].folder(), "experiment.json", LongExperiment(5));
   const std::string long_job = client({"submit", spec, "--daemon", "h2"})["job"].get<std::string>();
   for (int i = 0; i < 200 && client({"status", long_job})["state"] != "running"; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
@@ -175,16 +185,54 @@ TEST_F(RemoteHosts, ThreeDaemonsOnThreeHostsAreOneServiceAndSurviveAKill) {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   EXPECT_EQ(client({"health"})["daemons"].size(), 2u);
 
-  StartDaemonOn(daemons[1], hosts, 1, configs[1], kClient, client_config,
-                {"--runs-per-unit", "4"});
+  service.Start(1);
   const json finished = client({"wait", long_job, "--max-wait", "180"});
   EXPECT_EQ(finished["status"], "done") << finished.dump();
   EXPECT_EQ(finished["daemon"], "h2");
-  const ProgramRun local = RunProgram({FOID_CLI, "run", spec, "--json"});
-  ASSERT_EQ(local.exit_code, 0) << local.out;
-  EXPECT_EQ(WithoutTimes(finished), WithoutTimes(json::parse(local.out)));
+  EXPECT_EQ(WithoutTimes(finished), WithoutTimes(RunInProcess(spec)));
   EXPECT_EQ(client({"list"})["total"], 4);
   for (DaemonProcess& daemon : daemons) EXPECT_EQ(daemon.Stop(), 0);
+}
+
+// A spread experiment across the hosts: h1 coordinates over unicast DDS and its parts land on
+// h2 and h3. h3 is killed (SIGKILL) while its part waits there, acknowledged, behind a long job:
+// h1 takes the part back and the merged table equals `foid run`'s to the bit. When h3 returns
+// (same database) its long job is still there and its copy of the part is cancelled.
+TEST_F(RemoteHosts, ASpreadExperimentAcrossHostsSurvivesAKilledPartHolder) {
+  ThreeHostService service;
+  const ClientCall client = service.client();
+  const std::filesystem::path& folder = service.daemons[0].folder();
+  const std::string busy = WriteSpec(folder, "busy.json", BusyExperiment());
+  const std::string busy_job = client({"submit", busy, "--daemon", "h3"})["job"];
+  WaitForPeers(client, 3);
+  const std::string spec = WriteSpec(folder, "spread.json", LongExperiment(6, 120));
+  const std::string job = client({"submit", spec, "--spread", "--daemon", "h1"})["job"];
+  const json waiting =
+      StatusUntil(client, job, [](const json& status) { return PartWaitsOn(status, "h3"); });
+  EXPECT_NE(waiting["message"].get<std::string>().find("on h2: "), std::string::npos)
+      << waiting.dump();
+  service.daemons[2].Kill();
+
+  const json result = client({"wait", job, "--max-wait", "120"});
+  EXPECT_EQ(result["status"], "done") << result.dump();
+  EXPECT_EQ(result["daemon"], "h1");
+  EXPECT_EQ(WithoutTimes(result), WithoutTimes(RunInProcess(spec)));
+  EXPECT_NE(service.daemons[0].Log().find("runs here: daemon h3 is not alive"), std::string::npos)
+      << service.daemons[0].Log();
+  // h2's part is a job of its own there, and done; h3's jobs are away with it.
+  EXPECT_EQ(ExperimentsByDaemon(client), (std::map<std::string, int>{{"h1", 1}, {"h2", 1}}));
+
+  service.Start(2);
+  EXPECT_FALSE(CancelledJobOn(client, "h3").empty()) << "h3's stale copy of the part stays";
+  // The long job h3 acknowledged before the kill is still there (resumed, or done by now).
+  const json busy_status = client({"status", busy_job});
+  EXPECT_EQ(busy_status["daemon"], "h3") << busy_status.dump();
+  EXPECT_TRUE(busy_status["state"] == "queued" || busy_status["state"] == "running" ||
+              busy_status["state"] == "done")
+      << busy_status.dump();
+  EXPECT_EQ(WithoutTimes(client({"result", job})), WithoutTimes(result));
+  client({"cancel", busy_job});
+  for (DaemonProcess& daemon : service.daemons) EXPECT_EQ(daemon.Stop(), 0);
 }
 
 }  // namespace

@@ -53,5 +53,27 @@ TEST(JobAdmission, RejectsAnInvalidSpecByField) {
   }
 }
 
+// A part is told from other jobs by its request id (list hides it), so the two must agree.
+TEST(JobAdmission, APartComesWithItsOwnRequestIdAndNoOtherJobTakesOne) {
+  json part = Example("paper_experiment_alpha_0.9.json");
+  part["placement"]["part"] = {{"job", "0123456789abcdef"}, {"coordinator", "d1"}, {"index", 1},
+                               {"units", {{{"bound_index", 0}, {"first_run", 0}, {"run_count", 25}}}}};
+  EXPECT_EQ(AdmitJob(part, "part:d1:0123456789abcdef:1", "c", {25, 0}).units.size(), 1u);
+  const auto refused_field = [](const json& spec, const std::string& request_id) {
+    try {
+      AdmitJob(spec, request_id, "c", {25, 0});
+    } catch (const InvalidArgument& error) {
+      return error.field() + ": " + error.rule();
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(refused_field(part, "part:d1:0123456789abcdef:2"),
+            "placement.part: a part must be submitted with the request id "
+            "part:d1:0123456789abcdef:1 (got \"part:d1:0123456789abcdef:2\")");
+  EXPECT_EQ(refused_field(Example("design_alpha_1.0.json"), "part:d1:0123456789abcdef:1"),
+            "request_id: must not begin with \"part:\", which only the parts of spread "
+            "experiments use (got \"part:d1:0123456789abcdef:1\")");
+}
+
 }  // namespace
 }  // namespace foid::server

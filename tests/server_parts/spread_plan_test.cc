@@ -45,5 +45,11 @@ TEST(SpreadPlan, PartRequestIdsAreStable) {
   EXPECT_EQ(PartRequestId("d1", "0123456789abcdef", 2), "part:d1:0123456789abcdef:2");
 }
 
+TEST(SpreadPlan, APartsRequestIdNamesItsParent) {
+  EXPECT_EQ(PartOf(PartRequestId("host-1.a", "0123456789abcdef", 12)), "host-1.a:0123456789abcdef");
+  for (const char* other : {"", "part:", "part:x", "0123-uuid", "Part:d1:j:0", "xpart:d1:j:0"})
+    EXPECT_EQ(PartOf(other), "") << other;
+}
+
 }  // namespace
 }  // namespace foid::server

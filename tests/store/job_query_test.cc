@@ -151,6 +151,22 @@ TEST_F(JobQueryTest, DocumentsOnlyWhenAskedFor) {
             R"({"field":"f","rule":"r"})");
 }
 
+TEST_F(JobQueryTest, PartsOfSpreadExperimentsOnlyWhenAskedFor) {
+  NewJob part = DesignJob("part:d1:0123456789abcdef:0");
+  part.kind = "experiment";
+  const JobRecord stored = store_.Submit(part).job;
+  names_[stored.id] = "part";
+  EXPECT_EQ(Names({}), (Names_{"part", "j6", "j5", "j4", "j3", "j2", "j1"}));
+  EXPECT_EQ(Names({.include_parts = false}), (Names_{"j6", "j5", "j4", "j3", "j2", "j1"}));
+  EXPECT_EQ(Names({.kind = "experiment", .include_parts = false}), (Names_{"j3"}));
+  // A request id that merely contains the prefix, or spells it in capitals, is no part's.
+  for (const char* id : {"xpart:1", "PART:d1:j:0"}) {
+    const JobRecord other = store_.Submit(DesignJob(id)).job;
+    names_[other.id] = id;
+  }
+  EXPECT_EQ(Names({.include_parts = false, .limit = 2}), (Names_{"PART:d1:j:0", "xpart:1"}));
+}
+
 TEST_F(JobQueryTest, RejectsBadPaging) {
   EXPECT_THROW(store_.Query({.limit = -1}), std::invalid_argument);
   EXPECT_THROW(store_.Query({.offset = -1}), std::invalid_argument);
@@ -190,6 +206,8 @@ TEST_F(QueryPlanTest, ListsWalkAnIndexInOrder) {
             std::string::npos);
   ListPlan(
       {.kind = "design", .state = JobState::kDone, .alpha_min = 0.8, .power_bound_min = 100.0});
+  // Leaving out parts checks each row it walks, on the same index.
+  EXPECT_EQ(ListPlan({.include_parts = false}), "SCAN jobs USING INDEX jobs_by_created\n");
   EXPECT_EQ(Plan(JobCountSql({.state = JobState::kQueued})),
             "SEARCH jobs USING COVERING INDEX jobs_by_state (state=?)\n");
 }
