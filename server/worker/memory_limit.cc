@@ -1,16 +1,46 @@
 #include "server/worker/memory_limit.h"
 
+#include <malloc.h>
 #include <sys/resource.h>
 
 #include <cerrno>
 #include <cstring>
+#include <exception>
 #include <fstream>
+#include <new>
 
 extern "C" void dsymv_(const char* uplo, const int* n, const double* alpha, const double* a,
                        const int* lda, const double* x, const int* incx, const double* beta,
                        double* y, const int* incy);
 
 namespace foid::server {
+namespace {
+
+// The worker is one thread (its BLAS too): plain statics suffice.
+rlim_t configured_soft_limit = 0;  // the limit a task runs under; 0 before ApplyMemoryLimit
+bool headroom_in_use = false;      // the soft limit is raised to the hard one
+
+bool SetSoftLimit(rlim_t soft) {
+  rlimit value{};
+  if (getrlimit(RLIMIT_AS, &value) != 0 || soft > value.rlim_max) return false;
+  value.rlim_cur = soft;
+  return setrlimit(RLIMIT_AS, &value) == 0;
+}
+
+// operator new's handler (ApplyMemoryLimit says why).
+void OnAllocationFailure() {
+  if (std::uncaught_exceptions() > 0 && !headroom_in_use) {
+    rlimit value{};
+    if (getrlimit(RLIMIT_AS, &value) == 0 && value.rlim_cur < value.rlim_max &&
+        SetSoftLimit(value.rlim_max)) {
+      headroom_in_use = true;
+      return;  // operator new retries
+    }
+  }
+  throw std::bad_alloc();
+}
+
+}  // namespace
 
 void ReserveBlasWorkBuffer() {
   // OpenBLAS's dsymv takes its buffer for any n ≥ 1 and alpha ≠ 0 (interface/symv.c).
@@ -44,10 +74,21 @@ std::string ApplyMemoryLimit(std::size_t limit_mib) {
            " MiB (its program, libraries and BLAS work buffer)";
   }
   rlimit value{};
-  value.rlim_cur = value.rlim_max = static_cast<rlim_t>(limit);
+  value.rlim_cur = static_cast<rlim_t>(limit);
+  value.rlim_max = 2 * value.rlim_cur;
   if (setrlimit(RLIMIT_AS, &value) != 0)
     return std::string("setrlimit(RLIMIT_AS): ") + std::strerror(errno);
+  configured_soft_limit = value.rlim_cur;
+  std::set_new_handler(OnAllocationFailure);
   return "";
+}
+
+void EndTaskUnderMemoryLimit() {
+  if (!headroom_in_use) return;
+  malloc_trim(0);
+  // Below what is mapped now, if the trim could not return enough: Linux then refuses only
+  // new mappings until enough is freed, as it did when the task hit the limit.
+  if (SetSoftLimit(configured_soft_limit)) headroom_in_use = false;
 }
 
 }  // namespace foid::server

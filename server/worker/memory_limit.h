@@ -23,8 +23,24 @@ void ReserveBlasWorkBuffer();
 /// The process's address-space size now (VmSize), in bytes; 0 if /proc is unreadable.
 std::size_t AddressSpaceBytes();
 
-/// Sets RLIMIT_AS to `limit_mib` MiB. Returns "" on success, else why not: the limit is below
-/// what the process already maps (its start-up footprint), or setrlimit failed.
+/// Sets RLIMIT_AS: the soft limit to `limit_mib` MiB, where a task's allocations start failing
+/// as std::bad_alloc, and the hard limit to twice that, the headroom in which such a task
+/// unwinds (below). Returns "" on success, else why not: the limit is below what the process
+/// already maps (its start-up footprint), or setrlimit failed.
+///
+/// Why the headroom: destructors allocate. nlohmann::json frees an array through a temporary
+/// vector as long as the array (json_value::destroy), so the unwinding of a task that ran out
+/// of memory while it built a large result allocated again, and a throw from that destructor
+/// ended the worker in std::terminate (WorkerProcess.MemoryLimitTurnsAnOversizeTaskInto…
+/// failed so on one machine). operator new's handler therefore raises the soft limit to the
+/// hard one when an allocation fails while an exception unwinds, and retries; every other
+/// failure throws std::bad_alloc. The one case left is a destructor that runs out of memory
+/// outside any unwinding (a result that itself fills the limit): the worker then dies and its
+/// supervisor reports the signal.
 std::string ApplyMemoryLimit(std::size_t limit_mib);
+
+/// After a task: if its unwinding used the headroom, returns the freed heap to the system
+/// (malloc_trim) and lowers the soft limit again. A no-op otherwise.
+void EndTaskUnderMemoryLimit();
 
 }  // namespace foid::server

@@ -12,6 +12,7 @@
 #include "core/job/job_spec.h"
 #include "core/job/json_text.h"
 #include "server/worker/frame.h"
+#include "server/worker/memory_limit.h"
 
 namespace foid::server {
 namespace {
@@ -66,6 +67,7 @@ int RunWorkerLoop(int in_fd, int out_fd) {
   try {
     while (const std::optional<std::string> task = ReadFrame(in_fd)) {
       WriteFrame(out_fd, RunWorkerTask(*task));
+      EndTaskUnderMemoryLimit();
     }
     return 0;
   } catch (const std::exception& error) {
