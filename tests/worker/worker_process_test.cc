@@ -221,14 +221,19 @@ TEST(WorkerProcess, MemoryLimitTurnsAnOversizeTaskIntoAnErrorAndTheWorkerLivesOn
   WorkerProcess worker(Options(512));
   ExpectDesignCompleted(worker.RunTask(DesignTask(), Clock::now() + kGenerous));
   const pid_t pid = worker.pid();
-  const TaskRun run = worker.RunTask(testing::HugeSimulationTask(), Clock::now() + kGenerous);
-  ASSERT_EQ(run.end, TaskEnd::kCompleted) << run.detail;
-  const json result = json::parse(run.result_json);
-  EXPECT_EQ(result.value("class", ""), "internal") << run.result_json;
-  EXPECT_EQ(result["error"]["field"], "worker");
-  EXPECT_EQ(result["error"]["rule"], "std::bad_alloc");
-  ExpectDesignCompleted(worker.RunTask(DesignTask(), Clock::now() + kGenerous));
-  EXPECT_EQ(worker.pid(), pid);
+  // Twice: the first task's unwinding used the headroom (memory_limit.h), and the limit must
+  // be back in place for the second, which then fails and unwinds the same way.
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    SCOPED_TRACE(attempt);
+    const TaskRun run = worker.RunTask(testing::HugeSimulationTask(), Clock::now() + kGenerous);
+    ASSERT_EQ(run.end, TaskEnd::kCompleted) << run.detail;
+    const json result = json::parse(run.result_json);
+    EXPECT_EQ(result.value("class", ""), "internal") << run.result_json;
+    EXPECT_EQ(result["error"]["field"], "worker");
+    EXPECT_EQ(result["error"]["rule"], "std::bad_alloc");
+    ExpectDesignCompleted(worker.RunTask(DesignTask(), Clock::now() + kGenerous));
+    EXPECT_EQ(worker.pid(), pid);
+  }
 }
 
 TEST(WorkerProcess, StopAndDestructorReapTheWorker) {
