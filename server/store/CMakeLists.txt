@@ -12,6 +12,7 @@ add_library(foid_store
   schema.cc
   sqlite_database.cc
   sqlite_statement.cc
+  statement_cache.cc
   transaction.cc
 )
 target_include_directories(foid_store PUBLIC ${PROJECT_SOURCE_DIR})

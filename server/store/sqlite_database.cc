@@ -21,7 +21,9 @@ void SqliteDatabase::Closer::operator()(sqlite3* connection) const {
 }
 
 SqliteDatabase::SqliteDatabase(std::unique_ptr<sqlite3, Closer> connection, std::string path)
-    : connection_(std::move(connection)), path_(std::move(path)) {}
+    : connection_(std::move(connection)),
+      statements_(std::make_unique<StatementCache>()),
+      path_(std::move(path)) {}
 
 SqliteDatabase SqliteDatabase::Open(const std::string& path) {
   sqlite3* raw = nullptr;

@@ -4,6 +4,8 @@
 #include <string>
 #include <string_view>
 
+#include "server/store/statement_cache.h"
+
 // The SQLite handle type, declared so that <sqlite3.h> stays out of this header.
 struct sqlite3;
 
@@ -40,6 +42,9 @@ class SqliteDatabase {
   /// The raw handle, for Statement.
   sqlite3* handle() const { return connection_.get(); }
 
+  /// This connection's idle prepared statements, for Statement (statement_cache.h).
+  StatementCache& statements() { return *statements_; }
+
  private:
   struct Closer {
     void operator()(sqlite3* connection) const;
@@ -48,6 +53,9 @@ class SqliteDatabase {
   SqliteDatabase(std::unique_ptr<sqlite3, Closer> connection, std::string path);
 
   std::unique_ptr<sqlite3, Closer> connection_;
+  // After the connection, so destroyed before it: every cached statement is finalized first.
+  // On the heap, so that the Statements pointing at it survive a move of the database.
+  std::unique_ptr<StatementCache> statements_;
   std::string path_;
 };
 

@@ -8,11 +8,25 @@
 
 namespace foid::store {
 
-void Statement::Finalizer::operator()(sqlite3_stmt* statement) const {
-  sqlite3_finalize(statement);
+void Statement::ReturnToCache::operator()(sqlite3_stmt* statement) const {
+  if (cache == nullptr) {
+    sqlite3_finalize(statement);
+    return;
+  }
+  // sqlite3_reset repeats the last step's error, which Step has already reported; the reset
+  // statement is usable again either way.
+  sqlite3_reset(statement);
+  sqlite3_clear_bindings(statement);
+  cache->Give(sql, statement);
 }
 
-Statement::Statement(SqliteDatabase& database, std::string_view sql) {
+Statement::Statement(SqliteDatabase& database, std::string_view sql)
+    : statement_(nullptr, ReturnToCache{nullptr, std::string(sql)}) {
+  if (sqlite3_stmt* cached = database.statements().Take(sql)) {
+    statement_.reset(cached);  // prepared from exactly this SQL, and checked then
+    statement_.get_deleter().cache = &database.statements();
+    return;
+  }
   sqlite3_stmt* raw = nullptr;
   const char* tail = nullptr;
   const int result =
@@ -25,6 +39,7 @@ Statement::Statement(SqliteDatabase& database, std::string_view sql) {
   if (rest.find_first_not_of(" \t\r\n;") != std::string_view::npos) {
     throw StoreError("prepare `" + std::string(sql) + "`: more than one statement");
   }
+  statement_.get_deleter().cache = &database.statements();  // only a statement that passed
 }
 
 void Statement::ThrowError(std::string_view operation) const {

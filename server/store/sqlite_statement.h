@@ -13,7 +13,9 @@ struct sqlite3_stmt;
 namespace foid::store {
 
 /// One prepared statement (RAII). Values go in through named parameters (":name") only, so
-/// no value is ever spliced into SQL text. Usage:
+/// no value is ever spliced into SQL text. A Statement takes an idle statement of the same SQL
+/// from its connection's cache when there is one and gives it back, reset and unbound, when
+/// it goes (statement_cache.h); so it must not outlive its SqliteDatabase. Usage:
 ///   Statement select(db, "SELECT state FROM jobs WHERE id = :id");
 ///   select.Bind(":id", job_id);
 ///   while (select.Step()) use(select.ColumnInt(0));
@@ -60,7 +62,11 @@ class Statement {
   void AppendColumnBytes(int column, std::string& out) const;
 
  private:
-  struct Finalizer {
+  // Returns the statement to the cache under the SQL it was asked for (after reset and
+  // clearing its bindings), or finalizes it when there is no cache (a statement refused).
+  struct ReturnToCache {
+    StatementCache* cache = nullptr;
+    std::string sql;
     void operator()(sqlite3_stmt* statement) const;
   };
 
@@ -68,7 +74,7 @@ class Statement {
   void CheckBind(int result, std::string_view name) const;
   [[noreturn]] void ThrowError(std::string_view operation) const;
 
-  std::unique_ptr<sqlite3_stmt, Finalizer> statement_;
+  std::unique_ptr<sqlite3_stmt, ReturnToCache> statement_;
 };
 
 }  // namespace foid::store
