@@ -1,6 +1,7 @@
 #include "server/time_format.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
@@ -9,16 +10,52 @@
 
 namespace foid::server {
 
+namespace {
+
+// Writes `value` as exactly `width` decimal digits (zero-padded) at `out`.
+char* WriteDigits(char* out, int value, int width) {
+  for (int k = width - 1; k >= 0; --k, value /= 10) out[k] = static_cast<char>('0' + value % 10);
+  return out + width;
+}
+
+}  // namespace
+
 std::string FormatUtc(double unix_seconds) {
+  // Civil calendar arithmetic (std::chrono) and digits written by hand: every status, list row
+  // and health reply formats its times, and gmtime_r + snprintf cost ~8 000 instructions a
+  // time, a tenth of a whole `status` request once its query is a prepared statement.
+  using namespace std::chrono;
+  // 1970-01-01 to 9999-12-31: every time the clock or the store holds. Anything else (a
+  // corrupt row) is shown as the number it is rather than as a wrong date.
+  constexpr double kYear10000 = 253402300800.0;
+  if (!(unix_seconds >= 0.0 && unix_seconds < kYear10000)) {
+    char number[64];
+    std::snprintf(number, sizeof number, "%.17g s (unix time)", unix_seconds);
+    return number;
+  }
   const double whole = std::floor(unix_seconds);
-  const std::time_t seconds = static_cast<std::time_t>(whole);
   const int milliseconds = std::min(999, static_cast<int>(std::lround((unix_seconds - whole) * 1000)));
-  std::tm utc{};
-  gmtime_r(&seconds, &utc);
-  char text[96];  // room for every int the format could print (-Wformat-truncation)
-  std::snprintf(text, sizeof text, "%04d-%02d-%02dT%02d:%02d:%02d.%03dZ", utc.tm_year + 1900,
-                utc.tm_mon + 1, utc.tm_mday, utc.tm_hour, utc.tm_min, utc.tm_sec, milliseconds);
-  return text;
+  const sys_seconds at{seconds(static_cast<long long>(whole))};
+  const sys_days day = floor<days>(at);
+  const year_month_day date{day};
+  const hh_mm_ss<seconds> time{at - day};
+  const int year = static_cast<int>(date.year());
+  char text[24];  // "YYYY-MM-DDTHH:MM:SS.mmmZ"
+  char* out = WriteDigits(text, year, 4);
+  *out++ = '-';
+  out = WriteDigits(out, static_cast<int>(static_cast<unsigned>(date.month())), 2);
+  *out++ = '-';
+  out = WriteDigits(out, static_cast<int>(static_cast<unsigned>(date.day())), 2);
+  *out++ = 'T';
+  out = WriteDigits(out, static_cast<int>(time.hours().count()), 2);
+  *out++ = ':';
+  out = WriteDigits(out, static_cast<int>(time.minutes().count()), 2);
+  *out++ = ':';
+  out = WriteDigits(out, static_cast<int>(time.seconds().count()), 2);
+  *out++ = '.';
+  out = WriteDigits(out, milliseconds, 3);
+  *out++ = 'Z';
+  return std::string(text, out);
 }
 
 double ParseUtc(const std::string& text, const std::string& field) {
