@@ -25,24 +25,36 @@ json ErrorJson(const std::string& error_json) {
 }  // namespace
 
 json JobStatusJson(const store::JobRecord& job) {
-  const std::string part_of = PartOf(job.request_id);
-  return {{"job", job.id},
-          {"kind", job.kind},
-          {"state", store::ToString(job.state)},
-          {"progress", job.progress},
-          {"message", job.message},
-          {"error", ErrorJson(job.error_json)},
-          {"created_at", FormatUtc(job.created_at)},
-          {"started_at", OptionalTime(job.started_at)},
-          {"finished_at", OptionalTime(job.finished_at)},
-          {"attempts", job.attempts},
-          {"units", {{"total", job.units_total}, {"done", job.units_done}}},
-          {"alpha", OptionalNumber(job.alpha)},
-          {"objective", job.objective.empty() ? json(nullptr) : json(job.objective)},
-          {"power_bound", {{"min", OptionalNumber(job.power_bound_min)},
-                           {"max", OptionalNumber(job.power_bound_max)}}},
-          {"time_limit_s", job.time_limit_s > 0 ? json(job.time_limit_s) : json(nullptr)},
-          {"part_of", part_of.empty() ? json(nullptr) : json(part_of)}};
+  // Inserted one by one: a braced initializer list copies every value once more through
+  // nlohmann's json_ref, which made this function a third of a `status` request (callgrind).
+  json status(json::value_t::object);
+  json::object_t& fields = status.get_ref<json::object_t&>();
+  const auto optional_text = [](const std::string& text) {
+    return text.empty() ? json(nullptr) : json(text);
+  };
+  fields.emplace("job", job.id);
+  fields.emplace("kind", job.kind);
+  fields.emplace("state", store::ToString(job.state));
+  fields.emplace("progress", job.progress);
+  fields.emplace("message", job.message);
+  fields.emplace("error", ErrorJson(job.error_json));
+  fields.emplace("created_at", FormatUtc(job.created_at));
+  fields.emplace("started_at", OptionalTime(job.started_at));
+  fields.emplace("finished_at", OptionalTime(job.finished_at));
+  fields.emplace("attempts", job.attempts);
+  json units(json::value_t::object);
+  units.get_ref<json::object_t&>().emplace("total", job.units_total);
+  units.get_ref<json::object_t&>().emplace("done", job.units_done);
+  fields.emplace("units", std::move(units));
+  fields.emplace("alpha", OptionalNumber(job.alpha));
+  fields.emplace("objective", optional_text(job.objective));
+  json power_bound(json::value_t::object);
+  power_bound.get_ref<json::object_t&>().emplace("min", OptionalNumber(job.power_bound_min));
+  power_bound.get_ref<json::object_t&>().emplace("max", OptionalNumber(job.power_bound_max));
+  fields.emplace("power_bound", std::move(power_bound));
+  fields.emplace("time_limit_s", job.time_limit_s > 0 ? json(job.time_limit_s) : json(nullptr));
+  fields.emplace("part_of", optional_text(PartOf(job.request_id)));
+  return status;
 }
 
 json JobResultJson(const store::JobRecord& job) {
