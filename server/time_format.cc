@@ -34,7 +34,8 @@ std::string FormatUtc(double unix_seconds) {
     return number;
   }
   const double whole = std::floor(unix_seconds);
-  const int milliseconds = std::min(999, static_cast<int>(std::lround((unix_seconds - whole) * 1000)));
+  const int milliseconds =
+      std::min(999, static_cast<int>(std::lround((unix_seconds - whole) * 1000)));
   const sys_seconds at{seconds(static_cast<long long>(whole))};
   const sys_days day = floor<days>(at);
   const year_month_day date{day};

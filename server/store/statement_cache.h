@@ -14,8 +14,8 @@ namespace foid::store {
 ///
 /// Why: preparing is most of what a small query costs. foidd's `status` spent ~190 000 of its
 /// ~260 000 instructions in sqlite3_prepare_v2 of its one SELECT (callgrind; README,
-/// "Performance", *Service*); a reused statement needs only sqlite3_reset and new bindings. SQLite
-/// re-prepares a cached statement by itself when the schema changed (sqlite3_prepare_v2).
+/// "Performance", *Service*); a reused statement needs only sqlite3_reset and new bindings.
+/// SQLite re-prepares a cached statement by itself when the schema changed (prepare_v2).
 ///
 /// Statements come back reset and unbound (Statement's destructor): an idle statement holds no
 /// read transaction (which would pin a WAL snapshot and block checkpoints) and carries no
