@@ -16,9 +16,10 @@ std::int64_t IntegerOr(const json& page, const char* key, std::int64_t fallback)
   return found != page.end() && found->is_number_integer() ? found->get<std::int64_t>() : fallback;
 }
 
-}  // namespace
-
+// Whether a `result` reply body is a page (rather than the whole document).
 bool IsResultPage(const json& body) { return body.is_object() && body.contains("page"); }
+
+}  // namespace
 
 FetchedResult FetchResultPages(const ResultPageCall& call, std::int64_t max_bytes) {
   std::optional<json> body = call(0);

@@ -32,9 +32,6 @@ struct FetchedResult {
   std::string rule;
 };
 
-/// Whether a `result` reply body is a page (rather than the whole document).
-bool IsResultPage(const nlohmann::json& body);
-
 /// Calls `call` for the first reply and, while it is paged, for each next page; checks that
 /// each page starts where the text so far ends, moves forward, stays within `bytes`, and that
 /// `bytes` is at most `max_bytes`; parses the assembled text (not JSON: kBroken).

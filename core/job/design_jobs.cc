@@ -215,13 +215,10 @@ ExperimentInput DesignExperimentInput(const JobSpec& spec, const PlantModel& mod
   input.plant_states = plant.continuous.state_space.states();
   InputDesignProblem problem = DesignProblemOf(spec, input.hessian);
   problem.power_bound = bound;
-  SpecDesign designed = SolveSpecDesign(spec, basis, input.hessian, problem);
-  input.design = std::move(designed.design);
-  input.design_json = std::move(designed.design_json);
-  input.error = std::move(designed.error);
-  if (!input.error.is_null()) return input;
-  input.setup = MonteCarloSetupOf(spec, input.design.c, plant.continuous.state_space, model.oe,
-                                  free, input.hessian);
+  input.designed = SolveSpecDesign(spec, basis, input.hessian, problem);
+  if (!input.designed.error.is_null()) return input;
+  input.setup = MonteCarloSetupOf(spec, input.designed.design.c, plant.continuous.state_space,
+                                  model.oe, free, input.hessian);
   return input;
 }
 
@@ -236,10 +233,11 @@ json RunExperimentBound(const JobSpec& spec, const PlantModel& model, const std:
   // Every unit of a bound designs its input again: the SDP is deterministic and cheap next
   // to the runs, and it keeps units independent of each other.
   const ExperimentInput input = DesignExperimentInput(spec, model, free, bound);
-  json row = {{"power_bound", bound ? json(*bound) : json(nullptr)}, {"design", input.design_json}};
+  json row = {{"power_bound", bound ? json(*bound) : json(nullptr)},
+              {"design", input.designed.design_json}};
   json runs = json::array();
-  if (!input.error.is_null()) {
-    row["error"] = input.error;
+  if (!input.designed.error.is_null()) {
+    row["error"] = input.designed.error;
   } else {
     // The input a user takes to the lab (and `foid export` to MATLAB); each Monte-Carlo run
     // draws its own realization from the same spectrum. Carried by the bound's first unit
@@ -248,7 +246,7 @@ json RunExperimentBound(const JobSpec& spec, const PlantModel& model, const std:
     // reach 10^9, and a result that size could not be stored or sent.
     if (first_run == 0 && static_cast<std::int64_t>(bounds.size()) * spec.samples <=
                               kMaximumExperimentSignalSamples)
-      row["signal"] = SignalJson(spec, input.design);
+      row["signal"] = SignalJson(spec, input.designed.design);
     for (const MonteCarloRun& run : RunMonteCarloTrials(input.setup, first_run, run_count))
       runs.push_back(ToJson(run));
   }

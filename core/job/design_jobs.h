@@ -32,11 +32,9 @@ std::vector<std::optional<double>> ExperimentPowerBounds(const JobSpec& spec);
 /// bound and with objective min-power), V''app over the free parameters, and the Monte-Carlo
 /// setup along the designed spectrum, simulating the plant at plant_ora.
 struct ExperimentInput {
-  InputDesign design;
-  Eigen::MatrixXd hessian;      ///< V''app by the spec's criterion (the default without one).
-  nlohmann::json design_json;   ///< The result's "design" object.
-  nlohmann::json error;         ///< {"field", "rule"} when the SDP found no design, else null.
-  MonteCarloSetup setup;        ///< Only when there is a design.
+  SpecDesign designed;      ///< design_json is the result's "design" object.
+  Eigen::MatrixXd hessian;  ///< V''app by the spec's criterion (the default without one).
+  MonteCarloSetup setup;    ///< Only when there is a design.
   int plant_states = 0;
 };
 ExperimentInput DesignExperimentInput(const JobSpec& spec, const PlantModel& model,

@@ -56,8 +56,8 @@ json RunMinPowerExperiment(const JobSpec& spec, const PlantModel& model,
                       {"seed", spec.experiment.seed},
                       {"plant_states", input.plant_states},
                       {"table", json::array()},
-                      {"least_costly_design", input.design_json}};
-  json error = input.error;
+                      {"least_costly_design", input.designed.design_json}};
+  json error = input.designed.error;
   if (error.is_null()) {
     const MinPowerSearchResult search =
         SearchMinimumPower(input.setup, spec.experiment.runs, spec.experiment.min_power);

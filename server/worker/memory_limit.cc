@@ -17,25 +17,20 @@ namespace foid::server {
 namespace {
 
 // The worker is one thread (its BLAS too): plain statics suffice.
-rlim_t configured_soft_limit = 0;  // the limit a task runs under; 0 before ApplyMemoryLimit
-bool headroom_in_use = false;      // the soft limit is raised to the hard one
+rlimit applied_limit{};        // as ApplyMemoryLimit set it; rlim_max = 0 before
+bool headroom_in_use = false;  // the soft limit is raised to the hard one
 
 bool SetSoftLimit(rlim_t soft) {
-  rlimit value{};
-  if (getrlimit(RLIMIT_AS, &value) != 0 || soft > value.rlim_max) return false;
-  value.rlim_cur = soft;
+  const rlimit value{soft, applied_limit.rlim_max};
   return setrlimit(RLIMIT_AS, &value) == 0;
 }
 
 // operator new's handler (ApplyMemoryLimit says why).
 void OnAllocationFailure() {
-  if (std::uncaught_exceptions() > 0 && !headroom_in_use) {
-    rlimit value{};
-    if (getrlimit(RLIMIT_AS, &value) == 0 && value.rlim_cur < value.rlim_max &&
-        SetSoftLimit(value.rlim_max)) {
-      headroom_in_use = true;
-      return;  // operator new retries
-    }
+  if (std::uncaught_exceptions() > 0 && !headroom_in_use &&
+      SetSoftLimit(applied_limit.rlim_max)) {
+    headroom_in_use = true;
+    return;  // operator new retries
   }
   throw std::bad_alloc();
 }
@@ -73,12 +68,10 @@ std::string ApplyMemoryLimit(std::size_t limit_mib) {
            std::to_string((mapped + (1u << 20) - 1) >> 20) +
            " MiB (its program, libraries and BLAS work buffer)";
   }
-  rlimit value{};
-  value.rlim_cur = static_cast<rlim_t>(limit);
-  value.rlim_max = 2 * value.rlim_cur;
+  const rlimit value{static_cast<rlim_t>(limit), 2 * static_cast<rlim_t>(limit)};
   if (setrlimit(RLIMIT_AS, &value) != 0)
     return std::string("setrlimit(RLIMIT_AS): ") + std::strerror(errno);
-  configured_soft_limit = value.rlim_cur;
+  applied_limit = value;
   std::set_new_handler(OnAllocationFailure);
   return "";
 }
@@ -88,7 +81,7 @@ void EndTaskUnderMemoryLimit() {
   malloc_trim(0);
   // Below what is mapped now, if the trim could not return enough: Linux then refuses only
   // new mappings until enough is freed, as it did when the task hit the limit.
-  if (SetSoftLimit(configured_soft_limit)) headroom_in_use = false;
+  if (SetSoftLimit(applied_limit.rlim_cur)) headroom_in_use = false;
 }
 
 }  // namespace foid::server
