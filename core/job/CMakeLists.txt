@@ -7,5 +7,5 @@ add_library(foid_job json_reader.cc json_text.cc job_spec.cc job_work_bounds.cc
   robust_section.cc
   identify_section.cc identify_jobs.cc advise_section.cc advise_jobs.cc
   job_runner.cc design_jobs.cc robust_jobs.cc min_power_jobs.cc
-  experiment_units.cc monte_carlo_json.cc heap_retention.cc)
+  experiment_units.cc experiment_input_cache.cc monte_carlo_json.cc heap_retention.cc)
 target_link_libraries(foid_job PUBLIC foid_experiment foid_design nlohmann_json::nlohmann_json)

@@ -222,29 +222,42 @@ ExperimentInput DesignExperimentInput(const JobSpec& spec, const PlantModel& mod
   return input;
 }
 
-json RunExperimentBound(const JobSpec& spec, const PlantModel& model, const std::vector<int>& free,
-                        int bound_index, int first_run, int run_count) {
+std::optional<double> ExperimentUnitBound(const JobSpec& spec, int bound_index, int first_run,
+                                          int run_count) {
   const std::vector<std::optional<double>> bounds = ExperimentPowerBounds(spec);
   Require(bound_index >= 0 && bound_index < static_cast<int>(bounds.size()), "unit.bound_index",
           "must index experiment.power_bounds (0.." + std::to_string(bounds.size() - 1) + ")");
   Require(first_run >= 0 && run_count >= 0 && first_run + run_count <= spec.experiment.runs,
           "unit.first_run", "the runs must lie within experiment.runs");
-  const std::optional<double>& bound = bounds[bound_index];
-  // Every unit of a bound designs its input again: the SDP is deterministic and cheap next
-  // to the runs, and it keeps units independent of each other.
-  const ExperimentInput input = DesignExperimentInput(spec, model, free, bound);
-  json row = {{"power_bound", bound ? json(*bound) : json(nullptr)},
-              {"design", input.designed.design_json}};
+  return bounds[bound_index];
+}
+
+json RunExperimentBound(const JobSpec& spec, const PlantModel& model, const std::vector<int>& free,
+                        int bound_index, int first_run, int run_count) {
+  const std::optional<double> bound = ExperimentUnitBound(spec, bound_index, first_run, run_count);
+  return RunExperimentRuns(spec, DesignExperimentInput(spec, model, free, bound), bound_index,
+                           first_run, run_count);
+}
+
+json RunExperimentRuns(const JobSpec& spec, const ExperimentInput& input, int bound_index,
+                       int first_run, int run_count) {
+  const std::optional<double> bound = ExperimentUnitBound(spec, bound_index, first_run, run_count);
+  const std::size_t bound_count = ExperimentPowerBounds(spec).size();
+  // The bound's design is carried by its first unit only, whose row the merge keeps: copies in
+  // the other units made a 10^4-run experiment's 400 unit outputs twice as long to store,
+  // parse and merge.
+  json row = {{"power_bound", bound ? json(*bound) : json(nullptr)}};
+  if (first_run == 0) row["design"] = input.designed.design_json;
   json runs = json::array();
   if (!input.designed.error.is_null()) {
     row["error"] = input.designed.error;
   } else {
     // The input a user takes to the lab (and `foid export` to MATLAB); each Monte-Carlo run
     // draws its own realization from the same spectrum. Carried by the bound's first unit
-    // only (the merge keeps that row), and only while the experiment's signals together are
+    // too, and only while the experiment's signals together are
     // no longer than the longest simulation a job may ask for: power bounds × samples may
     // reach 10^9, and a result that size could not be stored or sent.
-    if (first_run == 0 && static_cast<std::int64_t>(bounds.size()) * spec.samples <=
+    if (first_run == 0 && static_cast<std::int64_t>(bound_count) * spec.samples <=
                               kMaximumExperimentSignalSamples)
       row["signal"] = SignalJson(spec, input.designed.design);
     for (const MonteCarloRun& run : RunMonteCarloTrials(input.setup, first_run, run_count))
@@ -267,8 +280,8 @@ json MergeExperimentBounds(const JobSpec& spec, const DiscreteOeModel& model,
   for (const json& output : outputs) {
     const std::size_t b = output.at("bound_index").get<std::size_t>();
     Require(b < bound_count, "units.bound_index", "must index experiment.power_bounds");
-    // Any unit's row will do, but the first unit's carries the realized input.
-    if (rows[b].is_null() || output.at("first_run").get<int>() == 0) rows[b] = output.at("row");
+    // The first unit's row carries the bound's design and realized input.
+    if (output.at("first_run").get<int>() == 0) rows[b] = output.at("row");
     for (const json& run : output.at("runs")) runs[b].push_back(MonteCarloRunFromJson(run));
   }
   json table = json::array();
@@ -277,7 +290,8 @@ json MergeExperimentBounds(const JobSpec& spec, const DiscreteOeModel& model,
   setup.model = model;
   setup.free = free;
   for (std::size_t b = 0; b < bound_count; ++b) {
-    Require(!rows[b].is_null(), "units", "the unit of power bound " + std::to_string(b) + " is missing");
+    Require(!rows[b].is_null(), "units",
+            "the first unit (run 0) of power bound " + std::to_string(b) + " is missing");
     json row = rows[b];
     if (!row.contains("error")) {
       std::sort(runs[b].begin(), runs[b].end(),

@@ -41,12 +41,24 @@ ExperimentInput DesignExperimentInput(const JobSpec& spec, const PlantModel& mod
                                       const std::vector<int>& free,
                                       const std::optional<double>& bound);
 
+/// The power bound of an experiment unit (bound_index, runs [first_run, first_run +
+/// run_count)); throws InvalidArgument naming the unit's field if the unit lies outside the
+/// spec's bounds or runs.
+std::optional<double> ExperimentUnitBound(const JobSpec& spec, int bound_index, int first_run,
+                                          int run_count);
+
 /// One power bound of an experiment: its design and the Monte-Carlo runs
-/// [first_run, first_run + run_count): {"bound_index", "first_run", "row" (power_bound, design,
-/// error if the SDP failed), "runs": [...], "plant_states", "application_hessian"}.
+/// [first_run, first_run + run_count): {"bound_index", "first_run", "row" (power_bound; design
+/// and the realized signal in the bound's first unit only; error if the SDP failed), "runs":
+/// [...], "plant_states", "application_hessian"}.
 nlohmann::json RunExperimentBound(const JobSpec& spec, const PlantModel& model,
                                   const std::vector<int>& free, int bound_index, int first_run,
                                   int run_count);
+
+/// RunExperimentBound with the bound's input already designed (DesignExperimentInput at
+/// ExperimentUnitBound's bound): the same output, without solving the SDP again.
+nlohmann::json RunExperimentRuns(const JobSpec& spec, const ExperimentInput& input,
+                                 int bound_index, int first_run, int run_count);
 
 /// Combines the outputs of RunExperimentBound covering every run of every bound (any order,
 /// any split) into the experiment's result; the split does not change a single number.

@@ -1,10 +1,12 @@
 #include "core/job/experiment_units.h"
 
 #include <algorithm>
+#include <optional>
 #include <string>
 
 #include "core/invalid_argument.h"
 #include "core/job/design_jobs.h"
+#include "core/job/experiment_input_cache.h"
 #include "core/job/job_runner.h"
 
 namespace foid {
@@ -59,6 +61,20 @@ nlohmann::json RunJobUnit(const JobSpec& spec, const JobUnit& unit) {
   const PlantModel model = BuildPlantModel(spec.plant, spec.model_ora, spec.sampling_period_s);
   const std::vector<int> free = ResolveFreeParameters(spec, model.oe);
   return RunExperimentBound(spec, model, free, unit.bound_index, unit.first_run, unit.run_count);
+}
+
+nlohmann::json RunJobUnit(const JobSpec& spec, const JobUnit& unit, ExperimentInputCache& inputs,
+                          std::string_view spec_key) {
+  if (unit.run_count == 0) return RunJob(spec);
+  Require(spec.kind == JobKind::kExperiment, "unit.run_count",
+          "must be 0 for a job that is not an experiment");
+  const std::optional<double> bound =
+      ExperimentUnitBound(spec, unit.bound_index, unit.first_run, unit.run_count);
+  const ExperimentInput& input = inputs.FindOrDesign(spec_key, unit.bound_index, [&] {
+    const PlantModel model = BuildPlantModel(spec.plant, spec.model_ora, spec.sampling_period_s);
+    return DesignExperimentInput(spec, model, ResolveFreeParameters(spec, model.oe), bound);
+  });
+  return RunExperimentRuns(spec, input, unit.bound_index, unit.first_run, unit.run_count);
 }
 
 nlohmann::json MergeJobUnits(const JobSpec& spec, const std::vector<nlohmann::json>& outputs) {

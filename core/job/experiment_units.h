@@ -1,5 +1,6 @@
 #pragma once
 
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -31,6 +32,13 @@ std::vector<JobUnit> PlanJobUnits(const JobSpec& spec, int runs_per_unit);
 /// Runs one unit. For a whole-job unit this is RunJob(spec); for an experiment unit it is the
 /// design of its power bound and its runs: {"bound_index", "first_run", "row", "runs": [...]}.
 nlohmann::json RunJobUnit(const JobSpec& spec, const JobUnit& unit);
+
+class ExperimentInputCache;
+/// RunJobUnit, taking an experiment unit's designed input from `inputs` when an earlier unit of
+/// the same spec (`spec_key`: its JSON text) and power bound designed it, and keeping it there
+/// otherwise. The output is the same as without the cache.
+nlohmann::json RunJobUnit(const JobSpec& spec, const JobUnit& unit, ExperimentInputCache& inputs,
+                          std::string_view spec_key);
 
 /// Combines the outputs of every unit of PlanJobUnits (any order) into the job's result,
 /// exactly what RunJob(spec) returns. Throws InvalidArgument if a unit is missing. A part's

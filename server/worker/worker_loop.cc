@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/invalid_argument.h"
+#include "core/job/experiment_input_cache.h"
 #include "core/job/experiment_units.h"
 #include "core/job/job_spec.h"
 #include "core/job/json_text.h"
@@ -25,7 +26,7 @@ json ErrorResult(const std::string& field, const std::string& rule, const char* 
   return result;
 }
 
-json RunTask(std::string_view task_json) {
+json RunTask(std::string_view task_json, ExperimentInputCache& inputs) {
   const auto start = std::chrono::steady_clock::now();
   const json task = json::parse(task_json.begin(), task_json.end(), nullptr, false);
   Require(!task.is_discarded(), "task", "must be valid JSON");
@@ -37,18 +38,18 @@ json RunTask(std::string_view task_json) {
   Require(task.contains("unit"), "task.unit", "is required");
   const JobSpec spec = ParseJobSpec(task["spec"]);
   const JobUnit unit = JobUnitFromJson(task["unit"]);
-  json output = RunJobUnit(spec, unit);
+  json output = RunJobUnit(spec, unit, inputs, task["spec"].dump());
   const std::chrono::duration<double> seconds = std::chrono::steady_clock::now() - start;
   return {{"output", std::move(output)}, {"seconds", seconds.count()}};
 }
 
 }  // namespace
 
-std::string RunWorkerTask(std::string_view task_json) {
+std::string RunWorkerTask(std::string_view task_json, ExperimentInputCache& inputs) {
   // Every failure becomes a result; the worker lives on for the next task.
   try {
     try {
-      return DumpJson(RunTask(task_json));
+      return DumpJson(RunTask(task_json, inputs));
     } catch (const InvalidArgument& error) {
       return DumpJson(ErrorResult(error.field(), error.rule(), "invalid"));
     } catch (const std::exception& error) {
@@ -65,8 +66,10 @@ std::string RunWorkerTask(std::string_view task_json) {
 
 int RunWorkerLoop(int in_fd, int out_fd) {
   try {
+    // The units of one experiment bound follow each other: they share its designed input.
+    ExperimentInputCache inputs;
     while (const std::optional<std::string> task = ReadFrame(in_fd)) {
-      WriteFrame(out_fd, RunWorkerTask(*task));
+      WriteFrame(out_fd, RunWorkerTask(*task, inputs));
       EndTaskUnderMemoryLimit();
     }
     return 0;

@@ -3,6 +3,8 @@
 #include <string>
 #include <string_view>
 
+#include "core/job/experiment_input_cache.h"
+
 namespace foid::server {
 
 // The worker side of the supervisor protocol (frame.h). A task frame is the JSON text
@@ -12,8 +14,9 @@ namespace foid::server {
 //   {"error": {"field", "rule"}, "class": "invalid"}   the task, spec or unit breaks a rule
 //   {"error": {"field": "worker", "rule": <what()>}, "class": "internal"}   anything else
 
-/// Runs one task frame and returns its result frame. Never throws.
-std::string RunWorkerTask(std::string_view task_json);
+/// Runs one task frame and returns its result frame. Never throws. An experiment unit takes its
+/// bound's designed input from `inputs` if an earlier task of the same spec designed it.
+std::string RunWorkerTask(std::string_view task_json, ExperimentInputCache& inputs);
 
 /// Reads task frames from `in_fd` and writes one result frame per task to `out_fd` until
 /// `in_fd` reaches EOF. Returns the process exit status: 0 after EOF, 1 if the task stream

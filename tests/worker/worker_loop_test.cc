@@ -144,8 +144,24 @@ TEST_F(WorkerLoopTest, BrokenTaskStreamEndsTheLoopWithStatusOne) {
 }
 
 TEST(WorkerTask, NeverThrows) {
-  EXPECT_NO_THROW(RunWorkerTask(""));
-  EXPECT_EQ(json::parse(RunWorkerTask(""))["class"], "invalid");
+  ExperimentInputCache inputs;
+  EXPECT_NO_THROW(RunWorkerTask("", inputs));
+  EXPECT_EQ(json::parse(RunWorkerTask("", inputs))["class"], "invalid");
+}
+
+// The second unit of a bound reuses the first one's design and still gives its own output.
+TEST(WorkerTask, UnitsOfABoundShareItsDesign) {
+  const json spec = ExperimentSpec(4);
+  ExperimentInputCache inputs;
+  for (const int first_run : {0, 2}) {
+    const json unit = {{"bound_index", 0}, {"first_run", first_run}, {"run_count", 2}};
+    const json result = json::parse(RunWorkerTask(TaskPayload(spec, unit), inputs));
+    ASSERT_TRUE(result.contains("output")) << result.dump();
+    EXPECT_EQ(WithoutTiming(result["output"]),
+              WithoutTiming(RunJobUnit(ParseJobSpec(spec), JobUnitFromJson(unit))));
+  }
+  EXPECT_EQ(inputs.misses(), 1u);
+  EXPECT_EQ(inputs.hits(), 1u);
 }
 
 }  // namespace

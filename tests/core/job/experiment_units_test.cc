@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "core/invalid_argument.h"
+#include "core/job/experiment_input_cache.h"
 #include "core/job/experiment_units.h"
 #include "core/job/job_runner.h"
 
@@ -65,13 +66,15 @@ TEST(JobUnits, MergedUnitsEqualTheWholeJobInAnyOrder) {
   EXPECT_EQ(WithoutSolverSeconds(MergeJobUnits(spec, outputs)), WithoutSolverSeconds(whole));
 }
 
-// The realized input of a bound is computed and carried once, by its first unit, and it is the
-// input a design job at that bound realizes.
-TEST(JobUnits, OnlyABoundsFirstUnitCarriesItsSignal) {
+// The design and the realized input of a bound are carried once, by its first unit, and the
+// input is the one a design job at that bound realizes.
+TEST(JobUnits, OnlyABoundsFirstUnitCarriesItsDesignAndSignal) {
   const JobSpec spec = ParseJobSpec(Experiment({1.0}, 4));
   for (const JobUnit& unit : PlanJobUnits(spec, 2)) {
     const json output = RunJobUnit(spec, unit);
     EXPECT_EQ(output["row"].contains("signal"), unit.first_run == 0) << unit.first_run;
+    EXPECT_EQ(output["row"].contains("design"), unit.first_run == 0) << unit.first_run;
+    EXPECT_EQ(output["runs"].size(), 2u);
   }
   json design = Experiment({1.0}, 4);
   design["kind"] = "design";
@@ -86,12 +89,48 @@ TEST(JobUnits, OnlyABoundsFirstUnitCarriesItsSignal) {
   EXPECT_EQ(row["signal"]["u"].size(), 300u);
 }
 
+// A unit's output less the solver's wall-clock time (only a bound's first unit has a design).
+json UnitWithoutSolverSeconds(json output) {
+  if (!output["row"].contains("design")) return output;
+  json& solver = output["row"]["design"]["solver"];
+  solver.erase("seconds");
+  for (json& attempt : solver["attempts"]) attempt.erase("seconds");
+  return output;
+}
+
+// The units of a job through one input cache give the outputs they give alone, with one
+// design per power bound.
+TEST(JobUnits, UnitsThroughAnInputCacheEqualUnitsAlone) {
+  const json document = Experiment({1.0, 170.0}, 6);
+  const JobSpec spec = ParseJobSpec(document);
+  const std::string key = document.dump();
+  ExperimentInputCache cache;
+  const std::vector<JobUnit> units = PlanJobUnits(spec, 2);
+  ASSERT_EQ(units.size(), 6u);
+  for (const JobUnit& unit : units) {
+    EXPECT_EQ(UnitWithoutSolverSeconds(RunJobUnit(spec, unit, cache, key)),
+              UnitWithoutSolverSeconds(RunJobUnit(spec, unit)))
+        << unit.bound_index << " " << unit.first_run;
+  }
+  EXPECT_EQ(cache.misses(), 2u);
+  EXPECT_EQ(cache.hits(), 4u);
+  // A unit outside the spec is refused before the cache is asked.
+  EXPECT_THROW(RunJobUnit(spec, JobUnit{2, 0, 2}, cache, key), InvalidArgument);
+  EXPECT_EQ(cache.misses() + cache.hits(), 6u);
+}
+
 TEST(JobUnits, MergeRefusesAMissingUnit) {
   const JobSpec spec = ParseJobSpec(Experiment({1.0}, 4));
   std::vector<json> outputs;
   for (const JobUnit& unit : PlanJobUnits(spec, 2)) outputs.push_back(RunJobUnit(spec, unit));
-  outputs.pop_back();
-  EXPECT_THROW(MergeJobUnits(spec, outputs), InvalidArgument);
+  EXPECT_THROW(MergeJobUnits(spec, {outputs[0]}), InvalidArgument);  // runs 2-3 missing
+  try {
+    MergeJobUnits(spec, {outputs[1]});  // the first unit, which carries the design, missing
+    ADD_FAILURE() << "merged without the bound's first unit";
+  } catch (const InvalidArgument& error) {
+    EXPECT_EQ(error.field(), "units");
+    EXPECT_NE(error.rule().find("first unit"), std::string::npos) << error.rule();
+  }
 }
 
 TEST(JobUnits, RejectsAUnitOutsideTheExperiment) {
