@@ -24,12 +24,22 @@ inline nlohmann::json ClientJson(std::vector<std::string> arguments, std::uint32
   return nlohmann::json::parse(run.out, nullptr, /*allow_exceptions=*/false);
 }
 
-// An experiment of many small units: `runs` 400 keeps two workers busy for about a second,
-// 3000 for far longer than the test looks at it.
+// An experiment of many small units (the exact recursion: 400 runs of two bounds take two
+// workers about 0.2 s), for tests that compare a daemon's result with `foid run`'s.
 inline nlohmann::json LongExperiment(int seed, int runs = 400) {
   nlohmann::json spec = ReadExample("paper_experiment_alpha_0.9.json");
   spec["simulation"]["method"] = "exact";
   spec["experiment"] = {{"runs", runs}, {"seed", seed}, {"power_bounds", {10, 1000}}};
+  return spec;
+}
+
+/// An experiment that runs for seconds on any machine (600 runs simulated with CVODE, ≈ 9 ms a
+/// run: ≈ 5.4 s of CPU) and is still short enough to run again in-process for a comparison: what
+/// a test that kills its daemon mid-job needs. LongExperiment would not: since a worker keeps
+/// each bound's design for the bound's next units, its 800 exact runs take ≈ 0.2 s.
+inline nlohmann::json MidRunKillExperiment(int seed) {
+  nlohmann::json spec = LongExperiment(seed, 300);
+  spec["simulation"]["method"] = "cvode";
   return spec;
 }
 

@@ -141,6 +141,10 @@ TEST(MultiDaemon, AKilledDaemonLosesNothingAndAResubmittedRequestRunsOnce) {
   const std::string spec_a = WriteSpec(service.folder(), "a.json", LongExperiment(2));
   const std::string spec_b = WriteSpec(service.folder(), "b.json", LongExperiment(3));
   const std::string request = "00000000-0000-4000-8000-000000000012";
+  // A and B wait behind a job that outlasts the test, so the kill finds them unfinished on any
+  // machine; it is cancelled once d2 is back.
+  const std::string busy_spec = WriteSpec(service.folder(), "busy.json", BusyExperiment());
+  const std::string busy = ClientJson({"submit", busy_spec, "--daemon", "d2"}, domain)["job"];
   const json acknowledged_a =
       ClientJson({"submit", spec_a, "--daemon", "d2", "--request-id", request}, domain);
   const std::string job_b = ClientJson({"submit", spec_b, "--daemon", "d2"}, domain)["job"];
@@ -152,7 +156,7 @@ TEST(MultiDaemon, AKilledDaemonLosesNothingAndAResubmittedRequestRunsOnce) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   ASSERT_GT(LoadOf(directory.Entries(), "d2"), 0);
   const auto killed_at = Clock::now();
-  d2.Kill();  // mid-run: both acknowledged, neither finished
+  d2.Kill();  // mid-run: A and B acknowledged, neither finished
   bool lapsed = false;
   while (!lapsed && Clock::now() - killed_at < std::chrono::seconds(20)) {
     for (const transport::DaemonEntry& entry : directory.Entries())
@@ -182,6 +186,9 @@ TEST(MultiDaemon, AKilledDaemonLosesNothingAndAResubmittedRequestRunsOnce) {
   EXPECT_EQ(superseded["state"], "cancelled") << superseded.dump();
   EXPECT_NE(superseded["message"].get<std::string>().find(resubmitted["job"].get<std::string>()),
             std::string::npos) << superseded.dump();
+  const std::string busy_state = ClientJson({"status", busy}, domain)["state"];
+  EXPECT_TRUE(busy_state == "queued" || busy_state == "running") << busy_state;  // re-queued
+  EXPECT_EQ(ClientJson({"cancel", busy}, domain)["state"], "cancelled");
   // Nothing acknowledged is lost: B finishes on d2, A once, on d1, with `foid run`'s numbers.
   const json result_b = ClientJson({"wait", job_b, "--max-wait", "120"}, domain);
   EXPECT_EQ(result_b["daemon"], "d2");

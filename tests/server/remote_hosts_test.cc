@@ -174,8 +174,9 @@ TEST_F(RemoteHosts, ThreeDaemonsOnThreeHostsAreOneServiceAndSurviveAKill) {
   for (const json& row : listed["jobs"]) ran_on.insert(row["daemon"].get<std::string>());
   EXPECT_EQ(ran_on, (std::set<std::string>{"h1", "h2", "h3"}));
 
-  // An experiment of many small units keeps h2 busy for seconds; kill it once it runs.
-  const std::string spec = WriteSpec(daemons[0].folder(), "experiment.json", LongExperiment(5));
+  // An experiment of many units keeps h2 busy for seconds; kill it once it runs.
+  const std::string spec =
+      WriteSpec(daemons[0].folder(), "experiment.json", MidRunKillExperiment(5));
   const std::string long_job = client({"submit", spec, "--daemon", "h2"})["job"].get<std::string>();
   for (int i = 0; i < 200 && client({"status", long_job})["state"] != "running"; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
