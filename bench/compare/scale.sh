@@ -4,10 +4,12 @@
 # (/usr/bin/time) of `foid run` of one job per size, one at a time, and the log-log slope of CPU
 # time against the size.
 #
-#   bash bench/compare/scale.sh [--build DIR] [--full | --runs-only]
-#     default: N up to 10^6, R up to 10^4, 20 ORA pairs, m up to 400 (several minutes)
+#   bash bench/compare/scale.sh [--build DIR] [--full | --runs-only | --service-only]
+#     default: N up to 10^6, R up to 10^4, 20 ORA pairs, m up to 400, then the largest R and N
+#              through foidd (several minutes)
 #     --full:  m up to 1000 as well (DSDP at m = 1000 takes minutes to hours: see README)
 #     --runs-only: only the per-run table (below), about two minutes
+#     --service-only: only the through-foidd table (below), under a minute
 #
 # The per-run table times one Monte-Carlo run (foid_compare_probe run METHOD N: CPU per run,
 # CVODE steps, error against the exact recursion, peak RSS) at N = 500 … 10^6, the exact path
@@ -25,16 +27,19 @@ repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 build_dir=$repo/build
 full=0
 runs_only=0
+service_only=0
 while (($#)); do
   case $1 in
     --build) build_dir=$(cd "$2" && pwd); shift ;;
     --full) full=1 ;;
     --runs-only) runs_only=1 ;;
-    *) echo "scale.sh: unknown option $1 (--build DIR, --full, --runs-only)" >&2; exit 2 ;;
+    --service-only) service_only=1 ;;
+    *) echo "scale.sh: unknown option $1 (--build DIR, --full, --runs-only, --service-only)" >&2
+       exit 2 ;;
   esac
   shift
 done
-cmake --build "$build_dir" --target foid foid_compare_probe --parallel 2 > /dev/null
+cmake --build "$build_dir" --target foid foidd foid-worker foid_compare_probe --parallel 2 > /dev/null
 foid=$build_dir/client/foid
 probe=$build_dir/bench/foid_compare_probe
 export OPENBLAS_NUM_THREADS=1
@@ -68,6 +73,48 @@ design() {  # $1 fir length
   "model": {"free": "numerator"}, "design": {"objective": "A", "fir_length": %s, "power_bound": 1}}' "$1"
 }
 
+# The through-foidd table: the largest R and N as jobs of one daemon (2 workers, a fresh
+# database, a DDS domain of its own), `foid submit --wait` beside `foid run` of the same spec.
+# Job time is the daemon's (timing.seconds: started to finished); peak RSS is VmHWM of foidd
+# and of its busier worker at the end.
+service_table() {
+  local domain=$((100 + RANDOM % 100))
+  "$build_dir/server/foidd" --db "$scratch/service.sqlite" --domain "$domain" --workers 2 \
+    > "$scratch/foidd.log" 2>&1 &
+  local foidd_pid=$!
+  echo "Through foidd (2 workers, DDS domain $domain), $(date -u +%H:%M) UTC, load average $(cut -d' ' -f1-3 /proc/loadavg)"
+  echo
+  echo "| job | foid run CPU | foid run wall | foidd job time | units | foidd peak RSS | worker peak RSS |"
+  echo "|---|---|---|---|---|---|---|"
+  local label spec
+  for label in "R = 10^4" "N = 10^6"; do
+    if [[ $label == "R = 10^4" ]]; then spec=$(experiment 500 10000 1); else spec=$(experiment 1000000 2 1); fi
+    printf '%s\n' "$spec" > "$scratch/service_spec.json"
+    /usr/bin/time -f '%e %U %S' -o "$scratch/time" "$foid" run --json "$scratch/service_spec.json" \
+      > /dev/null
+    read -r wall user system < "$scratch/time"
+    "$foid" --domain "$domain" submit --wait --max-wait 600 --json "$scratch/service_spec.json" \
+      > "$scratch/service_out.json"
+    local worker_kb=0 kb pid
+    for pid in $(pgrep -P "$foidd_pid"); do
+      kb=$(awk '/VmHWM/ { print $2 }' "/proc/$pid/status")
+      ((kb > worker_kb)) && worker_kb=$kb
+    done
+    python3 -c '
+import json, sys
+out = json.load(open(sys.argv[1]))
+timing = out["timing"]
+print("| %s | %.2f s | %.2f s | %.2f s | %d | %d MiB | %d MiB |" % (
+    sys.argv[2], float(sys.argv[3]) + float(sys.argv[4]), float(sys.argv[5]), timing["seconds"],
+    timing["units"], int(sys.argv[6]) // 1024, int(sys.argv[7]) // 1024))' \
+      "$scratch/service_out.json" "$label" "$user" "$system" "$wall" \
+      "$(awk '/VmHWM/ { print $2 }' "/proc/$foidd_pid/status")" "$worker_kb"
+  done
+  kill -TERM "$foidd_pid"
+  wait "$foidd_pid" || true
+  echo
+}
+
 # $1 method, $2 samples, $3 heap label (kept or glibc default). One table row.
 run_row() {
   local default_heap=0
@@ -80,6 +127,8 @@ print("| %s | %d | %s | %.3g ms | %.0f ns | %d | %.1e | %d MiB |" % (
     sys.argv[1], r["samples"], sys.argv[2], cpu * 1e3, cpu / r["samples"] * 1e9,
     r["cvode_steps"], r["relative_error_vs_exact"], r["peak_rss_kib"] // 1024))' "$1" "$3"
 }
+
+if ((service_only)); then service_table; exit 0; fi
 
 echo "One Monte-Carlo run (foid_compare_probe), $(date -u +%H:%M) UTC, load average $(cut -d' ' -f1-3 /proc/loadavg)"
 echo
@@ -110,4 +159,6 @@ for series in N R plant_ora_pairs m; do
     END { if (n > 1) printf "CPU time grows as %s^%.2f (least-squares slope over %d sizes)\n",
                      series, (n * sxy - sx * sy) / (n * sxx - sx * sx), n }' "$scratch/$series.fit"
 done
+echo
+service_table
 echo "load average at the end $(cut -d' ' -f1-3 /proc/loadavg)"
