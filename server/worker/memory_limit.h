@@ -7,8 +7,8 @@ namespace foid::server {
 
 // A worker's memory limit (RLIMIT_AS), applied by the worker itself once it has started.
 //
-// Why not by the supervisor before exec: OpenBLAS (Debian's libblas.so.3 once
-// libopenblas0-pthread is installed, which libsundials-dev pulls in) maps a work buffer of
+// Why not by the supervisor before exec: OpenBLAS (Debian's libblas.so.3 once a
+// libopenblas0 package is installed, as .ci/install_dependencies.sh does) maps a work buffer of
 // 128 MiB at its first BLAS call that needs one, and OpenBLAS 0.3.21 (bookworm) retries that
 // allocation forever when it fails (OpenMathLib/OpenBLAS#5289, fixed upstream in 0.3.30 by
 // #5303): a worker started under a limit that leaves no room for the buffer spins at 100 %
