@@ -5,9 +5,23 @@ find_package(Boost 1.74 REQUIRED)  # header-only Boost.Math (the χ² quantile o
 add_library(foid_client_lib csv_data.cc spec_file.cc text_report.cc robust_report.cc min_power_report.cc advice_report.cc progress_bar.cc query_filter.cc
   daemon_merge.cc result_fetch.cc result_source.cc service_commands.cc service_connection.cc service_report.cc
   export/export_data.cc export/csv_export.cc export/json_export.cc export/mat_export.cc
+  export/matio_library.cc
   export/export_command.cc
   security/openssl_tool.cc security/project_ca.cc security/security_documents.cc)
-target_link_libraries(foid_client_lib PUBLIC foid_job foid_transport PRIVATE PkgConfig::MATIO)
+# matio is opened at the first MAT export, not linked (client/export/matio_library.h): only its
+# headers are compiled against, and the name of the library they belong to is read here.
+find_library(FOID_MATIO_LIBRARY NAMES ${MATIO_LIBRARIES} HINTS ${MATIO_LIBRARY_DIRS} REQUIRED)
+file(REAL_PATH "${FOID_MATIO_LIBRARY}" matio_file)
+get_filename_component(matio_file_name "${matio_file}" NAME)
+if(NOT matio_file_name MATCHES "^(libmatio\\.so\\.[0-9]+)")
+  message(FATAL_ERROR "cannot tell the soname of ${matio_file} (expected libmatio.so.N…)")
+endif()
+set(FOID_MATIO_SONAME "${CMAKE_MATCH_1}")
+message(STATUS "foid: MAT export opens ${FOID_MATIO_SONAME}")
+target_link_libraries(foid_client_lib PUBLIC foid_job foid_transport PRIVATE ${CMAKE_DL_LIBS})
+target_include_directories(foid_client_lib PRIVATE ${MATIO_INCLUDE_DIRS})
+set_source_files_properties(export/matio_library.cc PROPERTIES
+  COMPILE_DEFINITIONS "FOID_MATIO_SONAME=\"${FOID_MATIO_SONAME}\"")
 
 # `foid plot` and `foid report`: figures drawn by gnuplot (a child process) and the HTML page.
 add_library(foid_plot_lib plot/gnuplot_script.cc plot/plot_input.cc plot/figures.cc

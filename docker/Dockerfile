@@ -20,17 +20,21 @@ RUN bash .ci/build.sh /build -DCMAKE_BUILD_TYPE=RelWithDebInfo \
       -DFOID_BUILD_TESTS=ON -DFOID_BUILD_BENCHMARKS=OFF
 # Every test, the end-to-end ones too: foidd, its workers and the client over Cyclone DDS on
 # the build container's loopback interface (tests/cyclonedds-loopback.xml), 2-3 minutes.
-# On a fresh bookworm the -dev packages bring OpenBLAS (pthread), which the build links.
-# One BLAS thread, as foidd gives its workers: with more, `foid run` in-process rounds
+# libblas.so.3 is OpenBLAS (.ci/install_dependencies.sh installs the serial build; apt may
+# bring the pthread one too, which then takes priority). One BLAS thread, as foidd gives its
+# workers: with more, `foid run` in-process rounds
 # differently from the workers and the DaemonJobs tests that compare the two fail. The
 # memory-limit tests run too: workers apply RLIMIT_AS after OpenBLAS has its buffer
 # (server/worker/memory_limit.h).
 SHELL ["/bin/bash", "-o", "pipefail", "-c"]
 RUN OPENBLAS_NUM_THREADS=1 ctest --test-dir /build --output-on-failure -j "$(nproc)"
-# The runtime packages are those that own the libraries the binaries load.
+# The runtime packages are those that own the libraries the binaries load, and libmatio, which
+# foid opens only when it writes a MAT file (client/export/matio_library.h).
 RUN cmake --install /build --prefix /opt/foid --strip \
  && ! ldd /opt/foid/bin/* | grep 'not found' \
- && ldd /opt/foid/bin/* | awk '$2 == "=>" && $3 ~ /^\// { print $3 }' | sort -u \
+ && matio=$(ldconfig -p | awk '$1 ~ /^libmatio\.so\.[0-9]+$/ { print $NF; exit }') \
+ && test -n "$matio" \
+ && { ldd /opt/foid/bin/* | awk '$2 == "=>" && $3 ~ /^\// { print $3 }'; echo "$matio"; } | sort -u \
   | while read -r library; do \
       real=$(readlink -f "$library") && dpkg -S "*${real#/usr}" || exit 1; \
     done \

@@ -4,18 +4,17 @@
 #include <memory>
 #include <vector>
 
-#include <matio.h>
-
+#include "client/export/matio_library.h"
 #include "core/invalid_argument.h"
 
 namespace foid::client {
 namespace {
 
 struct MatFileCloser {
-  void operator()(mat_t* file) const { Mat_Close(file); }
+  void operator()(mat_t* file) const { Matio().close(file); }
 };
 struct MatVariableFreer {
-  void operator()(matvar_t* variable) const { Mat_VarFree(variable); }
+  void operator()(matvar_t* variable) const { Matio().var_free(variable); }
 };
 using MatFile = std::unique_ptr<mat_t, MatFileCloser>;
 using MatVariable = std::unique_ptr<matvar_t, MatVariableFreer>;
@@ -25,7 +24,7 @@ using MatVariable = std::unique_ptr<matvar_t, MatVariableFreer>;
 MatVariable DoubleMatrix(const char* name, std::size_t rows, std::size_t columns,
                          const double* column_major) {
   size_t dims[2] = {rows, columns};
-  MatVariable variable(Mat_VarCreate(name, MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims,
+  MatVariable variable(Matio().var_create(name, MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims,
                                      const_cast<double*>(column_major), 0));
   Require(variable != nullptr, "--out", std::string("matio could not create the variable ") +
                                             (name ? name : "(struct field)"));
@@ -45,7 +44,7 @@ MatVariable Matrix(const char* name, const Eigen::MatrixXd& matrix) {
 
 MatVariable Text(const char* name, const std::string& text) {
   size_t dims[2] = {1, text.size()};
-  MatVariable variable(Mat_VarCreate(name, MAT_C_CHAR, MAT_T_UINT8, 2, dims,
+  MatVariable variable(Matio().var_create(name, MAT_C_CHAR, MAT_T_UINT8, 2, dims,
                                      const_cast<char*>(text.data()), 0));
   Require(variable != nullptr, "--out", std::string("matio could not create the variable ") + name);
   return variable;
@@ -75,11 +74,11 @@ double BoundOrNan(const std::optional<double>& bound) {
 class MatWriter {
  public:
   explicit MatWriter(const std::string& path)
-      : path_(path), file_(Mat_CreateVer(path.c_str(), nullptr, MAT_FT_MAT5)) {
+      : path_(path), file_(Matio().create_ver(path.c_str(), nullptr, MAT_FT_MAT5)) {
     Require(file_ != nullptr, "--out", "cannot create the MAT file " + path);
   }
   void Write(MatVariable variable) {
-    Require(Mat_VarWrite(file_.get(), variable.get(), MAT_COMPRESSION_NONE) == 0, "--out",
+    Require(Matio().var_write(file_.get(), variable.get(), MAT_COMPRESSION_NONE) == 0, "--out",
             "writing a variable to " + path_ + " failed");
   }
 
@@ -93,11 +92,11 @@ MatVariable ModelStruct(const char* name, const ExportModel& model, const Export
   if (oe != nullptr) fields.insert(fields.end(), {"nk", "b", "f"});
   fields.push_back(nullptr);
   size_t dims[2] = {1, 1};
-  MatVariable structure(Mat_VarCreateStruct2(name, 2, dims, fields.data()));
+  MatVariable structure(Matio().var_create_struct(name, 2, dims, fields.data()));
   Require(structure != nullptr, "--out", std::string("matio could not create the struct ") + name);
   // The struct takes ownership of each field it is given.
   auto set = [&](const char* field, MatVariable value) {
-    Mat_VarSetStructFieldByName(structure.get(), field, 0, value.release());
+    Matio().var_set_struct_field_by_name(structure.get(), field, 0, value.release());
   };
   set("num", Row(nullptr, model.num));
   set("den", Row(nullptr, model.den));

@@ -116,6 +116,16 @@ TEST(Export, IdentifyJobExportsItsEstimate) {
   ExportAndCheck("identify", ReadJson(std::string(FOID_EXAMPLES) + "/identify_alpha_0.9.json"), " --data " + data);
 }
 
+// libmatio and the ~35 libraries it brings are opened at the first MAT export
+// (client/export/matio_library.h), not by every foid command at its start; the round trips
+// above show that the export still finds it.
+TEST(Export, FoidDoesNotLoadLibmatioAtStart) {
+  const CommandOutcome linked = RunCommand(std::string("ldd ") + FOID_CLI + " 2>&1");
+  ASSERT_EQ(linked.exit_code, 0) << linked.output;
+  EXPECT_NE(linked.output.find("libc.so"), std::string::npos) << linked.output;
+  EXPECT_EQ(linked.output.find("libmatio"), std::string::npos) << linked.output;
+}
+
 TEST(Export, BadSourceOrFormatNamesTheField) {
   const foid::test_support::TempDirectory folder("foid-export-test");
   const CommandOutcome missing = RunFoid("export /nonexistent/result.json --format mat --out x.mat");
