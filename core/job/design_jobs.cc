@@ -253,10 +253,10 @@ json RunExperimentRuns(const JobSpec& spec, const ExperimentInput& input, int bo
     row["error"] = input.designed.error;
   } else {
     // The input a user takes to the lab (and `foid export` to MATLAB); each Monte-Carlo run
-    // draws its own realization from the same spectrum. Carried by the bound's first unit
-    // too, and only while the experiment's signals together are
-    // no longer than the longest simulation a job may ask for: power bounds × samples may
-    // reach 10^9, and a result that size could not be stored or sent.
+    // draws its own realization from the same spectrum. Carried by the bound's first unit too,
+    // and only while the experiment's signals together are no longer than the longest
+    // simulation a job may ask for: power bounds × samples may reach 10^9, and a result that
+    // size could not be stored or sent.
     if (first_run == 0 && static_cast<std::int64_t>(bound_count) * spec.samples <=
                               kMaximumExperimentSignalSamples)
       row["signal"] = SignalJson(spec, input.designed.design);

@@ -55,12 +55,8 @@ std::vector<JobUnit> PlanJobUnits(const JobSpec& spec, int runs_per_unit) {
 }
 
 nlohmann::json RunJobUnit(const JobSpec& spec, const JobUnit& unit) {
-  if (unit.run_count == 0) return RunJob(spec);
-  Require(spec.kind == JobKind::kExperiment, "unit.run_count",
-          "must be 0 for a job that is not an experiment");
-  const PlantModel model = BuildPlantModel(spec.plant, spec.model_ora, spec.sampling_period_s);
-  const std::vector<int> free = ResolveFreeParameters(spec, model.oe);
-  return RunExperimentBound(spec, model, free, unit.bound_index, unit.first_run, unit.run_count);
+  ExperimentInputCache this_unit_only(1);
+  return RunJobUnit(spec, unit, this_unit_only, "");
 }
 
 nlohmann::json RunJobUnit(const JobSpec& spec, const JobUnit& unit, ExperimentInputCache& inputs,
