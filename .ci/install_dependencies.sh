@@ -8,10 +8,11 @@ packages=(
   lld  # links the test programs in a third of GNU ld's time (CMakeLists.txt, FOID_USE_LLD)
   libeigen3-dev libsundials-dev nlohmann-json3-dev libcli11-dev
   cyclonedds-dev cyclonedds-tools libsqlite3-dev libdsdp-dev libsdp-dev liblapack-dev
-  # Debian's libblas.so.3 and liblapack.so.3 become OpenBLAS (alternatives, priority 100
-  # over the reference BLAS's 10): CSDP's matrix products run 2× faster at m = 80 and 4×
-  # at m = 160 (README "Performance"). The serial build: each worker is its own process,
-  # running one solve on one core.
+  # Debian's libblas.so.3 and liblapack.so.3 become OpenBLAS (alternatives, priority 90
+  # over the reference BLAS's 10): a design at m = 160 runs 4× faster, at m = 80 2×
+  # (README "Performance"). The serial build: each worker is its own process, running one
+  # solve on one core. Where apt also brings the pthread build (a minimal bookworm does, for
+  # the -dev packages), that one takes priority (100) and foid runs it with one thread.
   libopenblas0-serial
   libboost-dev libgtest-dev libgmock-dev libbenchmark-dev
   libmatio-dev                # `foid export --format mat` writes MATLAB v5 files
