@@ -35,7 +35,10 @@ store::NewJob AdmitJob(const nlohmann::json& spec_document, const std::string& r
     }
   }
   job.time_limit_s = spec.time_limit_s > 0 ? spec.time_limit_s : policy.default_time_limit_s;
-  for (const JobUnit& unit : PlanJobUnits(spec, policy.runs_per_unit))
+  const int runs_per_unit = policy.exact_units_by_samples
+                                ? RunsPerUnitByCost(spec, policy.runs_per_unit)
+                                : policy.runs_per_unit;
+  for (const JobUnit& unit : PlanJobUnits(spec, runs_per_unit))
     job.units.push_back(ToJson(unit).dump());
   // A part is known by its request id (list hides it and names its parent from it), so the id
   // and the spec's placement.part must agree, and no other job may take a part's id.

@@ -12,6 +12,9 @@ namespace foid::server {
 struct AdmissionPolicy {
   int runs_per_unit = 25;           ///< Monte-Carlo runs per unit of an experiment.
   double default_time_limit_s = 3600;  ///< For specs without limits.time_s; 0 = none.
+  /// Exact-recursion experiments get larger units (RunsPerUnitByCost); off for a daemon told
+  /// --runs-per-unit, whose units then hold exactly that many runs.
+  bool exact_units_by_samples = true;
 };
 
 /// Validates a submitted job spec with core's parser (the one schema the CLI uses too) and

@@ -33,6 +33,15 @@ JobUnit JobUnitFromJson(const nlohmann::json& document) {
   return unit;
 }
 
+int RunsPerUnitByCost(const JobSpec& spec, int runs_per_unit) {
+  if (spec.kind != JobKind::kExperiment ||
+      spec.simulation.method != SimulationMethod::kExactRecursion)
+    return runs_per_unit;
+  const std::int64_t by_samples = (kExactUnitSamples + spec.samples - 1) / spec.samples;
+  const std::int64_t runs = std::min<std::int64_t>(by_samples, spec.experiment.runs);
+  return static_cast<int>(std::max<std::int64_t>(runs_per_unit, runs));
+}
+
 std::vector<JobUnit> PlanJobUnits(const JobSpec& spec, int runs_per_unit) {
   Require(runs_per_unit >= 1, "runs_per_unit", "must be ≥ 1");
   if (spec.placement.part) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <string_view>
 #include <vector>
 
@@ -23,6 +24,19 @@ struct JobUnit {
 nlohmann::json ToJson(const JobUnit& unit);
 /// Throws InvalidArgument naming the field for a malformed unit.
 JobUnit JobUnitFromJson(const nlohmann::json& document);
+
+/// Exact-recursion experiments are split into units of at least this many simulated samples
+/// (RunsPerUnitByCost). A unit costs foidd about a millisecond of serial work (its claim and its
+/// completion, each a committed transaction, and its output parsed and stored), while 25 exact
+/// runs of 500 samples are ≈ 1.3 ms of a worker's: at R = 10^4 that made the job 1.4-1.6× as
+/// slow through foidd as `foid run`. 250 000 samples are ≈ 25 ms of exact-recursion work
+/// (≈ 100 ns a sample and run, README "Performance"); CVODE runs cost ≈ 150× more a sample.
+inline constexpr std::int64_t kExactUnitSamples = 250'000;
+
+/// The runs per unit for `spec` from a daemon's `runs_per_unit`: that, or for an experiment
+/// simulated by the exact recursion as many runs as make kExactUnitSamples samples, if more
+/// (at most experiment.runs).
+int RunsPerUnitByCost(const JobSpec& spec, int runs_per_unit);
 
 /// Splits a job into units of at most `runs_per_unit` Monte-Carlo runs (experiments), or one
 /// whole-job unit (every other kind). runs_per_unit ≥ 1. A part of a spread experiment

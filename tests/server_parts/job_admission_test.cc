@@ -29,6 +29,20 @@ TEST(JobAdmission, ExtractsWhatQueriesFilterOnAndSplitsExperiments) {
   EXPECT_EQ(json::parse(job.spec_json), Example("paper_experiment_alpha_0.9.json"));
 }
 
+// An exact-recursion experiment of 10^4 runs of 500 samples is 20 units of 500 runs per bound,
+// unless the daemon was told its runs per unit.
+TEST(JobAdmission, ExactExperimentsGetLargerUnitsUnlessTheRunsPerUnitAreGiven) {
+  json spec = Example("paper_experiment_alpha_0.9.json");
+  spec["simulation"]["method"] = "exact";
+  spec["experiment"]["runs"] = 10000;
+  spec["experiment"]["power_bounds"] = {170};
+  const store::NewJob by_cost = AdmitJob(spec, "r", "c", {25, 0});
+  ASSERT_EQ(by_cost.units.size(), 20u);
+  EXPECT_EQ(json::parse(by_cost.units[1]),
+            (json{{"bound_index", 0}, {"first_run", 500}, {"run_count", 500}}));
+  EXPECT_EQ(AdmitJob(spec, "r", "c", {25, 0, /*exact_units_by_samples=*/false}).units.size(), 400u);
+}
+
 TEST(JobAdmission, OneUnitForOtherKindsAndTheDefaultTimeLimit) {
   const store::NewJob design = AdmitJob(Example("design_alpha_1.0.json"), "r", "c", {25, 60});
   EXPECT_EQ(design.units.size(), 1u);

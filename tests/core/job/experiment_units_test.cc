@@ -45,6 +45,27 @@ TEST(JobUnits, NonExperimentsAreOneWholeJobUnit) {
   EXPECT_EQ(units[0].run_count, 0);
 }
 
+// Exact-recursion runs are cheap, so their units hold ≥ 250 000 simulated samples; CVODE runs
+// and other kinds keep the daemon's number.
+TEST(JobUnits, ExactRunsGetUnitsOfAtLeastAQuarterMillionSamples) {
+  json exact = Experiment({1.0}, 10000);
+  exact["samples"] = 500;
+  EXPECT_EQ(RunsPerUnitByCost(ParseJobSpec(exact), 25), 500);
+  exact["samples"] = 100000;  // 3 runs make the samples: the daemon's 25 stand
+  EXPECT_EQ(RunsPerUnitByCost(ParseJobSpec(exact), 25), 25);
+  exact["samples"] = 500;
+  exact["experiment"]["runs"] = 300;  // never more than the experiment has
+  EXPECT_EQ(RunsPerUnitByCost(ParseJobSpec(exact), 25), 300);
+  json cvode = Experiment({1.0}, 10000);
+  cvode["simulation"]["method"] = "cvode";
+  EXPECT_EQ(RunsPerUnitByCost(ParseJobSpec(cvode), 25), 25);
+  json design = Experiment({1.0}, 3);
+  design["kind"] = "design";
+  design.erase("experiment");
+  design.erase("simulation");
+  EXPECT_EQ(RunsPerUnitByCost(ParseJobSpec(design), 25), 25);
+}
+
 TEST(JobUnits, PlanCoversEveryRunOfEveryBoundOnce) {
   const std::vector<JobUnit> units = PlanJobUnits(ParseJobSpec(Experiment({1.0, 10.0}, 7)), 3);
   ASSERT_EQ(units.size(), 6u);  // per bound: runs 0-2, 3-5, 6
