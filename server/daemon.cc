@@ -64,9 +64,7 @@ struct Daemon::Parts {
                   [this](const transport::JobEventMessage& event) { Publish(event); }),
         spread(options.database_path, participant, id, scheduler,
                [this](const transport::JobEventMessage& event) { Publish(event); }),
-        handlers(store, scheduler,
-                 AdmissionPolicy{options.runs_per_unit, options.default_time_limit_s,
-                                 options.exact_units_by_samples},
+        handlers(store, scheduler, options.admission,
                  DaemonIdentity{id, options.database_path, host, options.domain_id.value_or(0), started},
                  [this](const transport::JobEventMessage& event) { Publish(event); },
                  [this](const transport::ReplyMessage& reply) { server.SendReply(reply); }) {

@@ -6,6 +6,8 @@
 #include <optional>
 #include <string>
 
+#include "server/job_admission.h"
+
 namespace foid::server {
 
 /// foidd's configuration: the command line (`foidd --help`) maps onto these one to one.
@@ -24,13 +26,8 @@ struct DaemonOptions {
   std::string security_folder;
   std::string worker_executable;           ///< foid-worker; default: next to foidd.
   std::size_t worker_memory_limit_mib = 4096;  ///< RLIMIT_AS per worker; 0 = none.
-  int runs_per_unit = 25;
-  /// false: --runs-per-unit was given, and every experiment's units hold exactly that many
-  /// runs; true: exact-recursion experiments get larger units (AdmissionPolicy).
-  bool exact_units_by_samples = true;
-  /// For jobs without limits.time_s (0 = none): an hour, so a forgotten job cannot hold a
-  /// worker forever; README "Limits".
-  double default_time_limit_s = 3600;
+  /// --runs-per-unit (exact_units_by_samples false once it is given) and --default-time-limit.
+  AdmissionPolicy admission;
 };
 
 /// The daemon, assembled: takes the database lock, opens and migrates the store, re-queues the

@@ -11,7 +11,9 @@ namespace foid::server {
 /// How foidd cuts jobs into units and which limits it applies when a spec sets none.
 struct AdmissionPolicy {
   int runs_per_unit = 25;           ///< Monte-Carlo runs per unit of an experiment.
-  double default_time_limit_s = 3600;  ///< For specs without limits.time_s; 0 = none.
+  /// For specs without limits.time_s (0 = none): an hour, so a forgotten job cannot hold a
+  /// worker forever; README "Limits".
+  double default_time_limit_s = 3600;
   /// Exact-recursion experiments get larger units (RunsPerUnitByCost); off for a daemon told
   /// --runs-per-unit, whose units then hold exactly that many runs.
   bool exact_units_by_samples = true;

@@ -82,13 +82,13 @@ int main(int argc, char** argv) {
                  "address-space limit of each worker in MiB, 0 for none")
       ->capture_default_str();
   CLI::Option* runs_per_unit_option =
-      app.add_option("--runs-per-unit", options.runs_per_unit,
+      app.add_option("--runs-per-unit", options.admission.runs_per_unit,
                      "Monte-Carlo runs per unit of work (experiments are split into units); "
                      "without it, exact-recursion experiments get units of at least 250000 "
                      "simulated samples")
           ->check(CLI::Range(1, 1000000))
           ->capture_default_str();
-  app.add_option("--default-time-limit", options.default_time_limit_s,
+  app.add_option("--default-time-limit", options.admission.default_time_limit_s,
                  "time limit in s for jobs without limits.time_s, 0 for none")
       ->check(CLI::Range(0.0, 604800.0))
       ->capture_default_str();
@@ -98,7 +98,7 @@ int main(int argc, char** argv) {
     return app.exit(error) == 0 ? 0 : 2;
   }
   if (*domain_option) options.domain_id = domain;
-  options.exact_units_by_samples = runs_per_unit_option->count() == 0;
+  options.admission.exact_units_by_samples = runs_per_unit_option->count() == 0;
   if (!options.daemon_id.empty()) {
     try {
       foid::server::CheckDaemonId(options.daemon_id);
