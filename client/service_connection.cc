@@ -40,7 +40,8 @@ std::string ServiceConnection::DomainDescription() const {
 void ServiceConnection::EnsureService() {
   if (service_seen_) return;
   const auto timeout = Milliseconds(options_.timeout_s);
-  if (!client_.WaitForService(timeout) || !directory_.WaitForDaemons(timeout)) {
+  if (!client_.WaitForService(timeout) ||
+      directory_.WaitForDaemons(timeout) == transport::DaemonsFound::kNone) {
     char seconds[32];
     std::snprintf(seconds, sizeof seconds, "%g", options_.timeout_s);
     throw NoDaemonError("no foidd answered on " + DomainDescription() + " within " + seconds +

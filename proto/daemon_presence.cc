@@ -1,6 +1,8 @@
 #include "proto/daemon_presence.h"
 
 #include <algorithm>
+#include <set>
+#include <string_view>
 #include <thread>
 
 #include <dds/dds.h>
@@ -41,7 +43,8 @@ DaemonAnnouncer::DaemonAnnouncer(DaemonAnnouncer&&) noexcept = default;
 DaemonAnnouncer& DaemonAnnouncer::operator=(DaemonAnnouncer&&) noexcept = default;
 
 void DaemonAnnouncer::Publish(const DaemonAnnouncementMessage& announcement) {
-  const foid_wire_DaemonAnnouncement sample = ToWire(announcement);
+  std::vector<char*> peer_views;
+  const foid_wire_DaemonAnnouncement sample = ToWire(announcement, peer_views);
   CheckDds(dds_write(impl_->writer.get(), &sample), "dds_write(foid_daemon)");
   impl_->last_id = announcement.id;
 }
@@ -50,7 +53,8 @@ void DaemonAnnouncer::Withdraw() {
   if (impl_->last_id.empty()) return;
   DaemonAnnouncementMessage key;
   key.id = impl_->last_id;
-  const foid_wire_DaemonAnnouncement sample = ToWire(key);
+  std::vector<char*> peer_views;
+  const foid_wire_DaemonAnnouncement sample = ToWire(key, peer_views);
   CheckDds(dds_dispose(impl_->writer.get(), &sample), "dds_dispose(foid_daemon)");
   CheckDds(dds_unregister_instance(impl_->writer.get(), &sample),
            "dds_unregister_instance(foid_daemon)");
@@ -105,8 +109,22 @@ std::vector<DaemonAnnouncementMessage> DaemonDirectory::Live() const {
   return live;
 }
 
-bool DaemonDirectory::WaitForDaemons(std::chrono::milliseconds timeout,
-                                     std::chrono::milliseconds settle) const {
+bool PeerListsComplete(const std::vector<DaemonEntry>& entries) {
+  std::set<std::string_view> known;
+  for (const DaemonEntry& entry : entries) known.insert(entry.announcement.id);
+  bool any_alive = false;
+  for (const DaemonEntry& entry : entries) {
+    if (!entry.alive) continue;
+    any_alive = true;
+    if (entry.announcement.peers.empty()) return false;  // its own discovery had not settled
+    for (const std::string& peer : entry.announcement.peers)
+      if (!known.contains(peer)) return false;
+  }
+  return any_alive;
+}
+
+DaemonsFound DaemonDirectory::WaitForDaemons(std::chrono::milliseconds timeout,
+                                             std::chrono::milliseconds settle) const {
   const Clock::time_point deadline = DeadlineAfter(timeout);
   Clock::time_point last_change = Clock::now();
   int32_t last_matched = -1;
@@ -119,13 +137,16 @@ bool DaemonDirectory::WaitForDaemons(std::chrono::milliseconds timeout,
       last_matched = static_cast<int32_t>(matched.current_count);
       last_change = now;
     }
-    const std::size_t live = Live().size();
+    const std::vector<DaemonEntry> entries = Entries();
+    const auto live = static_cast<std::size_t>(
+        std::count_if(entries.begin(), entries.end(), [](const DaemonEntry& e) { return e.alive; }));
     // Each matched writer is one daemon; its TRANSIENT_LOCAL sample follows the match.
     const bool delivered = live > 0 && live >= static_cast<std::size_t>(matched.current_count);
-    if (delivered && now - last_change >= settle) return true;
-    if (now >= deadline) return live > 0;
+    if (delivered && PeerListsComplete(entries)) return DaemonsFound::kComplete;
+    if (delivered && now - last_change >= settle) return DaemonsFound::kSettled;
+    if (now >= deadline) return live > 0 ? DaemonsFound::kAtTimeout : DaemonsFound::kNone;
     // Polled: a few reads of a handful of instances, only while a client starts.
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
 }
 

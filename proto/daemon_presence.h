@@ -43,6 +43,21 @@ struct DaemonEntry {
   bool withdrawn = false;
 };
 
+// Why DaemonDirectory::WaitForDaemons returned.
+enum class DaemonsFound {
+  kNone,       // no daemon was alive within the timeout
+  kComplete,   // the peer lists are complete: every daemon they name is known
+  kSettled,    // no new daemon matched for the settle window
+  kAtTimeout,  // daemons were alive at the timeout, but the directory neither complete nor settled
+};
+
+// True when `entries` hold every daemon of the domain as far as the daemons themselves know:
+// some daemon is alive, each alive daemon's announcement carries its peer list (an empty one
+// means its own discovery had not settled when it announced), and every id those lists name
+// has an entry, alive or gone. Then a reader need not wait to discover more: a client starts
+// in the time discovery takes instead of a fixed settle window.
+bool PeerListsComplete(const std::vector<DaemonEntry>& entries);
+
 // Everyone's view of the announcement topic: which daemons serve on the domain.
 class DaemonDirectory {
  public:
@@ -56,12 +71,12 @@ class DaemonDirectory {
   // The alive ones, sorted by id.
   std::vector<DaemonAnnouncementMessage> Live() const;
 
-  // Waits until at least one daemon is alive and the directory has settled: every matched
-  // announcement writer has delivered its sample and no new one matched for `settle`
-  // (discovery of several daemons completes within milliseconds of each other on one
-  // network). True if a daemon is alive by then; false if none within `timeout`.
-  bool WaitForDaemons(std::chrono::milliseconds timeout,
-                      std::chrono::milliseconds settle = std::chrono::milliseconds(150)) const;
+  // Waits until at least one daemon is alive and every matched announcement writer has
+  // delivered its sample, and then until the directory is complete (PeerListsComplete) or,
+  // failing that, until no new writer matched for `settle` (discovery of several daemons
+  // completes within milliseconds of each other on one network). Returns why it stopped.
+  DaemonsFound WaitForDaemons(std::chrono::milliseconds timeout,
+                              std::chrono::milliseconds settle = std::chrono::milliseconds(150)) const;
 
  private:
   struct Impl;

@@ -88,15 +88,30 @@ void TakeEach(EntityHandle reader, const std::function<void(const void* sample)>
 }
 
 
-foid_wire_DaemonAnnouncement ToWire(const DaemonAnnouncementMessage& message) {
+foid_wire_DaemonAnnouncement ToWire(const DaemonAnnouncementMessage& message,
+                                    std::vector<char*>& peer_views) {
+  peer_views.clear();
+  for (const std::string& peer : message.peers) peer_views.push_back(WireString(peer, "daemon.peers"));
+  const dds_sequence_string peers{static_cast<uint32_t>(peer_views.size()),
+                                  static_cast<uint32_t>(peer_views.size()),
+                                  peer_views.empty() ? nullptr : peer_views.data(),
+                                  /*_release=*/false};
   return {WireString(message.id, "daemon.id"), WireString(message.host, "daemon.host"),
           message.workers, message.queue_length, message.running,
-          WireString(message.version, "daemon.version"), message.started};
+          WireString(message.version, "daemon.version"), message.started, peers};
 }
 
 DaemonAnnouncementMessage FromWire(const foid_wire_DaemonAnnouncement& sample) {
-  return {FromWireString(sample.id), FromWireString(sample.host), sample.workers,
-          sample.queue_length, sample.running, FromWireString(sample.version), sample.started};
+  DaemonAnnouncementMessage message{FromWireString(sample.id), FromWireString(sample.host),
+                                    sample.workers, sample.queue_length, sample.running,
+                                    FromWireString(sample.version), sample.started};
+  // Bounded before copying: any program on the domain may write this topic.
+  if (sample.peers._length <= kMaxAnnouncedPeers && sample.peers._buffer != nullptr) {
+    message.peers.reserve(sample.peers._length);
+    for (uint32_t i = 0; i < sample.peers._length; ++i)
+      message.peers.push_back(FromWireString(sample.peers._buffer[i]));
+  }
+  return message;
 }
 
 }  // namespace foid::transport

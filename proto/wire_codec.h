@@ -1,6 +1,7 @@
 #pragma once
 
 #include <functional>
+#include <vector>
 
 #include <dds/dds.h>
 
@@ -17,9 +18,12 @@ namespace foid::transport {
 foid_wire_Request ToWire(const RequestMessage& message);
 foid_wire_Reply ToWire(const ReplyMessage& message);
 foid_wire_JobEvent ToWire(const JobEventMessage& message);
-foid_wire_DaemonAnnouncement ToWire(const DaemonAnnouncementMessage& message);
+// The peer list's char* are kept in `peer_views`, which must outlive the view too.
+foid_wire_DaemonAnnouncement ToWire(const DaemonAnnouncementMessage& message,
+                                    std::vector<char*>& peer_views);
 
 // Copies; a null string (never written by foid, but legal for another writer) reads as "".
+// A peer list longer than kMaxAnnouncedPeers reads as none.
 RequestMessage FromWire(const foid_wire_Request& sample);
 ReplyMessage FromWire(const foid_wire_Reply& sample);
 JobEventMessage FromWire(const foid_wire_JobEvent& sample);

@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "proto/reply_status.h"
 
@@ -21,6 +22,9 @@ inline constexpr const char* kDaemonTopic = "foid_daemon";
 // The largest request or reply body the service accepts. The transport carries larger ones
 // (so that the daemon can refuse them with a reply); enforcing the limit is the daemon's job.
 inline constexpr std::size_t kMaxBodyBytes = 16u << 20;  // 16 MiB
+// The most daemon ids an announcement's peer list is read with, as many as a directory reads
+// announcements (proto/daemon_presence.cc).
+inline constexpr std::size_t kMaxAnnouncedPeers = 1024;
 
 // Plain C++ copies of foid.idl's types. DDS strings are NUL-terminated, so writing a field
 // that contains a NUL byte is refused (std::invalid_argument) rather than silently cut.
@@ -63,6 +67,9 @@ struct DaemonAnnouncementMessage {
   int running = 0;         // running jobs
   std::string version;
   double started = 0;      // unix seconds
+  // The daemons it sees alive, itself included, once its discovery settled; empty before
+  // (and when another writer sent more than kMaxAnnouncedPeers: no usable list).
+  std::vector<std::string> peers{};
 };
 
 }  // namespace foid::transport

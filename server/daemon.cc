@@ -1,5 +1,7 @@
 #include "server/daemon.h"
 
+#include <algorithm>
+#include <chrono>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -50,6 +52,9 @@ constexpr std::chrono::milliseconds kAnnounceInterval(250);
 struct Daemon::Parts {
   explicit Parts(const DaemonOptions& options)
       : started(UnixNow()),
+        peers_settle_at(std::chrono::steady_clock::now() +
+                        std::chrono::milliseconds(
+                            static_cast<long long>(options.peer_discovery_s * 1000))),
         lock(options.database_path),
         store(store::JobStore::Open(options.database_path)),
         id(ChosenId(options, store)),
@@ -89,17 +94,29 @@ struct Daemon::Parts {
     }
   }
 
-  // Announces the load if it changed (at most every kAnnounceInterval unless forced). On the
-  // request front's thread: it reads that thread's store connection.
+  // The daemons this one sees alive, itself included, sorted; empty until its discovery has
+  // had peer_discovery_s to settle (before that its view may lack peers that exist).
+  std::vector<std::string> SettledPeerView(std::chrono::steady_clock::time_point now) const {
+    if (now < peers_settle_at) return {};
+    std::vector<std::string> peers{id};
+    for (const transport::DaemonAnnouncementMessage& daemon : directory.Live())
+      if (daemon.id != id) peers.push_back(daemon.id);
+    std::sort(peers.begin(), peers.end());
+    return peers;
+  }
+
+  // Announces the load and the peer view if either changed (at most every kAnnounceInterval
+  // unless forced). On the request front's thread: it reads that thread's store connection.
   void Announce(bool force) {
     const auto now = std::chrono::steady_clock::now();
     if (!force && now - last_announced < kAnnounceInterval) return;
     last_announced = now;
     const store::StateCounts counts = store.Counts();
     transport::DaemonAnnouncementMessage announcement{
-        id, host, scheduler.workers(), counts.queued, counts.running, FOID_VERSION, started};
+        id, host, scheduler.workers(), counts.queued, counts.running, FOID_VERSION, started,
+        SettledPeerView(now)};
     if (!force && announcement.queue_length == announced.queue_length &&
-        announcement.running == announced.running)
+        announcement.running == announced.running && announcement.peers == announced.peers)
       return;
     try {
       announcer.Publish(announcement);
@@ -120,6 +137,7 @@ struct Daemon::Parts {
 
   std::string host = HostName();
   double started;
+  std::chrono::steady_clock::time_point peers_settle_at;
   store::DatabaseLock lock;
   store::JobStore store;  // the request front's connection
   std::string id;

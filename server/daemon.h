@@ -16,8 +16,10 @@ struct DaemonOptions {
   /// This daemon's id among several on one domain; empty: DefaultDaemonId(database_path)
   /// (server/daemon_id.h), stable across restarts.
   std::string daemon_id;
-  /// At a start with unfinished jobs: how long to wait for peers' announcements before
-  /// asking them for copies of those jobs (server/peer_reconcile.h).
+  /// How long after its start the daemon's discovery of its peers counts as settled: at a
+  /// start with unfinished jobs, the wait for peers' announcements before asking them for
+  /// copies of those jobs (server/peer_reconcile.h); and from then on its announcement lists
+  /// the peers it sees, which lets a client stop waiting for more (proto/daemon_presence.h).
   double peer_discovery_s = 1.0;
   int workers = 2;
   std::optional<std::uint32_t> domain_id;  ///< Unset: CYCLONEDDS_URI's domain (default 0).

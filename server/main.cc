@@ -62,7 +62,8 @@ int main(int argc, char** argv) {
                  "this daemon's id among several on one DDS domain (default: HOST-HASH, the host "
                  "name and a hash of the database path, stable across restarts)");
   app.add_option("--peer-discovery", options.peer_discovery_s,
-                 "s to wait for peers at a start with unfinished jobs (duplicate check)")
+                 "s a start waits for peers: the duplicate check of unfinished jobs waits this "
+                 "long, and only then does the announcement list the peers seen")
       ->check(CLI::Range(0.0, 60.0))
       ->capture_default_str();
   app.add_option("--workers", options.workers, "worker processes running jobs in parallel")

@@ -70,10 +70,14 @@ endforeach()
 # service as a process of its own for the tests that cross the loopback network.
 add_executable(proto_test_service proto/test_service_main.cc)
 target_link_libraries(proto_test_service PRIVATE foid_transport)
-foreach(proto_test IN ITEMS request_reply_test job_event_test job_event_history_test loopback_test)
+foreach(proto_test IN ITEMS request_reply_test job_event_test job_event_history_test loopback_test
+                          daemon_presence_test)
   target_compile_definitions(${proto_test} PRIVATE
     FOID_CYCLONEDDS_LOOPBACK_XML="${CMAKE_CURRENT_SOURCE_DIR}/cyclonedds-loopback.xml")
 endforeach()
+# The wire-type test reads the idlc-generated header, which foid_transport keeps private.
+target_include_directories(daemon_presence_test PRIVATE
+  $<TARGET_PROPERTY:foid_wire,INTERFACE_INCLUDE_DIRECTORIES>)
 target_compile_definitions(loopback_test PRIVATE
   FOID_PROTO_TEST_SERVICE="$<TARGET_FILE:proto_test_service>")
 add_dependencies(loopback_test proto_test_service)

@@ -4,6 +4,7 @@
 // killed with SIGKILL leaves the service answering, loses nothing it acknowledged, and a
 // request resubmitted elsewhere meanwhile is not run twice (README "Several daemons").
 
+#include <algorithm>
 #include <functional>
 #include <map>
 #include <set>
@@ -60,6 +61,20 @@ TEST(MultiDaemon, ThreeDaemonsLookLikeOneService) {
   std::set<std::string> ids;
   for (const json& daemon : health["daemons"]) ids.insert(daemon["daemon"]["id"].get<std::string>());
   EXPECT_EQ(ids, (std::set<std::string>{"d1", "d2", "d3"}));
+  // Once their discovery settled (--peer-discovery), each daemon's announcement lists all three,
+  // and a reader holding the three is done without waiting out a settle window (ten minutes).
+  ASSERT_TRUE(AnnouncementsBecome(domain, [](const auto& entries) {
+    const std::vector<std::string> all{"d1", "d2", "d3"};
+    return entries.size() == 3 && std::all_of(entries.begin(), entries.end(), [&](const auto& e) {
+             return e.alive && e.announcement.peers == all;
+           });
+  }));
+  {
+    transport::Participant reader(domain);
+    transport::DaemonDirectory directory(reader);
+    EXPECT_EQ(directory.WaitForDaemons(std::chrono::seconds(30), std::chrono::minutes(10)),
+              transport::DaemonsFound::kComplete);
+  }
 
   // d1 and d2 busy: the least loaded is d3, once their announcements say so.
   const std::string long_spec = WriteSpec(service.folder(), "long.json", BusyExperiment());
@@ -123,7 +138,7 @@ TEST(MultiDaemon, ThreeDaemonsLookLikeOneService) {
   // A clean stop withdraws d3: a reader that knew it sees it disposed at once, not after a lease.
   transport::Participant observer(domain);
   transport::DaemonDirectory directory(observer);
-  ASSERT_TRUE(directory.WaitForDaemons(std::chrono::seconds(10)));
+  ASSERT_NE(directory.WaitForDaemons(std::chrono::seconds(10)), transport::DaemonsFound::kNone);
   ASSERT_EQ(service.daemons[2].Stop(), 0);
   bool withdrawn = false;
   for (int i = 0; i < 250 && !withdrawn; ++i) {  // 5 s, the shutdown's own time included
@@ -151,7 +166,7 @@ TEST(MultiDaemon, AKilledDaemonLosesNothingAndAResubmittedRequestRunsOnce) {
   // A reader that knew d2 alive before the kill sees DDS liveliness drop it.
   transport::Participant observer(domain);
   transport::DaemonDirectory directory(observer);
-  ASSERT_TRUE(directory.WaitForDaemons(std::chrono::seconds(10)));
+  ASSERT_NE(directory.WaitForDaemons(std::chrono::seconds(10)), transport::DaemonsFound::kNone);
   for (int i = 0; i < 500 && LoadOf(directory.Entries(), "d2") <= 0; ++i)  // its next announcement
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   ASSERT_GT(LoadOf(directory.Entries(), "d2"), 0);
