@@ -168,7 +168,8 @@ int JobStore::Count(const JobFilter& filter) {
 }
 
 StateCounts JobStore::Counts() {
-  Statement count(database_, "SELECT state, count(*) FROM jobs GROUP BY state");
+  // Kept by triggers (schema version 5): five rows, whatever the number of jobs.
+  Statement count(database_, "SELECT state, jobs FROM job_state_counts");
   StateCounts counts;
   while (count.Step()) {
     const int number = count.ColumnInt(1);

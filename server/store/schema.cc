@@ -135,8 +135,35 @@ CREATE TABLE daemon_identity (
 );
 )sql";
 
-constexpr std::array<std::string_view, 4> kMigrations = {kCreateStore, kDocumentPieces,
-                                                         kJobParts, kDaemonIdentity};
+// Version 4 → 5: the number of jobs in each state, kept by triggers. JobStore::Counts (every
+// health request, and the daemon's announcement of its load every 0.25 s) ran a GROUP BY over
+// every job ever accepted: 41-49 ms at 10^6 jobs, measured with the sqlite3 shell on this
+// index, growing with the history. The triggers follow every write to jobs.state, whatever
+// statement makes it, in the same transaction.
+constexpr std::string_view kJobStateCounts = R"sql(
+CREATE TABLE job_state_counts (
+  state INTEGER PRIMARY KEY CHECK (state BETWEEN 0 AND 4),
+  jobs  INTEGER NOT NULL CHECK (jobs >= 0)
+);
+INSERT INTO job_state_counts (state, jobs)
+  SELECT value, (SELECT count(*) FROM jobs WHERE jobs.state = value)
+  FROM (SELECT 0 AS value UNION ALL SELECT 1 UNION ALL SELECT 2 UNION ALL SELECT 3
+        UNION ALL SELECT 4);
+CREATE TRIGGER jobs_count_insert AFTER INSERT ON jobs BEGIN
+  UPDATE job_state_counts SET jobs = jobs + 1 WHERE state = NEW.state;
+END;
+CREATE TRIGGER jobs_count_update AFTER UPDATE OF state ON jobs WHEN OLD.state <> NEW.state BEGIN
+  UPDATE job_state_counts SET jobs = jobs - 1 WHERE state = OLD.state;
+  UPDATE job_state_counts SET jobs = jobs + 1 WHERE state = NEW.state;
+END;
+CREATE TRIGGER jobs_count_delete AFTER DELETE ON jobs BEGIN
+  UPDATE job_state_counts SET jobs = jobs - 1 WHERE state = OLD.state;
+END;
+)sql";
+
+constexpr std::array<std::string_view, 5> kMigrations = {kCreateStore, kDocumentPieces,
+                                                         kJobParts, kDaemonIdentity,
+                                                         kJobStateCounts};
 
 int ReadPragmaInt(SqliteDatabase& database, std::string_view pragma) {
   Statement statement(database, "PRAGMA " + std::string(pragma));

@@ -406,5 +406,53 @@ TEST_F(JobStoreTest, SetMessageAndCounts) {
   EXPECT_EQ(counts.cancelled, 1);
 }
 
+// The counts come from a table the triggers keep (schema version 5); a GROUP BY over the jobs
+// themselves, on a connection of its own, is the independent count they must equal after every
+// kind of state change: submit (and a duplicate submit), claim, complete, fail, cancel, and a
+// crash's re-queue.
+TEST_F(JobStoreTest, CountsEqualARecountAfterEveryKindOfChange) {
+  SqliteDatabase database = SqliteDatabase::Open(path_);
+  const auto expect_recount = [&](const char* after) {
+    StateCounts recount;
+    Statement select(database, "SELECT state, count(*) FROM jobs GROUP BY state");
+    while (select.Step()) {
+      int* slot[] = {&recount.queued, &recount.running, &recount.done, &recount.failed,
+                     &recount.cancelled};
+      *slot[select.ColumnInt(0)] = select.ColumnInt(1);
+    }
+    const StateCounts counts = store_.Counts();
+    EXPECT_EQ(counts.queued, recount.queued) << after;
+    EXPECT_EQ(counts.running, recount.running) << after;
+    EXPECT_EQ(counts.done, recount.done) << after;
+    EXPECT_EQ(counts.failed, recount.failed) << after;
+    EXPECT_EQ(counts.cancelled, recount.cancelled) << after;
+  };
+  expect_recount("an empty store");
+  std::vector<std::string> jobs;
+  for (int i = 0; i < 6; ++i) jobs.push_back(SubmitDesign("r" + std::to_string(i), 2));
+  SubmitDesign("r0", 2);  // a duplicate: no new row
+  expect_recount("submits");
+  const std::optional<UnitRecord> first = store_.ClaimNextUnit();
+  ASSERT_TRUE(first.has_value());
+  expect_recount("a claim");
+  store_.CompleteUnit(first->job_id, first->index, R"({"u":0})");
+  const std::optional<UnitRecord> second = store_.ClaimNextUnit();
+  ASSERT_TRUE(second.has_value());
+  store_.CompleteUnit(second->job_id, second->index, R"({"u":1})");
+  ASSERT_TRUE(store_.Finish(first->job_id, JobState::kDone, R"({"r":1})", ""));
+  expect_recount("a finish");
+  store_.ClaimNextUnit();
+  store_.Finish(jobs[1], JobState::kFailed, "", R"({"field":"x","rule":"y"})");
+  store_.Cancel(jobs[2]);
+  store_.Cancel(jobs[2]);  // already ended: no change
+  expect_recount("a failure and a cancel");
+  store_.ClaimNextUnit();
+  store_.ClaimNextUnit();
+  ASSERT_GT(store_.Counts().running, 0);
+  EXPECT_GT(JobStore::Open(path_).RequeueInterrupted(), 0);  // as a restart after a crash does
+  expect_recount("a re-queue of interrupted jobs");
+  EXPECT_EQ(store_.Counts().running, 0);
+}
+
 }  // namespace
 }  // namespace foid::store

@@ -36,7 +36,7 @@ TEST(Schema, FreshDatabaseIsAtTheCurrentVersion) {
   const std::string path = directory.File("jobs.sqlite");
   JobStore::Open(path);
   SqliteDatabase database = SqliteDatabase::Open(path);
-  EXPECT_EQ(CurrentSchemaVersion(), 4);
+  EXPECT_EQ(CurrentSchemaVersion(), 5);
   EXPECT_EQ(SchemaVersion(database), CurrentSchemaVersion());
   EXPECT_EQ(PragmaInt(database, "application_id"), kApplicationId);
   EXPECT_EQ(SchemaObjects(database),
@@ -45,7 +45,9 @@ TEST(Schema, FreshDatabaseIsAtTheCurrentVersion) {
                                       "index jobs_by_kind", "index jobs_by_objective",
                                       "index jobs_by_state", "table daemon_identity",
                                       "table document_pieces", "table job_parts",
-                                      "table job_units", "table jobs"}));
+                                      "table job_state_counts", "table job_units",
+                                      "table jobs", "trigger jobs_count_delete",
+                                      "trigger jobs_count_insert", "trigger jobs_count_update"}));
 }
 
 TEST(Schema, MigratesVersionZeroToTheCurrentVersion) {
@@ -53,11 +55,11 @@ TEST(Schema, MigratesVersionZeroToTheCurrentVersion) {
   SqliteDatabase database = SqliteDatabase::Open(directory.File("jobs.sqlite"));
   ASSERT_EQ(SchemaVersion(database), 0);
   MigrateSchema(database);
-  EXPECT_EQ(SchemaVersion(database), 4);
-  EXPECT_EQ(SchemaObjects(database).size(), 12u);
+  EXPECT_EQ(SchemaVersion(database), 5);
+  EXPECT_EQ(SchemaObjects(database).size(), 16u);
   // A second run finds nothing to do.
   MigrateSchema(database);
-  EXPECT_EQ(SchemaVersion(database), 4);
+  EXPECT_EQ(SchemaVersion(database), 5);
 }
 
 TEST(Schema, RefusesADatabaseFromANewerFoidd) {
@@ -69,7 +71,7 @@ TEST(Schema, RefusesADatabaseFromANewerFoidd) {
     JobStore::Open(path);
     FAIL() << "opened a version 7 database";
   } catch (const StoreError& error) {
-    EXPECT_STREQ(error.what(), "database schema version 7 is newer than this foidd (4)");
+    EXPECT_STREQ(error.what(), "database schema version 7 is newer than this foidd (5)");
   }
   // Refusing changed nothing.
   SqliteDatabase database = SqliteDatabase::Open(path);
@@ -198,7 +200,7 @@ TEST(SchemaVersionTwo, MovesResultsIntoPiecesByteForByte) {
   EXPECT_EQ(store.Units("00000000000000bb")[0].result_json, "");
 
   SqliteDatabase database = SqliteDatabase::Open(path);
-  EXPECT_EQ(SchemaVersion(database), 4);  // and on to 3 (job_parts) and 4 (daemon_identity)
+  EXPECT_EQ(SchemaVersion(database), 5);  // and on to 3 (job_parts), 4 (daemon_identity), 5
   // 2 MiB + 1000 bytes and more: three pieces, the first two exactly one piece long.
   Statement pieces(database, R"sql(
       SELECT count(*), min(length(bytes)), max(length(bytes)) FROM document_pieces
@@ -232,6 +234,29 @@ TEST(SchemaVersionTwo, AMigratedJobStillRunsToItsEnd) {
   ASSERT_TRUE(store.Finish("00000000000000bb", JobState::kDone, R"({"all":2})", ""));
   EXPECT_EQ(store.Find("00000000000000bb")->result_json, R"({"all":2})");
   EXPECT_EQ(store.Units("00000000000000bb")[1].result_json, R"({"u":1})");
+}
+
+// The 4 → 5 step counts the jobs a file already holds (one done, one queued here), and the
+// triggers carry the counts on through the migrated job's run.
+TEST(SchemaVersionFive, CountsTheJobsAlreadyStored) {
+  TempDirectory directory;
+  const std::string path = directory.File("v1.sqlite");
+  WriteVersionOneFile(path, R"({"r":0})");
+  JobStore store = JobStore::Open(path);
+  StateCounts counts = store.Counts();
+  EXPECT_EQ(counts.queued, 1);
+  EXPECT_EQ(counts.running, 0);
+  EXPECT_EQ(counts.done, 1);
+  EXPECT_EQ(counts.failed + counts.cancelled, 0);
+  ASSERT_TRUE(store.ClaimNextUnit().has_value());
+  counts = store.Counts();
+  EXPECT_EQ(counts.queued, 0);
+  EXPECT_EQ(counts.running, 1);
+  store.Cancel("00000000000000bb");
+  counts = store.Counts();
+  EXPECT_EQ(counts.running, 0);
+  EXPECT_EQ(counts.cancelled, 1);
+  EXPECT_EQ(counts.done, 1);
 }
 
 }  // namespace
