@@ -24,6 +24,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "proto/daemon_presence.h"
 #include "proto/participant.h"
 #include "proto/request_client.h"
 #include "proto/uuid.h"
@@ -243,6 +244,22 @@ class FoiddSession {
         throw std::runtime_error("jobs not finished within " + SecondsText(timeout_s) + ": " +
                                  jobs.dump());
       std::this_thread::sleep_for(poll_interval);
+    }
+  }
+
+  // Waits until foidd's announcement lists its peers (--peer-discovery after its start), from
+  // when a client need not wait for the daemon list to settle (proto/daemon_presence.h).
+  void WaitForPeerList(double timeout_s) {
+    const foid::transport::DaemonDirectory directory(*participant_);
+    const auto start = Clock::now();
+    while (true) {
+      ThrowIfStopRequested();
+      for (const foid::transport::DaemonEntry& entry : directory.Entries())
+        if (entry.alive && !entry.announcement.peers.empty()) return;
+      if (SecondsSince(start) > timeout_s)
+        throw std::runtime_error("foidd's announcement listed no peers within " +
+                                 SecondsText(timeout_s));
+      std::this_thread::sleep_for(milliseconds(20));
     }
   }
 

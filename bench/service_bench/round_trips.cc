@@ -1,5 +1,7 @@
 // a. Request-reply round trips of `health` (a COUNT query on SQLite) and `status` (one job
 // lookup), one at a time, to a foidd child with one worker.
+#include <chrono>
+#include <filesystem>
 #include <string>
 #include <utility>
 #include <vector>
@@ -31,6 +33,35 @@ json MeasureRoundTrips(FoiddSession& daemon, const std::string& method, const js
   return stats;
 }
 
+// A whole `foid health` command against the same foidd, as a user types it: the process's
+// start, its DDS participant and discovery, the call and the printing. Measured once foidd's
+// announcement lists its peers, as it does from --peer-discovery after its start on: then the
+// client stops discovering as soon as it holds them (proto/daemon_presence.h).
+json MeasureCommands(FoiddSession& daemon, const BenchOptions& options) {
+  constexpr int kCommands = 20;
+  daemon.WaitForPeerList(30);
+  const TemporaryFolder folder(options.temporary_root);
+  const std::filesystem::path output = folder.path() / "health.json";
+  std::vector<double> microseconds;
+  double cpu_s = 0;
+  for (int command = 0; command < kCommands; ++command) {
+    ThrowIfStopRequested();
+    const auto start = Clock::now();
+    ChildProcess client({FOID_CLI, "--domain", std::to_string(options.domain), "health", "--json"},
+                        output);
+    if (!client.WaitForEnd(std::chrono::seconds(60)))
+      throw std::runtime_error("foid health did not end within 60 s");
+    microseconds.push_back(Microseconds(Clock::now() - start));
+    if (*client.Ended() != "exit code 0")
+      throw std::runtime_error("foid health ended with " + *client.Ended() + ": " +
+                               ReadTail(output, 2000));
+    cpu_s += client.cpu_seconds();
+  }
+  json stats = Percentiles(std::move(microseconds));
+  stats["mean_cpu_us"] = 1e6 * cpu_s / kCommands;
+  return stats;
+}
+
 }  // namespace
 
 json MeasureLatency(const BenchOptions& options) {
@@ -43,6 +74,8 @@ json MeasureLatency(const BenchOptions& options) {
   json report = {{"foidd_start_s", daemon.start_seconds()}, {"load_average", LoadAverage()}};
   report["health"] = MeasureRoundTrips(daemon, "health", json::object(), options);
   report["status"] = MeasureRoundTrips(daemon, "status", {{"job", job}}, options);
+  std::cerr << "round trips: 20 × the whole command foid health\n";
+  report["foid_health_command"] = MeasureCommands(daemon, options);
   return report;
 }
 
