@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <random>
 
+#include "client/client_participant.h"
 #include "client/daemon_merge.h"
 #include "core/invalid_argument.h"
 #include "core/job/json_text.h"
@@ -20,7 +21,7 @@ std::chrono::milliseconds Milliseconds(double seconds) {
 
 ServiceConnection::ServiceConnection(const ConnectionOptions& options)
     : options_(options),
-      participant_(options.domain_id, options.security_folder),
+      participant_(CreateClientParticipant(options.domain_id, options.security_folder)),
       client_(participant_, transport::RandomUuid()),
       directory_(participant_) {}
 

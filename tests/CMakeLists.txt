@@ -29,6 +29,8 @@ foreach(test oe_identification_test oe_initialization_test fractional_order_fit_
   target_link_libraries(${test} PRIVATE foid_simulation)
 endforeach()
 foid_add_test_directory(client foid_client_lib)
+target_compile_definitions(client_participant_test PRIVATE
+  FOID_CYCLONEDDS_LOOPBACK_XML="${CMAKE_CURRENT_SOURCE_DIR}/cyclonedds-loopback.xml")
 # foid plot and foid report: the figures through the real gnuplot, the page through headless
 # Chromium (each skips with the Debian package's name when the program is missing).
 foid_add_test_directory(client/plot foid_plot_lib)
