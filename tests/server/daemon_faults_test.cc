@@ -21,9 +21,11 @@ namespace {
 using nlohmann::json;
 using Clock = std::chrono::steady_clock;
 
-json SmallExperiment(int runs) {
+// CVODE runs of `samples` samples (≈ 15 µs a sample here), 2 power bounds.
+json SmallExperiment(int runs, int samples) {
   json spec = ReadExample("paper_experiment_alpha_0.9.json");
   spec["simulation"]["method"] = "cvode";
+  spec["samples"] = samples;
   spec["experiment"] = {{"runs", runs}, {"seed", 5}, {"power_bounds", {10, 1000}}};
   return spec;
 }
@@ -57,9 +59,13 @@ bool WaitForState(DaemonProcess& daemon, const std::string& job, const std::stri
 
 TEST(DaemonFaults, UnitsThatEndWhileTheStoreIsLockedAreRecordedOnceItIsFree) {
   DaemonProcess daemon;
-  daemon.Start({"--runs-per-unit", "1"});
-  // 100 units of one run: some are still to run when the lock is taken.
-  const std::string path = WriteSpec(daemon.folder(), "experiment.json", SmallExperiment(50));
+  // 8 units of 10 runs of 2000 samples (≈ 0.3 s a unit here, and as much longer as a machine is
+  // slower): both workers are inside a unit nearly all the time, so units are running when the
+  // lock is taken, and they end while it is held. Units of one short run (as before) left both
+  // workers idle between claims often enough to fail on a loaded machine.
+  daemon.Start({"--runs-per-unit", "10"});
+  const std::string path =
+      WriteSpec(daemon.folder(), "experiment.json", SmallExperiment(40, 2000));
   const std::string job = Submit(daemon, path);
   ASSERT_TRUE(WaitForState(daemon, job, "running"));
   {
