@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Reduces the output of `bench/run_service_bench.sh BUILD --json` to one JSON line for
 bench/compare: ddsperf's median p50 round trips (listener 12 B, waitset 512 B), foid's health
-and status p50 round trips, the whole `foid health` command (wall p50, CPU), and the 2-worker speed-ups (design jobs, one experiment, and the
+and status p50 round trips, the whole `foid health` (wall p50, CPU) and `foid wait` commands, and the 2-worker speed-ups (design jobs, one experiment, and the
 machine's own 2-process speed-up as the ceiling).
 
 Usage: service_summary.py SERVICE_OUTPUT.txt
@@ -24,6 +24,7 @@ def main():
                "foid_status_p50_us": trips["status"]["p50_us"],
                "foid_health_command_p50_ms": trips["foid_health_command"]["p50_us"] / 1e3,
                "foid_health_command_cpu_ms": trips["foid_health_command"]["mean_cpu_us"] / 1e3,
+               "foid_wait_command_p50_ms": trips["foid_wait_command"]["p50_us"] / 1e3,
                "design_jobs_2_vs_1_workers": report["design_throughput"]["speed_up"]}
     if summary["ddsperf_waitset_512B_p50_us"]:
         summary["status_over_ddsperf_waitset"] = (

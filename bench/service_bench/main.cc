@@ -1,6 +1,6 @@
 // foid_service_bench — what the foidd service costs on this machine, measured from outside:
-//   a. round trips of `health` and `status` (sequential, one client), and the whole command
-//      `foid health` as a user runs it;
+//   a. round trips of `health` and `status` (sequential, one client), and the whole commands
+//      `foid health` and `foid wait JOB` (a finished job) as a user runs them;
 //   b. throughput of small design jobs on 1 and on 2 workers;
 //   c. one 100-run Monte-Carlo experiment on 1 and on 2 workers, next to `foid run` of the same
 //      spec in one process.
@@ -46,12 +46,15 @@ void PrintTable(const json& report, std::ostream& out) {
     out << Format("%8.0f B", stats["request_bytes"].get<double>())
         << Format("%8.0f B", stats["reply_bytes"].get<double>()) << "\n";
   }
-  const json& command = trips["foid_health_command"];
-  out << "  the whole command `foid health --json` (" << command["count"] << " runs): wall p50"
-      << Format(" %.1f ms,", 1e-3 * command["p50_us"].get<double>())
-      << Format(" p90 %.1f ms,", 1e-3 * command["p90_us"].get<double>())
-      << Format(" max %.1f ms;", 1e-3 * command["max_us"].get<double>())
-      << Format(" CPU %.1f ms a command\n", 1e-3 * command["mean_cpu_us"].get<double>());
+  for (const char* name : {"health", "wait"}) {
+    const json& command = trips[std::string("foid_") + name + "_command"];
+    out << "  the whole command `foid " << name << (std::string(name) == "wait" ? " JOB" : "")
+        << " --json` (" << command["count"] << " runs): wall p50"
+        << Format(" %.1f ms,", 1e-3 * command["p50_us"].get<double>())
+        << Format(" p90 %.1f ms,", 1e-3 * command["p90_us"].get<double>())
+        << Format(" max %.1f ms;", 1e-3 * command["max_us"].get<double>())
+        << Format(" CPU %.1f ms a command\n", 1e-3 * command["mean_cpu_us"].get<double>());
+  }
 
   const json& designs = report["design_throughput"];
   out << "\ndesign jobs (examples/design_alpha_1.0.json, power_bound 1, 1.5, 2, …; mode check)\n"

@@ -33,27 +33,30 @@ json MeasureRoundTrips(FoiddSession& daemon, const std::string& method, const js
   return stats;
 }
 
-// A whole `foid health` command against the same foidd, as a user types it: the process's
-// start, its DDS participant and discovery, the call and the printing. Measured once foidd's
+// A whole `foid` command against the same foidd, as a user types it: the process's start, its
+// DDS participant and discovery, the calls, the printing and the exit. Measured once foidd's
 // announcement lists its peers, as it does from --peer-discovery after its start on: then the
 // client stops discovering as soon as it holds them (proto/daemon_presence.h).
-json MeasureCommands(FoiddSession& daemon, const BenchOptions& options) {
+json MeasureCommand(FoiddSession& daemon, const BenchOptions& options,
+                    const std::vector<std::string>& command) {
   constexpr int kCommands = 20;
   daemon.WaitForPeerList(30);
   const TemporaryFolder folder(options.temporary_root);
-  const std::filesystem::path output = folder.path() / "health.json";
+  const std::filesystem::path output = folder.path() / "output.json";
+  std::vector<std::string> arguments = {FOID_CLI, "--domain", std::to_string(options.domain)};
+  arguments.insert(arguments.end(), command.begin(), command.end());
+  arguments.push_back("--json");
   std::vector<double> microseconds;
   double cpu_s = 0;
-  for (int command = 0; command < kCommands; ++command) {
+  for (int run = 0; run < kCommands; ++run) {
     ThrowIfStopRequested();
     const auto start = Clock::now();
-    ChildProcess client({FOID_CLI, "--domain", std::to_string(options.domain), "health", "--json"},
-                        output);
+    ChildProcess client(arguments, output);
     if (!client.WaitForEnd(std::chrono::seconds(60)))
-      throw std::runtime_error("foid health did not end within 60 s");
+      throw std::runtime_error("foid " + command[0] + " did not end within 60 s");
     microseconds.push_back(Microseconds(Clock::now() - start));
     if (*client.Ended() != "exit code 0")
-      throw std::runtime_error("foid health ended with " + *client.Ended() + ": " +
+      throw std::runtime_error("foid " + command[0] + " ended with " + *client.Ended() + ": " +
                                ReadTail(output, 2000));
     cpu_s += client.cpu_seconds();
   }
@@ -74,8 +77,11 @@ json MeasureLatency(const BenchOptions& options) {
   json report = {{"foidd_start_s", daemon.start_seconds()}, {"load_average", LoadAverage()}};
   report["health"] = MeasureRoundTrips(daemon, "health", json::object(), options);
   report["status"] = MeasureRoundTrips(daemon, "status", {{"job", job}}, options);
-  std::cerr << "round trips: 20 × the whole command foid health\n";
-  report["foid_health_command"] = MeasureCommands(daemon, options);
+  std::cerr << "round trips: 20 × each of the whole commands foid health, foid wait (a finished job)\n";
+  report["foid_health_command"] = MeasureCommand(daemon, options, {"health"});
+  // Two calls (status, then result) and a job-event reader: a command that ends after more
+  // than one request.
+  report["foid_wait_command"] = MeasureCommand(daemon, options, {"wait", job});
   return report;
 }
 
