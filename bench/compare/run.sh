@@ -9,7 +9,9 @@
 #     --out     where results.md and the SVG go (default: bench/)
 #
 # Peers, from Debian only (installed here if missing, which needs root): python3-cvxopt,
-# python3-scipy, python3-numpy; gnuplot-nox for the plot. They run on Debian's /usr/bin/python3.
+# python3-scipy, python3-numpy; gnuplot-nox for the plot; time (GNU time, /usr/bin/time, which
+# measures each whole process: a minimal Debian has only the shell's keyword). The peers run on
+# Debian's /usr/bin/python3.
 #
 # What is compared (bench/results.md says it again beside the numbers):
 # - design: foid_compare_probe builds foid's design SDP and writes it out; sdp_cvxopt.py gives
@@ -42,13 +44,15 @@ while (($#)); do
 done
 
 python=/usr/bin/python3
-if ! "$python" -c 'import cvxopt, scipy, numpy' 2> /dev/null || ! command -v gnuplot > /dev/null; then
+if ! "$python" -c 'import cvxopt, scipy, numpy' 2> /dev/null || ! command -v gnuplot > /dev/null ||
+   [[ ! -x /usr/bin/time ]]; then
   if ((EUID != 0)); then
-    echo "run.sh: needs python3-cvxopt python3-scipy python3-numpy gnuplot-nox (apt-get as root)" >&2
+    echo "run.sh: needs python3-cvxopt python3-scipy python3-numpy gnuplot-nox time" \
+         "(apt-get as root)" >&2
     exit 2
   fi
   DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
-    python3-cvxopt python3-scipy python3-numpy gnuplot-nox > /dev/null
+    python3-cvxopt python3-scipy python3-numpy gnuplot-nox time > /dev/null
 fi
 if [[ ! -f $build_dir/CMakeCache.txt ]]; then
   echo "run.sh: $build_dir is not a configured build directory (cmake -S $repo -B $build_dir -G Ninja" \

@@ -39,6 +39,14 @@ while (($#)); do
   esac
   shift
 done
+# GNU time (/usr/bin/time) measures each process; a minimal Debian lacks it.
+if [[ ! -x /usr/bin/time ]]; then
+  if ((EUID != 0)); then
+    echo "scale.sh: needs /usr/bin/time (Debian package time; apt-get as root)" >&2
+    exit 2
+  fi
+  DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends time > /dev/null
+fi
 cmake --build "$build_dir" --target foid foidd foid-worker foid_compare_probe --parallel 2 > /dev/null
 foid=$build_dir/client/foid
 probe=$build_dir/bench/foid_compare_probe
