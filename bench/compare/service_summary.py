@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Reduces the output of `bench/run_service_bench.sh BUILD --json` to one JSON line for
 bench/compare: ddsperf's median p50 round trips (listener 12 B, waitset 512 B), foid's health
-and status p50 round trips, the whole `foid health` (wall p50, CPU) and `foid wait` commands, and the 2-worker speed-ups (design jobs, one experiment, and the
-machine's own 2-process speed-up as the ceiling).
+and status p50 round trips, the whole `foid health` (wall p50, CPU) and `foid wait` commands,
+and the 2-worker speed-ups (design jobs, one experiment, and the machine's own 2-process
+speed-up as the ceiling).
 
 Usage: service_summary.py SERVICE_OUTPUT.txt
 """
