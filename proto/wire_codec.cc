@@ -68,6 +68,14 @@ DdsEntity CreateTopic(EntityHandle participant, const dds_topic_descriptor_t& de
 }
 
 void TakeEach(EntityHandle reader, const std::function<void(const void* sample)>& on_sample) {
+  TakeEachWithInfo(reader, [&on_sample](const void* sample, const dds_sample_info_t&) {
+    on_sample(sample);
+  });
+}
+
+void TakeEachWithInfo(
+    EntityHandle reader,
+    const std::function<void(const void* sample, const dds_sample_info_t& info)>& on_sample) {
   constexpr int32_t kBatch = 16;
   for (;;) {
     void* samples[kBatch] = {};  // samples[0] == nullptr: Cyclone lends the buffer
@@ -76,7 +84,7 @@ void TakeEach(EntityHandle reader, const std::function<void(const void* sample)>
     if (taken == 0) return;  // nothing lent when nothing is taken
     try {
       for (int32_t i = 0; i < taken; ++i) {
-        if (infos[i].valid_data) on_sample(samples[i]);
+        if (infos[i].valid_data) on_sample(samples[i], infos[i]);
       }
     } catch (...) {
       (void)dds_return_loan(reader, samples, taken);

@@ -36,5 +36,9 @@ DdsEntity CreateTopic(EntityHandle participant, const dds_topic_descriptor_t& de
 // Takes every sample `reader` holds (loaned from Cyclone, returned before this returns) and
 // calls on_sample with each one that carries data; dispose/unregister notices are skipped.
 void TakeEach(EntityHandle reader, const std::function<void(const void* sample)>& on_sample);
+// The same, with each sample's info (who wrote it: publication_handle).
+void TakeEachWithInfo(
+    EntityHandle reader,
+    const std::function<void(const void* sample, const dds_sample_info_t& info)>& on_sample);
 
 }  // namespace foid::transport

@@ -41,6 +41,9 @@ struct RequestMessage {
   // Not on the wire: set by RequestServer to the topic the request was read from.
   bool on_control_topic = false;
   std::string target{};    // the daemon addressed; empty: any ({} : no -Wextra warning)
+  // Not on the wire: set by RequestServer to the DDS participant that wrote the request (its
+  // GUID in hex), which a client cannot choose as it chooses client_id. Empty: unknown.
+  std::string sender{};
 };
 
 struct ReplyMessage {

@@ -11,6 +11,7 @@
 #include "proto/request_server.h"
 #include "proto/uuid.h"
 #include "server/daemon_id.h"
+#include "server/fair_request_queue.h"
 #include "server/peer_reconcile.h"
 #include "server/request_handlers.h"
 #include "server/scheduler.h"
@@ -44,6 +45,19 @@ std::string ChosenId(const DaemonOptions& options, store::JobStore& store) {
 
 // How often a changed load is announced at most, and (the request loop's wait) at least.
 constexpr std::chrono::milliseconds kAnnounceInterval(250);
+
+// Requests served between two takes from DDS: a request that arrives behind a flood waits for
+// at most this many (each a few tenths of a millisecond) before it joins its sender's turn.
+constexpr int kServedBetweenTakes = 32;
+
+// How long the request loop may wait for DDS: until the fair queue can serve again, at most
+// two announce intervals (so that a changed load is announced).
+std::chrono::milliseconds RequestWait(const FairRequestQueue& queue) {
+  const std::chrono::milliseconds longest = kAnnounceInterval * 2;
+  const std::optional<FairRequestQueue::Clock::duration> ready = queue.ReadyIn();
+  if (!ready) return longest;
+  return std::min(longest, std::chrono::ceil<std::chrono::milliseconds>(*ready));
+}
 
 }  // namespace
 
@@ -151,6 +165,7 @@ struct Daemon::Parts {
   RequestHandlers handlers;
   transport::DaemonAnnouncementMessage announced;
   std::chrono::steady_clock::time_point last_announced{};
+  FairRequestQueue fair_queue;  // requests taken from DDS, waiting for their sender's turn
 };
 
 Daemon::Daemon(DaemonOptions options) : parts_(std::make_unique<Parts>(options)) {
@@ -176,24 +191,22 @@ Daemon::Daemon(DaemonOptions options) : parts_(std::make_unique<Parts>(options))
 
 Daemon::~Daemon() = default;
 
+// Every request DDS holds is taken at once into the fair queue (so that DDS's own bounded
+// reader queue never fills behind a flooder and holds up everyone's writers), then served by
+// sender in turn.
 void Daemon::Serve() {
   while (!stop_requested_.load()) {
     for (transport::RequestMessage& request :
-         parts_->server.WaitForRequests(std::chrono::milliseconds(kAnnounceInterval * 2))) {
+         parts_->server.WaitForRequests(RequestWait(parts_->fair_queue))) {
       if (request.method == "submit" && request.target.empty() && parts_->YieldsUntargetedSubmit())
         continue;
-      // nullopt: a submit, answered by the admission queue's thread.
-      const std::optional<transport::ReplyMessage> reply =
-          parts_->handlers.Handle(std::move(request));
-      if (!reply) continue;
-      try {
-        parts_->server.SendReply(*reply);
-      } catch (const std::exception& error) {
-        // The client resends with the same request id; a submit was already committed and
-        // its duplicate returns the original job.
-        std::cerr << "foidd: could not send the reply to " << reply->request_id << ": "
-                  << error.what() << "\n";
-      }
+      parts_->fair_queue.Add(std::move(request));
+    }
+    for (const std::string& notice : parts_->fair_queue.TakeNotices()) std::cerr << notice << "\n";
+    for (int served = 0; served < kServedBetweenTakes; ++served) {
+      std::optional<transport::RequestMessage> request = parts_->fair_queue.Next();
+      if (!request) break;
+      ServeOne(std::move(*request));
     }
     parts_->Announce(/*force=*/false);
   }
@@ -205,6 +218,20 @@ void Daemon::Serve() {
   parts_->spread.Stop();
   parts_->scheduler.Stop();
   std::cerr << "foidd: stopped\n";
+}
+
+void Daemon::ServeOne(transport::RequestMessage request) {
+  // nullopt: a submit, answered by the admission queue's thread.
+  const std::optional<transport::ReplyMessage> reply = parts_->handlers.Handle(std::move(request));
+  if (!reply) return;
+  try {
+    parts_->server.SendReply(*reply);
+  } catch (const std::exception& error) {
+    // The client resends with the same request id; a submit was already committed and its
+    // duplicate returns the original job.
+    std::cerr << "foidd: could not send the reply to " << reply->request_id << ": "
+              << error.what() << "\n";
+  }
 }
 
 void Daemon::Stop() {

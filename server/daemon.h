@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "proto/wire_messages.h"
 #include "server/job_admission.h"
 
 namespace foid::server {
@@ -50,6 +51,9 @@ class Daemon {
 
  private:
   struct Parts;
+  // Answers one request (a submit through the admission queue) and sends its reply.
+  void ServeOne(transport::RequestMessage request);
+
   std::unique_ptr<Parts> parts_;
   std::atomic<bool> stop_requested_{false};
 };
