@@ -40,7 +40,14 @@ Qos JobEventQos(int32_t depth) {
 
 Qos RequestWriterQos() { return RequestReplyWriterQos(); }
 Qos RequestReaderQos() { return RequestReplyQos(kMaxQueuedRequests); }
-Qos ReplyWriterQos() { return RequestReplyWriterQos(); }
+
+Qos ReplyWriterQos(int32_t depth) {
+  Qos qos = RequestReplyWriterQos();
+  dds_qset_history(qos.get(), DDS_HISTORY_KEEP_LAST, depth);
+  dds_qset_resource_limits(qos.get(), depth, DDS_LENGTH_UNLIMITED, depth);
+  return qos;
+}
+
 Qos ReplyReaderQos() { return RequestReplyQos(kMaxQueuedReplies); }
 
 Qos JobEventWriterQos() {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <memory>
 
 #include <dds/dds.h>
@@ -20,11 +21,30 @@ inline constexpr int32_t kMaxQueuedReplies = 256;
 // How long a reliable write may block for flow control before failing with a timeout.
 inline constexpr dds_duration_t kMaxBlockingTime = DDS_SECS(1);
 
-// Requests and replies: reliable, KEEP_ALL, VOLATILE, on keyless topics (proto/foid.idl).
+// Requests: reliable, KEEP_ALL, VOLATILE, on a keyless topic (proto/foid.idl).
 Qos RequestWriterQos();
 Qos RequestReaderQos();
-Qos ReplyWriterQos();
+
+// Replies: reliable, VOLATILE, on a keyless topic, so every client's reader sees every reply
+// (each keeps its own by client_id). A reliable writer keeps each reply until every matched
+// reader has acknowledged it, and blocks its writes once more than WhcHigh bytes wait: with
+// KEEP_ALL, one reader that stops acknowledging (a program that reads its replies slowly or
+// never) would stall the replies of everyone. KEEP_LAST `depth` bounds what the writer keeps
+// to its latest `depth` replies whoever reads them: a reply older than that is no longer
+// repaired for a reader that missed it, whose client then resends (every second). The daemon
+// writes small and large replies through writers of their own (proto/request_server.h), so
+// that the bound is small in bytes for both.
+Qos ReplyWriterQos(int32_t depth);
 Qos ReplyReaderQos();
+
+// Replies of at most kSmallReplyBytes (health, status, a query page: all but result pages)
+// go through a writer that keeps the latest kSmallReplyHistory, at most 4 MiB; larger ones
+// (result pages of up to 4 MiB) through one that keeps kLargeReplyHistory, at most 16 MiB.
+// Both stay under the WhcHigh of foid's Cyclone configurations (64 MiB), so neither writer's
+// flow control can be held by a reader that does not acknowledge.
+inline constexpr std::size_t kSmallReplyBytes = std::size_t{64} << 10;
+inline constexpr int32_t kSmallReplyHistory = 64;
+inline constexpr int32_t kLargeReplyHistory = 4;
 
 // How many of the latest job events (of all jobs) the daemon's writer keeps for listeners that
 // join late: a few per job of the last ~100 jobs; older jobs' listeners learn their state from

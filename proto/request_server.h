@@ -36,12 +36,13 @@ class RequestServer {
   void Wake();
 
   // Writes the reply (a sample of the keyless Reply topic, proto/foid.idl, so nothing per
-  // request stays in the writer). Throws DdsError if the write fails: then the
-  // reply is lost, and the client's resend asks again. DDS_RETCODE_TIMEOUT means flow control
-  // held the write for the reliable max_blocking_time (1 s): some reader has not acknowledged
-  // more than Cyclone's Internal/Watermarks/WhcHigh bytes (default 500 kB), e.g. a large reply
-  // still in flight or a client that died mid-transfer and whose lease has not yet expired.
-  // The reply's daemon field is set to this daemon's id.
+  // request stays in the writer), through the small or the large replies' writer by its size
+  // (proto/qos.h: each keeps only its latest few, so a reader that never acknowledges cannot
+  // hold it). Throws DdsError if the write fails: then the reply is lost, and the client's
+  // resend asks again. DDS_RETCODE_TIMEOUT means flow control held the write for the reliable
+  // max_blocking_time (1 s): the replies a writer keeps exceed Cyclone's
+  // Internal/Watermarks/WhcHigh (500 kB by default, 64 MiB in foid's configurations) and are
+  // not all acknowledged yet. The reply's daemon field is set to this daemon's id.
   void SendReply(ReplyMessage reply);
 
   // A job's new state, on the keyless JobEvent topic: the writer keeps the latest
