@@ -1,7 +1,7 @@
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cc)
 # The admission, finished-jobs and security benches are plain programs of their own (below), not
 # Google Benchmarks.
-list(FILTER bench_sources EXCLUDE REGEX "/(admission|finished_jobs|security)_bench\\.cc$")
+list(FILTER bench_sources EXCLUDE REGEX "/(admission|finished_jobs|security|flood|crowd)_bench\\.cc$")
 foreach(source IN LISTS bench_sources)
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
@@ -42,6 +42,12 @@ if(TARGET foid_daemon_harness)
   # side, and the refusals of DDS Security (README "DDS Security").
   add_executable(foid_security_bench security_bench.cc)
   target_link_libraries(foid_security_bench PRIVATE foid_daemon_harness)
+  # foid_flood_bench: health round trips while another participant floods foidd.
+  add_executable(foid_flood_bench flood_bench.cc)
+  target_link_libraries(foid_flood_bench PRIVATE foid_daemon_harness CLI11::CLI11)
+  # foid_crowd_bench: many clients joining foidd at once.
+  add_executable(foid_crowd_bench crowd_bench.cc)
+  target_link_libraries(foid_crowd_bench PRIVATE foid_daemon_harness CLI11::CLI11)
 endif()
 
 # foid_compare_probe: foid's side of bench/compare (the design SDP exported for cvxopt, and

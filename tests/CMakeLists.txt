@@ -95,15 +95,22 @@ add_dependencies(loopback_test proto_test_service)
 # server: end-to-end tests of the real foidd (and the real foid client) over loopback DDS,
 # each test process on a DDS domain of its own and a fresh SQLite file.
 # netns_hosts: separate network namespaces as hosts (tests/server/remote_hosts_test.cc).
-add_library(foid_daemon_harness STATIC server/daemon_harness.cc support/netns_hosts.cc)
+# foid_request_flooder: a hostile participant that floods foidd and reads its replies slowly
+# (tests/server/daemon_flood_test.cc, bench/flood_bench.cc).
+add_executable(foid_request_flooder support/request_flooder_main.cc)
+target_link_libraries(foid_request_flooder PRIVATE foid_transport foid_wire CLI11::CLI11
+                                                   nlohmann_json::nlohmann_json)
+add_library(foid_daemon_harness STATIC server/daemon_harness.cc server/flood_probe.cc server/crowd_probe.cc
+                                       support/netns_hosts.cc)
 target_link_libraries(foid_daemon_harness PUBLIC foid_transport nlohmann_json::nlohmann_json)
 target_compile_definitions(foid_daemon_harness PUBLIC
   FOIDD="$<TARGET_FILE:foidd>"
   FOID_WORKER="$<TARGET_FILE:foid-worker>"
   FOID_CLI="$<TARGET_FILE:foid>"
   FOID_EXAMPLES="${PROJECT_SOURCE_DIR}/examples"
+  FOID_REQUEST_FLOODER="$<TARGET_FILE:foid_request_flooder>"
   FOID_CYCLONEDDS_LOOPBACK_XML="${CMAKE_CURRENT_SOURCE_DIR}/cyclonedds-loopback.xml")
-add_dependencies(foid_daemon_harness foidd foid-worker foid)
+add_dependencies(foid_daemon_harness foidd foid-worker foid foid_request_flooder)
 foid_add_test_directory(server foid_daemon_harness)
 # The daemon's parts (admission, views, time formats) and the client's, without DDS.
 foid_add_test_directory(server_parts foid_server)

@@ -88,6 +88,8 @@ class DaemonProcess {
              std::chrono::milliseconds timeout = std::chrono::seconds(20));
 
   std::uint32_t domain() const { return domain_; }
+  /// foidd's process id while it runs (its /proc entry: memory), else -1.
+  pid_t pid() const { return pid_; }
   const std::filesystem::path& folder() const { return folder_.path(); }
   std::string database() const { return folder_.File("foid.sqlite"); }
   std::string Log() const;
