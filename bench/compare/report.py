@@ -1,6 +1,9 @@
 #!/usr/bin/env python3
 """bench/compare's report: the table on stdout, results.md and results_design.svg in OUT_DIR.
 
+results.md is also the hand-written performance page: the report replaces only what follows
+its MARKER line (all of it when the file has none) and keeps the text above it.
+
 Usage: report.py RESULTS.jsonl OUT_DIR   (run.sh calls it; RESULTS.jsonl is what run.sh wrote)
 Growth exponents: the least-squares slope of log(time) against log(m) over the measured m.
 """
@@ -10,6 +13,8 @@ import os
 import subprocess
 import sys
 import tempfile
+
+MARKER = "<!-- Everything below this line is written by bench/compare/report.py: edit above it. -->"
 
 
 def slope(points):
@@ -28,7 +33,7 @@ def ms(seconds):
 
 
 def design_section(rows):
-    lines = ["## Design SDP: foid against cvxopt on the identical program", "",
+    lines = ["### Design SDP: foid against cvxopt on the identical program", "",
              "The paper's α = 1 model, b free, λ0 = 0.1; δ = 1 (A, D, E) or the application set "
              "(min-power, γ = 100, 95 %, N = 500). foid_compare_probe writes foid's SDP; cvxopt "
              "(`solvers.sdp`, abstol 1e-10, reltol 1e-9, feastol 1e-9) solves that same program. "
@@ -96,7 +101,7 @@ def main():
     for record in records:
         kinds.setdefault(record["kind"], []).append(record)
     machine, end = kinds["machine"][0], kinds.get("machine_end", [{}])[0]
-    md = ["# bench/compare results", "",
+    md = ["## bench/compare: the last run", "",
           f"`bash bench/compare/run.sh{' --quick' if machine['quick'] else ''}` on "
           f"{machine['date']}, {machine['cores']} cores, load average {machine['load_start']} "
           f"at the start and {end.get('load_end', '?')} at the end (the machine is shared: "
@@ -111,7 +116,7 @@ def main():
     md += ["", "![time against m](results_design.svg)", ""]
 
     processes = {p["label"]: p for p in kinds.get("process", [])}
-    md += ["## Table 1 (α = 0.9, 3 designs + 3 × 100 Monte-Carlo runs), whole process", "",
+    md += ["### Table 1 (α = 0.9, 3 designs + 3 × 100 Monte-Carlo runs), whole process", "",
            "| process | CPU | wall | peak RSS |", "|---|---|---|---|"]
     for label, p in processes.items():
         md.append(f"| {label} | {p['cpu_s']:.3f} s | {p['wall_s']:.2f} s | "
@@ -132,7 +137,7 @@ def main():
                       + ", ".join(f"{v:.2f}" for v in row["mape"]) + "; foid "
                       + ", ".join(f"{v:.2f}" for v in row["foid_mape"]))
 
-    md += ["", "## One Monte-Carlo run (500 samples, 2 free parameters)", "",
+    md += ["", "### One Monte-Carlo run (500 samples, 2 free parameters)", "",
            "| method | per run in a block of 25 (as jobs run them) | a run alone | CVODE steps "
            "| max \\|y − y_exact\\| / max \\|y_exact\\| |", "|---|---|---|---|---|"]
     runs = {r["foid"]["method"]: r["foid"] for r in kinds.get("run", [])}
@@ -145,14 +150,21 @@ def main():
 
     if kinds.get("service"):
         s = kinds["service"][0]
-        md += ["", "## Service (bench/run_service_bench.sh)", ""]
+        md += ["", "### Service (bench/run_service_bench.sh)", ""]
         md += [f"- {key}: {value}" for key, value in s.items() if key != "kind"]
 
     text = "\n".join(md) + "\n"
     if series:
         plot(series, out_dir)
-    with open(os.path.join(out_dir, "results.md"), "w") as stream:
-        stream.write(text)
+    results = os.path.join(out_dir, "results.md")
+    kept = ""
+    if os.path.exists(results):
+        with open(results) as stream:
+            previous = stream.read()
+        if MARKER in previous:
+            kept = previous[:previous.index(MARKER)]
+    with open(results, "w") as stream:
+        stream.write(kept + MARKER + "\n\n" + text)
     print(text)
 
 
