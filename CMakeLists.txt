@@ -15,9 +15,10 @@ option(FOID_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(FOID_BUILD_FUZZERS "Build the libFuzzer targets (clang; tests/run_fuzzers.sh)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
-# Most of the ~280 executables are test programs linked against the same static stages, and
-# GNU ld spends most of a build's link time on their debug information: relinking the whole
-# tree took 289 s with ld.bfd and 113 s with lld on 2 cores (README, "Layout"). lld is
+# Most of the 124 executables (109 of them tests) are test programs linked against the same
+# static stages, and GNU ld spends most of a build's link time on their debug information:
+# relinking the whole tree took 289 s with ld.bfd and 113 s with lld on 2 cores (README
+# "Building"). lld is
 # Debian's `lld` package (.ci/install_dependencies.sh); without it the default linker is used.
 option(FOID_USE_LLD "Link with lld when the compiler accepts -fuse-ld=lld" ON)
 if(FOID_USE_LLD)

@@ -10,7 +10,7 @@ packages=(
   cyclonedds-dev cyclonedds-tools libsqlite3-dev libdsdp-dev libsdp-dev liblapack-dev
   # Debian's libblas.so.3 and liblapack.so.3 become OpenBLAS (alternatives, priority 90
   # over the reference BLAS's 10): a design at m = 160 runs 4× faster, at m = 80 2×
-  # (README "Performance"). The serial build: each worker is its own process, running one
+  # (bench/results.md, *BLAS*). The serial build: each worker is its own process, running one
   # solve on one core. Where apt also brings the pthread build (a minimal bookworm does, for
   # the -dev packages), that one takes priority (100) and foid runs it with one thread.
   libopenblas0-serial

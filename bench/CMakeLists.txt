@@ -39,7 +39,7 @@ if(TARGET foid_daemon_harness)
   add_executable(foid_finished_jobs_bench finished_jobs_bench.cc)
   target_link_libraries(foid_finished_jobs_bench PRIVATE foid_daemon_harness CLI11::CLI11)
   # foid_security_bench: health and status round trips to a plain and a secured foidd side by
-  # side, and the refusals of DDS Security (README "DDS Security").
+  # side, and the refusals of DDS Security (bench/results.md "DDS Security").
   add_executable(foid_security_bench security_bench.cc)
   target_link_libraries(foid_security_bench PRIVATE foid_daemon_harness)
 endif()

@@ -10,7 +10,7 @@
    Monte-Carlo runs: power, crest factor, information kept, MAPE, share inside Θapp.
 
 Usage: bench/signal_families.py BUILD/client/foid [--amplitude U] [--runs R]
-Prints two Markdown tables (the README's "Signals a rig can play").
+Prints two Markdown tables (docs/methods.md "Signals a rig can play").
 """
 import argparse
 import json

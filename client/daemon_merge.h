@@ -15,7 +15,7 @@ struct DaemonReply {
   nlohmann::json body;
 };
 
-/// How the client makes several daemons look like one service (README "Several daemons").
+/// How the client makes several daemons look like one service (docs/service.md "Several daemons").
 /// Pure functions of the replies, keyed by daemon id.
 
 /// A call about one job (status, result, cancel): the job lives on one daemon, the others say

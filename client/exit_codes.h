@@ -4,7 +4,7 @@
 
 namespace foid::client {
 
-// What `foid` returns (README "Exit codes"). Scripts depend on these: never renumber.
+// What `foid` returns (docs/client.md "Exit codes and errors"). Scripts depend on these: never renumber.
 inline constexpr int kExitSuccess = 0;
 inline constexpr int kExitJobFailed = 1;     // the job ran and failed, or was cancelled
 inline constexpr int kExitInvalidInput = 2;  // command line, spec or data rejected (here or by foidd)

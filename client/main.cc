@@ -158,7 +158,7 @@ void AddServiceCommands(CLI::App& app, foid::client::ServiceCommandOptions& o,
   submit->add_option("--request-id", o.request_id,
                      "resend an earlier submit: the same id returns the original job");
   submit->add_flag("--spread", o.spread,
-                   "experiment: share its units with the other live daemons (README \"Several daemons\")");
+                   "experiment: share its units with the other live daemons (docs/service.md \"Several daemons\")");
   submit->add_option("--daemon", o.connection.daemon,
                      "submit to the daemon with this id (`foid health` lists them; default: the least loaded)");
   struct JobCommand {

@@ -60,7 +60,7 @@ int PrintResult(const ServiceCommandOptions& options, ServiceConnection& connect
   ServiceReply reply = FetchResult(connection, job_id);
   if (reply.status != ReplyStatus::kOk && reply.status != ReplyStatus::kJobFailed)
     return ReportFailure(options, reply);
-  // Where it ran: the daemon holding the job (several may serve, README "Several daemons").
+  // Where it ran: the daemon holding the job (several may serve, docs/service.md "Several daemons").
   if (reply.body.is_object() && !reply.daemon.empty()) reply.body["daemon"] = reply.daemon;
   if (options.json_output) std::cout << reply.body.dump(2) << "\n";
   else PrintJobResult(reply.body, std::cout);
@@ -119,7 +119,7 @@ int ReportFailure(const ServiceCommandOptions& options, const ServiceReply& repl
 
 int SubmitCommand(const ServiceCommandOptions& options) {
   json spec = LoadSpecFile(options.spec_path, options.data_path, options.columns);
-  // README "Several daemons"; a placement that is not an object is the daemon's to refuse.
+  // docs/service.md "Several daemons"; a placement that is not an object is the daemon's to refuse.
   if (options.spread && (!spec.contains("placement") || spec["placement"].is_object()))
     spec["placement"]["spread"] = true;
   ServiceConnection connection(options.connection);

@@ -44,7 +44,7 @@ struct ServiceReply {
 
 /// One client's connection to the service: a participant, a request client and the directory
 /// of live daemons (their announcements), waiting for them to be discovered before the first
-/// call. Several daemons look like one service (README "Several daemons"): a submit goes to
+/// call. Several daemons look like one service (docs/service.md "Several daemons"): a submit goes to
 /// one live daemon (ConnectionOptions::daemon, else the least loaded); status, result and
 /// cancel to every daemon, answered by the one holding the job (remembered for the next
 /// calls); list, query and health to every daemon, their replies merged (client/daemon_merge.h).

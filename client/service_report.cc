@@ -76,7 +76,7 @@ void PrintJobStatus(const json& status, std::ostream& out) {
 }
 
 void PrintJobTable(const json& page, std::ostream& out) {
-  // Rows of several daemons (README "Several daemons") name theirs at the end of the line.
+  // Rows of several daemons (docs/service.md "Several daemons") name theirs at the end of the line.
   std::set<std::string> daemons;
   for (const json& row : page["jobs"])
     if (row.contains("daemon") && row["daemon"].is_string()) daemons.insert(row["daemon"].get<std::string>());

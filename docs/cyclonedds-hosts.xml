@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Cyclone DDS for foidd and foid on several machines (README, "Several machines"): each
+<!-- Cyclone DDS for foidd and foid on several machines (docs/service.md "Several machines"): each
      machine's own interface, chosen by its address, no multicast (routed and cloud networks
      seldom carry it), discovery by unicast to the listed peers. One file for every machine:
      Cyclone DDS expands ${FOID_DDS_ADDRESS} from the environment, so each machine sets that
@@ -7,7 +7,7 @@
 
      List the daemons' machines under Peers (a client's announcements reach them, and a daemon
      answers each client it hears from, so clients need not be listed; listing every machine
-     does no harm). The addresses below are those of the README's network-namespace recipe
+     does no harm). The addresses below are those of the network-namespace recipe in docs/service.md
      (10.77.0.1 runs foidd, 10.77.0.2 a client): put your machines' there.
 
      Firewall: UDP only. On DDS domain d, participant index i (auto: 0..MaxAutoParticipantIndex

@@ -3,7 +3,7 @@
      where lo has no multicast). Use it with
        export CYCLONEDDS_URI=file://$PWD/examples/cyclonedds-local.xml
      For daemon and clients on several machines, name the network interface and list the
-     peers instead (README "Configuration"). -->
+     peers instead (docs/service.md "Several machines"). -->
 <CycloneDDS xmlns="https://cdds.io/config">
   <Domain id="any">
     <General>

@@ -12,7 +12,7 @@ namespace foid::transport {
 // The topics of foid's request-reply service (types in proto/foid.idl).
 inline constexpr const char* kRequestTopic = "foid_request";
 // The methods that change jobs (submit, cancel) travel on a topic of their own, so that DDS
-// Security's permissions can let a viewer publish reads but not these (README "DDS Security").
+// Security's permissions can let a viewer publish reads but not these (docs/service.md "DDS Security").
 inline constexpr const char* kControlTopic = "foid_control";
 inline constexpr const char* kReplyTopic = "foid_reply";
 inline constexpr const char* kJobEventTopic = "foid_job_event";

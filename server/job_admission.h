@@ -12,7 +12,7 @@ namespace foid::server {
 struct AdmissionPolicy {
   int runs_per_unit = 25;           ///< Monte-Carlo runs per unit of an experiment.
   /// For specs without limits.time_s (0 = none): an hour, so a forgotten job cannot hold a
-  /// worker forever; README "Limits".
+  /// worker forever; docs/limits-and-faults.md "Limits".
   double default_time_limit_s = 3600;
   /// Exact-recursion experiments get larger units (RunsPerUnitByCost); off for a daemon told
   /// --runs-per-unit, whose units then hold exactly that many runs.

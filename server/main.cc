@@ -2,7 +2,7 @@
 // processes, keeps every job and result in SQLite. SIGTERM or SIGINT stops it cleanly: the
 // request loop ends, running units are killed and re-queued, the database is closed.
 //
-// Exit codes (README "The daemon"): 0 clean stop, 2 invalid command line, 3 could not start
+// Exit codes (docs/service.md "Exit codes of foidd"): 0 clean stop, 2 invalid command line, 3 could not start
 // (database in use, unreadable or newer than this foidd, DDS failure, unusable --security
 // folder, no worker executable),
 // 4 a fatal error while serving (DDS failed under the request loop). Each is printed as one

@@ -19,7 +19,7 @@
 
 namespace foid::server {
 
-/// The coordinator's side of spread experiments (README "Several daemons"). Parts are placed
+/// The coordinator's side of spread experiments (docs/service.md "Several daemons"). Parts are placed
 /// at admission (spread_plan.h) and recorded in the store (job_parts); this thread drives each
 /// placed part to its end, over the same request-reply as the client: it submits the part to
 /// its peer (request id PartRequestId, so a resend never makes a second copy), polls its

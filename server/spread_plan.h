@@ -9,7 +9,7 @@
 
 namespace foid::server {
 
-/// Which peers take which units of a spread experiment (README "Several daemons"). The units
+/// Which peers take which units of a spread experiment (docs/service.md "Several daemons"). The units
 /// are cut into contiguous groups in proportion to each daemon's workers: this daemon keeps
 /// the first group (and the rounding), then the peers follow least loaded first ((queued +
 /// running jobs) / workers, then id). A peer whose share rounds to no unit gets none; with no

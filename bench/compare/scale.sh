@@ -7,7 +7,7 @@
 #   bash bench/compare/scale.sh [--build DIR] [--full | --runs-only | --service-only]
 #     default: N up to 10^6, R up to 10^4, 20 ORA pairs, m up to 400, then the largest R and N
 #              through foidd (several minutes)
-#     --full:  m up to 1000 as well (DSDP at m = 1000 takes minutes to hours: see README)
+#     --full:  m up to 1000 as well (DSDP at m = 1000 takes minutes to hours: bench/results.md, *Scale*)
 #     --runs-only: only the per-run table (below), about two minutes
 #     --service-only: only the through-foidd table (below), under a minute
 #

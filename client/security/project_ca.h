@@ -17,7 +17,7 @@ struct Identity {
 };
 
 /// The project's CA in `project/ca` and the identity folders `project/NAME`, all written with
-/// the openssl command (README "DDS Security"). The CA key stays in project/ca; every identity
+/// the openssl command (docs/service.md "DDS Security"). The CA key stays in project/ca; every identity
 /// folder holds only what its owner needs.
 ///
 /// Init writes the CA (EC prime256v1, 10 years), the signed governance, an empty revocation

@@ -5,7 +5,7 @@
 
 namespace foid::client::security {
 
-/// What an identity may do on foid's topics (README "DDS Security").
+/// What an identity may do on foid's topics (docs/service.md "DDS Security").
 enum class Role {
   kDaemon,     ///< reads requests (foid_request, foid_control), writes replies and job events
   kSubmitter,  ///< every method: writes foid_request and foid_control

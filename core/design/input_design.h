@@ -85,7 +85,7 @@ inline constexpr double kPowerCertificateTolerance = 1e-6;
 /// CSDP first: on the whitened, bound-divided programs DesignInput builds it needed 12-23
 /// iterations where DSDP needed 23-97, solved 1.4-10× faster (bench/results.md, m = 10…160),
 /// and failed no first attempt of the design sweep at m = 10…80 where DSDP failed 0.13-0.33 %
-/// (README, "How foid computes").
+/// (docs/design.md §1 "Design", *Design sweep*).
 struct DesignSolverOptions {
   SdpBackend backend = SdpBackend::kCsdp;
   /// false: one attempt and the backend's verdict as it is (foid before issue 16; the

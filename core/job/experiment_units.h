@@ -30,7 +30,7 @@ JobUnit JobUnitFromJson(const nlohmann::json& document);
 /// completion, each a committed transaction, and its output parsed and stored), while 25 exact
 /// runs of 500 samples are ≈ 1.3 ms of a worker's: at R = 10^4 that made the job 1.4-1.6× as
 /// slow through foidd as `foid run`. 250 000 samples are ≈ 25 ms of exact-recursion work
-/// (≈ 100 ns a sample and run, README "Performance"); CVODE runs cost ≈ 150× more a sample.
+/// (≈ 100 ns a sample and run, bench/results.md "One run against N"); CVODE runs cost ≈ 150× more a sample.
 inline constexpr std::int64_t kExactUnitSamples = 250'000;
 
 /// The runs per unit for `spec` from a daemon's `runs_per_unit`: that, or for an experiment

@@ -9,8 +9,9 @@
 namespace foid {
 namespace {
 
-// The README's simulate example (N = 500, white input) has an offset of 0.017 standard
-// deviations; the same data with 5 added to y have 0.89 (README "Measured data").
+// examples/simulate_alpha_0.9.json's data (N = 500, white input) have an offset of 0.017
+// standard deviations; the same data with 5 added to y have 0.89 (docs/methods.md "Measured
+// data").
 constexpr double kOffsetShareOfDeviation = 0.25;
 
 struct MeanAndDeviation {

@@ -129,7 +129,7 @@ struct JobSpec {
 };
 
 /// Parses and validates a job. Throws InvalidArgument naming the field and the rule for
-/// any violation: unknown fields, wrong types, values out of range (see README "Job spec").
+/// any violation: unknown fields, wrong types, values out of range (see docs/job-spec.md "Fields").
 JobSpec ParseJobSpec(const nlohmann::json& document);
 
 /// Parses only what `foid model` needs: plant, model_ora and sampling_time (other fields

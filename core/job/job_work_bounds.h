@@ -8,7 +8,7 @@ namespace foid {
 
 /// Bounds on the work one job may ask for, checked when a spec is parsed (so `foid run`,
 /// `foid submit` and foidd's admission agree, and a spec foidd admits has bounded rows,
-/// frames and run time). README "Limits" lists them with their reasons.
+/// frames and run time). docs/limits-and-faults.md "Limits" lists them with their reasons.
 inline constexpr std::int64_t kMaximumExperimentRuns = 100'000;        ///< runs × power bounds
 inline constexpr std::int64_t kMaximumSimulatedSamples = 1'000'000'000;  ///< × samples
 inline constexpr int kMaximumModelStates = 200;

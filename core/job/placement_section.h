@@ -1,7 +1,7 @@
 #pragma once
 
 // The "placement" section of a job spec: where the daemon may run the job's units. foid run
-// ignores it (one process); foidd reads it (README "Several daemons").
+// ignores it (one process); foidd reads it (docs/service.md "Several daemons").
 
 #include <optional>
 #include <string>

@@ -104,7 +104,7 @@ ALTER TABLE jobs DROP COLUMN result;
 ALTER TABLE job_units DROP COLUMN result;
 )sql";
 
-// Version 2 → 3: the parts of spread experiments (README "Several daemons"). The units a part
+// Version 2 → 3: the parts of spread experiments (docs/service.md "Several daemons"). The units a part
 // covers are running here while a peer runs them; a part that is placed (state 0) keeps them
 // out of RequeueInterrupted, so a restarted coordinator waits for the peer instead of running
 // them again. States: 0 placed, 2 done (outputs stored as the units'), 3 taken back (run here

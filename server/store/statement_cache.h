@@ -13,8 +13,8 @@ namespace foid::store {
 /// Idle prepared statements of one connection, by their SQL text, for reuse.
 ///
 /// Why: preparing is most of what a small query costs. foidd's `status` spent ~190 000 of its
-/// ~260 000 instructions in sqlite3_prepare_v2 of its one SELECT (callgrind; README,
-/// "Performance", *Service*); a reused statement needs only sqlite3_reset and new bindings.
+/// ~260 000 instructions in sqlite3_prepare_v2 of its one SELECT (callgrind; bench/results.md,
+/// *Service*); a reused statement needs only sqlite3_reset and new bindings.
 /// SQLite re-prepares a cached statement by itself when the schema changed (prepare_v2).
 ///
 /// Statements come back reset and unbound (Statement's destructor): an idle statement holds no

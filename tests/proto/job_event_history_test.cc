@@ -1,7 +1,7 @@
 // The job events a late listener receives (TRANSIENT_LOCAL on the keyless JobEvent topic): the
 // latest event of its job while that event is among the writer's last kJobEventHistory, and
 // nothing once the job's events have been pushed out by newer ones, so that the daemon holds
-// a bounded history whatever the number of jobs it has run (README "Memory over many jobs").
+// a bounded history whatever the number of jobs it has run (docs/limits-and-faults.md "Memory over many jobs").
 
 #include <chrono>
 #include <set>

@@ -88,7 +88,7 @@ std::string WriteSpec(const std::filesystem::path& folder, const std::string& na
 
 json WithoutTimes(json result) {
   result.erase("job");
-  result.erase("daemon");  // where it ran (README "Several daemons")
+  result.erase("daemon");  // where it ran (docs/service.md "Several daemons")
   result.erase("timing");
   json& body = result["result"];
   // The solver's time, in total and per attempt of the recovery ladder.

@@ -1,7 +1,7 @@
 // foidd killed with SIGKILL at random moments while 4 clients submit jobs, and restarted each
 // time: every acknowledged job ends done exactly once, with the numbers `foid run` gives, and
 // the SQLite file passes PRAGMA integrity_check. CI runs 20 jobs and 3 kills; the full
-// setting is FOID_KILL_JOBS=200 FOID_KILL_COUNT=20 (README "Crash and fault tests").
+// setting is FOID_KILL_JOBS=200 FOID_KILL_COUNT=20 (docs/limits-and-faults.md "A daemon killed").
 
 #include <cstdlib>
 #include <map>

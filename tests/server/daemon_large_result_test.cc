@@ -2,7 +2,7 @@
 // frame (4 MiB), one stored piece (1 MiB) and one reply (4 MiB) runs through foidd and comes
 // back whole. The default size, 1.2·10^6 samples (~83 MB of JSON), is above the 64 MiB single
 // frame that used to fail; FOID_LARGE_RESULT_SAMPLES=10000000 runs the largest simulate the
-// parser accepts (README "Limits").
+// parser accepts (docs/limits-and-faults.md "Limits", "Large results").
 
 #include <cstdlib>
 #include <string>

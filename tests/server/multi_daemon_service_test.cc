@@ -2,7 +2,7 @@
 // through the real `foid`: jobs go to the least loaded daemon or the one named, list, query
 // and health merge every daemon's replies, a result names the daemon that ran it; a daemon
 // killed with SIGKILL leaves the service answering, loses nothing it acknowledged, and a
-// request resubmitted elsewhere meanwhile is not run twice (README "Several daemons").
+// request resubmitted elsewhere meanwhile is not run twice (docs/service.md "Several daemons").
 
 #include <algorithm>
 #include <functional>

@@ -2,7 +2,7 @@
 // `foid`: the coordinator keeps the parent job and hands parts to its peers, each stored where
 // it runs; the merged table equals `foid run`'s; a part holder killed with SIGKILL costs
 // nothing but time; the parent's time limit covers its parts; without peers a spread job runs locally; a malformed part is refused
-// naming its field (README "Several daemons").
+// naming its field (docs/service.md "Several daemons").
 
 #include <gtest/gtest.h>
 

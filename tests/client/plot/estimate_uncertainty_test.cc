@@ -45,7 +45,7 @@ double StandardDeviation(const std::vector<double>& values) {
   return std::sqrt(square / (values.size() - 1));
 }
 
-// b0, b1 free (the README example) and, with a wider covariance, b0, b1 and f1 free, so
+// b0, b1 free (the example of docs/client.md "Export") and, with a wider covariance, b0, b1 and f1 free, so
 // that the f-sensitivity (−z^{-i} Ĝ/F) is exercised too.
 std::vector<IdentifiedModel> Estimates() {
   const IdentifiedModel numerator = *ReadIdentifiedModel(testing::SmallIdentificationResult()["result"]);

@@ -7,7 +7,7 @@
 
 namespace foid::client::testing {
 
-// The README's identification example in-process: examples/simulate_alpha_0.9.json's data
+// The identification example of docs/client.md "Export", in-process: examples/simulate_alpha_0.9.json's data
 // (500 samples, noise variance 0.1, seeds 7 and 11) identified with b0 and b1 free, as
 // examples/identify_alpha_0.9.json does, and with the fractional fit of k, T, α when
 // `fractional` is set (the fit's estimate.fractional).

@@ -50,7 +50,7 @@ TEST(IdentifyDataWarnings, WarnsWhenNyquistLiesBelowTheOraBand) {
   EXPECT_TRUE(IdentifyDataWarnings(IdentifySpec({-1, 1, -1, 1}, 31.0)).empty());
 }
 
-// Data of the α = 0.9 plant (the README's simulate example, exact recursion) with an offset
+// Data of the α = 0.9 plant (examples/simulate_alpha_0.9.json, exact recursion) with an offset
 // of 5 on the output: removing means makes the fit blind to the offset, to rounding.
 TEST(PreprocessIdentifyData, RemovingMeansMakesTheFitBlindToAnOffset) {
   const json simulated = RunJob(ParseJobSpec(json::parse(R"({
