@@ -59,10 +59,12 @@ add_dependencies(completion_test foid)
 target_compile_definitions(realize_command_test PRIVATE FOID_CLI="$<TARGET_FILE:foid>"
                                                         FOID_EXAMPLES="${PROJECT_SOURCE_DIR}/examples")
 add_dependencies(realize_command_test foid)
-# The README's command blocks, run from a copy of the repository with the built foid on PATH.
+# The command blocks of README.md and docs/*.md, run from a copy of the repository with the
+# built foid on PATH; and every relative link of those pages and bench/results.md.
 target_compile_definitions(readme_commands_test PRIVATE FOID_CLI="$<TARGET_FILE:foid>"
                                                         FOID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(readme_commands_test foid)
+target_compile_definitions(doc_links_test PRIVATE FOID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 foid_add_test_directory(proto foid_transport)
 foid_add_test_directory(store foid_store)
 foid_add_test_directory(worker foid_worker_pool)

@@ -1,9 +1,9 @@
-// Runs the README's ```sh blocks as a new user would: from a copy of the repository root,
-// with the built `foid` on PATH, one block after the other (a block may read what an earlier
-// one wrote). A block fails the test when any of its commands fails. Blocks that need more
-// than this process may start (root, Docker, a daemon, a fresh machine) are listed in
-// kSkippedBlocks with the reason; a ```sh block that is neither runnable nor listed fails too,
-// so a new block has to be classified.
+// Runs the ```sh blocks of README.md and of the pages it leads to (docs/*.md, in name order)
+// as a new user would: from a copy of the repository root, with the built `foid` on PATH, one
+// block after the other (a block may read what an earlier one wrote). A block fails the test
+// when any of its commands fails. Blocks that need more than this process may start (root,
+// Docker, a daemon, a fresh machine) are listed in kSkippedBlocks with the reason; a ```sh
+// block that is neither runnable nor listed fails too, so a new block has to be classified.
 
 #include <algorithm>
 #include <cstdlib>
@@ -24,7 +24,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct ShellBlock {
-  int line = 0;      // of the opening fence in README.md
+  int line = 0;      // of the opening fence in its file
   std::string text;  // the commands, as written
 };
 
@@ -86,6 +86,8 @@ constexpr SkippedBlock kSkippedBlocks[] = {
      "installs the dependencies as root, builds build-release and starts foidd; its in-process "
      "steps are the identification blocks run here, its daemon steps daemon_jobs_test's"},
     {"bash tests/run_all.sh", "is CI itself (.ci/run calls it): it builds and runs this test"},
+    {"export CYCLONEDDS_URI", "starts foidd (the README's tour); DaemonJobs.* in "
+     "tests/server/daemon_jobs_test.cc submits the same examples to a real foidd"},
     {"docker compose", "needs Docker and starts foidd in a container"},
     {"ip netns add", "needs root (network namespaces) and foidd; RemoteHosts.* runs the same"},
 };
@@ -116,6 +118,17 @@ void CopyRepository(const fs::path& from, const fs::path& to) {
     if (entry.path().extension() == ".csv") fs::remove(entry.path());
 }
 
+// The Markdown files whose blocks run, as paths from the repository root: README.md first (a
+// reader starts there), then docs/*.md by name.
+std::vector<std::string> DocumentedFiles(const fs::path& root) {
+  std::vector<std::string> docs;
+  for (const fs::directory_entry& entry : fs::directory_iterator(root / "docs"))
+    if (entry.path().extension() == ".md") docs.push_back("docs/" + entry.path().filename().string());
+  std::sort(docs.begin(), docs.end());
+  docs.insert(docs.begin(), "README.md");
+  return docs;
+}
+
 std::string Quoted(const std::string& text) {
   std::string quoted = "'";
   for (const char c : text) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
@@ -123,8 +136,9 @@ std::string Quoted(const std::string& text) {
 }
 
 TEST(ReadmeCommands, EveryInProcessShellBlockRunsAsWritten) {
-  const std::vector<ShellBlock> blocks = ShellBlocks(ReadFile(fs::path(FOID_SOURCE_DIR) / "README.md"));
-  ASSERT_FALSE(blocks.empty());
+  const std::vector<std::string> files = DocumentedFiles(FOID_SOURCE_DIR);
+  ASSERT_TRUE(fs::is_regular_file(fs::path(FOID_SOURCE_DIR) / "README.md"));
+  ASSERT_GE(files.size(), 2u) << "docs/*.md went missing";
   const foid::test_support::TempDirectory folder("foid-readme");
   const fs::path root = folder.path() / "repository";
   const fs::path bin = folder.path() / "bin";
@@ -135,22 +149,24 @@ TEST(ReadmeCommands, EveryInProcessShellBlockRunsAsWritten) {
   const std::string environment = "cd " + Quoted(root.string()) + " && PATH=" +
                                   Quoted(bin.string()) + ":\"$PATH\" OPENBLAS_NUM_THREADS=1 ";
   int ran = 0;
-  for (const ShellBlock& block : blocks) {
-    const std::string where = "README.md:" + std::to_string(block.line);
-    if (const SkippedBlock* skipped = FindSkipped(block.text)) {
-      std::cout << where << ": skipped, " << skipped->reason << "\n";
-      continue;
+  for (const std::string& file : files) {
+    for (const ShellBlock& block : ShellBlocks(ReadFile(fs::path(FOID_SOURCE_DIR) / file))) {
+      const std::string where = file + ":" + std::to_string(block.line);
+      if (const SkippedBlock* skipped = FindSkipped(block.text)) {
+        std::cout << where << ": skipped, " << skipped->reason << "\n";
+        continue;
+      }
+      EXPECT_TRUE(RunsInProcess(block.text))
+          << where << ": this ```sh block is neither in-process foid commands nor in "
+          << "kSkippedBlocks; run it here or list it with the reason\n" << block.text;
+      if (!RunsInProcess(block.text)) continue;
+      const foid::test_support::CommandOutcome outcome = foid::test_support::RunCommand(
+          environment + "bash -e -o pipefail -c " + Quoted(block.text) + " 2>&1");
+      EXPECT_EQ(outcome.exit_code, 0) << where << " failed:\n" << block.text << "---\n" << outcome.output;
+      ++ran;
     }
-    EXPECT_TRUE(RunsInProcess(block.text))
-        << where << ": this ```sh block is neither in-process foid commands nor in "
-        << "kSkippedBlocks; run it here or list it with the reason\n" << block.text;
-    if (!RunsInProcess(block.text)) continue;
-    const foid::test_support::CommandOutcome outcome = foid::test_support::RunCommand(
-        environment + "bash -e -o pipefail -c " + Quoted(block.text) + " 2>&1");
-    EXPECT_EQ(outcome.exit_code, 0) << where << " failed:\n" << block.text << "---\n" << outcome.output;
-    ++ran;
   }
-  EXPECT_GE(ran, 5) << "the README's in-process examples went missing";
+  EXPECT_GE(ran, 5) << "the in-process examples of the README and docs/ went missing";
 }
 
 // The classification itself: a foid command that needs a daemon is not in-process, and a
