@@ -19,8 +19,8 @@ bool SameOra(const OraOptions& a, const OraOptions& b) {
 }
 
 AdvisedFree AdvisedFreeOf(const JobSpec& spec) {
-  if (spec.free_name == "numerator") return AdvisedFree::kNumerator;
-  if (spec.free_name == "denominator") return AdvisedFree::kDenominator;
+  if (spec.free_set == FreeSet::kNumerator) return AdvisedFree::kNumerator;
+  if (spec.free_set == FreeSet::kDenominator) return AdvisedFree::kDenominator;
   return AdvisedFree::kAll;
 }
 

@@ -24,18 +24,19 @@ using nlohmann::json;
 
 DesignSolverOptions SolverOptions(const JobSpec& spec) {
   DesignSolverOptions options;
-  options.backend = spec.design.solver == "csdp" ? SdpBackend::kCsdp : SdpBackend::kDsdp;
+  options.backend = spec.design.solver;
   return options;
 }
 
 ApplicationCriterion CriterionOf(const JobSpec& spec) {
-  return spec.design.criterion == "frequency-error" ? ApplicationCriterion::kFrequencyError
-                                                    : ApplicationCriterion::kRelativeFrequencyError;
+  return spec.design.criterion == DesignCriterion::kFrequencyError
+             ? ApplicationCriterion::kFrequencyError
+             : ApplicationCriterion::kRelativeFrequencyError;
 }
 
 Eigen::MatrixXd ApplicationHessianOf(const JobSpec& spec, const PlantModel& model,
                                      const std::vector<int>& free) {
-  if (spec.design.criterion == "hessian") return spec.design.hessian;
+  if (spec.design.criterion == DesignCriterion::kHessian) return spec.design.hessian;
   return ApplicationHessian(model.oe, free, CriterionOf(spec));
 }
 

@@ -53,7 +53,7 @@ void ReadDesignSection(JsonObjectReader design, JobSpec& spec) {
   if (auto solver = design.OptionalString("solver")) {
     Require(*solver == "dsdp" || *solver == "csdp", "design.solver",
             "must be \"dsdp\" or \"csdp\" (got \"" + *solver + "\")");
-    out.solver = *solver;
+    out.solver = *solver == "csdp" ? SdpBackend::kCsdp : SdpBackend::kDsdp;
   }
   if (design.Has("application")) {
     JsonObjectReader application = design.Object("application");
@@ -71,13 +71,17 @@ void ReadDesignSection(JsonObjectReader design, JobSpec& spec) {
     Require(out.constrain_application || out.objective != DesignObjective::kMinPower,
             "design.application.mode",
             "a min-power design needs the application set as a constraint");
-    out.criterion = application.OptionalString("criterion").value_or("relative-frequency-error");
-    Require(out.criterion == "relative-frequency-error" || out.criterion == "frequency-error" ||
-                out.criterion == "hessian",
+    const std::string criterion =
+        application.OptionalString("criterion").value_or("relative-frequency-error");
+    Require(criterion == "relative-frequency-error" || criterion == "frequency-error" ||
+                criterion == "hessian",
             "design.application.criterion",
             "must be \"relative-frequency-error\", \"frequency-error\" or \"hessian\" (got \"" +
-                out.criterion + "\")");
-    if (out.criterion == "hessian") {
+                criterion + "\")");
+    out.criterion = criterion == "hessian"           ? DesignCriterion::kHessian
+                    : criterion == "frequency-error" ? DesignCriterion::kFrequencyError
+                                                     : DesignCriterion::kRelativeFrequencyError;
+    if (out.criterion == DesignCriterion::kHessian) {
       const nlohmann::json& rows = application.Value("hessian");
       Require(rows.is_array() && !rows.empty(), "design.application.hessian",
               "must be a square matrix (a list of rows)");

@@ -14,6 +14,7 @@
 #include "core/job/signal_jobs.h"
 #include "core/simulation/sampled_simulation.h"
 #include "core/model/zero_order_hold.h"
+#include "core/invariant.h"
 
 namespace foid {
 namespace {
@@ -73,7 +74,7 @@ const char* MethodName(SimulationMethod method) {
     case SimulationMethod::kArkode: return "arkode";
     case SimulationMethod::kExactRecursion: return "exact";
   }
-  std::abort();  // every enumerator is handled above
+  FOID_UNREACHABLE("a SimulationMethod outside the enum");
 }
 
 // A simulate job's periodic input (multisine or binary of input.c), or none.
@@ -153,13 +154,13 @@ std::vector<int> ResolveFreeParameters(const JobSpec& spec, const DiscreteOeMode
   const int nb = model.numerator_terms();
   const int n = model.parameters();
   std::vector<int> free;
-  if (spec.free_name == "all") {
+  if (spec.free_set == FreeSet::kAll) {
     free.resize(n);
     std::iota(free.begin(), free.end(), 0);
-  } else if (spec.free_name == "numerator") {
+  } else if (spec.free_set == FreeSet::kNumerator) {
     free.resize(nb);
     std::iota(free.begin(), free.end(), 0);
-  } else if (spec.free_name == "denominator") {
+  } else if (spec.free_set == FreeSet::kDenominator) {
     Require(n > nb, "model.free", "the model has no denominator parameters to free");
     for (int i = nb; i < n; ++i) free.push_back(i);
   } else {

@@ -133,7 +133,7 @@ void ReadStructureOnlyModel(JsonObjectReader& root, JobSpec& spec) {
 
 void ReadFree(JsonObjectReader model, JobSpec& spec) {
   model.RejectUnknownFields(kModelFields);
-  spec.free_name = "all";
+  spec.free_set = FreeSet::kAll;
   if (model.Has("structure")) {
     spec.structure = ReadModelStructure(model.Object("structure"));
     Require(!model.Has("free") || model.Value("free") == "all", "model.free",
@@ -147,11 +147,13 @@ void ReadFree(JsonObjectReader model, JobSpec& spec) {
       Require(name == "all" || name == "numerator" || name == "denominator", "model.free",
               "must be \"all\", \"numerator\", \"denominator\" or a list of θ indices (got \"" +
                   name + "\")");
-      spec.free_name = name;
+      spec.free_set = name == "all"         ? FreeSet::kAll
+                      : name == "numerator" ? FreeSet::kNumerator
+                                            : FreeSet::kDenominator;
     } else {
       Require(free.is_array() && !free.empty(), "model.free",
               "must be \"all\", \"numerator\", \"denominator\" or a non-empty list of θ indices");
-      spec.free_name = "indices";
+      spec.free_set = FreeSet::kIndices;
       for (std::size_t i = 0; i < free.size(); ++i) {
         const std::string at = "model.free[" + std::to_string(i) + "]";
         Require(free[i].is_number_integer() && free[i].get<std::int64_t>() >= 0 &&
@@ -485,7 +487,7 @@ JobSpec ParseJobSpec(const nlohmann::json& document) {
   else ReadCommonModel(root, spec);
   ReadNoise(root, spec);
   if (root.Has("model")) ReadFree(root.Object("model"), spec);
-  else spec.free_name = "all";
+  else spec.free_set = FreeSet::kAll;
   root.Accept("model");
   if (root.Has("identification")) ReadIdentificationOptions(root.Object("identification"), spec);
   root.Accept("identification");

@@ -52,6 +52,10 @@ struct InputSpec {
 };
 
 /// The `design` section: objective, FIR length, bounds, application set, backend.
+/// Where the application set's Hessian V''app comes from ("design.application.criterion"):
+/// computed from the model by a frequency-error criterion, or given in the spec.
+enum class DesignCriterion { kRelativeFrequencyError, kFrequencyError, kHessian };
+
 struct DesignSpec {
   DesignObjective objective = DesignObjective::kAOptimal;
   int fir_length = 20;
@@ -63,9 +67,9 @@ struct DesignSpec {
   bool constrain_application = true;
   double gamma = 100.0;
   double confidence = 0.95;
-  std::string criterion = "relative-frequency-error";  ///< or "frequency-error", "hessian"
-  Eigen::MatrixXd hessian;  ///< Only for criterion "hessian".
-  std::string solver = "csdp";  ///< or "dsdp" (DesignSolverOptions says why CSDP first)
+  DesignCriterion criterion = DesignCriterion::kRelativeFrequencyError;
+  Eigen::MatrixXd hessian;  ///< Only for DesignCriterion::kHessian.
+  SdpBackend solver = SdpBackend::kCsdp;  ///< DesignSolverOptions says why CSDP first.
   std::uint64_t signal_seed = 1;  ///< Seed of the time signal realized from a design.
   /// "design.signal": the family, amplitude bound, offset and period of the signal the design
   /// ends in (signal.seed = signal_seed).
@@ -96,6 +100,10 @@ struct AdviseSpec {
   bool has_design = false;   ///< The spec's design section gives Φu (its designed c).
 };
 
+/// Which parameters of θ = [b…, f_1…] are identified ("model.free"): a named part, or the
+/// listed indices (JobSpec::free).
+enum class FreeSet { kAll, kNumerator, kDenominator, kIndices };
+
 /// A validated job, parsed from the JSON contract of docs/design.md §4. One schema serves the
 /// CLI and the daemon.
 struct JobSpec {
@@ -108,8 +116,8 @@ struct JobSpec {
   std::int64_t samples = 500;
   double noise_variance = 0.0;
   std::uint64_t noise_seed = 1;
-  std::vector<int> free;       ///< Indices into θ = [b…, f_1…]; resolved against the model.
-  std::string free_name;       ///< "all", "numerator", "denominator" or "indices".
+  FreeSet free_set = FreeSet::kAll;
+  std::vector<int> free;       ///< FreeSet::kIndices: indices into θ, checked against the model.
   /// "model.structure" of an identify job without a plant: fit these orders from the data.
   std::optional<OeStructure> structure;
   /// "identification.estimate": the parameters of k/(T s^α + 1) fitted directly (empty: none).

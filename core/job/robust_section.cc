@@ -41,7 +41,7 @@ void ReadRobustSection(JsonObjectReader robust, JobSpec& spec) {
   const DesignSpec& design = spec.design;
   Require(design.has_application && design.constrain_application, "design.robust",
           "needs design.application with mode \"constrain\": the scenarios extend its set");
-  Require(design.criterion != "hessian", "design.robust",
+  Require(design.criterion != DesignCriterion::kHessian, "design.robust",
           "needs a computed application criterion (\"relative-frequency-error\" or "
           "\"frequency-error\"): a given Hessian belongs to the nominal model alone");
   const bool listed = robust.Has("alpha");
