@@ -9,8 +9,8 @@
 # configure step when a file includes a header of a stage its own stage may not use: the
 # folders are the floor plan, and no arrow runs back up.
 
-# Caller errors (foid::InvalidArgument): below every stage.
-add_library(foid_core_errors invalid_argument.cc)
+# Caller errors (foid::InvalidArgument) and invariant checks (FOID_INVARIANT): below every stage.
+add_library(foid_core_errors invalid_argument.cc invariant.cc)
 target_include_directories(foid_core_errors PUBLIC ${PROJECT_SOURCE_DIR})
 
 # Fails the configure step when a source of `stage` includes "core/<other>/…" for an <other>

@@ -11,6 +11,7 @@
 
 #include "core/invalid_argument.h"
 #include "core/model/polynomial.h"
+#include "core/invariant.h"
 
 namespace foid {
 namespace {
@@ -123,7 +124,7 @@ VectorFilterRealization CascadeRealization(const std::vector<double>& prefilter,
 Eigen::MatrixXd SolveDiscreteLyapunov(const Eigen::MatrixXd& a, const Eigen::MatrixXd& q) {
   const int n = static_cast<int>(a.rows());
   const Eigen::ComplexSchur<Eigen::MatrixXd> schur(a);
-  if (schur.info() != Eigen::Success) std::abort();  // invariant: QR on a finite matrix
+  FOID_INVARIANT(schur.info() == Eigen::Success);  // QR on a finite matrix
   const Eigen::MatrixXcd& u = schur.matrixU();
   const Eigen::MatrixXcd& t = schur.matrixT();
   const Eigen::MatrixXcd q_tilde = u.adjoint() * q * u;
@@ -235,7 +236,7 @@ Eigen::MatrixXd ApplicationHessian(const DiscreteOeModel& model, const std::vect
       return 2.0 * Autocovariances(CascadeRealization(prefilter, model, 0, free), 1)[0];
     }
   }
-  std::abort();  // invariant: every enumerator is handled above
+  FOID_UNREACHABLE("an ApplicationCriterion outside the enum");
 }
 
 }  // namespace foid

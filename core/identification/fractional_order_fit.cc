@@ -10,6 +10,7 @@
 #include "core/model/continuous_model.h"
 #include "core/model/fractional_plant.h"
 #include "core/model/zero_order_hold.h"
+#include "core/invariant.h"
 
 namespace foid {
 namespace {
@@ -146,7 +147,7 @@ const char* ToString(FractionalParameter parameter) {
     case FractionalParameter::kTimeConstant: return "time_constant";
     case FractionalParameter::kAlpha: return "alpha";
   }
-  std::abort();  // not a declared enumerator
+  FOID_UNREACHABLE("a FractionalParameter outside the enum");
 }
 
 double FractionalInertialParameters::Get(FractionalParameter parameter) const {
@@ -155,7 +156,7 @@ double FractionalInertialParameters::Get(FractionalParameter parameter) const {
     case FractionalParameter::kTimeConstant: return time_constant_s;
     case FractionalParameter::kAlpha: return alpha;
   }
-  std::abort();
+  FOID_UNREACHABLE("a FractionalParameter outside the enum");
 }
 
 void FractionalInertialParameters::Set(FractionalParameter parameter, double value) {
@@ -164,7 +165,7 @@ void FractionalInertialParameters::Set(FractionalParameter parameter, double val
     case FractionalParameter::kTimeConstant: time_constant_s = value; return;
     case FractionalParameter::kAlpha: alpha = value; return;
   }
-  std::abort();
+  FOID_UNREACHABLE("a FractionalParameter outside the enum");
 }
 
 std::vector<double> SimulateFractionalInertialModel(const FractionalInertialParameters& parameters,

@@ -1,4 +1,5 @@
 #include "core/identification/identification_options.h"
+#include "core/invariant.h"
 
 #include <cstdlib>
 
@@ -13,7 +14,7 @@ const char* ToString(IdentificationStatus status) {
     case IdentificationStatus::kStalled:
       return "stalled";
   }
-  std::abort();  // not a declared enumerator: memory corruption or a bad cast
+  FOID_UNREACHABLE("an IdentificationStatus outside the enum");
 }
 
 }  // namespace foid

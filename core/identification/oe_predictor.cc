@@ -1,4 +1,5 @@
 #include "core/identification/oe_predictor.h"
+#include "core/invariant.h"
 
 #include <algorithm>
 #include <cmath>
@@ -48,7 +49,7 @@ Eigen::MatrixXd OutputErrorSensitivities(const DiscreteOeModel& model,
   Eigen::MatrixXd sensitivities = Eigen::MatrixXd::Zero(n, static_cast<Eigen::Index>(free.size()));
   for (std::size_t column = 0; column < free.size(); ++column) {
     const int index = free[column];
-    if (index < 0 || index >= model.parameters()) std::abort();  // caller's invariant
+    FOID_INVARIANT(index >= 0 && index < model.parameters());
     const Eigen::Index col = static_cast<Eigen::Index>(column);
     if (index < nb) {
       const Eigen::Index shift = model.delay + index;

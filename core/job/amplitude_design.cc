@@ -8,6 +8,7 @@
 
 #include "core/invalid_argument.h"
 #include "core/job/signal_section.h"
+#include "core/invariant.h"
 
 namespace foid {
 namespace {
@@ -57,7 +58,7 @@ void DesignMinPower(const JobSpec& spec, const DiscreteOeModel& model, const std
                     SignalDesign& out) {
   // An invariant, not a caller error: ParseJobSpec refuses a min-power design without its
   // application set, which is what the signal's power is scaled to meet.
-  if (!requirement) std::abort();
+  FOID_INVARIANT(requirement);
   const double bound = *spec.design.signal.amplitude_bound;
   out.designed = solve(problem);
   if (!out.designed.error.is_null()) return;

@@ -1,4 +1,5 @@
 #include "core/model/discrete_oe_model.h"
+#include "core/invariant.h"
 
 #include <cstdlib>
 
@@ -11,7 +12,7 @@ std::vector<double> DiscreteOeModel::Theta() const {
 }
 
 DiscreteOeModel DiscreteOeModel::WithTheta(const std::vector<double>& theta) const {
-  if (static_cast<int>(theta.size()) != parameters()) std::abort();  // structural invariant
+  FOID_INVARIANT(static_cast<int>(theta.size()) == parameters());
   DiscreteOeModel out = *this;
   std::copy(theta.begin(), theta.begin() + numerator_terms(), out.b.begin());
   std::copy(theta.begin() + numerator_terms(), theta.end(), out.f.begin() + 1);

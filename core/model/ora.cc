@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/invalid_argument.h"
+#include "core/invariant.h"
 
 namespace foid {
 namespace {
@@ -77,7 +78,7 @@ OustaloupFilter OustaloupCorners(double fractional_power, int pairs, double band
 }
 
 StateSpace FractionalPowerApproximation(double fractional_power, const OraOptions& options) {
-  if (!(fractional_power > 0.0 && fractional_power < 1.0)) std::abort();  // caller splits
+  FOID_INVARIANT(fractional_power > 0.0 && fractional_power < 1.0);  // the caller splits α
   const OustaloupFilter filter = OustaloupCorners(fractional_power, options.pairs,
                                                   options.band_low_rad_s,
                                                   options.band_high_rad_s);

@@ -5,6 +5,7 @@
 #include <cstdlib>
 
 #include "core/invalid_argument.h"
+#include "core/invariant.h"
 
 namespace foid {
 namespace {
@@ -13,7 +14,7 @@ using Complex = std::complex<double>;
 
 void RequireSameTimebase(const StateSpace& left, const StateSpace& right) {
   // Connecting systems of different timebases is a programming error, not user input.
-  if (left.sampling_period_s != right.sampling_period_s) std::abort();
+  FOID_INVARIANT(left.sampling_period_s == right.sampling_period_s);
 }
 
 }  // namespace

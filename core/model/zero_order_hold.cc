@@ -7,11 +7,12 @@
 
 #include "core/invalid_argument.h"
 #include "core/model/polynomial.h"
+#include "core/invariant.h"
 
 namespace foid {
 
 StateSpace DiscretizeZeroOrderHold(const StateSpace& continuous, double sampling_period_s) {
-  if (continuous.is_discrete()) std::abort();  // only continuous systems are discretized
+  FOID_INVARIANT(!continuous.is_discrete());  // only continuous systems are discretized
   RequireFinite(sampling_period_s, "sampling_time");
   Require(sampling_period_s > 0.0, "sampling_time",
           "must be > 0 seconds (got " + FormatValue(sampling_period_s) + ")");
@@ -30,7 +31,7 @@ StateSpace DiscretizeZeroOrderHold(const StateSpace& continuous, double sampling
 }
 
 DiscreteOeModel OeModelFromStateSpace(const StateSpace& discrete) {
-  if (!discrete.is_discrete()) std::abort();
+  FOID_INVARIANT(discrete.is_discrete());
   const int n = discrete.states();
   const std::vector<double> f = PolynomialFromRoots(SortedEigenvalues(discrete.a));
   std::vector<double> markov(n + 1);

@@ -11,35 +11,33 @@
 #include <Eigen/Eigenvalues>
 
 #include "core/invalid_argument.h"
+#include "core/invariant.h"
 
 namespace foid {
 namespace {
 
 // A malformed problem can only come from the formulation code in foid, never from a
-// user's spec, so it is an invariant violation: abort rather than throw.
-void Check(bool condition) {
-  if (!condition) std::abort();
-}
+// user's spec, so each check below is an invariant: abort (naming it) rather than throw.
 
 void ValidateEntries(const SemidefiniteProgram& problem, const std::vector<SdpEntry>& entries) {
   const int block_count = static_cast<int>(problem.block_sizes.size());
   for (const SdpEntry& entry : entries) {
-    Check(entry.block >= 0 && entry.block < block_count);
+    FOID_INVARIANT(entry.block >= 0 && entry.block < block_count);
     const int size = problem.block_sizes[static_cast<std::size_t>(entry.block)];
-    Check(entry.row >= 0 && entry.row <= entry.column && entry.column < size);
-    Check(!problem.diagonal_blocks[static_cast<std::size_t>(entry.block)] ||
+    FOID_INVARIANT(entry.row >= 0 && entry.row <= entry.column && entry.column < size);
+    FOID_INVARIANT(!problem.diagonal_blocks[static_cast<std::size_t>(entry.block)] ||
           entry.row == entry.column);
-    Check(std::isfinite(entry.value));
+    FOID_INVARIANT(std::isfinite(entry.value));
   }
 }
 
 void Validate(const SemidefiniteProgram& problem) {
-  Check(!problem.block_sizes.empty());
-  Check(problem.diagonal_blocks.size() == problem.block_sizes.size());
-  for (const int size : problem.block_sizes) Check(size >= 1);
-  Check(!problem.constraints.empty());
-  Check(problem.rhs.size() == problem.constraints.size());
-  for (const double value : problem.rhs) Check(std::isfinite(value));
+  FOID_INVARIANT(!problem.block_sizes.empty());
+  FOID_INVARIANT(problem.diagonal_blocks.size() == problem.block_sizes.size());
+  for (const int size : problem.block_sizes) FOID_INVARIANT(size >= 1);
+  FOID_INVARIANT(!problem.constraints.empty());
+  FOID_INVARIANT(problem.rhs.size() == problem.constraints.size());
+  for (const double value : problem.rhs) FOID_INVARIANT(std::isfinite(value));
   ValidateEntries(problem, problem.objective);
   for (const std::vector<SdpEntry>& constraint : problem.constraints) {
     ValidateEntries(problem, constraint);
@@ -168,7 +166,7 @@ const char* ToString(SdpStatus status) {
     case SdpStatus::kMaxIterations: return "max-iterations";
     case SdpStatus::kNumericalError: return "numerical-error";
   }
-  std::abort();  // Not a declared enumerator: memory corruption or a bad cast.
+  FOID_UNREACHABLE("an SdpStatus outside the enum");
 }
 
 SdpSolution SdpSolver::Solve(const SemidefiniteProgram& problem) const {

@@ -15,6 +15,7 @@
 #include "core/simulation/arkode_simulation.h"
 #include "core/simulation/sundials_support.h"
 #include "core/simulation/white_noise.h"
+#include "core/invariant.h"
 
 namespace foid {
 namespace {
@@ -26,9 +27,8 @@ void ValidateArguments(const StateSpace& plant, const std::vector<double>& input
                        const SimulationOptions& options) {
   // A discrete or malformed plant cannot come from user input, only from a caller bug.
   const int n = plant.states();
-  if (plant.is_discrete() || plant.a.cols() != n || plant.b.size() != n || plant.c.size() != n) {
-    std::abort();
-  }
+  FOID_INVARIANT(!plant.is_discrete() && plant.a.cols() == n && plant.b.size() == n &&
+                 plant.c.size() == n);
   RequireFinite(sampling_period_s, "sampling_time");
   Require(sampling_period_s > 0.0, "sampling_time",
           "must be > 0 seconds (got " + FormatValue(sampling_period_s) + ")");

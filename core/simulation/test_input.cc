@@ -9,6 +9,7 @@
 
 #include "core/invalid_argument.h"
 #include "core/simulation/white_noise.h"
+#include "core/invariant.h"
 
 namespace foid {
 namespace {
@@ -45,7 +46,7 @@ const LfsrTaps& RegisterFor(std::size_t samples) {
   for (const LfsrTaps& row : kMaximumLengthTaps) {
     if ((std::uint64_t{1} << row.length) - 1 >= samples) return row;
   }
-  std::abort();  // unreachable: samples ≤ kMaxSamples is checked before
+  FOID_UNREACHABLE("no LFSR long enough: samples ≤ kMaxSamples is checked before");
 }
 
 std::vector<double> MaximumLengthSequence(std::size_t samples, double amplitude,
@@ -87,7 +88,7 @@ std::vector<double> GenerateTestInput(TestInputType type, std::size_t samples, d
     case TestInputType::kStep:
       return std::vector<double>(samples, std::sqrt(power));
   }
-  std::abort();  // an enumerator outside the enum is a programming error
+  FOID_UNREACHABLE("a TestInputType outside the enum");
 }
 
 }  // namespace foid

@@ -1,4 +1,5 @@
 #include "server/store/job_state.h"
+#include "core/invariant.h"
 
 #include <array>
 #include <cstdlib>
@@ -24,8 +25,7 @@ const char* ToString(JobState state) {
     case JobState::kCancelled:
       return "cancelled";
   }
-  // Only a corrupted value gets here (the switch covers every enumerator).
-  std::abort();
+  FOID_UNREACHABLE("a JobState outside the enum");
 }
 
 std::optional<JobState> JobStateFromString(std::string_view text) {

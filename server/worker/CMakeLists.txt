@@ -5,7 +5,7 @@ find_package(Threads REQUIRED)
 
 add_library(foid_worker_pool frame.cc worker_process.cc worker_pool.cc)
 target_include_directories(foid_worker_pool PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(foid_worker_pool PUBLIC Threads::Threads)
+target_link_libraries(foid_worker_pool PUBLIC Threads::Threads foid_core_errors)
 
 find_package(BLAS REQUIRED)
 add_library(foid_worker_loop worker_loop.cc memory_limit.cc)

@@ -10,6 +10,7 @@
 
 #include "server/worker/frame.h"
 #include "server/worker/worker_process.h"
+#include "core/invariant.h"
 
 namespace foid::server {
 
@@ -34,7 +35,7 @@ TaskOutcomeKind OutcomeKind(TaskEnd end) {
     case TaskEnd::kKilled: return TaskOutcomeKind::kCancelled;
     case TaskEnd::kCrashed: return TaskOutcomeKind::kCrashed;
   }
-  std::abort();
+  FOID_UNREACHABLE("a TaskEnd outside the enum");
 }
 
 }  // namespace

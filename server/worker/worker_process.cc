@@ -1,4 +1,5 @@
 #include "server/worker/worker_process.h"
+#include "core/invariant.h"
 
 #include <fcntl.h>
 #include <poll.h>
@@ -283,7 +284,7 @@ TaskRun WorkerProcess::RunTask(std::string_view task_json, FrameDeadline deadlin
     KillAndReap();
     return end(TaskEnd::kCrashed, std::string("supervisor error: ") + error.what());
   }
-  std::abort();  // every FrameWait is handled above
+  FOID_UNREACHABLE("a FrameWait outside the enum");
 }
 
 void WorkerProcess::Kill() {
