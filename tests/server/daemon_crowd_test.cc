@@ -17,9 +17,12 @@ TEST(DaemonCrowd, TwoHundredClientsJoiningAtOnceAreAllAnswered) {
   EXPECT_EQ(crowd.discovery_ms.size(), 200u);
   EXPECT_EQ(crowd.answered, 200);
   // Each joined participant costs foidd its discovery data and matched endpoints, a few
-  // hundred KiB at most; what it kept for them goes when they leave.
+  // hundred KiB at most.
+  // (Not under AddressSanitizer, whose quarantine keeps freed memory resident by design.)
+#if !defined(__SANITIZE_ADDRESS__)
   EXPECT_LT(crowd.rss_with_crowd_kib - crowd.rss_before_kib, 200 * 1024)
       << crowd.rss_before_kib << " KiB before, " << crowd.rss_with_crowd_kib << " with the crowd";
+#endif
   EXPECT_EQ(daemon.Call("health", "{}").status, 0);
   EXPECT_TRUE(daemon.Running());
 }

@@ -33,9 +33,12 @@ void ExpectOnlyTheFlooderPaid(const FloodObservation& observation, int flood_req
   // against how fast foidd serves: with DDS Security it often keeps up), it said so once, not
   // per request.
   EXPECT_LE(Occurrences(observation.log, kDropNotice), 1) << observation.log;
-  // What foidd holds for a flood is bounded (its queue: 256 requests of this sender).
+  // What foidd holds for a flood is bounded (its queue: 256 requests of this sender). Not
+  // under AddressSanitizer, whose quarantine keeps freed memory resident by design.
+#if !defined(__SANITIZE_ADDRESS__)
   EXPECT_LT(observation.rss_after_kib - observation.rss_before_kib, 64 * 1024)
       << observation.rss_before_kib << " KiB before, " << observation.rss_after_kib << " after";
+#endif
 }
 
 TEST(DaemonFlood, AParticipantThatFloodsAndReadsSlowlyDoesNotStallAnotherClient) {
