@@ -53,11 +53,6 @@ void ServiceConnection::EnsureService() {
   service_seen_ = true;
 }
 
-std::vector<transport::DaemonAnnouncementMessage> ServiceConnection::LiveDaemons() {
-  EnsureService();
-  return directory_.Live();
-}
-
 std::vector<std::string> ServiceConnection::LiveIds() const {
   std::vector<std::string> ids;
   for (const transport::DaemonAnnouncementMessage& daemon : directory_.Live()) ids.push_back(daemon.id);

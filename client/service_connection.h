@@ -64,9 +64,6 @@ class ServiceConnection {
   const transport::Participant& participant() const { return participant_; }
   std::string DomainDescription() const;
 
-  /// The live daemons, sorted by id (after discovering them, as a call would).
-  std::vector<transport::DaemonAnnouncementMessage> LiveDaemons();
-
  private:
   void EnsureService();
   std::string SubmitTarget();

@@ -1,7 +1,5 @@
 #include "core/model/state_space.h"
 
-#include <cassert>
-#include <cmath>
 #include <cstdlib>
 
 #include "core/invalid_argument.h"
@@ -61,23 +59,6 @@ StateSpace Series(const StateSpace& first, const StateSpace& second) {
   return out;
 }
 
-StateSpace Parallel(const StateSpace& left, const StateSpace& right) {
-  RequireSameTimebase(left, right);
-  const int n1 = left.states();
-  const int n2 = right.states();
-  StateSpace out;
-  out.sampling_period_s = left.sampling_period_s;
-  out.a = Eigen::MatrixXd::Zero(n1 + n2, n1 + n2);
-  out.a.topLeftCorner(n1, n1) = left.a;
-  out.a.bottomRightCorner(n2, n2) = right.a;
-  out.b.resize(n1 + n2);
-  out.b << left.b, right.b;
-  out.c.resize(n1 + n2);
-  out.c << left.c, right.c;
-  out.d = left.d + right.d;
-  return out;
-}
-
 StateSpace Scaled(const StateSpace& system, double gain) {
   StateSpace out = system;
   out.c *= gain;
@@ -93,21 +74,6 @@ StateSpace Inverse(const StateSpace& system) {
   out.b = system.b / system.d;
   out.c = -system.c / system.d;
   out.d = 1.0 / system.d;
-  return out;
-}
-
-StateSpace UnityNegativeFeedback(const StateSpace& loop) {
-  // w = u − (C x + D w)  ⇒  w = (u − C x)/(1 + D).
-  const double denominator = 1.0 + loop.d;
-  Require(std::abs(denominator) > 1e-14, "plant.den",
-          "the feedback form 1 + D(s) is singular at infinite frequency (ill-posed transfer "
-          "function)");
-  StateSpace out;
-  out.sampling_period_s = loop.sampling_period_s;
-  out.a = loop.a - loop.b * loop.c / denominator;
-  out.b = loop.b / denominator;
-  out.c = -loop.c / denominator;
-  out.d = 1.0 / denominator;
   return out;
 }
 

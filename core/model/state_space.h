@@ -38,16 +38,10 @@ StateSpace StaticGain(double gain);
 /// y = second(first(u)): the output of `first` drives `second`.
 StateSpace Series(const StateSpace& first, const StateSpace& second);
 
-/// y = left(u) + right(u).
-StateSpace Parallel(const StateSpace& left, const StateSpace& right);
-
 /// y = gain · system(u).
 StateSpace Scaled(const StateSpace& system, double gain);
 
 /// The inverse of a biproper system (D ≠ 0): u = system⁻¹(y).
 StateSpace Inverse(const StateSpace& system);
-
-/// The closed loop w = u − loop(w), i.e. (1 + loop)⁻¹; requires 1 + D ≠ 0.
-StateSpace UnityNegativeFeedback(const StateSpace& loop);
 
 }  // namespace foid
