@@ -1,8 +1,8 @@
-// Input-design solve time and iterations against the FIR length m (issue 3), on the
-// paper's α = 1 A-optimal problem (δ = 1, two free parameters; E-optimal at m = 20 and 80),
-// for both backends, through DesignInput's default path (the recovery ladder's first step,
-// issue 16); a design the recovery ladder rescues (DSDP's first attempt ends in a numerical
-// error, CSDP solves it); and a 100-run Monte-Carlo experiment.
+// Input-design solve time and iterations against the FIR length m, on the paper's α = 1 A-optimal
+// problem (δ = 1, two free parameters; E-optimal at m = 20 and 80), for both backends, through
+// DesignInput's default path (the recovery ladder's first step: docs/design.md §1, "Design"); a
+// design the recovery ladder rescues (DSDP's first attempt ends in a numerical error, CSDP solves
+// it); and a 100-run Monte-Carlo experiment.
 #include <cmath>
 #include <vector>
 
@@ -45,7 +45,7 @@ void BM_DesignDsdp(benchmark::State& state) { Design(state, false); }
 void BM_DesignCsdp(benchmark::State& state) { Design(state, true); }
 BENCHMARK(BM_DesignDsdp)->ArgName("m")->Arg(10)->Arg(20)->Arg(40)->Arg(80)->Arg(160)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DesignCsdp)->ArgName("m")->Arg(10)->Arg(20)->Arg(40)->Arg(80)->Arg(160)->Unit(benchmark::kMillisecond);
-// The same problem E-optimal (issue 16 rescaled its formulation).
+// The same problem E-optimal (λ_min has a formulation of its own, rescaled apart from A's).
 void BM_DesignEDsdp(benchmark::State& state) {
   Design(state, false, foid::DesignObjective::kEOptimal);
 }

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The signal families on the paper's designs, measured with `foid run` (issue 24).
+"""The signal families on the paper's designs, measured with `foid run`.
 
 1. The nine A-optimal designs (α = 1.0, 0.9, 1.1; δ = 1, 170, 1000), each realized as a
    gaussian, a multisine and a binary signal at the design's power: crest factor and the

@@ -2,8 +2,8 @@
 # CI's container check (tests/run_all.sh runs it first), about a minute: what docker/test.sh
 # needs from the machine, without compiling foid in an image (that is docker/test.sh, ~35 min).
 #   1. podman's chain installed by the same function docker/test.sh uses (docker/podman.sh),
-#      with --no-install-recommends: a package missing from that list fails here, as iptables
-#      did (issue 12: "netavark: No such file or directory" at the first RUN of a build);
+#      with --no-install-recommends: a package missing from that list fails here (without
+#      iptables: "netavark: No such file or directory" at the first RUN of a build);
 #   2. a base image from Debian's busybox-static (no registry), a `podman build` whose RUN needs
 #      the container network, and a `podman run` of the result on a bridge network;
 #   3. docker/compose.yaml through Debian's docker-compose on podman's Docker API: `config`,

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # bench/compare/run.sh — foid against the tools a user would pick instead, on identical
-# problems, in one run (issue 10). Prints a table, writes bench/results.md and
+# problems, in one run. Prints a table, writes bench/results.md and
 # bench/results_design.svg (time against the FIR length m, log-log, fitted growth exponents).
 #
 #   bash bench/compare/run.sh [--quick] [--build DIR] [--out DIR]

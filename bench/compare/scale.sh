@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # bench/compare/scale.sh — how foid run grows with the record length N, the Monte-Carlo runs R,
-# the ORA pairs and the FIR length m (issue 10 item 3): wall and CPU seconds and peak RSS
+# the ORA pairs and the FIR length m: wall and CPU seconds and peak RSS
 # (/usr/bin/time) of `foid run` of one job per size, one at a time, and the log-log slope of CPU
 # time against the size.
 #

@@ -1,5 +1,7 @@
-// DesignInput with the recovery ladder and certified infeasibility (issue 16). The ladder
-// and the certification rules are documented on DesignInput in input_design.h.
+// DesignInput with the recovery ladder and certified infeasibility: a backend's first verdict
+// on these programs is often a numerical failure or a false "infeasible" (docs/design.md §1,
+// "Design"). The ladder and the certification rules are documented on DesignInput in
+// input_design.h.
 #include <cmath>
 #include <cstddef>
 #include <map>

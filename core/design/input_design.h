@@ -88,7 +88,7 @@ inline constexpr double kPowerCertificateTolerance = 1e-6;
 /// (README, "How foid computes").
 struct DesignSolverOptions {
   SdpBackend backend = SdpBackend::kCsdp;
-  /// false: one attempt and the backend's verdict as it is (foid before issue 16; the
+  /// false: one attempt and the backend's verdict as it is, without the recovery ladder (the
   /// design sweep uses it to measure first-try failure rates).
   bool recover = true;
 };

@@ -70,12 +70,12 @@ OraOptions DefaultReferenceOra(double sampling_period_s, std::int64_t samples);
 bool IsFinerReference(const OraOptions& ora, const OraOptions& model_ora, double sampling_period_s,
                       std::int64_t samples, int max_pairs);
 
-/// The ORA advisor (issue 13 item 4). The criterion: the ORA's bias is the output error power
-/// b² it causes under the designed input (OraCandidate::bias_power, discrete-time ZOH models,
-/// G_ref the reference), and it must not exceed the identification error the design achieves,
-/// the expected output error power of the estimated model, λ n / N. For an OE model of the
-/// true structure this is asymptotically exact: Cov θ̂ = λ R⁻¹/N with R = (1/2π)∫ F_θ F_θ* Φu
-/// (Ljung, System Identification, 2nd ed. 1999, §9.3), and to first order
+/// The ORA advisor (docs/design.md, "ORA advisor"). The criterion: the ORA's bias is the output
+/// error power b² it causes under the designed input (OraCandidate::bias_power, discrete-time
+/// ZOH models, G_ref the reference), and it must not exceed the identification error the design
+/// achieves, the expected output error power of the estimated model, λ n / N. For an OE model
+/// of the true structure this is asymptotically exact: Cov θ̂ = λ R⁻¹/N with R = (1/2π)∫ F_θ F_θ*
+/// Φu (Ljung, System Identification, 2nd ed. 1999, §9.3), and to first order
 /// E (1/2π)∫|Ĝ − G|² Φu = E Δθᵀ R Δθ = tr(R λ R⁻¹/N) = λ n/N.
 /// Candidates: 1 … max_pairs pairs on each of CandidateBands; the choice is the fewest states
 /// with ratio ≤ 1, ties to the narrowest band. A warning when the spec's model_ora has ratio > 1,

@@ -7,7 +7,7 @@
 
 namespace foid {
 
-/// A robust design beside its nominal twin (issue 13 item 3).
+/// A robust design beside its nominal twin (docs/reproduction.md, "robust design over α").
 struct RobustDesign {
   /// The design with every scenario's application LMI (problem.scenarios) besides the
   /// nominal one; its scenario_checks hold each scenario's margin.

@@ -8,7 +8,8 @@
 
 namespace foid {
 
-/// How the Monte-Carlo minimum-power search runs (issue 13 item 5).
+/// How the Monte-Carlo minimum-power search runs (docs/reproduction.md, "minimum power by
+/// Monte-Carlo").
 struct MinPowerSearchOptions {
   double probability = 0.95;         ///< Required share p of estimates inside Θapp, in (0, 1).
   double relative_tolerance = 0.02;  ///< Relative resolution of the power found, > 0.

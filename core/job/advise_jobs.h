@@ -16,12 +16,12 @@ namespace foid {
 /// and is refused by the advisor ("noise_variance"). Checks RequireBoundedAdvice.
 JobSpec AsAdviseSpec(JobSpec spec);
 
-/// The `advise` job (issue 13 item 4, core/design/ora_advisor.h): Φu from the spec's design
-/// (solved here on `model`, the spec's model_ora) or a white input of advise.input_power; the
-/// reference is plant_ora when it differs from model_ora and is finer than every candidate,
+/// The `advise` job (core/design/ora_advisor.h; docs/design.md, "ORA advisor"): Φu from the spec's
+/// design (solved here on `model`, the spec's model_ora) or a white input of advise.input_power;
+/// the reference is plant_ora when it differs from model_ora and is finer than every candidate,
 /// else the default. Result: {"advice": {criterion, reference, data_band, input, quadrature,
-/// candidates [...], chosen, model_ora, warnings}, "design": {spectrum, objective} or null}.
-/// A design that fails makes the job fail with the design's error.
+/// candidates [...], chosen, model_ora, warnings}, "design": {spectrum, objective} or null}. A
+/// design that fails makes the job fail with the design's error.
 nlohmann::json RunAdviseJob(const JobSpec& spec, const PlantModel& model,
                             const std::vector<int>& free);
 

@@ -13,8 +13,8 @@ namespace foid {
 /// The designed inputs (SDP solution and Monte-Carlo setup) of the experiment power bounds a
 /// worker ran units of, so that the next unit of the same bound reuses them instead of
 /// solving the same SDP again. An experiment of R runs is R / runs_per_unit units per bound;
-/// every one of them used to design its input anew, and at R = 1000 that was 73 % of a
-/// worker's instructions (callgrind, CSDP, m = 20). The design is deterministic, so a reused
+/// were each to design its input anew, at R = 1000 that would be 73 % of a worker's
+/// instructions (callgrind, CSDP, m = 20). The design is deterministic, so a reused
 /// input gives the very output a fresh one would.
 ///
 /// Entries are keyed by the spec's JSON text and the bound's index; the least recently used

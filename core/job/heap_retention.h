@@ -16,7 +16,8 @@ namespace foid {
 /// resident memory is unchanged; what changes is that up to `kTrimThresholdBytes` of freed
 /// memory stay resident between runs and jobs.
 ///
-/// Returns false if glibc refused a setting (the process then runs as before, only slower).
+/// Returns false if glibc refused a setting (the process then runs with glibc's defaults, only
+/// slower).
 bool RetainFreedHeapMemory();
 
 }  // namespace foid

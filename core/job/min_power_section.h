@@ -1,7 +1,8 @@
 #pragma once
 
 // The fields of the "experiment" section that choose and set the minimum-power search
-// (issue 13 item 5): "mode", "probability", "relative_tolerance", "max_steps".
+// (docs/reproduction.md, "minimum power by Monte-Carlo"): "mode", "probability",
+// "relative_tolerance", "max_steps".
 
 #include "core/job/job_spec.h"
 #include "core/job/json_reader.h"

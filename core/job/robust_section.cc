@@ -1,5 +1,5 @@
-// The "design.robust" section of a job spec (issue 13 item 3), in its own file so that the
-// design section only calls it.
+// The "design.robust" section of a job spec (docs/reproduction.md, "robust design over α"),
+// in its own file so that the design section only calls it.
 #include "core/job/robust_section.h"
 
 #include <cmath>

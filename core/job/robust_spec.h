@@ -6,9 +6,9 @@
 
 namespace foid {
 
-/// "design.robust" of a job spec (issue 13 item 3): the fractional orders α_i the design
-/// must also serve, listed or as an interval with K evenly spaced scenarios (ends
-/// included). The interval is kept as given and expanded only after its K passed the work
+/// "design.robust" of a job spec (docs/reproduction.md, "robust design over α"): the fractional
+/// orders α_i the design must also serve, listed or as an interval with K evenly spaced scenarios
+/// (ends included). The interval is kept as given and expanded only after its K passed the work
 /// bound (job_work_bounds.cc), so a hostile K never allocates.
 struct RobustSpec {
   std::vector<double> alpha;                              ///< "alpha"

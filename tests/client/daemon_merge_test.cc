@@ -60,7 +60,7 @@ TEST(DaemonMerge, HealthListsEachDaemonAndSumsTheService) {
                                   {"cancelled", 0}}}}};
   };
   const DaemonReply merged = MergeHealth({{"a", health("a", 3, 2)}, {"b", health("b", 4, 1)}});
-  EXPECT_EQ(merged.body["daemon"]["id"], "a");  // one daemon's document, as before
+  EXPECT_EQ(merged.body["daemon"]["id"], "a");  // one daemon's document, as with one daemon
   ASSERT_EQ(merged.body["daemons"].size(), 2u);
   EXPECT_EQ(merged.body["service"]["daemons"], 2);
   EXPECT_EQ(merged.body["service"]["jobs"]["queued"], 7);

@@ -1,8 +1,9 @@
-// An experiment that sweeps power bounds through the real foidd (issue 16): the paper's
-// workflow, with the application set constrained, over bounds where the default backend's
-// first attempt used to fail (δ = 0.11, 7.2 for α = 1; just above P* ≈ 266 for α = 0.9)
-// and bounds below the least-costly power. No row may fail for a solver's numerical error:
-// a row either has a design (status optimal) or a certified infeasibility naming P*.
+// An experiment that sweeps power bounds through the real foidd: the paper's workflow, with the
+// application set constrained, over bounds where the default backend's first attempt fails
+// (δ = 0.11, 7.2 for α = 1; just above P* ≈ 266 for α = 0.9), so that only the recovery ladder
+// (docs/design.md §1, "Design") gets a design, and bounds below the least-costly power. No row may
+// fail for a solver's numerical error: a row either has a design (status optimal) or a certified
+// infeasibility naming P*.
 
 #include <cmath>
 #include <string>
@@ -65,7 +66,7 @@ void ExpectNoNumericalFailure(const json& result, const std::string& example,
 TEST(DaemonDesignSweep, AnExperimentOverPowerBoundsNeverFailsForANumericalError) {
   DaemonProcess daemon;
   daemon.Start();
-  // 12 bounds on a geometric grid from 0.1 to 2000, and the bounds issue 16 names.
+  // 12 bounds on a geometric grid from 0.1 to 2000, and the bounds whose first attempt fails.
   json bounds = json::array();
   for (int i = 0; i < 12; ++i) bounds.push_back(0.1 * std::pow(2e4, i / 11.0));
   for (const double bound : {0.11, 7.2, 268.0, 327.0, 343.0}) bounds.push_back(bound);

@@ -62,7 +62,7 @@ TEST(DaemonFaults, UnitsThatEndWhileTheStoreIsLockedAreRecordedOnceItIsFree) {
   DaemonProcess daemon;
   // 8 units of 10 runs of 2000 samples (≈ 0.3 s a unit here, and as much longer as a machine is
   // slower): both workers are inside a unit nearly all the time, so units are running when the
-  // lock is taken, and they end while it is held. Units of one short run (as before) left both
+  // lock is taken, and they end while it is held. Units of one short run would leave both
   // workers idle between claims often enough to fail on a loaded machine.
   daemon.Start({"--runs-per-unit", "10"});
   const std::string path =

@@ -215,9 +215,10 @@ TEST(WorkerProcess, TinyMemoryLimitStopsTheWorkerAtStartAndIsReported) {
 TEST(WorkerProcess, MemoryLimitTurnsAnOversizeTaskIntoAnErrorAndTheWorkerLivesOn) {
   if (kAddressSanitizer) GTEST_SKIP() << "RLIMIT_AS and AddressSanitizer do not mix";
   // 512 MiB: room for the worker's footprint (about 190 MiB with OpenBLAS's 128 MiB work
-  // buffer) and a design, far from the >1 GiB a 10^7-sample simulation needs. With OpenBLAS
-  // as libblas.so.3 this used to hang in blas_memory_alloc (memory_limit.h); the design runs
-  // first, so that a BLAS buffer allocated under the limit would show as a hang here.
+  // buffer) and a design, far from the >1 GiB a 10^7-sample simulation needs. OpenBLAS as
+  // libblas.so.3 retries a work buffer that the limit refuses forever, in blas_memory_alloc
+  // (docs/design.md §2, "Workers"; memory_limit.h); the design runs first, so that a BLAS
+  // buffer allocated under the limit would show as a hang here.
   WorkerProcess worker(Options(512));
   ExpectDesignCompleted(worker.RunTask(DesignTask(), Clock::now() + kGenerous));
   const pid_t pid = worker.pid();

@@ -254,7 +254,7 @@ TEST_F(FiguresTest, BodeAndStepCompareTheModelWithTheExactPlant) {
 }
 
 // An identify result draws θ̂'s model with its ±3 sd band beside the nominal θ0 model: the
-// figure is no longer the nominal one, and the band's edges lie 3 sd from θ̂'s curve.
+// figure is not the nominal one alone, and the band's edges lie 3 sd from θ̂'s curve.
 TEST(IdentifyFigures, BodeAndStepDrawTheEstimateWithItsBand) {
   if (!testing::HaveProgram("gnuplot")) GTEST_SKIP() << "gnuplot is not installed (Debian: gnuplot-nox)";
   const PlotInput input = ReadPlotInput(testing::SmallIdentificationResult());

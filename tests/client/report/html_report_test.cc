@@ -55,7 +55,7 @@ std::string RunChromium(const std::filesystem::path& page, const std::string& mo
   return ReadText(out);
 }
 
-// Chromium 156 (bookworm) no longer copies page console messages to --enable-logging, so a
+// Chromium 156 (bookworm) does not copy page console messages to --enable-logging, so a
 // test copy of the page gets this probe first in <head>: it records console.error calls,
 // uncaught errors and failed loads (the capturing 'error' listener sees <img>, <link> …),
 // and after load writes them, with every <svg>'s rendered size, into <pre id="probe">,

@@ -1,11 +1,12 @@
-// Sweeps of the input design over power bounds (issue 16): the paper's three models and two
-// more plants, objectives A, D, E and min-power, FIR lengths m, the application set
-// constrained and only checked, both backends. For every design:
+// Sweeps of the input design over power bounds (docs/design.md §1, "Design": the recovery ladder
+// and certified infeasibility): the paper's three models and two more plants, objectives A, D, E
+// and min-power, FIR lengths m, the application set constrained and only checked, both backends.
+// For every design:
 //   - a feasible one ends optimal (check mode: every bound; constrained: δ above the
 //     least-costly power P*);
 //   - a bound below P* ends primal-infeasible, certified, and none above does;
 //   - DSDP and CSDP, each with its own ladder, agree to 1e-6 relative on the objective.
-// It also counts what the first attempt alone (foid before the recovery ladder) would have
+// It also counts what the first attempt alone (DesignSolverOptions::recover = false) would have
 // reported, per backend, and prints both failure rates.
 //
 // CI runs a coarse grid (6 bounds per combination, 3 at m = 80, which is skipped under
@@ -60,10 +61,10 @@ std::vector<int> All(const DiscreteOeModel& model) {
   return free;
 }
 
-// The paper's models as examples/paper_experiment_alpha_{1.0,0.9,1.1}.json define them
-// (k = 1, T = 1 s, one pair on [0.1, 100] rad/s, Ts = 0.05 s); 1/(s^1.2 + 1) with every
-// parameter free and γ = 2 (issue 16's false-infeasible case); and 1/(s^0.5 + 1) with two
-// pairs, numerator free.
+// The paper's models as examples/paper_experiment_alpha_{1.0,0.9,1.1}.json define them (k = 1,
+// T = 1 s, one pair on [0.1, 100] rad/s, Ts = 0.05 s); 1/(s^1.2 + 1) with every parameter free and
+// γ = 2 (a first attempt that says infeasible where it is not); and 1/(s^0.5 + 1) with two pairs,
+// numerator free.
 std::vector<SweepModel> Models() {
   std::vector<SweepModel> models;
   for (const auto& [alpha, numerator_only] :
@@ -289,8 +290,8 @@ TEST_F(DesignSweep, EveryFeasibleDesignIsOptimalAndEveryInfeasibleOneCertified) 
   }
 }
 
-// The cases issue 16 names, one by one.
-TEST(DesignSweepCases, TheIssuesFailingBoundsNowSolve) {
+// The bounds at which a backend's first attempt fails, one by one: the ladder must solve each.
+TEST(DesignSweepCases, BoundsWhoseFirstAttemptFailsAreSolved) {
   const std::vector<SweepModel> models = Models();
   struct Case {
     int model;
@@ -299,7 +300,8 @@ TEST(DesignSweepCases, TheIssuesFailingBoundsNowSolve) {
   };
   // α = 1.0 at δ = 7.2 (DSDP: numerical error), α = 0.9 just above P* = 266, 1/(s^1.2+1)
   // at m = 15: δ = 1532 (DSDP said infeasible), 0.6 (CSDP said infeasible). (α = 1.0 at
-  // δ = 0.11, the issue's other DSDP failure, lies below P* ≈ 0.865: the next test.)
+  // δ = 0.11, the other bound where DSDP's first attempt fails, lies below P* ≈ 0.865: the
+  // next test.)
   for (const Case& c : {Case{0, 20, 7.2}, Case{1, 20, 268.0},
                         Case{1, 20, 327.0}, Case{1, 20, 343.0}, Case{3, 15, 1532.0},
                         Case{3, 15, 0.6}}) {
@@ -367,9 +369,9 @@ TEST(DesignSweepCases, BoundsJustOutsideTheBandAreDecided) {
   }
 }
 
-TEST(DesignSweepCases, TheIssuesBoundBelowTheLeastCostlyPowerIsCertified) {
-  // α = 1.0, m = 20, δ = 0.11: DSDP's first attempt "converged" far outside the constraints
-  // (residual 3.4), which foid used to report as infeasible without proof.
+TEST(DesignSweepCases, ABoundBelowTheLeastCostlyPowerIsCertified) {
+  // α = 1.0, m = 20, δ = 0.11: DSDP's first attempt "converges" far outside the constraints
+  // (residual 3.4); taken at its word, that would be "infeasible" without proof.
   const SweepModel model = Models()[0];
   const FisherInformationBasis basis = ComputeFisherInformationBasis(model.model, model.free, 0.1, 20);
   const InputDesignProblem problem = AOptimalWithin(model, 0.11);

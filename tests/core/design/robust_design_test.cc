@@ -1,7 +1,7 @@
-// Robust input design (issue 13 item 3): one SDP with an application LMI per scenario α_i.
-// The checks are independent of the robust formulation: each scenario's basis and Hessian
-// are built here from its own plant, and CheckApplication (a generalized eigenvalue of the
-// pair N M(c), κV'') or a least-costly design of that scenario alone judges the result.
+// Robust input design (docs/reproduction.md, "robust design over α"): one SDP with an application
+// LMI per scenario α_i. The checks are independent of the robust formulation: each scenario's basis
+// and Hessian are built here from its own plant, and CheckApplication (a generalized eigenvalue of
+// the pair N M(c), κV'') or a least-costly design of that scenario alone judges the result.
 #include "core/design/robust_design.h"
 
 #include <algorithm>

@@ -42,7 +42,8 @@ TEST(ParseJsonText, TheDepthBoundIsExact) {
 }
 
 TEST(ParseJsonText, DeepNestingOfSixHundredKilobytesIsRejectedWithoutRecursion) {
-  // The body that took foidd down by stack exhaustion (issue 9).
+  // A body on which a recursive parser exhausts the stack: hence the nesting bound, checked
+  // while parsing (docs/design.md §2, "Request front").
   const auto error = ParseError(std::string(600'000, '[') + std::string(600'000, ']'));
   ASSERT_TRUE(error.has_value());
   EXPECT_EQ(error->field(), "body");

@@ -149,10 +149,11 @@ TEST(SimulateSampled, CvodeOnThePaperPlantIsAccurateInFewSteps) {
   RecordProperty("cvode_steps", std::to_string(cvode.diagnostics.internal_steps));
 }
 
-// The case of issue 28: the paper's α = 0.9 plant under 500 white samples (u jumps at every
-// sample). ARKODE's one-step method resumes after each jump with the step it had, where CVODE
-// restarts from order 1: measured 1141 steps against CVODE's 7606 with Debian's SUNDIALS 6.4.1,
-// at 8.2e-14 against 1.5e-10 relative error. The step bound sits 15 % above 1141.
+// The case for which foid has the ARKODE backend (docs/design.md §1, "Simulation"): the paper's
+// α = 0.9 plant under 500 white samples (u jumps at every sample). ARKODE's one-step method resumes
+// after each jump with the step it had, where CVODE restarts from order 1: measured 1141 steps
+// against CVODE's 7606 with Debian's SUNDIALS 6.4.1, at 8.2e-14 against 1.5e-10 relative error. The
+// step bound sits 15 % above 1141.
 TEST(SimulateSampled, ArkodeOnThePaperPlantIsAccurateInFewerStepsThanCvode) {
   const StateSpace plant = InertialPlant(0.9, 1, 0.1, 100.0);
   const std::vector<double> input = GenerateTestInput(TestInputType::kWhite, kSamples, 1.0, 17);
