@@ -1,12 +1,18 @@
 include(GoogleTest)
 
+# What every test may use (tests/support): the one polling wait, and the skip that CI turns into
+# a failure for a missing tool.
+add_library(foid_test_support STATIC support/wait_until.cc support/required_tool.cc)
+target_include_directories(foid_test_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(foid_test_support PUBLIC GTest::gtest)
+
 # One executable per unit: tests/<area>/<unit>_test.cc.
 function(foid_add_test_directory directory library)
   file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${directory}/*_test.cc)
   foreach(source IN LISTS test_sources)
     get_filename_component(name ${source} NAME_WE)
     add_executable(${name} ${source})
-    target_link_libraries(${name} PRIVATE ${library} GTest::gtest_main)
+    target_link_libraries(${name} PRIVATE ${library} foid_test_support GTest::gtest_main)
     # One OpenBLAS thread, as the workers and the Docker build run: on these small problems
     # threaded OpenBLAS spins (perf: ~30 % of the design sweep's samples in sched_yield), and
     # on a loaded 2-core machine the sweep hit its 300 s timeout with it (130 s with one).
@@ -15,6 +21,7 @@ function(foid_add_test_directory directory library)
   endforeach()
 endfunction()
 
+foid_add_test_directory(support foid_test_support)
 # core/, mirrored by stage: each stage's tests link only that stage.
 foid_add_test_directory(core/model foid_model)
 foid_add_test_directory(core/simulation foid_simulation)
@@ -105,6 +112,7 @@ target_compile_definitions(foid_daemon_harness PUBLIC
   FOID_CYCLONEDDS_LOOPBACK_XML="${CMAKE_CURRENT_SOURCE_DIR}/cyclonedds-loopback.xml")
 add_dependencies(foid_daemon_harness foidd foid-worker foid)
 foid_add_test_directory(server foid_daemon_harness)
+target_link_libraries(foid_daemon_harness PUBLIC foid_test_support)  # the harness's waits
 # The daemon's parts (admission, views, time formats) and the client's, without DDS.
 foid_add_test_directory(server_parts foid_server)
 file(GLOB server_parts_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/server_parts/*_test.cc)
