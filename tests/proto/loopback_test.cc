@@ -21,6 +21,7 @@
 #include "tests/proto/echo_calls.h"
 #include "tests/proto/late_events.h"
 #include "tests/proto/loopback_domain.h"
+#include "tests/support/wait_until.h"
 #include "tests/proto/test_service.h"
 
 extern char** environ;
@@ -61,15 +62,12 @@ class ServiceProcess {
   ~ServiceProcess() {
     close(stdin_);
     int status = 0;
-    const auto deadline = Clock::now() + seconds(10);
-    while (waitpid(pid_, &status, WNOHANG) == 0) {
-      if (Clock::now() > deadline) {
-        ADD_FAILURE() << "proto_test_service did not stop when its input closed";
-        kill(pid_, SIGKILL);
-        waitpid(pid_, &status, 0);
-        return;
-      }
-      std::this_thread::sleep_for(milliseconds(10));
+    if (!foid::test_support::WaitUntil(Clock::now() + seconds(10),
+                                       [&] { return waitpid(pid_, &status, WNOHANG) != 0; })) {
+      ADD_FAILURE() << "proto_test_service did not stop when its input closed";
+      kill(pid_, SIGKILL);
+      waitpid(pid_, &status, 0);
+      return;
     }
     EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0)
         << "proto_test_service ended with status " << status;

@@ -15,6 +15,7 @@
 #include "server/store/sqlite_database.h"
 #include "server/store/transaction.h"
 #include "tests/server/daemon_harness.h"
+#include "tests/support/wait_until.h"
 
 namespace foid::testing {
 namespace {
@@ -50,12 +51,8 @@ json Status(DaemonProcess& daemon, const std::string& job) {
 // Polls until the job's state is `state` (a generous deadline against hangs, not a timing).
 bool WaitForState(DaemonProcess& daemon, const std::string& job, const std::string& state,
                   std::chrono::seconds deadline = std::chrono::seconds(120)) {
-  const auto give_up = Clock::now() + deadline;
-  while (Clock::now() < give_up) {
-    if (Status(daemon, job)["state"] == state) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-  return false;
+  return test_support::WaitUntil(Clock::now() + deadline,
+                                 [&] { return Status(daemon, job)["state"] == state; });
 }
 
 TEST(DaemonFaults, UnitsThatEndWhileTheStoreIsLockedAreRecordedOnceItIsFree) {

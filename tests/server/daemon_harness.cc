@@ -9,10 +9,10 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
-#include <thread>
 
 #include "proto/uuid.h"
 #include "tests/proto/loopback_domain.h"
+#include "tests/support/wait_until.h"
 
 namespace foid::testing {
 namespace {
@@ -21,13 +21,8 @@ using nlohmann::json;
 
 // Waits for a child; false if it still runs after `timeout`.
 bool WaitForExit(pid_t pid, std::chrono::milliseconds timeout, int& status) {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (std::chrono::steady_clock::now() < deadline) {
-    const pid_t done = waitpid(pid, &status, WNOHANG);
-    if (done == pid) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  return false;
+  return test_support::WaitUntil(std::chrono::steady_clock::now() + timeout,
+                                 [&] { return waitpid(pid, &status, WNOHANG) == pid; });
 }
 
 std::vector<char*> Argv(std::vector<std::string>& arguments) {
@@ -139,11 +134,12 @@ void DaemonProcess::Start(const std::vector<std::string>& extra_arguments) {
     participant_.emplace(domain_, security_folder_);
     client_.emplace(*participant_, transport::RandomUuid());
   }
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
-  while (std::chrono::steady_clock::now() < deadline) {
-    if (!Running()) throw std::runtime_error("foidd exited at start-up: " + Log());
-    if (healthy_ ? healthy_() : Call("health", "{}", std::chrono::seconds(2)).status == 0) return;
-  }
+  const bool answered =
+      test_support::WaitUntil(std::chrono::steady_clock::now() + std::chrono::seconds(30), [&] {
+        if (!Running()) throw std::runtime_error("foidd exited at start-up: " + Log());
+        return healthy_ ? healthy_() : Call("health", "{}", std::chrono::seconds(2)).status == 0;
+      });
+  if (answered) return;
   throw std::runtime_error("foidd did not answer health within 30 s: " + Log());
 }
 

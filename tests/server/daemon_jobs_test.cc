@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/server/daemon_harness.h"
+#include "tests/support/wait_until.h"
 
 namespace foid::testing {
 namespace {
@@ -178,11 +179,10 @@ TEST(DaemonJobs, AJobInterruptedByKillNineCompletesAfterARestart) {
   ASSERT_EQ(submitted.exit_code, 0) << submitted.out;
   const std::string job = json::parse(submitted.out)["job"].get<std::string>();
   json status;
-  for (int poll = 0; poll < 600; ++poll) {
+  test_support::WaitUntil(std::chrono::steady_clock::now() + std::chrono::seconds(60), [&] {
     status = daemon.Call("status", json{{"job", job}}.dump()).body;
-    if (status["units"]["done"].get<int>() >= 2) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
+    return status["units"]["done"].get<int>() >= 2;
+  });
   ASSERT_EQ(status["state"], "running") << status.dump();
   daemon.Kill();
   daemon.Start({"--runs-per-unit", "2"});
@@ -200,10 +200,10 @@ TEST(DaemonJobs, CancelStopsARunningJobAndFreesItsWorkers) {
   const ProgramRun submitted =
       RunClient({"submit", WriteSpec(daemon.folder(), "long.json", spec), "--json"}, daemon.domain());
   const std::string job = json::parse(submitted.out)["job"].get<std::string>();
-  for (int poll = 0; poll < 500; ++poll) {
-    if (daemon.Call("status", json{{"job", job}}.dump()).body["state"] == "running") break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
+  ASSERT_TRUE(
+      test_support::WaitUntil(std::chrono::steady_clock::now() + std::chrono::seconds(60), [&] {
+        return daemon.Call("status", json{{"job", job}}.dump()).body["state"] == "running";
+      }));
   const ProgramRun cancelled = RunClient({"cancel", job, "--json"}, daemon.domain());
   ASSERT_EQ(cancelled.exit_code, 0) << cancelled.out;
   EXPECT_EQ(json::parse(cancelled.out)["state"], "cancelled");

@@ -7,13 +7,13 @@
 
 #include <chrono>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "foid.h"  // generated from proto/foid.idl: to write a request as no foid client would
 #include "proto/participant.h"
 #include "tests/server/daemon_harness.h"
 #include "tests/support/loopback_capture.h"
+#include "tests/support/wait_until.h"
 
 namespace foid::testing {
 namespace {
@@ -187,10 +187,9 @@ TEST_F(DaemonSecurity, AViewersSubmitWrittenOnTheRequestTopicIsRefusedByTheDaemo
     foid_wire_Request sample{request_id.data(), client_id.data(), method_text.data(), body->data(),
                              any_daemon.data()};
     int status = -1;
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-    while (status < 0 && std::chrono::steady_clock::now() < deadline) {
-      ASSERT_EQ(dds_write(writer, &sample), DDS_RETCODE_OK);  // resent until answered
-      std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    // Written again at each look until answered, as a client resends (the daemon may not have
+    // matched this writer when the first copy went out).
+    test_support::WaitUntil(std::chrono::steady_clock::now() + std::chrono::seconds(20), [&] {
       void* samples[8] = {};
       dds_sample_info_t infos[8];
       const dds_return_t taken = dds_take(reader, samples, infos, 8, 8);
@@ -199,7 +198,11 @@ TEST_F(DaemonSecurity, AViewersSubmitWrittenOnTheRequestTopicIsRefusedByTheDaemo
         if (infos[i].valid_data && request_id == reply->request_id) status = reply->status;
       }
       if (taken > 0) dds_return_loan(reader, samples, taken);
-    }
+      if (status >= 0) return true;
+      const dds_return_t written = dds_write(writer, &sample);
+      EXPECT_EQ(written, DDS_RETCODE_OK);
+      return written != DDS_RETCODE_OK;
+    }, std::chrono::milliseconds(300));
     EXPECT_EQ(status, static_cast<int>(transport::ReplyStatus::kNotPermitted)) << method;
   }
   EXPECT_EQ(StoredJobs("viewer"), 1);

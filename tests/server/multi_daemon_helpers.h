@@ -8,12 +8,12 @@
 #include <functional>
 #include <map>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "tests/server/daemon_harness.h"
+#include "tests/support/wait_until.h"
 
 namespace foid::testing {
 
@@ -65,6 +65,10 @@ inline nlohmann::json RunInProcess(const std::string& spec_path) {
 /// network-namespace host), its output parsed.
 using ClientCall = std::function<nlohmann::json(std::vector<std::string>)>;
 
+/// Between two looks through the client: each runs a `foid` process that discovers the
+/// daemons anew, so looking more often than this only loads the machine.
+inline constexpr std::chrono::milliseconds kClientPollInterval{100};
+
 inline ClientCall LoopbackClient(std::uint32_t domain) {
   return [domain](std::vector<std::string> arguments) {
     return ClientJson(std::move(arguments), domain);
@@ -74,14 +78,13 @@ inline ClientCall LoopbackClient(std::uint32_t domain) {
 /// Until `ready` holds for the job's status (60 s at most); the last status seen.
 inline nlohmann::json StatusUntil(const ClientCall& client, const std::string& job,
                                   const std::function<bool(const nlohmann::json&)>& ready) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   nlohmann::json status;
-  while (std::chrono::steady_clock::now() < deadline) {
-    status = client({"status", job});
-    if (ready(status)) return status;
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  }
-  ADD_FAILURE() << "status never became ready: " << status.dump();
+  const bool became_ready =
+      test_support::WaitUntil(std::chrono::steady_clock::now() + std::chrono::seconds(60), [&] {
+        status = client({"status", job});
+        return ready(status);
+      }, kClientPollInterval);
+  if (!became_ready) ADD_FAILURE() << "status never became ready: " << status.dump();
   return status;
 }
 
@@ -95,10 +98,10 @@ inline void WaitForPeers(const ClientCall& client, std::size_t count) {
       if (daemon["daemon"]["peers"].size() < count - 1) return false;
     return true;
   };
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
-  while (std::chrono::steady_clock::now() < deadline && !all_see_the_others(client({"health"})))
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  ASSERT_TRUE(all_see_the_others(client({"health"}))) << "the daemons never saw each other as peers";
+  ASSERT_TRUE(test_support::WaitUntil(std::chrono::steady_clock::now() + std::chrono::seconds(30),
+                                      [&] { return all_see_the_others(client({"health"})); },
+                                      kClientPollInterval))
+      << "the daemons never saw each other as peers";
 }
 
 /// Whether a spread parent's status says its part on `daemon` was acknowledged there and is
@@ -120,14 +123,18 @@ inline std::map<std::string, int> ExperimentsByDaemon(const ClientCall& client) 
 
 /// The first cancelled job (parts included) `daemon` lists, waited for (30 s at most; empty if none came).
 inline nlohmann::json CancelledJobOn(const ClientCall& client, const std::string& daemon) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
-  while (std::chrono::steady_clock::now() < deadline) {
-    const nlohmann::json page = client({"list", "--status", "cancelled", "--parts"});  // outlives the loop
-    for (const nlohmann::json& row : page["jobs"])
-      if (row["daemon"] == daemon) return row;
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  }
-  return {};
+  nlohmann::json found;
+  test_support::WaitUntil(std::chrono::steady_clock::now() + std::chrono::seconds(30), [&] {
+    const nlohmann::json page = client({"list", "--status", "cancelled", "--parts"});
+    for (const nlohmann::json& row : page["jobs"]) {
+      if (row["daemon"] == daemon) {
+        found = row;
+        return true;
+      }
+    }
+    return false;
+  }, kClientPollInterval);
+  return found;
 }
 
 struct ThreeDaemons {

@@ -8,12 +8,12 @@
 #include <functional>
 #include <map>
 #include <set>
-#include <thread>
 
 #include <gtest/gtest.h>
 
 #include "proto/daemon_presence.h"
 #include "tests/server/multi_daemon_helpers.h"
+#include "tests/support/wait_until.h"
 
 namespace foid::testing {
 namespace {
@@ -32,12 +32,12 @@ bool AnnouncementsBecome(std::uint32_t domain,
                          const std::function<bool(const std::vector<transport::DaemonEntry>&)>& ready) {
   transport::Participant participant(domain);
   transport::DaemonDirectory directory(participant);
-  const auto deadline = Clock::now() + std::chrono::seconds(10);
   std::vector<transport::DaemonEntry> entries;
-  while (Clock::now() < deadline) {
-    entries = directory.Entries();
-    if (ready(entries)) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  if (test_support::WaitUntil(Clock::now() + std::chrono::seconds(10), [&] {
+        entries = directory.Entries();
+        return ready(entries);
+      })) {
+    return true;
   }
   for (const transport::DaemonEntry& entry : entries)
     std::printf("[ daemons  ] %s alive %d queued %d running %d\n", entry.announcement.id.c_str(),
@@ -140,13 +140,13 @@ TEST(MultiDaemon, ThreeDaemonsLookLikeOneService) {
   transport::DaemonDirectory directory(observer);
   ASSERT_NE(directory.WaitForDaemons(std::chrono::seconds(10)), transport::DaemonsFound::kNone);
   ASSERT_EQ(service.daemons[2].Stop(), 0);
-  bool withdrawn = false;
-  for (int i = 0; i < 250 && !withdrawn; ++i) {  // 5 s, the shutdown's own time included
-    for (const transport::DaemonEntry& entry : directory.Entries())
-      withdrawn = withdrawn || (entry.announcement.id == "d3" && !entry.alive && entry.withdrawn);
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  EXPECT_TRUE(withdrawn);
+  // 5 s, the shutdown's own time included: far less than a lease would take to lapse.
+  EXPECT_TRUE(test_support::WaitUntil(Clock::now() + std::chrono::seconds(5), [&] {
+    const std::vector<transport::DaemonEntry> entries = directory.Entries();
+    return std::any_of(entries.begin(), entries.end(), [](const transport::DaemonEntry& entry) {
+      return entry.announcement.id == "d3" && !entry.alive && entry.withdrawn;
+    });
+  }));
 }
 
 TEST(MultiDaemon, AKilledDaemonLosesNothingAndAResubmittedRequestRunsOnce) {
@@ -167,21 +167,19 @@ TEST(MultiDaemon, AKilledDaemonLosesNothingAndAResubmittedRequestRunsOnce) {
   transport::Participant observer(domain);
   transport::DaemonDirectory directory(observer);
   ASSERT_NE(directory.WaitForDaemons(std::chrono::seconds(10)), transport::DaemonsFound::kNone);
-  for (int i = 0; i < 500 && LoadOf(directory.Entries(), "d2") <= 0; ++i)  // its next announcement
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  ASSERT_GT(LoadOf(directory.Entries(), "d2"), 0);
+  ASSERT_TRUE(test_support::WaitUntil(Clock::now() + std::chrono::seconds(10),  // its announcement
+                                      [&] { return LoadOf(directory.Entries(), "d2") > 0; }));
   const auto killed_at = Clock::now();
   d2.Kill();  // mid-run: A and B acknowledged, neither finished
-  bool lapsed = false;
-  while (!lapsed && Clock::now() - killed_at < std::chrono::seconds(20)) {
+  ASSERT_TRUE(test_support::WaitUntil(killed_at + std::chrono::seconds(20), [&] {
+    bool lapsed = false;
     for (const transport::DaemonEntry& entry : directory.Entries())
       if (entry.announcement.id == "d2" && !entry.alive) {
         EXPECT_FALSE(entry.withdrawn);  // NOT_ALIVE_NO_WRITERS: it did not withdraw
         lapsed = true;
       }
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  ASSERT_TRUE(lapsed);
+    return lapsed;
+  }));
   std::printf("[ lease    ] d2 not alive %.1f s after SIGKILL\n",
               std::chrono::duration<double>(Clock::now() - killed_at).count());
 

@@ -11,8 +11,6 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
-#include <thread>
-
 #include <set>
 #include <string>
 #include <vector>
@@ -21,6 +19,7 @@
 
 #include "tests/server/multi_daemon_helpers.h"
 #include "tests/support/netns_hosts.h"
+#include "tests/support/wait_until.h"
 
 namespace foid::testing {
 namespace {
@@ -178,13 +177,14 @@ TEST_F(RemoteHosts, ThreeDaemonsOnThreeHostsAreOneServiceAndSurviveAKill) {
   const std::string spec =
       WriteSpec(daemons[0].folder(), "experiment.json", MidRunKillExperiment(5));
   const std::string long_job = client({"submit", spec, "--daemon", "h2"})["job"].get<std::string>();
-  for (int i = 0; i < 200 && client({"status", long_job})["state"] != "running"; ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  ASSERT_TRUE(test_support::WaitUntil(
+      std::chrono::steady_clock::now() + std::chrono::seconds(60),
+      [&] { return client({"status", long_job})["state"] == "running"; }, kClientPollInterval));
   daemons[1].Kill();
   EXPECT_EQ(client({"list"})["total"], 2);  // h1's and h3's designs; h2's jobs are away with it
-  for (int i = 0; i < 100 && client({"health"})["daemons"].size() != 2u; ++i)  // its lease lapses
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  EXPECT_EQ(client({"health"})["daemons"].size(), 2u);
+  EXPECT_TRUE(test_support::WaitUntil(  // its lease lapses
+      std::chrono::steady_clock::now() + std::chrono::seconds(30),
+      [&] { return client({"health"})["daemons"].size() == 2u; }, kClientPollInterval));
 
   service.Start(1);
   const json finished = client({"wait", long_job, "--max-wait", "180"});

@@ -4,10 +4,11 @@
 #include <chrono>
 #include <future>
 #include <mutex>
-#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
+
+#include "tests/support/wait_until.h"
 
 namespace foid::server {
 namespace {
@@ -31,6 +32,8 @@ ReplyMessage Echo(const RequestMessage& request) {
 
 // A generous deadline against hangs, not a measurement.
 constexpr std::chrono::seconds kDeadline(30);
+// The queue answers in microseconds: look often.
+constexpr std::chrono::milliseconds kPoll(1);
 
 TEST(AdmissionQueue, AdmitsEachRequestIdOnceAndSendsEveryReplyInOrder) {
   std::promise<void> release;  // holds the first admission until the resends are in
@@ -66,14 +69,10 @@ TEST(AdmissionQueue, ARequestIdIsAdmittedAgainOnceAnswered) {
   ASSERT_EQ(queue.Enqueue(Submit("a")), kQueued);
   // The id leaves the in-flight set just after its reply is sent.
   const auto deadline = std::chrono::steady_clock::now() + kDeadline;
-  bool accepted = false;
-  while (!accepted && std::chrono::steady_clock::now() < deadline) {
-    accepted = replies.load() == 1 && queue.Enqueue(Submit("a")) == kQueued;
-    if (!accepted) std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
-  EXPECT_TRUE(accepted);
-  while (replies.load() < 2 && std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  EXPECT_TRUE(test_support::WaitUntil(deadline, [&] {
+    return replies.load() == 1 && queue.Enqueue(Submit("a")) == kQueued;
+  }, kPoll));
+  EXPECT_TRUE(test_support::WaitUntil(deadline, [&] { return replies.load() >= 2; }, kPoll));
   EXPECT_EQ(replies.load(), 2);
 }
 
@@ -112,9 +111,9 @@ TEST(AdmissionQueue, IsBoundedInSubmitsAndInBodyBytes) {
     EXPECT_EQ(queue.Enqueue(Submit("b")), kDuplicate);
     release.set_value();
     // Once the queue drains, "e" is taken, as its client's resend would be.
-    const auto deadline = std::chrono::steady_clock::now() + kDeadline;
-    while (queue.Enqueue(Submit("e")) != kQueued && std::chrono::steady_clock::now() < deadline)
-      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    EXPECT_TRUE(test_support::WaitUntil(
+        std::chrono::steady_clock::now() + kDeadline,
+        [&] { return queue.Enqueue(Submit("e")) == kQueued; }, kPoll));
     ASSERT_EQ(all_sent.get_future().wait_for(kDeadline), std::future_status::ready);
   }
   EXPECT_EQ(replies.load(), 5);  // held, b, c, d, e
