@@ -1,5 +1,7 @@
 #include "server/recent_replies.h"
 
+#include <utility>
+
 namespace foid::server {
 namespace {
 
@@ -10,13 +12,14 @@ std::string Key(const std::string& request_id, const std::string& client_id) {
 
 }  // namespace
 
-RecentReplies::RecentReplies(std::size_t capacity, std::chrono::seconds lifetime)
-    : capacity_(capacity), lifetime_(lifetime) {}
+RecentReplies::RecentReplies(std::size_t capacity, std::chrono::seconds lifetime,
+                             std::function<Clock::time_point()> now)
+    : capacity_(capacity), lifetime_(lifetime), now_(std::move(now)) {}
 
 std::optional<transport::ReplyMessage> RecentReplies::Find(const std::string& request_id,
                                                            const std::string& client_id) {
   std::lock_guard lock(mutex_);
-  Expire(Clock::now());
+  Expire(now_());
   const auto found = replies_.find(Key(request_id, client_id));
   if (found == replies_.end()) return std::nullopt;
   return found->second.reply;
@@ -25,7 +28,7 @@ std::optional<transport::ReplyMessage> RecentReplies::Find(const std::string& re
 void RecentReplies::Remember(const transport::ReplyMessage& reply) {
   if (reply.status != transport::ReplyStatus::kInvalidRequest || capacity_ == 0) return;
   std::lock_guard lock(mutex_);
-  const Clock::time_point now = Clock::now();
+  const Clock::time_point now = now_();
   Expire(now);
   const std::string key = Key(reply.request_id, reply.client_id);
   if (replies_.count(key) > 0) return;

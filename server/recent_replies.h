@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstddef>
 #include <deque>
+#include <functional>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -19,12 +20,16 @@ namespace foid::server {
 /// replies are not kept: accepted submits are found by request id in the store, internal
 /// errors may pass on a retry, and the rest are cheap to recompute (and may be large).
 ///
-/// Bounded: at most `capacity` entries, each kept for `lifetime`. Thread-safe (the request
-/// front and the admission queue both answer requests).
+/// Bounded: at most `capacity` entries, each kept for `lifetime` as `now` tells time (the
+/// steady clock; a test passes a clock it advances itself). Thread-safe (the request front and
+/// the admission queue both answer requests).
 class RecentReplies {
  public:
+  using Clock = std::chrono::steady_clock;
+
   explicit RecentReplies(std::size_t capacity = 1024,
-                         std::chrono::seconds lifetime = std::chrono::seconds(120));
+                         std::chrono::seconds lifetime = std::chrono::seconds(120),
+                         std::function<Clock::time_point()> now = Clock::now);
 
   /// The reply remembered for this request id and client, if any.
   std::optional<transport::ReplyMessage> Find(const std::string& request_id,
@@ -33,7 +38,6 @@ class RecentReplies {
   void Remember(const transport::ReplyMessage& reply);
 
  private:
-  using Clock = std::chrono::steady_clock;
   struct Entry {
     transport::ReplyMessage reply;
     Clock::time_point expires;
@@ -43,6 +47,7 @@ class RecentReplies {
   std::mutex mutex_;
   std::size_t capacity_;
   std::chrono::seconds lifetime_;
+  std::function<Clock::time_point()> now_;
   std::unordered_map<std::string, Entry> replies_;  // key: client id, NUL, request id
   std::deque<std::string> order_;                   // keys, oldest first
 };

@@ -1,6 +1,6 @@
 #include "server/recent_replies.h"
 
-#include <thread>
+#include <chrono>
 
 #include <gtest/gtest.h>
 
@@ -44,11 +44,18 @@ TEST(RecentReplies, ForgetsTheOldestBeyondItsCapacity) {
 }
 
 TEST(RecentReplies, ForgetsAReplyAfterItsLifetime) {
-  RecentReplies recent(/*capacity=*/8, /*lifetime=*/std::chrono::seconds(1));
+  RecentReplies::Clock::time_point now{};  // a clock that moves only when the test moves it
+  RecentReplies recent(/*capacity=*/8, /*lifetime=*/std::chrono::seconds(1), [&] { return now; });
   recent.Remember(Refusal("r1"));
-  EXPECT_TRUE(recent.Find("r1", "c").has_value());
-  std::this_thread::sleep_for(std::chrono::milliseconds(1100));
-  EXPECT_FALSE(recent.Find("r1", "c").has_value());
+  now += std::chrono::milliseconds(500);
+  recent.Remember(Refusal("r2"));
+  now += std::chrono::milliseconds(499);
+  EXPECT_TRUE(recent.Find("r1", "c").has_value());  // 999 ms old
+  now += std::chrono::milliseconds(1);
+  EXPECT_FALSE(recent.Find("r1", "c").has_value());  // 1 s old: its lifetime is over
+  EXPECT_TRUE(recent.Find("r2", "c").has_value());
+  now += std::chrono::milliseconds(500);
+  EXPECT_FALSE(recent.Find("r2", "c").has_value());
 }
 
 }  // namespace
