@@ -6,7 +6,6 @@
 #include <chrono>
 #include <set>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -21,13 +20,20 @@ namespace {
 
 using std::chrono::milliseconds;
 
-// Of `jobs`, those whose event a listener created now receives (historical data included):
-// every listener is created first, then given time to be matched and served.
+constexpr auto kGenerous = std::chrono::seconds(10);  // never reached when things work
+
+// Of `jobs`, those whose event a listener created now receives (historical data included).
+// Their listeners are created first, then one for `control_job`, whose event is among the
+// writer's latest: once that one has its event, the writer has served its history to every
+// listener made before it (the readers of one process match its writers, and get their
+// history, as they are created), so an event missing from the others is not merely late.
 std::set<std::string> JobsSeenByLateListeners(const Participant& participant,
-                                              const std::vector<std::string>& jobs) {
+                                              const std::vector<std::string>& jobs,
+                                              const std::string& control_job) {
   std::vector<JobEventListener> listeners;
   for (const std::string& job : jobs) listeners.emplace_back(participant, job);
-  std::this_thread::sleep_for(milliseconds(1500));
+  JobEventListener control(participant, control_job);
+  EXPECT_TRUE(control.WaitForEvent(kGenerous).has_value()) << control_job << ": no event";
   std::set<std::string> seen;
   for (JobEventListener& listener : listeners) {
     if (listener.WaitForEvent(milliseconds(20))) seen.insert(listener.job_id());
@@ -69,8 +75,9 @@ TEST(JobEventHistory, TheWriterKeepsOnlyTheLatestEventsOfAllJobs) {
     if (job < 8) oldest.push_back(id);
     if (job >= jobs - 8) newest.push_back(id);
   }
-  EXPECT_TRUE(JobsSeenByLateListeners(client, oldest).empty());
-  EXPECT_EQ(JobsSeenByLateListeners(client, newest),
+  const std::string latest = "job-" + std::to_string(jobs - 1);
+  EXPECT_TRUE(JobsSeenByLateListeners(client, oldest, latest).empty());
+  EXPECT_EQ(JobsSeenByLateListeners(client, newest, latest),
             std::set<std::string>(newest.begin(), newest.end()));
 }
 

@@ -10,7 +10,6 @@
 #include <functional>
 #include <future>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -21,8 +20,8 @@
 #include "tests/proto/echo_calls.h"
 #include "tests/proto/late_events.h"
 #include "tests/proto/loopback_domain.h"
-#include "tests/support/wait_until.h"
 #include "tests/proto/test_service.h"
+#include "tests/support/wait_until.h"
 
 extern char** environ;
 
@@ -132,8 +131,10 @@ TEST_F(LoopbackTest, EachClientSeesOnlyItsOwnReplies) {
 
   // A reply addressed to A with the id B is about to use must not reach B's reader.
   const std::string b_request_id = RandomUuid();
+  // The service writes the forgery on its one reply writer before its answer to A, and before
+  // its answer to B below; a reliable writer's samples reach each reader in order, so a forgery
+  // that B's reader admitted would be taken before the genuine reply.
   ASSERT_TRUE(client_a.Call("forge", b_request_id, kGenerous).has_value());
-  std::this_thread::sleep_for(milliseconds(200));  // let the forgery arrive, were it admitted
   const auto genuine = client_b.Call(b_request_id, "echo", "genuine", kGenerous);
   ASSERT_TRUE(genuine.has_value());
   EXPECT_EQ(genuine->body, "genuine");

@@ -1,12 +1,13 @@
 // RequestServer and RequestClient in one process (each on its own participant). The same
 // service across the loopback network is in loopback_test.cc.
+#include <unistd.h>
+
 #include <chrono>
 #include <functional>
 #include <future>
 #include <optional>
 #include <stdexcept>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -17,6 +18,8 @@
 #include "tests/proto/echo_calls.h"
 #include "tests/proto/loopback_domain.h"
 #include "tests/proto/test_service.h"
+#include "tests/support/process_state.h"
+#include "tests/support/wait_until.h"
 
 namespace foid::transport {
 namespace {
@@ -155,10 +158,17 @@ TEST_F(RequestReplyTest, WaitForServiceFalseWithoutServerTrueWithOne) {
 // is a hang guard, not a measure of promptness.
 TEST_F(RequestReplyTest, WakeUnblocksWaitForRequests) {
   RequestServer server(participant_);
-  auto waiting = std::async(std::launch::async, [&server] {
+  std::promise<pid_t> waiter;
+  auto waiting = std::async(std::launch::async, [&server, &waiter] {
+    waiter.set_value(gettid());
     return server.WaitForRequests(kAges).size();
   });
-  std::this_thread::sleep_for(milliseconds(100));
+  // Woken while it waits, not kept for later: the waiter's thread is asleep in the wait first
+  // (nothing else on its way in blocks).
+  const pid_t tid = waiter.get_future().get();
+  EXPECT_TRUE(foid::test_support::WaitUntil(
+      Clock::now() + kGenerous, [tid] { return foid::test_support::ThreadState(tid) == 'S'; },
+      milliseconds(1)));
   server.Wake();
   ASSERT_EQ(waiting.wait_for(kGenerous), std::future_status::ready);
   EXPECT_EQ(waiting.get(), 0u);

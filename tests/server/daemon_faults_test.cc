@@ -71,7 +71,7 @@ TEST(DaemonFaults, UnitsThatEndWhileTheStoreIsLockedAreRecordedOnceItIsFree) {
     // meanwhile cannot be recorded, and nothing new can be claimed.
     store::SqliteDatabase database = store::SqliteDatabase::Open(daemon.database());
     store::Transaction lock(database);
-    std::this_thread::sleep_for(std::chrono::seconds(7));
+    std::this_thread::sleep_for(std::chrono::seconds(7));  // the fault itself, not a wait for one
   }
   const ProgramRun waited =
       RunClient({"wait", job, "--json", "--max-wait", "120"}, daemon.domain());

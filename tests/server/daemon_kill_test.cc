@@ -83,6 +83,7 @@ TEST(DaemonKill, EveryAcknowledgedJobEndsDoneOnceThroughRandomKills) {
   std::mt19937 random(20261215);
   std::uniform_int_distribution<int> pause_ms(300, 2500);
   for (int kill = 0; kill < kill_count; ++kill) {
+    // The kills' random moments are what this test varies: a sleep, not a wait for something.
     std::this_thread::sleep_for(std::chrono::milliseconds(pause_ms(random)));
     daemon.Kill();
     daemon.Start(daemon_arguments);

@@ -6,17 +6,19 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <cstdint>
 #include <filesystem>
+#include <map>
 #include <mutex>
 #include <stdexcept>
 #include <string>
-#include <thread>
 #include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/support/wait_until.h"
 #include "tests/worker/process_probe.h"
 #include "tests/worker/worker_tasks.h"
 
@@ -74,9 +76,9 @@ WorkerTask Task(std::string job_id, std::string payload,
 
 // Waits until every slot has a live worker (they start with their threads).
 void WaitForWorkers(const WorkerPool& pool) {
-  const auto give_up = Clock::now() + std::chrono::seconds(30);
-  while (static_cast<int>(pool.worker_pids().size()) < pool.workers() && Clock::now() < give_up)
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  EXPECT_TRUE(test_support::WaitUntil(Clock::now() + kGenerous, [&] {
+    return static_cast<int>(pool.worker_pids().size()) == pool.workers();
+  }, std::chrono::milliseconds(5)));
 }
 
 // A completed task whose result frame carries an output (a design's is "done").
@@ -98,10 +100,34 @@ void ExpectTheSlotRecovers(WorkerPool& pool, Outcomes& outcomes, std::size_t cou
 
 // Waits until no slot is busy: a slot turns idle just after its on_outcome call returns.
 void WaitUntilAllIdle(const WorkerPool& pool) {
-  const auto give_up = Clock::now() + std::chrono::seconds(30);
-  while (pool.busy() > 0 && Clock::now() < give_up)
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  ASSERT_EQ(pool.busy(), 0);
+  ASSERT_TRUE(test_support::WaitUntil(Clock::now() + kGenerous, [&] { return pool.busy() == 0; },
+                                      std::chrono::milliseconds(1)));
+}
+
+// A design on every slot, then all idle: each worker is past its start-up and reads nothing
+// until its next task. A design takes tens of milliseconds and Start returns at once, so each
+// lands on a slot of its own. Returns what each worker (by pid) had read then (BytesReadBy).
+std::map<pid_t, std::uint64_t> WarmEveryWorker(WorkerPool& pool, Outcomes& outcomes) {
+  WaitForWorkers(pool);
+  const std::size_t before = outcomes.size();
+  for (int slot = 0; slot < pool.workers(); ++slot) pool.Start(Task("warm-up", DesignTask()));
+  outcomes.WaitFor(before + static_cast<std::size_t>(pool.workers()));
+  WaitUntilAllIdle(pool);
+  std::map<pid_t, std::uint64_t> idle_reads;
+  for (const pid_t pid : pool.worker_pids()) idle_reads[pid] = testing::BytesReadBy(pid);
+  EXPECT_EQ(static_cast<int>(idle_reads.size()), pool.workers());
+  return idle_reads;
+}
+
+// Waits until every warm worker has read a task of at least `task_bytes`: the readiness signal
+// for acting on running tasks (a kill, a cancel, a shutdown), whatever the machine's speed.
+void WaitUntilEveryWorkerHasATask(const std::map<pid_t, std::uint64_t>& idle_reads,
+                                  std::size_t task_bytes) {
+  for (const auto& [pid, baseline] : idle_reads) {
+    EXPECT_GT(baseline, 0u) << "/proc/" << pid << "/io is unreadable";
+    EXPECT_TRUE(testing::WaitUntilTaskIsRead(pid, baseline, task_bytes))
+        << "worker " << pid << " never read its task";
+  }
 }
 
 // Two workers run two tasks at once: a design finishes while the other worker is still busy
@@ -155,32 +181,36 @@ TEST(WorkerPool, TimeLimitThenTheSlotWorksAgain) {
 TEST(WorkerPool, SigkillOfAWorkerIsACrashAndTheSlotRecovers) {
   Outcomes outcomes;
   WorkerPool pool(Options(1), outcomes.Sink());
-  WaitForWorkers(pool);
-  pool.Start(Task("victim", LongTask(), Clock::time_point::max(), 7));
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const std::map<pid_t, std::uint64_t> idle_reads = WarmEveryWorker(pool, outcomes);
+  const std::string task = LongTask();
+  pool.Start(Task("victim", task, Clock::time_point::max(), 7));
+  WaitUntilEveryWorkerHasATask(idle_reads, task.size());
   const std::vector<pid_t> pids = pool.worker_pids();
   ASSERT_EQ(pids.size(), 1u);
   ASSERT_EQ(kill(pids[0], SIGKILL), 0);
-  const TaskOutcome crashed = outcomes.WaitFor(1).at(0);
+  const TaskOutcome crashed = outcomes.WaitFor(2).at(1);
   EXPECT_EQ(crashed.kind, TaskOutcomeKind::kCrashed);
   EXPECT_EQ(crashed.detail, "worker killed by SIGKILL");
   EXPECT_EQ(crashed.task.unit_index, 7);
   EXPECT_TRUE(ProcessIsGone(pids[0]));
-  ExpectTheSlotRecovers(pool, outcomes, 2);
+  ExpectTheSlotRecovers(pool, outcomes, 3);
 }
 
 TEST(WorkerPool, CancelJobKillsOnlyThatJobsUnits) {
   Outcomes outcomes;
   WorkerPool pool(Options(2), outcomes.Sink());
+  const std::map<pid_t, std::uint64_t> idle_reads = WarmEveryWorker(pool, outcomes);
+  const std::string keep = ExperimentTask(4);  // the shorter task
   pool.Start(Task("cancel-me", LongTask()));
-  pool.Start(Task("keep-me", ExperimentTask(4)));
+  pool.Start(Task("keep-me", keep));
   EXPECT_EQ(pool.busy(), 2);
   EXPECT_FALSE(pool.WaitForIdleSlot(std::chrono::milliseconds(0)));
   EXPECT_THROW(pool.Start(Task("no-room", DesignTask())), std::logic_error);
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  WaitUntilEveryWorkerHasATask(idle_reads, keep.size());  // the cancel kills a running task
   pool.CancelJob("cancel-me");
   pool.CancelJob("no-such-job");
-  const std::vector<TaskOutcome> done = outcomes.WaitFor(2);
+  const std::vector<TaskOutcome> all = outcomes.WaitFor(4);
+  const std::vector<TaskOutcome> done(all.begin() + 2, all.end());  // after the warm-ups
   for (const TaskOutcome& outcome : done) {
     if (outcome.task.job_id == "cancel-me") {
       EXPECT_EQ(outcome.kind, TaskOutcomeKind::kCancelled);
@@ -193,7 +223,7 @@ TEST(WorkerPool, CancelJobKillsOnlyThatJobsUnits) {
   WaitUntilAllIdle(pool);
   pool.Start(Task("cancel-me", DesignTask()));
   pool.Start(Task("again", DesignTask()));
-  for (std::size_t i = 2; i < 4; ++i) ExpectDone(outcomes.WaitFor(4).at(i));
+  for (std::size_t i = 4; i < 6; ++i) ExpectDone(outcomes.WaitFor(6).at(i));
 }
 
 TEST(WorkerPool, CancelBeforeTheSlotPicksTheTaskUp) {
@@ -233,10 +263,11 @@ TEST(WorkerPool, ShutdownKillsRunningTasksAndLeavesNoZombie) {
   std::vector<pid_t> pids;
   {
     WorkerPool pool(Options(2), outcomes.Sink());
-    WaitForWorkers(pool);
-    pool.Start(Task("a", LongTask()));
-    pool.Start(Task("b", LongTask()));
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    const std::map<pid_t, std::uint64_t> idle_reads = WarmEveryWorker(pool, outcomes);
+    const std::string task = LongTask();
+    pool.Start(Task("a", task));
+    pool.Start(Task("b", task));
+    WaitUntilEveryWorkerHasATask(idle_reads, task.size());  // both tasks are running
     pids = pool.worker_pids();
     ASSERT_EQ(pids.size(), 2u);
     // Shutdown kills the running tasks rather than waiting for them: they outlast the test,
@@ -249,7 +280,7 @@ TEST(WorkerPool, ShutdownKillsRunningTasksAndLeavesNoZombie) {
   }
   for (const pid_t pid : pids) EXPECT_TRUE(ProcessIsGone(pid)) << pid;
   EXPECT_TRUE(testing::HasNoChildren());
-  EXPECT_EQ(outcomes.size(), 0u);  // interrupted units stay unfinished, unreported
+  EXPECT_EQ(outcomes.size(), 2u);  // the warm-ups: interrupted units stay unfinished, unreported
 }
 
 TEST(WorkerPool, IdlePoolShutsDownAndReaps) {

@@ -16,6 +16,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/support/process_state.h"
+#include "tests/support/wait_until.h"
 #include "tests/worker/process_probe.h"
 #include "tests/worker/worker_tasks.h"
 
@@ -40,16 +42,28 @@ void ExpectDesignCompleted(const TaskRun& run) {
   EXPECT_EQ(result["output"]["status"], "done") << run.result_json;
 }
 
-// Runs `action` on another thread after `delay`, while the test thread sits in RunTask.
-class Later {
+// Runs the worker's first task, a trivial one: after its reply the worker is done loading
+// libraries and waits in its loop, reading nothing until the next task.
+void Warm(WorkerProcess& worker) {
+  ASSERT_EQ(worker.RunTask("{}", Clock::now() + kGenerous).end, TaskEnd::kCompleted);
+}
+
+// Runs `action` on another thread once the worker `pid` has read `task`, while the test thread
+// sits in RunTask(task): the action then finds the task running, on any machine. The worker
+// must be warm and idle when this is made (its read count is taken then).
+class OnceTaskIsRead {
  public:
   template <typename Action>
-  Later(std::chrono::milliseconds delay, Action action)
-      : thread_([delay, action] {
-          std::this_thread::sleep_for(delay);
+  OnceTaskIsRead(pid_t pid, const std::string& task, Action action)
+      : thread_([pid, baseline = testing::BytesReadBy(pid), bytes = task.size(), action] {
+          EXPECT_GT(baseline, 0u) << "/proc/" << pid << "/io is unreadable";
+          EXPECT_TRUE(testing::WaitUntilTaskIsRead(pid, baseline, bytes))
+              << "the worker never read its task";
           action();
         }) {}
-  ~Later() { thread_.join(); }
+  ~OnceTaskIsRead() { thread_.join(); }
+  OnceTaskIsRead(const OnceTaskIsRead&) = delete;
+  OnceTaskIsRead& operator=(const OnceTaskIsRead&) = delete;
 
  private:
   std::thread thread_;
@@ -127,14 +141,16 @@ TEST(WorkerProcess, PastDeadlineTimesOutWithoutTouchingTheWorker) {
 
 TEST(WorkerProcess, KillFromAnotherThreadEndsTheTask) {
   WorkerProcess worker(Options());
-  worker.Start();
+  Warm(worker);
   const pid_t first = worker.pid();
+  const std::string task = LongTask();
   TaskRun run;
   {
-    Later kill(std::chrono::milliseconds(300), [&] { worker.Kill(); });
-    run = worker.RunTask(LongTask(), Clock::now() + kGenerous);
+    OnceTaskIsRead kill(first, task, [&] { worker.Kill(); });
+    run = worker.RunTask(task, Clock::now() + kGenerous);
   }
   EXPECT_EQ(run.end, TaskEnd::kKilled) << run.detail;  // long before the task could end
+  EXPECT_EQ(run.detail, "killed on request");           // while it ran, not before it started
   EXPECT_TRUE(ProcessIsGone(first));
   ExpectDesignCompleted(worker.RunTask(DesignTask(), Clock::now() + kGenerous));
 }
@@ -151,12 +167,13 @@ TEST(WorkerProcess, KillBeforeATaskEndsThatTaskOnlyAndClearKillDropsIt) {
 
 // Sends `signal_number` to the worker from outside while it runs a long task.
 TaskRun SignalDuringATask(WorkerProcess& worker, int signal_number) {
-  worker.Start();
+  Warm(worker);
   const pid_t pid = worker.pid();
+  const std::string task = LongTask();
   TaskRun run;
   {
-    Later signal(std::chrono::milliseconds(300), [=] { ::kill(pid, signal_number); });
-    run = worker.RunTask(LongTask(), Clock::now() + kGenerous);
+    OnceTaskIsRead signal(pid, task, [=] { ::kill(pid, signal_number); });
+    run = worker.RunTask(task, Clock::now() + kGenerous);
   }
   EXPECT_TRUE(ProcessIsGone(pid));
   return run;
@@ -187,7 +204,11 @@ TEST(WorkerProcess, WorkerThatDiedWhileIdleIsReplacedSilently) {
   worker.Start();
   const pid_t pid = worker.pid();
   ASSERT_EQ(::kill(pid, SIGKILL), 0);
-  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  // Dead before the next task is sent (a zombie until the supervisor reaps it, or gone).
+  ASSERT_TRUE(test_support::WaitUntil(Clock::now() + kGenerous, [pid] {
+    const char state = test_support::ProcessState(pid);
+    return state == 'Z' || state == '?';
+  }));
   ExpectDesignCompleted(worker.RunTask(DesignTask(), Clock::now() + kGenerous));
   EXPECT_NE(worker.pid(), pid);
 }
