@@ -14,6 +14,7 @@
 
 #include "core/job/job_runner.h"
 #include "core/job/job_spec.h"
+#include "tests/support/required_tool.h"
 #include "tests/support/run_command.h"
 #include "tests/support/temp_directory.h"
 
@@ -37,6 +38,13 @@ CommandOutcome RunFoid(const std::string& arguments) {
 bool PythonHasScipy() {
   return RunCommand(std::string(FOID_PYTHON3) + " -c 'import numpy, scipy.io, scipy.signal' 2>&1")
              .exit_code == 0;
+}
+
+// FOID_PYTHON3 is Debian's /usr/bin/python3 where there is one (tests/CMakeLists.txt), not the
+// first python3 on PATH, which may be a pyenv or venv one without scipy.
+void SkipOrFailWithoutScipy() {
+  foid::test_support::SkipOrFailWithoutTool(FOID_PYTHON3,
+                                            "lacks numpy or scipy (Debian: python3-scipy)");
 }
 
 // G(jω) of the ORA model and G(e^{jωTs}) of the OE model, from the spec through core/ (not
@@ -88,7 +96,7 @@ class PapersCase : public testing::TestWithParam<std::string> {};
 // The paper's three experiments (α = 0.9, 1.0, 1.1) with 3 Monte-Carlo runs per power bound
 // instead of 100: every exported table and model is the same shape, and 3 runs keep it quick.
 TEST_P(PapersCase, ExportRoundTripsThroughScipy) {
-  if (!PythonHasScipy()) GTEST_SKIP() << FOID_PYTHON3 << " lacks numpy or scipy (Debian: python3-scipy)";
+  if (!PythonHasScipy()) return SkipOrFailWithoutScipy();
   json spec = ReadJson(std::string(FOID_EXAMPLES) + "/paper_experiment_alpha_" + GetParam() + ".json");
   spec["experiment"]["runs"] = 3;
   ExportAndCheck("alpha_" + GetParam(), spec);
@@ -103,7 +111,7 @@ INSTANTIATE_TEST_SUITE_P(Export, PapersCase, testing::Values("0.9", "1.0", "1.1"
 
 // A simulate job exports its simulated u and y; a design job its realized input and spectrum.
 TEST(Export, SimulateAndDesignJobsRoundTrip) {
-  if (!PythonHasScipy()) GTEST_SKIP() << FOID_PYTHON3 << " lacks numpy or scipy (Debian: python3-scipy)";
+  if (!PythonHasScipy()) return SkipOrFailWithoutScipy();
   ExportAndCheck("simulate", ReadJson(std::string(FOID_EXAMPLES) + "/simulate_alpha_0.9.json"));
   ExportAndCheck("design", ReadJson(std::string(FOID_EXAMPLES) + "/design_alpha_1.0.json"));
 }
@@ -112,7 +120,7 @@ TEST(Export, SimulateAndDesignJobsRoundTrip) {
 // the standard deviations, covariance, loss and fit (export_check.py compares each with
 // result.estimate), and the fractional fit of k, T, α when the job made one.
 TEST(Export, IdentifyJobExportsItsEstimate) {
-  if (!PythonHasScipy()) GTEST_SKIP() << FOID_PYTHON3 << " lacks numpy or scipy (Debian: python3-scipy)";
+  if (!PythonHasScipy()) return SkipOrFailWithoutScipy();
   const foid::test_support::TempDirectory folder("foid-export-test");
   const std::string data = folder.File("data.csv");
   ASSERT_EQ(RunFoid("run " + std::string(FOID_EXAMPLES) + "/simulate_alpha_0.9.json --data-out " + data).exit_code, 0);

@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/server/daemon_harness.h"
+#include "tests/support/required_tool.h"
 #include "tests/support/run_command.h"
 #include "tests/support/temp_directory.h"
 
@@ -102,8 +103,9 @@ TEST(ClientCli, ExitCodesTellWhatHappened) {
 // `foid plot` and `foid report` take a job id as well as a file: the result comes from foidd
 // (paged like `foid result`), and a job that does not exist is exit code 4.
 TEST(ClientCli, PlotAndReportFetchAJobById) {
-  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0)
-    GTEST_SKIP() << "gnuplot is not installed (Debian: gnuplot-nox)";
+  if (!test_support::HaveProgram("gnuplot")) {
+    return test_support::SkipOrFailWithoutTool("gnuplot", "not installed (Debian: gnuplot-nox)");
+  }
   DaemonProcess daemon;
   daemon.Start();
   const ProgramRun submitted = RunClient(

@@ -14,6 +14,7 @@
 #include "tests/client/plot/small_experiment.h"
 #include "tests/client/plot/small_identification.h"
 #include "tests/client/plot/svg_reader.h"
+#include "tests/support/required_tool.h"
 #include "core/simulation/input_realization.h"
 #include "core/job/job_runner.h"
 #include "core/job/job_spec.h"
@@ -38,7 +39,7 @@ SvgFigure Draw(FigureKind kind, const std::vector<PlotInput>& inputs, const Figu
 class FiguresTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!testing::HaveProgram("gnuplot")) GTEST_SKIP() << "gnuplot is not installed (Debian: gnuplot-nox)";
+    if (!test_support::HaveProgram("gnuplot")) return testing::SkipOrFailWithoutGnuplot();
     ASSERT_EQ(SmallExperimentResult()["status"], "done");
     input_ = ReadPlotInput(SmallExperimentResult());
   }
@@ -256,7 +257,7 @@ TEST_F(FiguresTest, BodeAndStepCompareTheModelWithTheExactPlant) {
 // An identify result draws θ̂'s model with its ±3 sd band beside the nominal θ0 model: the
 // figure is not the nominal one alone, and the band's edges lie 3 sd from θ̂'s curve.
 TEST(IdentifyFigures, BodeAndStepDrawTheEstimateWithItsBand) {
-  if (!testing::HaveProgram("gnuplot")) GTEST_SKIP() << "gnuplot is not installed (Debian: gnuplot-nox)";
+  if (!test_support::HaveProgram("gnuplot")) return testing::SkipOrFailWithoutGnuplot();
   const PlotInput input = ReadPlotInput(testing::SmallIdentificationResult());
   ASSERT_TRUE(input.identified.has_value());
   PlotInput nominal = input;
@@ -290,7 +291,7 @@ TEST(IdentifyFigures, BodeAndStepDrawTheEstimateWithItsBand) {
 
 // With the direct fit of k, T, α the figures draw the fitted fractional plant too.
 TEST(IdentifyFigures, BodeAndStepDrawTheFractionalFit) {
-  if (!testing::HaveProgram("gnuplot")) GTEST_SKIP() << "gnuplot is not installed (Debian: gnuplot-nox)";
+  if (!test_support::HaveProgram("gnuplot")) return testing::SkipOrFailWithoutGnuplot();
   const PlotInput input = ReadPlotInput(testing::SmallFractionalIdentificationResult());
   ASSERT_TRUE(input.identified && input.identified->fractional);
   const FractionalFitEstimate& fit = *input.identified->fractional;

@@ -10,6 +10,7 @@
 #include "core/invalid_argument.h"
 #include "tests/client/plot/small_experiment.h"
 #include "tests/client/plot/svg_reader.h"
+#include "tests/support/required_tool.h"
 #include "tests/support/temp_directory.h"
 
 namespace foid::client {
@@ -30,7 +31,7 @@ TEST(GnuplotScript, QuoteLinesJoinsQuotedLinesWithNewlines) {
 // Text of 14 points on the 880–960 px canvases (12 read as about 10 px on screen), and a
 // two-line title drawn as two lines.
 TEST(GnuplotScript, FiguresUseTheLargerFontAndMultiLineTitles) {
-  if (!testing::HaveProgram("gnuplot")) GTEST_SKIP() << "gnuplot is not installed (Debian: gnuplot-nox)";
+  if (!test_support::HaveProgram("gnuplot")) return testing::SkipOrFailWithoutGnuplot();
   GnuplotScript script;
   script.Line("set title " + GnuplotScript::QuoteLines({"first line", "second line"})).Line("plot x");
   const std::string svg = RenderSvg(script, {400, 300});
@@ -57,7 +58,7 @@ TEST(GnuplotScript, FigureFormatFollowsTheExtension) {
 
 // A title that would run a shell command if gnuplot read it as code is drawn as text.
 TEST(GnuplotScript, TextFromAResultCannotRunCommands) {
-  if (!testing::HaveProgram("gnuplot")) GTEST_SKIP() << "gnuplot is not installed (Debian: gnuplot-nox)";
+  if (!test_support::HaveProgram("gnuplot")) return testing::SkipOrFailWithoutGnuplot();
   const test_support::TempDirectory directory("foid-gnuplot");
   const std::filesystem::path witness = directory.path() / "witness";
   const std::filesystem::path hijacked = directory.path() / "hijacked.svg";
@@ -76,7 +77,7 @@ TEST(GnuplotScript, TextFromAResultCannotRunCommands) {
 }
 
 TEST(GnuplotScript, WritesPngAndSvgFiles) {
-  if (!testing::HaveProgram("gnuplot")) GTEST_SKIP() << "gnuplot is not installed (Debian: gnuplot-nox)";
+  if (!test_support::HaveProgram("gnuplot")) return testing::SkipOrFailWithoutGnuplot();
   const test_support::TempDirectory directory("foid-gnuplot");
   GnuplotScript script;
   script.Line("plot x*x title 'x²'");
@@ -94,7 +95,7 @@ TEST(GnuplotScript, WritesPngAndSvgFiles) {
 }
 
 TEST(GnuplotScript, ReportsGnuplotsOwnErrorAndAMissingGnuplot) {
-  if (!testing::HaveProgram("gnuplot")) GTEST_SKIP() << "gnuplot is not installed (Debian: gnuplot-nox)";
+  if (!test_support::HaveProgram("gnuplot")) return testing::SkipOrFailWithoutGnuplot();
   GnuplotScript broken;
   broken.Line("plot $nosuchblock using 1:2");
   try {

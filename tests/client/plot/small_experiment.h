@@ -7,12 +7,14 @@
 
 #include "core/job/job_runner.h"
 #include "core/job/job_spec.h"
+#include "tests/support/required_tool.h"
 
 namespace foid::client::testing {
 
-// Whether `program` is on PATH (the plot tests skip, naming the package, when it is not).
-inline bool HaveProgram(const std::string& program) {
-  return std::system(("command -v " + program + " >/dev/null 2>&1").c_str()) == 0;
+// For a plot test on a machine without gnuplot: skips naming the package, or fails under CI
+// (tests/support/required_tool.h). The caller returns.
+inline void SkipOrFailWithoutGnuplot() {
+  test_support::SkipOrFailWithoutTool("gnuplot", "not installed (Debian: gnuplot-nox)");
 }
 
 // The paper's α = 1.1 case (four free parameters) at two bounds and 12 runs with the exact

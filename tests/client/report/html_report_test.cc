@@ -20,12 +20,12 @@
 
 #include "tests/client/plot/small_experiment.h"
 #include "tests/client/plot/small_identification.h"
+#include "tests/support/required_tool.h"
 #include "tests/support/temp_directory.h"
 
 namespace foid::client {
 namespace {
 
-using testing::HaveProgram;
 using testing::SmallExperimentResult;
 
 std::string ReadText(const std::filesystem::path& path) {
@@ -105,7 +105,7 @@ long ColouredPixels(const std::filesystem::path& png) {
 class HtmlReportTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!HaveProgram("gnuplot")) GTEST_SKIP() << "gnuplot is not installed (Debian: gnuplot-nox)";
+    if (!test_support::HaveProgram("gnuplot")) return testing::SkipOrFailWithoutGnuplot();
     ASSERT_EQ(SmallExperimentResult()["status"], "done");
     // One page for all the tests: it takes seven gnuplot runs.
     static const std::string html = HtmlReport(SmallExperimentResult(), ReadPlotInput(SmallExperimentResult()));
@@ -135,7 +135,7 @@ TEST_F(HtmlReportTest, IsOneSelfContainedPageWithEveryFigureInline) {
 // An identify job's page shows its product, θ̂ with standard deviations, fit and loss (and
 // the fractional k, T, α), and none of the design's setup lines, which mean nothing here.
 TEST(HtmlReport, IdentifyPageShowsTheEstimateAndNoDesignSetup) {
-  if (!HaveProgram("gnuplot")) GTEST_SKIP() << "gnuplot is not installed (Debian: gnuplot-nox)";
+  if (!test_support::HaveProgram("gnuplot")) return testing::SkipOrFailWithoutGnuplot();
   const nlohmann::json& document = testing::SmallFractionalIdentificationResult();
   ASSERT_EQ(document["status"], "done");
   const std::string html = HtmlReport(document, ReadPlotInput(document));
@@ -189,7 +189,9 @@ TEST(HtmlReport, EscapesTextFromTheResult) {
 }
 
 TEST_F(HtmlReportTest, OpensInHeadlessChromiumWithoutConsoleErrorsAndShowsTheFigures) {
-  if (!HaveProgram("chromium")) GTEST_SKIP() << "chromium is not installed (Debian: chromium)";
+  if (!test_support::HaveProgram("chromium")) {
+    return test_support::SkipOrFailWithoutTool("chromium", "not installed (Debian: chromium)");
+  }
   const test_support::TempDirectory directory("foid-report");
 
   // The probe itself sees an error and a missing file, so the checks below can fail.
