@@ -10,7 +10,6 @@
 #include <functional>
 #include <future>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -22,6 +21,7 @@
 #include "tests/proto/late_events.h"
 #include "tests/proto/loopback_domain.h"
 #include "tests/proto/test_service.h"
+#include "tests/support/wait_until.h"
 
 extern char** environ;
 
@@ -61,15 +61,12 @@ class ServiceProcess {
   ~ServiceProcess() {
     close(stdin_);
     int status = 0;
-    const auto deadline = Clock::now() + seconds(10);
-    while (waitpid(pid_, &status, WNOHANG) == 0) {
-      if (Clock::now() > deadline) {
-        ADD_FAILURE() << "proto_test_service did not stop when its input closed";
-        kill(pid_, SIGKILL);
-        waitpid(pid_, &status, 0);
-        return;
-      }
-      std::this_thread::sleep_for(milliseconds(10));
+    if (!foid::test_support::WaitUntil(Clock::now() + seconds(10),
+                                       [&] { return waitpid(pid_, &status, WNOHANG) != 0; })) {
+      ADD_FAILURE() << "proto_test_service did not stop when its input closed";
+      kill(pid_, SIGKILL);
+      waitpid(pid_, &status, 0);
+      return;
     }
     EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0)
         << "proto_test_service ended with status " << status;
@@ -134,8 +131,10 @@ TEST_F(LoopbackTest, EachClientSeesOnlyItsOwnReplies) {
 
   // A reply addressed to A with the id B is about to use must not reach B's reader.
   const std::string b_request_id = RandomUuid();
+  // The service writes the forgery on its one reply writer before its answer to A, and before
+  // its answer to B below; a reliable writer's samples reach each reader in order, so a forgery
+  // that B's reader admitted would be taken before the genuine reply.
   ASSERT_TRUE(client_a.Call("forge", b_request_id, kGenerous).has_value());
-  std::this_thread::sleep_for(milliseconds(200));  // let the forgery arrive, were it admitted
   const auto genuine = client_b.Call(b_request_id, "echo", "genuine", kGenerous);
   ASSERT_TRUE(genuine.has_value());
   EXPECT_EQ(genuine->body, "genuine");

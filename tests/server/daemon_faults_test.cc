@@ -15,6 +15,7 @@
 #include "server/store/sqlite_database.h"
 #include "server/store/transaction.h"
 #include "tests/server/daemon_harness.h"
+#include "tests/support/wait_until.h"
 
 namespace foid::testing {
 namespace {
@@ -50,19 +51,15 @@ json Status(DaemonProcess& daemon, const std::string& job) {
 // Polls until the job's state is `state` (a generous deadline against hangs, not a timing).
 bool WaitForState(DaemonProcess& daemon, const std::string& job, const std::string& state,
                   std::chrono::seconds deadline = std::chrono::seconds(120)) {
-  const auto give_up = Clock::now() + deadline;
-  while (Clock::now() < give_up) {
-    if (Status(daemon, job)["state"] == state) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-  return false;
+  return test_support::WaitUntil(Clock::now() + deadline,
+                                 [&] { return Status(daemon, job)["state"] == state; });
 }
 
 TEST(DaemonFaults, UnitsThatEndWhileTheStoreIsLockedAreRecordedOnceItIsFree) {
   DaemonProcess daemon;
   // 8 units of 10 runs of 2000 samples (≈ 0.3 s a unit here, and as much longer as a machine is
   // slower): both workers are inside a unit nearly all the time, so units are running when the
-  // lock is taken, and they end while it is held. Units of one short run (as before) left both
+  // lock is taken, and they end while it is held. Units of one short run would leave both
   // workers idle between claims often enough to fail on a loaded machine.
   daemon.Start({"--runs-per-unit", "10"});
   const std::string path =
@@ -74,7 +71,7 @@ TEST(DaemonFaults, UnitsThatEndWhileTheStoreIsLockedAreRecordedOnceItIsFree) {
     // meanwhile cannot be recorded, and nothing new can be claimed.
     store::SqliteDatabase database = store::SqliteDatabase::Open(daemon.database());
     store::Transaction lock(database);
-    std::this_thread::sleep_for(std::chrono::seconds(7));
+    std::this_thread::sleep_for(std::chrono::seconds(7));  // the fault itself, not a wait for one
   }
   const ProgramRun waited =
       RunClient({"wait", job, "--json", "--max-wait", "120"}, daemon.domain());
