@@ -67,7 +67,8 @@ CrowdObservation ObserveCrowd(DaemonProcess& daemon, int clients) {
     client.client.reset();
     client.participant.reset();
   }
-  // foidd forgets a participant that left cleanly at once; give its discovery a moment.
+  // Not a synchronization: what is measured is foidd's memory two seconds after the crowd
+  // left (a clean leave is announced; foidd has then dropped their discovery data).
   std::this_thread::sleep_for(std::chrono::seconds(2));
   observation.rss_after_kib = ResidentKib(daemon.pid());
   return observation;
