@@ -10,6 +10,7 @@ add_library(foid_store
   job_state.cc
   job_store.cc
   schema.cc
+  sqlite_failure.cc
   sqlite_database.cc
   sqlite_statement.cc
   statement_cache.cc

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "server/store/sqlite_failure.h"
 #include "server/store/store_error.h"
 
 namespace foid::store {
@@ -25,24 +26,32 @@ SqliteDatabase::SqliteDatabase(std::unique_ptr<sqlite3, Closer> connection, std:
       statements_(std::make_unique<StatementCache>()),
       path_(std::move(path)) {}
 
-SqliteDatabase SqliteDatabase::Open(const std::string& path) {
+SqliteDatabase SqliteDatabase::Connect(const std::string& path, int flags) {
   sqlite3* raw = nullptr;
   // NOMUTEX: a connection is used by one thread at a time, so SQLite's per-connection mutex is
   // not needed. Even on failure sqlite3_open_v2 returns a handle that must be closed.
-  const int result =
-      sqlite3_open_v2(path.c_str(), &raw,
-                      SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_NOMUTEX, nullptr);
+  const int result = sqlite3_open_v2(path.c_str(), &raw, flags | SQLITE_OPEN_NOMUTEX, nullptr);
   std::unique_ptr<sqlite3, Closer> connection(raw);
   if (result != SQLITE_OK) {
     const std::string reason = raw != nullptr ? sqlite3_errmsg(raw) : sqlite3_errstr(result);
-    throw StoreError("open " + path + ": " + reason, result);
+    throw StoreError("open " + path + ": " + reason, result, ClassifySqliteResult(result, 0));
   }
   sqlite3_extended_result_codes(raw, 1);
   SqliteDatabase database(std::move(connection), path);
-
-  // busy_timeout first: switching to WAL needs a lock that another connection may hold.
   if (sqlite3_busy_timeout(raw, kBusyTimeoutMs) != SQLITE_OK)
     database.ThrowLastError("busy_timeout");
+  return database;
+}
+
+SqliteDatabase SqliteDatabase::OpenReadOnly(const std::string& path) {
+  return Connect(path, SQLITE_OPEN_READONLY);
+}
+
+SqliteDatabase SqliteDatabase::Open(const std::string& path) {
+  // busy_timeout first (Connect): switching to WAL needs a lock that another connection may
+  // hold.
+  SqliteDatabase database = Connect(path, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
+  sqlite3* raw = database.handle();
   // journal_mode answers with the mode now in force; a file system without shared memory
   // support would silently stay in "delete" mode, which the store's concurrency relies on.
   {
@@ -82,7 +91,7 @@ void SqliteDatabase::Execute(std::string_view sql) {
   if (result != SQLITE_OK) {
     const std::string reason = message != nullptr ? message : sqlite3_errstr(result);
     sqlite3_free(message);
-    throw StoreError("execute `" + text + "`: " + reason, sqlite3_extended_errcode(handle()));
+    throw SqliteFailure(handle(), "execute `" + text + "`", reason);
   }
 }
 
@@ -91,8 +100,7 @@ int SqliteDatabase::Changes() const { return sqlite3_changes(handle()); }
 bool SqliteDatabase::InAutocommit() const { return sqlite3_get_autocommit(handle()) != 0; }
 
 void SqliteDatabase::ThrowLastError(std::string_view operation) const {
-  throw StoreError(std::string(operation) + " on " + path_ + ": " + sqlite3_errmsg(handle()),
-                   sqlite3_extended_errcode(handle()));
+  throw SqliteFailure(handle(), std::string(operation) + " on " + path_);
 }
 
 }  // namespace foid::store

@@ -20,6 +20,11 @@ class SqliteDatabase {
   /// synchronous=FULL (a commit is on disk when it returns), foreign_keys=ON.
   static SqliteDatabase Open(const std::string& path);
 
+  /// Opens an existing file read-only, with busy_timeout and nothing else: reads only, so that
+  /// a file under inspection (database_check.h) is left exactly as it was (a read-only
+  /// connection neither migrates nor checkpoints the WAL into the file when it closes).
+  static SqliteDatabase OpenReadOnly(const std::string& path);
+
   SqliteDatabase(SqliteDatabase&&) noexcept = default;
   SqliteDatabase& operator=(SqliteDatabase&&) noexcept = default;
   ~SqliteDatabase() = default;
@@ -51,6 +56,8 @@ class SqliteDatabase {
   };
 
   SqliteDatabase(std::unique_ptr<sqlite3, Closer> connection, std::string path);
+  // sqlite3_open_v2 with `flags`, extended result codes and the busy timeout.
+  static SqliteDatabase Connect(const std::string& path, int flags);
 
   std::unique_ptr<sqlite3, Closer> connection_;
   // After the connection, so destroyed before it: every cached statement is finalized first.

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "server/store/sqlite_failure.h"
 #include "server/store/store_error.h"
 
 namespace foid::store {
@@ -43,10 +44,8 @@ Statement::Statement(SqliteDatabase& database, std::string_view sql)
 }
 
 void Statement::ThrowError(std::string_view operation) const {
-  sqlite3* connection = sqlite3_db_handle(statement_.get());
-  throw StoreError(std::string(operation) + " `" + sqlite3_sql(statement_.get()) +
-                       "`: " + sqlite3_errmsg(connection),
-                   sqlite3_extended_errcode(connection));
+  throw SqliteFailure(sqlite3_db_handle(statement_.get()),
+                      std::string(operation) + " `" + sqlite3_sql(statement_.get()) + "`");
 }
 
 int Statement::ParameterIndex(std::string_view name) const {
