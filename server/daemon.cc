@@ -17,6 +17,7 @@
 #include "server/scheduler.h"
 #include "server/spread_coordinator.h"
 #include "server/spread_plan.h"
+#include "server/store/database_check.h"
 #include "server/store/database_lock.h"
 #include "server/store/job_store.h"
 #include "server/time_format.h"
@@ -32,6 +33,13 @@ int RequeueAtStart(store::JobStore& store) {
   for (const std::string& job : refused)
     std::cerr << "foidd: could not re-queue the interrupted job " << job << "\n";
   return requeued;
+}
+
+// The request front's connection, opened only after the file passed the start-up check: a
+// damaged file is refused before any connection could migrate or checkpoint into it.
+store::JobStore OpenCheckedStore(const std::string& database_path) {
+  store::CheckDatabaseAtStart(database_path);
+  return store::JobStore::Open(database_path);
 }
 
 // --daemon-id as given, else the id kept in the database (the default one of its first start:
@@ -70,7 +78,7 @@ struct Daemon::Parts {
                         std::chrono::milliseconds(
                             static_cast<long long>(options.peer_discovery_s * 1000))),
         lock(options.database_path),
-        store(store::JobStore::Open(options.database_path)),
+        store(OpenCheckedStore(options.database_path)),
         id(ChosenId(options, store)),
         requeued(RequeueAtStart(store)),
         participant(options.domain_id, options.security_folder),

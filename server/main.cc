@@ -2,11 +2,12 @@
 // processes, keeps every job and result in SQLite. SIGTERM or SIGINT stops it cleanly: the
 // request loop ends, running units are killed and re-queued, the database is closed.
 //
-// Exit codes (docs/service.md "Exit codes of foidd"): 0 clean stop, 2 invalid command line, 3 could not start
-// (database in use, unreadable or newer than this foidd, DDS failure, unusable --security
-// folder, no worker executable),
-// 4 a fatal error while serving (DDS failed under the request loop). Each is printed as one
-// line "foidd: ..." on stderr; nothing ends in std::terminate.
+// Exit codes (docs/service.md "Exit codes of foidd", docs/faults-store.md): 0 clean stop, 2
+// invalid command line, 3 could not start (database in use, unreadable, not a foid database or
+// newer than this foidd, DDS failure, unusable --security folder, no worker executable), 4 a
+// fatal error while serving (DDS failed under the request loop), 5 the database is damaged
+// (the start-up check refused it; the message says how to restore or salvage it). Each is
+// printed as one line "foidd: ..." on stderr; nothing ends in std::terminate.
 
 #include <csignal>
 #include <cstdlib>
@@ -24,11 +25,14 @@
 
 #include "server/daemon.h"
 #include "server/daemon_id.h"
+#include "server/store/store_error.h"
 
 namespace {
 
 constexpr int kExitCannotStart = 3;
 constexpr int kExitFatal = 4;
+// Apart from 3: restarting does not help, the file must be restored or salvaged first.
+constexpr int kExitDamagedDatabase = 5;
 
 // What the exception in flight says, for the one line foidd prints before it exits.
 std::string CurrentExceptionText() {
@@ -132,6 +136,10 @@ int main(int argc, char** argv) {
   std::optional<foid::server::Daemon> daemon;
   try {
     daemon.emplace(options);
+  } catch (const foid::store::StoreError& error) {
+    std::cerr << "foidd: cannot start: " << error.what() << "\n";
+    return error.fault() == foid::store::StoreFault::kDamaged ? kExitDamagedDatabase
+                                                              : kExitCannotStart;
   } catch (...) {
     std::cerr << "foidd: cannot start: " << CurrentExceptionText() << "\n";
     return kExitCannotStart;

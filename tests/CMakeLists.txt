@@ -127,6 +127,7 @@ target_compile_definitions(robust_jobs_test PRIVATE FOID_EXAMPLES="${PROJECT_SOU
 target_link_libraries(daemon_faults_test PRIVATE foid_store)
 target_link_libraries(daemon_identity_test PRIVATE foid_store)
 target_link_libraries(daemon_kill_test PRIVATE foid_store)
+target_link_libraries(damaged_database_test PRIVATE foid_store)
 # The security test writes a raw Request as a viewer (the generated C types of foid.idl).
 target_link_libraries(daemon_security_test PRIVATE foid_wire)
 

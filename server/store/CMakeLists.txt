@@ -1,6 +1,7 @@
 # The SQLite job store of foidd: connection, statement and transaction RAII, the schema and its
 # migrations, the job/unit store and the one-daemon-per-database lock.
 add_library(foid_store
+  database_check.cc
   database_lock.cc
   document_pieces.cc
   job_filter.cc

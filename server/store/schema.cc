@@ -176,8 +176,7 @@ bool HasSchemaObjects(SqliteDatabase& database) {
   return statement.Step();
 }
 
-// Refuses files that some other program wrote (checked before touching them).
-void RequireFoidDatabase(SqliteDatabase& database, int version) {
+void RequireFoidDatabaseAt(SqliteDatabase& database, int version) {
   const int application_id = ReadPragmaInt(database, "application_id");
   const bool fresh = application_id == 0 && version == 0 && !HasSchemaObjects(database);
   if (!fresh && application_id != kApplicationId) {
@@ -198,6 +197,10 @@ void RequireNotNewer(int version, int supported) {
 
 std::span<const std::string_view> Migrations() { return kMigrations; }
 
+void RequireFoidDatabase(SqliteDatabase& database) {
+  RequireFoidDatabaseAt(database, SchemaVersion(database));
+}
+
 int CurrentSchemaVersion() { return static_cast<int>(kMigrations.size()); }
 
 int SchemaVersion(SqliteDatabase& database) { return ReadPragmaInt(database, "user_version"); }
@@ -208,7 +211,7 @@ void ApplyMigrations(SqliteDatabase& database, std::span<const std::string_view>
   const int target = static_cast<int>(migrations.size());
   // The usual case, an up-to-date file, needs no write lock.
   const int initial = SchemaVersion(database);
-  RequireFoidDatabase(database, initial);
+  RequireFoidDatabaseAt(database, initial);
   RequireNotNewer(initial, target);
   while (true) {
     Transaction transaction(database);

@@ -21,6 +21,11 @@ int CurrentSchemaVersion();
 /// PRAGMA user_version of the open database (0 for a new file).
 int SchemaVersion(SqliteDatabase& database);
 
+/// Refuses a file that some other program wrote: StoreError "database <path> is not a foid job
+/// database (application_id N, user_version M)" unless its application_id is kApplicationId or
+/// it is a new, empty database. Reads only.
+void RequireFoidDatabase(SqliteDatabase& database);
+
 /// Brings the database to CurrentSchemaVersion(). Throws StoreError
 /// "database schema version N is newer than this foidd (M)" for a database written by a newer
 /// foidd, and StoreError for a file that is not a foid job database.

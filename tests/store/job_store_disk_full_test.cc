@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "server/store/database_check.h"
 #include "server/store/job_store.h"
 #include "server/store/store_error.h"
 #include "tests/store/store_test_support.h"
@@ -85,6 +86,7 @@ TEST_F(JobStoreDiskFull, SubmitIsRefusedNamingTheCauseAndSucceedsOnceSpaceIsFree
   EXPECT_FALSE(store.Submit(DesignJob(retried, 3)).duplicate);
   accepted.push_back(retried);
   ExpectWhole(store, accepted);
+  EXPECT_NO_THROW(CheckDatabaseAtStart(path));
 }
 
 TEST_F(JobStoreDiskFull, AUnitResultThatCannotBeStoredLeavesTheUnitRunningUntilItCan) {

@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -106,6 +108,34 @@ inline std::string QueryPlan(SqliteDatabase& database, const std::string& sql) {
   std::string plan;
   while (explain.Step()) plan += explain.ColumnText(3) + "\n";
   return plan;
+}
+
+/// The whole file, byte for byte (to show that a refused file was left as it was).
+inline std::string ReadBytes(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  std::stringstream bytes;
+  bytes << file.rdbuf();
+  return bytes.str();
+}
+
+/// The first page of `table`'s b-tree in the file at `path` (sqlite_schema.rootpage).
+inline int RootPageOf(const std::string& path, const std::string& table) {
+  SqliteDatabase database = SqliteDatabase::OpenReadOnly(path);
+  Statement select(database, "SELECT rootpage FROM sqlite_schema WHERE name = :name");
+  select.Bind(":name", table);
+  if (!select.Step()) throw std::runtime_error("no table " + table + " in " + path);
+  return select.ColumnInt(0);
+}
+
+/// Overwrites the b-tree page header at the start of page `page` (1-based; the store's pages
+/// are SQLite's default 4096 bytes) with an invalid page type, which PRAGMA quick_check finds.
+/// For a file whose WAL was checkpointed (its last connection closed).
+inline void DamagePage(const std::string& path, int page) {
+  std::fstream file(path, std::ios::binary | std::ios::in | std::ios::out);
+  file.seekp(static_cast<std::streamoff>(page - 1) * 4096);
+  const std::string garbage(16, '\x7f');
+  file.write(garbage.data(), static_cast<std::streamsize>(garbage.size()));
+  if (!file) throw std::runtime_error("could not overwrite page " + std::to_string(page) + " of " + path);
 }
 
 }  // namespace foid::store::testing
