@@ -1,5 +1,6 @@
 #include "server/scheduler.h"
 
+#include <algorithm>
 #include <exception>
 #include <iostream>
 #include <vector>
@@ -73,14 +74,29 @@ void Scheduler::Complain(const std::string& what, const std::string& message) {
   std::cerr << "foidd: scheduler: " << message << "\n";
 }
 
+void Scheduler::ReportFailure(const std::exception& error, const std::string& what,
+                              const std::string& message) {
+  if (!store::IsStoreFault(error, store::StoreFault::kDiskFull)) {
+    Complain(what, message);
+    return;
+  }
+  // Every write fails alike until space is freed (the free space in the message changes from
+  // one attempt to the next): one line for the spell, one when it ends.
+  pass_hit_full_disk_ = true;
+  if (disk_full_.Failed(Clock::now())) {
+    std::cerr << "foidd: scheduler: " << message
+              << "; results of units that end are kept in memory until they can be stored\n";
+  }
+}
+
 void Scheduler::FinishAwaitingJobs() {
   for (auto job = awaiting_finish_.begin(); job != awaiting_finish_.end();) {
     try {
       FinishFromUnits(*job);
       job = awaiting_finish_.erase(job);
     } catch (const std::exception& error) {
-      Complain("finish " + *job, "could not finish job " + *job + ": " + error.what() +
-                                     " (retried)");
+      ReportFailure(error, "finish " + *job,
+                    "could not finish job " + *job + ": " + error.what() + " (retried)");
       ++job;
     }
   }
@@ -95,9 +111,10 @@ void Scheduler::RecordOutcomes() {
       // The store refused (locked past its busy timeout, disk full, I/O error). The unit is
       // still running in the store while its worker is free: keep the outcome, in order, and
       // record it at the next wake-up, so that the unit is neither lost nor left running.
-      Complain("record", "could not record the end of unit " +
-                             std::to_string(outcome.task.unit_index) + " of job " +
-                             outcome.task.job_id + ": " + error.what() + " (retried)");
+      ReportFailure(error, "record",
+                    "could not record the end of unit " +
+                        std::to_string(outcome.task.unit_index) + " of job " +
+                        outcome.task.job_id + ": " + error.what() + " (retried)");
       return;
     }
     complaints_.erase("record");
@@ -111,8 +128,9 @@ void Scheduler::RequeueStranded() {
       store_.RequeueUnit(unit->first, unit->second);
       unit = stranded_.erase(unit);
     } catch (const std::exception& error) {
-      Complain("requeue", "could not re-queue unit " + std::to_string(unit->second) +
-                              " of job " + unit->first + ": " + error.what() + " (retried)");
+      ReportFailure(error, "requeue",
+                    "could not re-queue unit " + std::to_string(unit->second) + " of job " +
+                        unit->first + ": " + error.what() + " (retried)");
       ++unit;
     }
   }
@@ -170,38 +188,58 @@ void Scheduler::Run() {
     std::deque<TaskOutcome> outcomes;
     std::vector<std::string> finish;
     std::vector<std::pair<std::string, json>> failures;
+    bool retry_due = true;
     {
       std::unique_lock lock(mutex_);
-      wake_.wait_for(lock, kPollInterval,
-                     [this] { return stopping_ || notified_ || !outcomes_.empty(); });
+      // During a full-disk spell, wake for its next retry if that comes before the poll.
+      const Clock::time_point poll = Clock::now() + kPollInterval;
+      const Clock::time_point until =
+          disk_full_.active() ? std::min(poll, disk_full_.next_retry()) : poll;
+      wake_.wait_until(lock, until,
+                       [this] { return stopping_ || notified_ || !outcomes_.empty(); });
       if (stopping_) return;
       outcomes.swap(outcomes_);
       finish.swap(finish_requests_);
-      failures.swap(fail_requests_);
       notified_ = false;
+      // Fail requests stay queued until a pass can write them.
+      retry_due = disk_full_.RetryDue(Clock::now());
+      if (retry_due) failures.swap(fail_requests_);
     }
-    for (const auto& [job_id, error] : failures) {
-      try {
-        const std::optional<store::JobRecord> job = store_.FindStatus(job_id);
-        if (job && !store::IsTerminal(job->state)) Fail(job_id, error);
-      } catch (const std::exception& failure) {
-        // Its asker (the spread coordinator) asks again while the job has not ended.
-        Complain("fail", "could not fail job " + job_id + ": " + failure.what());
-      }
-    }
+    // Kept in memory until the store takes them (RecordOutcomes, FinishAwaitingJobs).
     awaiting_finish_.insert(finish.begin(), finish.end());
     for (TaskOutcome& outcome : outcomes) unrecorded_.push_back(std::move(outcome));
-    RecordOutcomes();
-    RequeueStranded();
-    FinishAwaitingJobs();
-    try {
-      DispatchQueuedUnits();
-      complaints_.erase("dispatch");
-    } catch (const std::exception& error) {
-      // A store failure (disk full, I/O error) must not end the daemon: the work stays in the
-      // database and is retried at the next wake-up.
-      Complain("dispatch", error.what());
+    if (!retry_due) continue;
+    pass_hit_full_disk_ = false;
+    WritePass(failures);
+    if (pass_hit_full_disk_) continue;
+    if (const std::optional<Clock::duration> lasted = disk_full_.Ended(Clock::now())) {
+      std::cerr << "foidd: scheduler: the job database takes writes again, after "
+                << FormatSeconds(std::chrono::duration<double>(*lasted).count())
+                << " s of a full disk\n";
     }
+  }
+}
+
+void Scheduler::WritePass(const std::vector<std::pair<std::string, json>>& failures) {
+  for (const auto& [job_id, error] : failures) {
+    try {
+      const std::optional<store::JobRecord> job = store_.FindStatus(job_id);
+      if (job && !store::IsTerminal(job->state)) Fail(job_id, error);
+    } catch (const std::exception& failure) {
+      // Its asker (the spread coordinator) asks again while the job has not ended.
+      ReportFailure(failure, "fail", "could not fail job " + job_id + ": " + failure.what());
+    }
+  }
+  RecordOutcomes();
+  RequeueStranded();
+  FinishAwaitingJobs();
+  try {
+    DispatchQueuedUnits();
+    complaints_.erase("dispatch");
+  } catch (const std::exception& error) {
+    // A store failure (disk full, I/O error) must not end the daemon: the work stays in the
+    // database and is retried at the next wake-up.
+    ReportFailure(error, "dispatch", error.what());
   }
 }
 
@@ -214,8 +252,9 @@ void Scheduler::DispatchQueuedUnits() {
     } catch (const store::StoreError& error) {
       // The store hiccupped between the claim and the start: the unit goes back to the queue
       // (now, or by RequeueStranded once the store takes writes again), never left running.
-      Complain("dispatch", "could not start unit " + std::to_string(unit->index) + " of job " +
-                               unit->job_id + ": " + error.what() + " (re-queued)");
+      ReportFailure(error, "dispatch",
+                    "could not start unit " + std::to_string(unit->index) + " of job " +
+                        unit->job_id + ": " + error.what() + " (re-queued)");
       stranded_.emplace_back(unit->job_id, unit->index);
       RequeueStranded();
     } catch (const std::exception& error) {

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "proto/wire_messages.h"
+#include "server/disk_full_spell.h"
 #include "server/store/job_store.h"
 #include "server/worker/worker_pool.h"
 
@@ -68,12 +69,18 @@ class Scheduler {
 
  private:
   void Run();
-  // Each retries what the store refused earlier; failures are logged once (Complain) and
+  // The passes that write to the store: fail requests, then each retry of what the store
+  // refused earlier, then new claims. Skipped while a full disk's retry is not yet due.
+  void WritePass(const std::vector<std::pair<std::string, nlohmann::json>>& failures);
+  // Each retries what the store refused earlier; failures are logged once (ReportFailure) and
   // tried again at the next wake-up.
   void RecordOutcomes();
   void RequeueStranded();
   void FinishAwaitingJobs();
   void Complain(const std::string& what, const std::string& message);
+  // Complain, or for a full disk the start of a DiskFullSpell (logged once for the spell).
+  void ReportFailure(const std::exception& error, const std::string& what,
+                     const std::string& message);
   void DispatchQueuedUnits();
   void Dispatch(const store::UnitRecord& unit);
   void Handle(const TaskOutcome& outcome);
@@ -108,6 +115,10 @@ class Scheduler {
   std::vector<std::pair<std::string, int>> stranded_;
   std::set<std::string> awaiting_finish_;
   std::map<std::string, std::string> complaints_;
+  // A full disk: results of units that ended meanwhile wait in unrecorded_, and every write is
+  // retried on the spell's backoff until one pass gets through without a full-disk failure.
+  DiskFullSpell disk_full_;
+  bool pass_hit_full_disk_ = false;
   WorkerPool pool_;
   std::thread thread_;
 };

@@ -87,11 +87,17 @@ class DaemonProcess {
   Reply Call(const std::string& method, const std::string& body,
              std::chrono::milliseconds timeout = std::chrono::seconds(20));
 
+  /// foidd's --db: `path` instead of foid.sqlite in folder() (a file on a disk of the test's
+  /// own, tests/server/daemon_disk_full_test.cc). Call before Start.
+  void UseDatabase(std::string path) { database_ = std::move(path); }
+
   std::uint32_t domain() const { return domain_; }
   /// foidd's process id while it runs (its /proc entry: memory), else -1.
   pid_t pid() const { return pid_; }
   const std::filesystem::path& folder() const { return folder_.path(); }
-  std::string database() const { return folder_.File("foid.sqlite"); }
+  std::string database() const {
+    return database_.empty() ? folder_.File("foid.sqlite") : database_;
+  }
   std::string Log() const;
 
  private:
@@ -103,6 +109,7 @@ class DaemonProcess {
   std::function<bool()> healthy_;
 
   std::string daemon_id_;
+  std::string database_;
   std::optional<transport::Participant> participant_;
   std::optional<transport::RequestClient> client_;
 };
