@@ -1,5 +1,6 @@
 #include "server/store/database_check.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <string_view>
@@ -36,8 +37,11 @@ void RequireQuickCheckOk(SqliteDatabase& database) {
   Statement check(database, "PRAGMA quick_check(" + std::to_string(kReportedFindings) + ")");
   std::string findings;
   while (check.Step()) {
-    const std::string finding = check.ColumnText(0);
+    std::string finding = check.ColumnText(0);
     if (finding == "ok") return;
+    // One finding may span lines ("*** in database main ***\nPage 2: ..."); foidd's refusal
+    // is one line on stderr.
+    std::replace(finding.begin(), finding.end(), '\n', ' ');
     findings += (findings.empty() ? "" : "; ") + finding;
   }
   throw StoreError(DamagedDatabaseMessage(database.path(), "PRAGMA quick_check: " + findings),

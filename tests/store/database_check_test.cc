@@ -83,6 +83,7 @@ TEST(DatabaseCheck, RefusesADamagedPageSayingHowToRestoreAndLeavesTheFileAsItWas
   EXPECT_NE(message.find("restore the last good copy"), std::string::npos) << message;
   EXPECT_NE(message.find(".backup"), std::string::npos) << message;
   EXPECT_NE(message.find(".recover"), std::string::npos) << message;
+  EXPECT_EQ(message.find('\n'), std::string::npos) << message;  // one line in foidd's log
   EXPECT_EQ(ReadBytes(path), before);
   EXPECT_FALSE(std::filesystem::exists(path + "-wal") &&
                std::filesystem::file_size(path + "-wal") > 0);
