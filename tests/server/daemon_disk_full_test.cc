@@ -154,8 +154,11 @@ TEST_F(DaemonDiskFull, UnitsThatEndWhileTheDiskIsFullAreStoredOnceSpaceIsFreed) 
   const double recovery_seconds = SecondsSince(freed);
   std::cout << "[ measured ] the job was done " << recovery_seconds
             << " s after the ballast was removed (status polled every 20 ms)\n";
+  // Logged at the end of the pass that stored the job, which may be after its status says so.
+  const std::string again = "the job database takes writes again, after";
+  EXPECT_TRUE(WaitFor([&] { return daemon_.Log().find(again) != std::string::npos; }))
+      << daemon_.Log();
   const std::string log = daemon_.Log();
-  EXPECT_NE(log.find("the job database takes writes again, after"), std::string::npos) << log;
   // One line for the spell, however many retries it took.
   EXPECT_EQ(log.find(kept), log.rfind(kept)) << log;
 
