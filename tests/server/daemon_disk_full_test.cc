@@ -80,7 +80,7 @@ TEST_F(DaemonDiskFull, SubmitsAreRefusedNamingTheCauseReadsGoOnAndSubmitsSucceed
 
   FillDisk();
   const ProgramRun refused = Submit(spec, "during-the-full-disk");
-  ASSERT_EQ(refused.exit_code, 3) << refused.out;  // README "Exit codes": an I/O failure
+  ASSERT_EQ(refused.exit_code, 3) << refused.out;  // docs/client.md: an I/O failure
   const std::string rule = json::parse(refused.out)["error"]["rule"];
   EXPECT_EQ(rule.rfind("the job database's disk is full (" + daemon_.database() + "): ", 0), 0u)
       << rule;
