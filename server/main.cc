@@ -2,12 +2,13 @@
 // processes, keeps every job and result in SQLite. SIGTERM or SIGINT stops it cleanly: the
 // request loop ends, running units are killed and re-queued, the database is closed.
 //
-// Exit codes (docs/service.md "Exit codes of foidd", docs/faults-store.md): 0 clean stop, 2
-// invalid command line, 3 could not start (database in use, unreadable, not a foid database or
-// newer than this foidd, DDS failure, unusable --security folder, no worker executable), 4 a
-// fatal error while serving (DDS failed under the request loop), 5 the database is damaged
-// (the start-up check refused it; the message says how to restore or salvage it). Each is
-// printed as one line "foidd: ..." on stderr; nothing ends in std::terminate.
+// Exit codes (docs/service.md "Exit codes of foidd"): 0 clean stop, 2 invalid command line,
+// 3 could not start (database in use, unreadable, not a foid database or newer than this
+// foidd, DDS failure, unusable --security folder, no worker executable), 4 a fatal error while
+// serving (DDS failed under the request loop), 5 the database is damaged (the start-up check
+// refused it; the message says how to restore or salvage it: docs/limits-and-faults.md
+// "A damaged file"). Each is printed as one line "foidd: ..." on stderr; nothing ends in
+// std::terminate.
 
 #include <csignal>
 #include <cstdlib>

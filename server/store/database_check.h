@@ -14,7 +14,7 @@ namespace foid::store {
 ///  - an SQLite file of another program throws StoreError as RequireFoidDatabase does.
 /// A missing file passes (foidd creates it). Reads through a read-only connection of its own,
 /// so the file is left as it was whatever the verdict. quick_check reads every page: its cost
-/// grows with the file (docs/faults-store.md has the figures).
+/// grows with the file (docs/limits-and-faults.md "A damaged file" has the figures).
 void CheckDatabaseAtStart(const std::string& path);
 
 }  // namespace foid::store
