@@ -1,11 +1,19 @@
 #!/usr/bin/env bash
 # Installs foid's build and test dependencies from Debian bookworm's archive (as root).
 # Quick when everything is already there: apt-get runs only for missing packages.
+#   bash .ci/install_dependencies.sh                            everything (CI, developers)
+#   FOID_INSTALL_TEST_TOOLS=0 bash .ci/install_dependencies.sh  only what compiling foidd,
+#       foid-worker and foid needs (-DFOID_BUILD_TESTS=OFF -DFOID_BUILD_BENCHMARKS=OFF): the
+#       Docker image's build stage (docker/Dockerfile)
 set -euo pipefail
 
+install_test_tools=${FOID_INSTALL_TEST_TOOLS:-1}
+[[ $install_test_tools == [01] ]] ||
+  { echo "foid: FOID_INSTALL_TEST_TOOLS must be 0 or 1, not '$install_test_tools'" >&2; exit 2; }
+
+# What CMake finds when it configures foid with tests and benchmarks off.
 packages=(
   build-essential cmake ninja-build pkg-config
-  lld  # links the test programs in a third of GNU ld's time (CMakeLists.txt, FOID_USE_LLD)
   libeigen3-dev libsundials-dev nlohmann-json3-dev libcli11-dev
   cyclonedds-dev cyclonedds-tools libsqlite3-dev libdsdp-dev libsdp-dev liblapack-dev
   # Debian's libblas.so.3 and liblapack.so.3 become OpenBLAS (alternatives, priority 90
@@ -14,9 +22,14 @@ packages=(
   # solve on one core. Where apt also brings the pthread build (a minimal bookworm does, for
   # the -dev packages), that one takes priority (100) and foid runs it with one thread.
   libopenblas0-serial
-  libboost-dev libgtest-dev libgmock-dev libbenchmark-dev
+  libboost-dev                # header-only Boost.Math (core/design, core/experiment, client)
   libmatio-dev                # `foid export --format mat` writes MATLAB v5 files
   libfftw3-dev                # the multisine and binary signals' DFTs (core/simulation)
+)
+# The test suite, benchmarks and fuzzers, the tools the tests run, and lld.
+test_packages=(
+  lld  # links the test programs in a third of GNU ld's time (CMakeLists.txt, FOID_USE_LLD)
+  libgtest-dev libgmock-dev libbenchmark-dev
   python3-scipy python3-numpy # the export tests read them back with scipy.io.loadmat
   openssl  # `foid security` writes the project CA and identities with the openssl command
   clang libclang-rt-14-dev  # the libFuzzer targets (tests/run_fuzzers.sh)
@@ -26,6 +39,8 @@ packages=(
   gnuplot-nox chromium libpng-dev  # foid plot / foid report, and the report's browser test
   iproute2  # `ip netns`: the remote-host tests' network namespaces (a minimal bookworm lacks it)
 )
+
+((install_test_tools == 0)) || packages+=("${test_packages[@]}")
 
 missing=()
 for package in "${packages[@]}"; do
