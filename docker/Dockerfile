@@ -1,33 +1,26 @@
 # foid as a container: foidd (with foid-worker beside it) and the client foid.
 #   docker build -f docker/Dockerfile -t foid .          (from the repository root)
-# The build stage compiles foid and runs its unit tests; the runtime stage holds the runtime
+# The build stage compiles foidd, foid-worker and foid in Release, without the test suite: CI
+# runs every test (tests/run_all.sh), the image does not. The runtime stage holds the runtime
 # libraries and the binaries only, runs as the user foid and keeps the SQLite database on the
 # volume /var/lib/foid. docker/test.sh builds it with podman on a local base image
-# (--build-arg BASE_IMAGE=localhost/debian:bookworm); a Docker host uses debian:bookworm.
+# (--build-arg BASE_IMAGE=localhost/debian:bookworm) and checks it end to end; a Docker host
+# uses debian:bookworm.
 ARG BASE_IMAGE=debian:bookworm
 
 FROM ${BASE_IMAGE} AS build
 # The installer alone first: its layer (the toolchain and -dev packages) survives source edits.
+# Only the build dependencies: no GoogleTest, lld, clang, gnuplot, Chromium or SciPy.
 COPY .ci/install_dependencies.sh /src/.ci/install_dependencies.sh
-RUN bash /src/.ci/install_dependencies.sh && apt-get clean && rm -rf /var/lib/apt/lists/*
+RUN FOID_INSTALL_TEST_TOOLS=0 bash /src/.ci/install_dependencies.sh \
+ && apt-get clean && rm -rf /var/lib/apt/lists/*
 COPY . /src
 WORKDIR /src
-# RelWithDebInfo with line tables only (-g1), exactly the configuration CI tests
-# (tests/run_all.sh): failures in the image's CTest still name file:line, the compile takes a
-# third less time than with full -g, and the debug information is stripped on install anyway.
-RUN bash .ci/build.sh /build -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-      "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG" \
-      -DFOID_BUILD_TESTS=ON -DFOID_BUILD_BENCHMARKS=OFF
-# Every test, the end-to-end ones too: foidd, its workers and the client over Cyclone DDS on
-# the build container's loopback interface (tests/cyclonedds-loopback.xml), 2-3 minutes.
-# libblas.so.3 is OpenBLAS (.ci/install_dependencies.sh installs the serial build; apt may
-# bring the pthread one too, which then takes priority). One BLAS thread, as foidd gives its
-# workers: with more, `foid run` in-process rounds
-# differently from the workers and the DaemonJobs tests that compare the two fail. The
-# memory-limit tests run too: workers apply RLIMIT_AS after OpenBLAS has its buffer
-# (server/worker/memory_limit.h).
 SHELL ["/bin/bash", "-o", "pipefail", "-c"]
-RUN OPENBLAS_NUM_THREADS=1 ctest --test-dir /build --output-on-failure -j "$(nproc)"
+# The three programs the image installs and the libraries they link, nothing else.
+RUN cmake -S /src -B /build -G Ninja -DCMAKE_BUILD_TYPE=Release \
+      -DFOID_BUILD_TESTS=OFF -DFOID_BUILD_BENCHMARKS=OFF >/dev/null \
+ && cmake --build /build -j "$(nproc)" --target foidd foid-worker foid
 # The runtime packages are those that own the libraries the binaries load, and libmatio, which
 # foid opens only when it writes a MAT file (client/export/matio_library.h).
 RUN cmake --install /build --prefix /opt/foid --strip \

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # CI's container check (tests/run_all.sh runs it first), about a minute: what docker/test.sh
-# needs from the machine, without compiling foid in an image (that is docker/test.sh, ~35 min).
+# needs from the machine, without compiling foid in an image (that is docker/test.sh, 30 min
+# on a fresh, busy 2-core machine; docs/service.md, Deploy with Docker).
 #   1. podman's chain installed by the same function docker/test.sh uses (docker/podman.sh),
 #      with --no-install-recommends: a package missing from that list fails here, as iptables
 #      did (issue 12: "netavark: No such file or directory" at the first RUN of a build);

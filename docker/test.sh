@@ -82,7 +82,7 @@ make_base_image() {
 }
 
 build_image() {
-  log "podman build $image (a changed source tree compiles foid and runs ctest; log: $cache/build.log)"
+  log "podman build $image (a changed source tree compiles the three programs; log: $cache/build.log)"
   local build_started=$SECONDS
   # Each line of the log starts with the seconds since the build began.
   if ! nice -n 10 podman build --format docker --build-arg "BASE_IMAGE=$base_image" \
@@ -92,7 +92,7 @@ build_image() {
     tail -n 60 "$cache/build.log"
     fail "podman build failed (full log: $cache/build.log)"
   fi
-  grep -E '  (\[[0-9]/[0-9]\] )?STEP |Using cache|tests passed|tests failed|Total Test time' \
+  grep -E '  (\[[0-9]/[0-9]\] )?STEP |Using cache|Linking CXX executable' \
     "$cache/build.log" | cut -c 1-150 | sed 's/^/    /'
   local bytes
   bytes=$(podman image inspect --format '{{.Size}}' "$image")
