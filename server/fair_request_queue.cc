@@ -107,11 +107,12 @@ std::optional<transport::RequestMessage> FairRequestQueue::Next() {
     turns_.pop_front();
     Sender& sender = senders_.at(name);
     Refill(sender, now);
-    if (sender.tokens < 1) {
+    const bool backlog = sender.requests.size() > 1;
+    if (backlog && sender.tokens < 1) {
       turns_.push_back(std::move(name));
       continue;
     }
-    sender.tokens -= 1;
+    sender.tokens = std::max(0.0, sender.tokens - 1);
     transport::RequestMessage request = std::move(sender.requests.front());
     sender.requests.pop_front();
     sender.bytes -= request.body.size();
@@ -132,6 +133,7 @@ std::optional<FairRequestQueue::Clock::duration> FairRequestQueue::ReadyIn() con
   double soonest = -1;
   for (const std::string& name : turns_) {
     const Sender& sender = senders_.at(name);
+    if (sender.requests.size() == 1) return Clock::duration::zero();  // served whatever its rate
     const double elapsed = std::chrono::duration<double>(now - sender.refilled_at).count();
     const double tokens =
         std::min(limits_.burst, sender.tokens + elapsed * limits_.served_per_second);

@@ -19,9 +19,10 @@ struct FairnessLimits {
   /// Requests held for one sender while earlier ones are served; more are dropped unanswered
   /// (a `foid` client resends every second, so nothing it was promised is lost).
   std::size_t queued_per_sender = 256;
-  /// Requests served per second to one sender, sustained, and in a burst. A client that waits
-  /// for each reply before it asks again (every `foid` command) stays far below: a health
-  /// round trip takes about 0.3 ms, so back-to-back calls reach about 3000/s on loopback.
+  /// Requests served per second to a sender with a backlog (more than one request waiting),
+  /// sustained, and in a burst. A sender with one request waiting is served in its turn
+  /// whatever its rate: a client that waits for each reply before it asks again (every `foid`
+  /// command, a benchmark's back-to-back round trips) is never slowed, only a flood is.
   double served_per_second = 2000;
   double burst = 2000;
   /// Request bytes (bodies) held for all senders together; when full, the sender holding the
@@ -30,8 +31,8 @@ struct FairnessLimits {
 };
 
 /// The request front's admission between senders: each sender's requests wait in a bounded
-/// queue of their own, and the senders are served in turn (round robin), each at most at its
-/// rate. A participant that floods foidd therefore waits behind itself only: a request from
+/// queue of their own, and the senders are served in turn (round robin), each with a backlog at
+/// most at its rate. A participant that floods foidd therefore waits behind itself only: a request from
 /// anyone else is served after at most one request of each other sender with work queued.
 ///
 /// Not thread-safe: the request front's thread owns it. `now` is injectable for tests.

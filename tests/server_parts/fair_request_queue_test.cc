@@ -105,12 +105,30 @@ TEST_F(FairRequestQueueTest, ARateLimitedSenderDoesNotHoldUpAnotherSendersTurn) 
   limits.served_per_second = 1;
   limits.burst = 1;
   FairRequestQueue queue = Queue(limits);
-  queue.Add(Request("limited", "l0"));
-  queue.Add(Request("limited", "l1"));
+  for (const char* id : {"l0", "l1", "l2"}) queue.Add(Request("limited", id));
   ASSERT_EQ(queue.Next()->request_id, "l0");
   queue.Add(Request("other", "o0"));
   EXPECT_EQ(queue.Next()->request_id, "o0");  // l1 waits for its token, o0 does not
   EXPECT_FALSE(queue.Next().has_value());
+}
+
+TEST_F(FairRequestQueueTest, ASenderWithOneRequestWaitingIsNeverHeldByItsRate) {
+  FairnessLimits limits;
+  limits.served_per_second = 1;
+  limits.burst = 1;
+  FairRequestQueue queue = Queue(limits);
+  // A client that waits for each reply: one request at a time, far faster than 1/s.
+  for (int i = 0; i < 100; ++i) {
+    queue.Add(Request("sequential", std::to_string(i)));
+    ASSERT_EQ(queue.ReadyIn(), Clock::duration::zero());
+    ASSERT_TRUE(queue.Next().has_value()) << "call " << i;
+    now_ += milliseconds(1);
+  }
+  // Once it has a backlog, its rate holds it.
+  for (int i = 0; i < 3; ++i) queue.Add(Request("sequential", "backlog" + std::to_string(i)));
+  EXPECT_FALSE(queue.Next().has_value());
+  now_ += milliseconds(1000);
+  EXPECT_EQ(queue.Next()->request_id, "backlog0");
 }
 
 TEST_F(FairRequestQueueTest, WhenTheBytesAreFullTheSenderHoldingMostGivesUpItsNewestRequest) {
