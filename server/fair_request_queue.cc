@@ -26,10 +26,9 @@ std::string SenderOf(const transport::RequestMessage& request) {
 FairRequestQueue::FairRequestQueue(FairnessLimits limits, std::function<Clock::time_point()> now)
     : limits_(limits), now_(std::move(now)) {}
 
-void FairRequestQueue::Refill(Sender& sender, Clock::time_point now) const {
+double FairRequestQueue::TokensAt(const Sender& sender, Clock::time_point now) const {
   const double elapsed = std::chrono::duration<double>(now - sender.refilled_at).count();
-  sender.tokens = std::min(limits_.burst, sender.tokens + elapsed * limits_.served_per_second);
-  sender.refilled_at = now;
+  return std::min(limits_.burst, sender.tokens + elapsed * limits_.served_per_second);
 }
 
 void FairRequestQueue::Drop(const std::string& name, Sender& sender, const std::string& reason) {
@@ -52,10 +51,8 @@ bool FairRequestQueue::EvictForBytes(const std::string& adding) {
   victim.requests.pop_back();
   --queued_requests_;
   Drop(heaviest->first, victim, "the request bytes foidd holds are full");
-  if (victim.requests.empty()) {
-    victim.in_turn = false;
+  if (victim.requests.empty())
     turns_.erase(std::find(turns_.begin(), turns_.end(), heaviest->first));
-  }
   return true;
 }
 
@@ -92,11 +89,9 @@ bool FairRequestQueue::Add(transport::RequestMessage request) {
   sender.bytes += bytes;
   queued_bytes_ += bytes;
   ++queued_requests_;
+  // A sender is in turns_ exactly while it has requests queued.
+  if (sender.requests.empty()) turns_.push_back(name);
   sender.requests.push_back(std::move(request));
-  if (!sender.in_turn) {
-    sender.in_turn = true;
-    turns_.push_back(name);
-  }
   return true;
 }
 
@@ -106,7 +101,8 @@ std::optional<transport::RequestMessage> FairRequestQueue::Next() {
     std::string name = std::move(turns_.front());
     turns_.pop_front();
     Sender& sender = senders_.at(name);
-    Refill(sender, now);
+    sender.tokens = TokensAt(sender, now);
+    sender.refilled_at = now;
     const bool backlog = sender.requests.size() > 1;
     if (backlog && sender.tokens < 1) {
       turns_.push_back(std::move(name));
@@ -118,10 +114,7 @@ std::optional<transport::RequestMessage> FairRequestQueue::Next() {
     sender.bytes -= request.body.size();
     queued_bytes_ -= request.body.size();
     --queued_requests_;
-    if (!sender.requests.empty())
-      turns_.push_back(std::move(name));
-    else
-      sender.in_turn = false;
+    if (!sender.requests.empty()) turns_.push_back(std::move(name));
     return request;
   }
   return std::nullopt;
@@ -134,9 +127,7 @@ std::optional<FairRequestQueue::Clock::duration> FairRequestQueue::ReadyIn() con
   for (const std::string& name : turns_) {
     const Sender& sender = senders_.at(name);
     if (sender.requests.size() == 1) return Clock::duration::zero();  // served whatever its rate
-    const double elapsed = std::chrono::duration<double>(now - sender.refilled_at).count();
-    const double tokens =
-        std::min(limits_.burst, sender.tokens + elapsed * limits_.served_per_second);
+    const double tokens = TokensAt(sender, now);
     const double wait = tokens >= 1 ? 0 : (1 - tokens) / limits_.served_per_second;
     if (soonest < 0 || wait < soonest) soonest = wait;
   }

@@ -72,10 +72,10 @@ class FairRequestQueue {
     Clock::time_point refilled_at{};
     std::size_t dropped_in_spell = 0;  // > 0: a spell of drops is open
     Clock::time_point last_drop{};
-    bool in_turn = false;              // in turns_ (it has requests queued)
   };
 
-  void Refill(Sender& sender, Clock::time_point now) const;
+  // The sender's tokens at `now`: refilled at its rate since refilled_at, at most the burst.
+  double TokensAt(const Sender& sender, Clock::time_point now) const;
   void Drop(const std::string& name, Sender& sender, const std::string& reason);
   // Frees the newest request of the sender holding the most bytes, unless that is `adding`.
   bool EvictForBytes(const std::string& adding);

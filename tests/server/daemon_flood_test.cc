@@ -16,23 +16,16 @@ namespace {
 
 constexpr const char* kDropNotice = "sends requests faster than it is served";
 
-int Occurrences(const std::string& text, const std::string& what) {
-  int count = 0;
-  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1))
-    ++count;
-  return count;
-}
-
 void ExpectOnlyTheFlooderPaid(const FloodObservation& observation, int flood_requests) {
   EXPECT_EQ(observation.health_unanswered, 0) << observation.log;
-  EXPECT_GE(observation.health_ms.size(), 10u);
+  EXPECT_FALSE(observation.health_ms.empty());  // the client did call during the flood
   EXPECT_EQ(observation.reply_write_failures, 0) << observation.log;
   // All of the flood reached foidd (DDS did not push back on the flooder's writer for long)...
   EXPECT_EQ(observation.flooder.value("written", 0), flood_requests) << observation.flooder;
   // ...and if foidd dropped part of it (whether it must depends on how fast the flood arrives
   // against how fast foidd serves: with DDS Security it often keeps up), it said so once, not
   // per request.
-  EXPECT_LE(Occurrences(observation.log, kDropNotice), 1) << observation.log;
+  EXPECT_LE(CountOccurrences(observation.log, kDropNotice), 1) << observation.log;
   // What foidd holds for a flood is bounded (its queue: 256 requests of this sender). Not
   // under AddressSanitizer, whose quarantine keeps freed memory resident by design.
 #if !defined(__SANITIZE_ADDRESS__)

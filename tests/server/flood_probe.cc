@@ -13,13 +13,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-int CountOccurrences(const std::string& text, const std::string& what) {
-  int count = 0;
-  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1))
-    ++count;
-  return count;
-}
-
 std::vector<std::string> FlooderArguments(const DaemonProcess& daemon,
                                           const FloodSettings& settings) {
   std::vector<std::string> arguments = {
@@ -36,6 +29,13 @@ std::vector<std::string> FlooderArguments(const DaemonProcess& daemon,
 }
 
 }  // namespace
+
+int CountOccurrences(const std::string& text, const std::string& what) {
+  int count = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1))
+    ++count;
+  return count;
+}
 
 double Percentile(std::vector<double> samples, double q) {
   if (samples.empty()) throw std::invalid_argument("Percentile: no samples");

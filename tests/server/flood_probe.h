@@ -39,6 +39,9 @@ struct FloodObservation {
 /// DDS stack).
 FloodObservation ObserveFlood(DaemonProcess& daemon, const FloodSettings& settings);
 
+/// How often `what` occurs in `text` (foidd log lines).
+int CountOccurrences(const std::string& text, const std::string& what);
+
 /// Nearest-rank percentile (0 ≤ q ≤ 1) of non-empty `samples`.
 double Percentile(std::vector<double> samples, double q);
 
