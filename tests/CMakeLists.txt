@@ -107,8 +107,8 @@ add_dependencies(loopback_test proto_test_service)
 # foid_request_flooder: a hostile participant that floods foidd and reads its replies slowly
 # (tests/server/daemon_flood_test.cc, bench/flood_bench.cc).
 add_executable(foid_request_flooder support/request_flooder_main.cc)
-target_link_libraries(foid_request_flooder PRIVATE foid_transport foid_wire CLI11::CLI11
-                                                   nlohmann_json::nlohmann_json)
+target_link_libraries(foid_request_flooder PRIVATE foid_transport foid_wire foid_test_support
+                                                   CLI11::CLI11 nlohmann_json::nlohmann_json)
 add_library(foid_daemon_harness STATIC server/daemon_harness.cc server/flood_probe.cc server/crowd_probe.cc
                                        support/netns_hosts.cc)
 target_link_libraries(foid_daemon_harness PUBLIC foid_transport nlohmann_json::nlohmann_json)

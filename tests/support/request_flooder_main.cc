@@ -29,6 +29,7 @@
 #include "foid.h"  // generated from proto/foid.idl: the raw wire types
 #include "proto/participant.h"
 #include "proto/wire_messages.h"
+#include "tests/support/wait_until.h"
 
 namespace {
 
@@ -52,15 +53,11 @@ dds_entity_t Checked(dds_entity_t entity, const char* what) {
 
 // Waits until the writer has matched a reader (foidd's), up to `timeout`.
 bool WaitForMatch(dds_entity_t writer, std::chrono::seconds timeout) {
-  const Clock::time_point deadline = Clock::now() + timeout;
-  while (Clock::now() < deadline) {
+  return foid::test_support::WaitUntil(Clock::now() + timeout, [writer] {
     dds_publication_matched_status_t status{};
-    if (dds_get_publication_matched_status(writer, &status) == DDS_RETCODE_OK &&
-        status.current_count > 0)
-      return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  return false;
+    return dds_get_publication_matched_status(writer, &status) == DDS_RETCODE_OK &&
+           status.current_count > 0;
+  });
 }
 
 // Takes at most one reply; true if one was read.
