@@ -26,6 +26,20 @@ double ReadFiniteNumber(const nlohmann::json& value, const std::string& path) {
   return number;
 }
 
+std::int64_t ReadWholeNumber(const nlohmann::json& value, const std::string& path) {
+  const bool whole = value.is_number_integer() ||
+                     (value.is_number_float() && std::isfinite(value.get<double>()) &&
+                      std::floor(value.get<double>()) == value.get<double>() &&
+                      std::abs(value.get<double>()) < 9.0e15);
+  Require(whole, path, "must be a whole number (got " + value.dump() + ")");
+  if (value.is_number_unsigned()) {
+    Require(value.get<std::uint64_t>() <= static_cast<std::uint64_t>(INT64_MAX), path,
+            "is too large");
+  }
+  return value.is_number_integer() ? value.get<std::int64_t>()
+                                   : static_cast<std::int64_t>(value.get<double>());
+}
+
 JsonObjectReader::JsonObjectReader(const nlohmann::json& object, std::string path)
     : object_(object), path_(std::move(path)) {
   RequireObject(object_, path_);
@@ -59,18 +73,7 @@ std::optional<double> JsonObjectReader::OptionalNumber(const std::string& key) {
 }
 
 std::int64_t JsonObjectReader::Integer(const std::string& key) {
-  const nlohmann::json& value = Value(key);
-  const bool whole = value.is_number_integer() ||
-                     (value.is_number_float() && std::isfinite(value.get<double>()) &&
-                      std::floor(value.get<double>()) == value.get<double>() &&
-                      std::abs(value.get<double>()) < 9.0e15);
-  Require(whole, PathOf(key), "must be a whole number (got " + value.dump() + ")");
-  if (value.is_number_unsigned()) {
-    Require(value.get<std::uint64_t>() <= static_cast<std::uint64_t>(INT64_MAX), PathOf(key),
-            "is too large");
-  }
-  return value.is_number_integer() ? value.get<std::int64_t>()
-                                   : static_cast<std::int64_t>(value.get<double>());
+  return ReadWholeNumber(Value(key), PathOf(key));
 }
 
 std::optional<std::int64_t> JsonObjectReader::OptionalInteger(const std::string& key) {

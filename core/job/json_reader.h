@@ -57,4 +57,7 @@ void RequireObject(const nlohmann::json& value, const std::string& path);
 /// Reads a finite number at `path` (JSON has no NaN, but "1e999" parses to inf).
 double ReadFiniteNumber(const nlohmann::json& value, const std::string& path);
 
+/// Reads a whole number at `path` (an integer, or a float with no fraction below 9e15).
+std::int64_t ReadWholeNumber(const nlohmann::json& value, const std::string& path);
+
 }  // namespace foid
