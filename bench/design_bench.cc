@@ -92,7 +92,7 @@ void BM_Experiment100Runs(benchmark::State& state) {
       {"simulation", {{"method", state.range(0) == 0 ? "cvode" : "exact"}}},
       {"experiment", {{"runs", 100}}}};
   const foid::JobSpec job = foid::ParseJobSpec(spec);
-  for (auto _ : state) benchmark::DoNotOptimize(foid::RunJob(job));
+  for (auto _ : state) benchmark::DoNotOptimize(foid::RunJobJson(job));
 }
 BENCHMARK(BM_Experiment100Runs)->ArgName("exact")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 

@@ -62,7 +62,7 @@ nlohmann::json MinPowerDesign(const nlohmann::json& signal) {
 
 void BM_MinPowerDesign(benchmark::State& state, const nlohmann::json& signal) {
   const JobSpec spec = ParseJobSpec(MinPowerDesign(signal));
-  for (auto _ : state) benchmark::DoNotOptimize(RunJob(spec));
+  for (auto _ : state) benchmark::DoNotOptimize(RunJobJson(spec));
 }
 BENCHMARK_CAPTURE(BM_MinPowerDesign, gaussian_unbounded, nlohmann::json())->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_MinPowerDesign, multisine_within_100,

@@ -5,8 +5,7 @@
 #include <vector>
 
 #include <Eigen/Dense>
-#include <nlohmann/json.hpp>
-
+#include "core/job/job_result.h"
 #include "core/model/discrete_oe_model.h"
 
 namespace foid::client {
@@ -41,8 +40,8 @@ struct IdentifiedModel {
   std::optional<double> StandardDeviationOf(int index) const;
 };
 
-/// result.estimate of a result body ({model, estimate, setup, …}), or nullopt when the
-/// result has none (not an identify job). Throws InvalidArgument naming the malformed field.
-std::optional<IdentifiedModel> ReadIdentifiedModel(const nlohmann::json& result);
+/// result.estimate of an identify job's result, or nullopt for another kind or a job without a
+/// result. Throws InvalidArgument naming the field whose shape does not fit the estimate.
+std::optional<IdentifiedModel> ReadIdentifiedModel(const JobResult& job);
 
 }  // namespace foid::client

@@ -86,21 +86,20 @@ int RunJobInProcess(const Options& options, bool advise) {
   foid::JobSpec spec = foid::ParseJobSpec(foid::client::LoadSpecFile(options.spec_path, options.data_in, options.columns));
   if (advise) spec = foid::AsAdviseSpec(std::move(spec));
   const auto start = std::chrono::steady_clock::now();
-  json result = foid::RunJob(spec);
+  foid::JobResult result = foid::RunJob(spec);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  result["job"] = nullptr;  // in-process: no job id
-  result["timing"] = {{"seconds", seconds}};
+  result.timing = foid::JobTiming{seconds, std::nullopt, std::nullopt};  // in-process: no job id
   if (!options.data_out.empty()) {
     foid::Require(spec.kind == foid::JobKind::kSimulate, "--data-out",
                   "only a simulate job produces data to write");
-    const json& simulation = result["result"]["simulation"];
-    foid::client::WriteInputOutputCsv(options.data_out, simulation["t"], simulation["u"],
-                                      simulation["y"]);
+    const foid::result::Simulation& simulation = std::get<foid::SimulateResult>(*result.result).simulation;
+    foid::client::WriteInputOutputCsv(options.data_out, simulation.t, simulation.u, simulation.y);
   }
-  if (options.json_output) std::cout << result.dump(2) << "\n";
-  else foid::client::PrintJobResult(result, std::cout);
-  return result["status"] == "done" ? 0 : kExitJobFailed;
+  const json document = foid::ToJson(result);
+  if (options.json_output) std::cout << document.dump(2) << "\n";
+  else foid::client::PrintJobResult(document, std::cout);
+  return result.Done() ? 0 : kExitJobFailed;
 }
 
 // The options every command takes, before or after the command's name (`foid --domain 5

@@ -64,7 +64,7 @@ int PrintResult(const ServiceCommandOptions& options, ServiceConnection& connect
   if (reply.body.is_object() && !reply.daemon.empty()) reply.body["daemon"] = reply.daemon;
   if (options.json_output) std::cout << reply.body.dump(2) << "\n";
   else PrintJobResult(reply.body, std::cout);
-  return reply.body.value("status", "") == "done" ? kExitSuccess : kExitJobFailed;
+  return reply.status == ReplyStatus::kOk ? kExitSuccess : kExitJobFailed;  // the daemon maps done to kOk
 }
 
 int WaitForJob(const ServiceCommandOptions& options, ServiceConnection& connection,

@@ -1,5 +1,8 @@
 #include "server/job_views.h"
 
+#include "core/invariant.h"
+#include "core/job/job_result.h"
+#include "core/job/json_archive.h"
 #include "server/spread_plan.h"
 #include "server/store/job_state.h"
 #include "server/time_format.h"
@@ -59,12 +62,19 @@ json JobStatusJson(const store::JobRecord& job) {
 
 json JobResultJson(const store::JobRecord& job) {
   if (!job.result_json.empty()) return json::parse(job.result_json);
-  return {{"job", job.id},
-          {"kind", job.kind},
-          {"status", store::ToString(job.state)},
-          {"error", ErrorJson(job.error_json)},
-          {"timing", nullptr},
-          {"result", nullptr}};
+  // A terminal job without a stored document: cancelled, or failed before any unit ran.
+  FOID_INVARIANT(store::IsTerminal(job.state));
+  const std::optional<JobKind> kind = JobKindFromName(job.kind);
+  FOID_INVARIANT(kind);  // admission stores only the kinds ParseJobSpec knows
+  JobResult result;
+  result.job = job.id;
+  result.kind = *kind;
+  result.status = job.state == store::JobState::kCancelled ? JobStatus::kCancelled
+                  : job.state == store::JobState::kDone    ? JobStatus::kDone
+                                                           : JobStatus::kFailed;
+  const json error = ErrorJson(job.error_json);
+  if (error.is_object()) result.error = FromJson<JobError>(error, "error");
+  return ToJson(result);
 }
 
 }  // namespace foid::server

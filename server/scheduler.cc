@@ -7,7 +7,10 @@
 
 #include "core/invalid_argument.h"
 #include "core/job/experiment_units.h"
+#include "core/job/job_result.h"
 #include "core/job/job_spec.h"
+#include "core/invariant.h"
+#include "core/job/json_archive.h"
 #include "core/job/json_text.h"
 #include "server/store/job_state.h"
 #include "server/store/store_error.h"
@@ -31,9 +34,8 @@ std::string FormatSeconds(double seconds) {
 
 }  // namespace
 
-json TimeLimitError(double time_limit_s, const std::string& detail) {
-  return ErrorObject("limits.time_s", "the job ran longer than its limit of " +
-                                          FormatSeconds(time_limit_s) + " s" + detail);
+JobError TimeLimitError(double time_limit_s, const std::string& detail) {
+  return {"limits.time_s", "the job ran longer than its limit of " + FormatSeconds(time_limit_s) + " s" + detail};
 }
 
 Scheduler::Scheduler(const std::string& database_path, SchedulerOptions options,
@@ -155,7 +157,7 @@ void Scheduler::FinishJob(const std::string& job_id) {
 
 void Scheduler::CancelJob(const std::string& job_id) { pool_.CancelJob(job_id); }
 
-void Scheduler::FailJob(const std::string& job_id, json error) {
+void Scheduler::FailJob(const std::string& job_id, JobError error) {
   {
     std::lock_guard lock(mutex_);
     fail_requests_.emplace_back(job_id, std::move(error));
@@ -187,7 +189,7 @@ void Scheduler::Run() {
   while (true) {
     std::deque<TaskOutcome> outcomes;
     std::vector<std::string> finish;
-    std::vector<std::pair<std::string, json>> failures;
+    std::vector<std::pair<std::string, JobError>> failures;
     bool retry_due = true;
     {
       std::unique_lock lock(mutex_);
@@ -220,7 +222,7 @@ void Scheduler::Run() {
   }
 }
 
-void Scheduler::WritePass(const std::vector<std::pair<std::string, json>>& failures) {
+void Scheduler::WritePass(const std::vector<std::pair<std::string, JobError>>& failures) {
   for (const auto& [job_id, error] : failures) {
     try {
       const std::optional<store::JobRecord> job = store_.FindStatus(job_id);
@@ -260,7 +262,7 @@ void Scheduler::DispatchQueuedUnits() {
     } catch (const std::exception& error) {
       // Anything else (a task the pool refuses) would fail again: the job fails, saying why.
       try {
-        Fail(unit->job_id, ErrorObject("daemon", "could not start unit " + std::to_string(unit->index) +
+        Fail(unit->job_id, JobError("daemon", "could not start unit " + std::to_string(unit->index) +
                                                ": " + error.what()));
       } catch (const std::exception&) {
         stranded_.emplace_back(unit->job_id, unit->index);
@@ -317,11 +319,17 @@ void Scheduler::HandleWorkerResult(const TaskOutcome& outcome) {
   const std::string& job_id = outcome.task.job_id;
   const json frame = json::parse(outcome.result_json, nullptr, /*allow_exceptions=*/false);
   if (frame.is_discarded() || !frame.is_object()) {
-    Fail(job_id, ErrorObject("worker", "sent a malformed result frame"));
+    Fail(job_id, JobError("worker", "sent a malformed result frame"));
     return;
   }
   if (frame.contains("error")) {
-    Fail(job_id, frame["error"]);
+    JobError error{"worker", "sent a malformed error"};
+    try {
+      error = FromJson<JobError>(frame["error"], "error");
+    } catch (const InvalidArgument&) {
+      // A worker that cannot say why it failed still fails the job, saying so.
+    }
+    Fail(job_id, error);
     return;
   }
   store_.CompleteUnit(job_id, outcome.task.unit_index, frame.at("output").dump());
@@ -342,7 +350,7 @@ void Scheduler::HandleCrash(const TaskOutcome& outcome) {
   for (const store::UnitRecord& unit : store_.Units(job_id))
     if (unit.index == outcome.task.unit_index) attempts = unit.attempts;
   if (attempts >= options_.max_unit_attempts) {
-    Fail(job_id, ErrorObject("worker", "the worker died " + std::to_string(attempts) +
+    Fail(job_id, JobError("worker", "the worker died " + std::to_string(attempts) +
                                      " times running unit " +
                                      std::to_string(outcome.task.unit_index) + " of this job (" +
                                      outcome.detail + ")"));
@@ -356,44 +364,50 @@ void Scheduler::HandleCrash(const TaskOutcome& outcome) {
 void Scheduler::FinishFromUnits(const std::string& job_id) {
   const std::optional<store::JobRecord> job = store_.Find(job_id);
   if (!job || store::IsTerminal(job->state) || job->units_done < job->units_total) return;
-  json merged;
+  const double finished_at = UnixNow();
+  const double started_at = job->started_at.value_or(finished_at);
+  store::JobState state = store::JobState::kDone;
+  std::string result_text, error_text;
   try {
     std::vector<json> outputs;
     for (const store::UnitRecord& unit : store_.Units(job_id))
       outputs.push_back(json::parse(unit.result_json));
-    merged = MergeJobUnits(ParseJobSpec(json::parse(job->spec_json)), outputs);
+    const JobSpec spec = ParseJobSpec(json::parse(job->spec_json));
+    if (spec.placement.part) {
+      result_text = MergePartUnits(spec, outputs).dump();  // its coordinator merges it
+    } else {
+      JobResult merged = MergeJobUnits(spec, outputs);
+      merged.job = job_id;
+      merged.timing = JobTiming{finished_at - started_at, started_at - job->created_at, job->units_total};
+      if (!merged.Done()) state = store::JobState::kFailed;
+      result_text = ToJson(merged).dump();
+      if (merged.error) error_text = ToJson(*merged.error).dump();
+    }
   } catch (const InvalidArgument& error) {
-    Fail(job_id, ErrorObject(error.field(), error.rule()));
+    Fail(job_id, JobError(error.field(), error.rule()));
     return;
   } catch (const std::exception& error) {
     Fail(job_id,
-         ErrorObject("daemon", std::string("could not assemble the result: ") + error.what()));
+         JobError("daemon", std::string("could not assemble the result: ") + error.what()));
     return;
   }
-  const double finished_at = UnixNow();
-  const double started_at = job->started_at.value_or(finished_at);
-  merged["job"] = job_id;
-  merged["timing"] = {{"seconds", finished_at - started_at},
-                      {"queued_seconds", started_at - job->created_at},
-                      {"units", job->units_total}};
-  const bool done = merged.value("status", "") == "done";
-  store_.Finish(job_id, done ? store::JobState::kDone : store::JobState::kFailed, merged.dump(),
-                merged["error"].is_null() ? "" : merged["error"].dump());
+  store_.Finish(job_id, state, result_text, error_text);
   first_dispatch_.erase(job_id);
   Publish(job_id);
 }
 
-void Scheduler::Fail(const std::string& job_id, const json& error) {
+void Scheduler::Fail(const std::string& job_id, const JobError& error) {
   pool_.CancelJob(job_id);  // its other units, if any are running
   const std::optional<store::JobRecord> job = store_.FindStatus(job_id);
   if (!job) return;
-  const json result = {{"job", job_id},
-                       {"kind", job->kind},
-                       {"status", "failed"},
-                       {"error", error},
-                       {"timing", nullptr},
-                       {"result", nullptr}};
-  store_.Finish(job_id, store::JobState::kFailed, result.dump(), error.dump());
+  JobResult result;
+  result.job = job_id;
+  const std::optional<JobKind> kind = JobKindFromName(job->kind);
+  FOID_INVARIANT(kind);  // admission stores only the kinds ParseJobSpec knows
+  result.kind = *kind;
+  result.status = JobStatus::kFailed;
+  result.error = error;
+  store_.Finish(job_id, store::JobState::kFailed, ToJson(result).dump(), ToJson(error).dump());
   first_dispatch_.erase(job_id);
   Publish(job_id);
 }

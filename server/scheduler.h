@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/job/job_error.h"
 #include "proto/wire_messages.h"
 #include "server/disk_full_spell.h"
 #include "server/store/job_store.h"
@@ -33,7 +34,7 @@ using JobEventSink = std::function<void(const transport::JobEventMessage&)>;
 
 /// The error of a job that ran past its limit: {"field": "limits.time_s", "rule": "the job
 /// ran longer than its limit of N s" + detail}.
-nlohmann::json TimeLimitError(double time_limit_s, const std::string& detail = "");
+JobError TimeLimitError(double time_limit_s, const std::string& detail = "");
 
 /// Runs queued units on the worker pool and turns their outcomes into job results.
 ///
@@ -60,7 +61,7 @@ class Scheduler {
   /// Fails the job with `error` ({"field", "rule"}) on the scheduler's thread, its running
   /// units killed, unless it has ended by then (a spread job past its time limit while a part
   /// is still out, server/spread_coordinator.h).
-  void FailJob(const std::string& job_id, nlohmann::json error);
+  void FailJob(const std::string& job_id, JobError error);
   /// Kills running workers (their units are re-queued in the store) and joins the thread.
   void Stop();
 
@@ -71,7 +72,7 @@ class Scheduler {
   void Run();
   // The passes that write to the store: fail requests, then each retry of what the store
   // refused earlier, then new claims. Skipped while a full disk's retry is not yet due.
-  void WritePass(const std::vector<std::pair<std::string, nlohmann::json>>& failures);
+  void WritePass(const std::vector<std::pair<std::string, JobError>>& failures);
   // Each retries what the store refused earlier; failures are logged once (ReportFailure) and
   // tried again at the next wake-up.
   void RecordOutcomes();
@@ -87,7 +88,7 @@ class Scheduler {
   void HandleWorkerResult(const TaskOutcome& outcome);
   void HandleCrash(const TaskOutcome& outcome);
   void FinishFromUnits(const std::string& job_id);
-  void Fail(const std::string& job_id, const nlohmann::json& error);
+  void Fail(const std::string& job_id, const JobError& error);
   void Publish(const std::string& job_id);
   std::chrono::steady_clock::time_point DeadlineOf(const store::JobRecord& job);
 
@@ -101,7 +102,7 @@ class Scheduler {
   std::condition_variable wake_;
   std::deque<TaskOutcome> outcomes_;
   std::vector<std::string> finish_requests_;
-  std::vector<std::pair<std::string, nlohmann::json>> fail_requests_;
+  std::vector<std::pair<std::string, JobError>> fail_requests_;
   bool notified_ = false;
   bool stopping_ = false;
 

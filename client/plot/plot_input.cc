@@ -5,50 +5,41 @@
 #include "client/parameter_names.h"
 #include "core/invalid_argument.h"
 #include "core/job/job_spec.h"
+#include "core/job/json_archive.h"
 
 namespace foid::client {
 namespace {
 
 using nlohmann::json;
 
-const json& Field(const json& object, const std::string& key, const std::string& path) {
-  Require(object.is_object() && object.contains(key), path + "." + key,
-          "is missing from the result (plots need a result of this foid version: run the job again)");
-  return object[key];
-}
-
-Eigen::MatrixXd MatrixOf(const json& rows, const std::string& path) {
-  if (!rows.is_array() || rows.empty()) return {};
-  Eigen::MatrixXd matrix(rows.size(), rows[0].size());
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    Require(rows[i].is_array() && rows[i].size() == rows[0].size(), path, "must be a square matrix");
-    for (std::size_t j = 0; j < rows[i].size(); ++j) matrix(i, j) = rows[i][j].get<double>();
-  }
-  return matrix;
-}
-
-std::optional<double> OptionalNumber(const json& object, const std::string& key) {
-  if (!object.contains(key) || !object[key].is_number()) return std::nullopt;
-  return object[key].get<double>();
-}
-
-DesignRow RowOf(const json& row, const json& design, const std::string& path) {
+DesignRow RowOf(const DesignResult& design) {
   DesignRow out;
-  out.power_bound = OptionalNumber(row, "power_bound");
-  if (row.contains("error") && row["error"].is_object())
-    out.error = row["error"].value("field", "design") + ": " + row["error"].value("rule", "failed");
-  if (design.is_object() && design.contains("spectrum"))
-    out.c = design["spectrum"].value("c", std::vector<double>{});
-  if (design.is_object() && design.contains("covariance_bound"))
-    out.covariance_bound = MatrixOf(design["covariance_bound"], path + ".covariance_bound");
-  if (row.contains("estimates")) out.estimates = row["estimates"].get<std::vector<std::vector<double>>>();
-  if (row.contains("mape") && row["mape"].is_array()) out.mape_percent = row["mape"].get<std::vector<double>>();
-  out.max_instantaneous_power = OptionalNumber(row, "max_instantaneous_power");
-  if (!out.max_instantaneous_power && design.is_object() && design.contains("signal"))
-    out.max_instantaneous_power = OptionalNumber(design["signal"], "max_instantaneous_power");
-  out.inside_share = OptionalNumber(row, "inside_share");
-  if (row.contains("signal") && row["signal"].is_object() && row["signal"].contains("u")) out.signal = row["signal"];
+  out.c = design.spectrum.c;
+  out.covariance_bound = design.covariance_bound;
+  out.signal = design.signal;
+  if (design.signal) out.max_instantaneous_power = design.signal->max_instantaneous_power;
   return out;
+}
+
+DesignRow RowOf(const result::ExperimentRow& row) {
+  DesignRow out = row.design ? RowOf(*row.design) : DesignRow{};
+  out.power_bound = row.power_bound;
+  if (row.error) out.error = row.error->field + ": " + row.error->rule;
+  if (row.statistics) {
+    out.estimates = row.statistics->estimates;
+    out.mape_percent = row.statistics->mape;
+    out.max_instantaneous_power = row.statistics->max_instantaneous_power;
+    out.inside_share = row.statistics->inside_share;
+  }
+  out.signal = row.signal;
+  return out;
+}
+
+const result::Model& ModelOf(const KindResult& result) {
+  return std::visit([](const auto& kind) -> const result::Model& { return kind.model; }, result);
+}
+const result::Setup& SetupOf(const KindResult& result) {
+  return std::visit([](const auto& kind) -> const result::Setup& { return kind.setup; }, result);
 }
 
 }  // namespace
@@ -64,45 +55,41 @@ std::vector<const DesignRow*> PlotInput::SolvedRows() const {
   return solved;
 }
 
-PlotInput ReadPlotInput(const json& document) {
-  if (document.contains("result") && !document["result"].is_object()) {
-    const json error = document.value("error", json());
-    throw InvalidArgument("result", "the job has no result to draw (status " + document.value("status", "?") +
-                                        (error.is_object() ? ": " + error.value("field", "") + ": " +
-                                                                 error.value("rule", "")
-                                                           : std::string()) +
-                                        ")");
+PlotInput ReadPlotInput(const json& document) { return ReadPlotInput(JobResultFromJson(document)); }
+
+PlotInput ReadPlotInput(const JobResult& job) {
+  if (!job.result) {
+    throw InvalidArgument("result", std::string("the job has no result to draw (status ") + ToString(job.status) +
+                                        (job.error ? ": " + job.error->field + ": " + job.error->rule : "") + ")");
   }
-  const json& result = document.contains("result") ? document["result"] : document;
-  PlotInput input;
-  input.kind = document.value("kind", "");
-  const json& model = Field(result, "model", "result");
-  input.theta0 = Field(model, "theta0", "result.model").get<std::vector<double>>();
-  input.free = Field(model, "free", "result.model").get<std::vector<int>>();
-  input.numerator_terms = static_cast<int>(Field(model, "b", "result.model").size());
-  Require(!model.contains("structure"), "result.model.structure",
+  const result::Model& model = ModelOf(*job.result);
+  const result::Setup& setup = SetupOf(*job.result);
+  Require(!model.structure, "result.model.structure",
           "a structure-only identification has no plant model to plot (its OE estimate is "
           "result.estimate)");
-  const json& setup = Field(result, "setup", "result");
-  input.setup = ParseModelSpec(setup);
+  Require(setup.plant && setup.design, "result.setup",
+          "lacks the plant and design setup plots need (run the job again with this foid version)");
+  PlotInput input;
+  input.kind = ToString(job.kind);
+  input.theta0 = model.theta0;
+  input.free = model.free;
+  input.numerator_terms = static_cast<int>(model.oe.b.size());
+  // The spec-form setup is parsed as a spec's model section, so that the plot's models are
+  // the ones the spec rules define (the same ORA, ZOH and OE conversion the job used).
+  input.setup = ParseModelSpec(ToJson(setup));
   input.model = BuildPlantModel(input.setup.plant, input.setup.model_ora, input.setup.sampling_period_s);
-  input.samples = Field(setup, "samples", "result.setup").get<long>();
-  const json& design = Field(setup, "design", "result.setup");
-  input.gamma = design.value("gamma", 100.0);
-  input.confidence = design.value("confidence", 0.95);
-  input.signal_seed = design.value("signal_seed", std::uint64_t{1});
-  input.identified = ReadIdentifiedModel(result);
-  if (result.contains("application_hessian"))
-    input.application_hessian = MatrixOf(result["application_hessian"], "result.application_hessian");
-  if (result.contains("monte_carlo")) {
-    const json& table = Field(result["monte_carlo"], "table", "result.monte_carlo");
-    for (std::size_t b = 0; b < table.size(); ++b) {
-      const std::string path = "result.monte_carlo.table[" + std::to_string(b) + "]";
-      input.rows.push_back(RowOf(table[b], table[b].value("design", json()), path + ".design"));
-    }
-  } else if (result.contains("spectrum")) {
-    input.rows.push_back(RowOf(result, result, "result"));
-    input.rows.back().power_bound = OptionalNumber(design, "power_bound");
+  input.samples = static_cast<long>(setup.samples);
+  input.gamma = setup.design->gamma;
+  input.confidence = setup.design->confidence;
+  input.signal_seed = setup.design->signal_seed;
+  input.identified = ReadIdentifiedModel(job);
+  if (const auto* experiment = std::get_if<ExperimentResult>(&*job.result)) {
+    input.application_hessian = experiment->application_hessian;
+    for (const result::ExperimentRow& row : experiment->monte_carlo.table) input.rows.push_back(RowOf(row));
+  } else if (const auto* design = std::get_if<DesignJobResult>(&*job.result)) {
+    if (design->design.application_hessian) input.application_hessian = *design->design.application_hessian;
+    input.rows.push_back(RowOf(design->design));
+    input.rows.back().power_bound = setup.design->power_bound;
   }
   return input;
 }

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "client/identified_model.h"
+#include "core/job/job_result.h"
 #include "core/job/job_runner.h"
 
 namespace foid::client {
@@ -23,9 +24,9 @@ struct DesignRow {
   std::optional<double> max_instantaneous_power;
   std::optional<double> inside_share;
   std::string error;                        ///< why this row has no design, if it has none
-  /// The row's "signal" (core/job/signal_jobs.h: u as played, offset, amplitude_bound, type,
-  /// period, lead_in), or null when the result carries none (an experiment too large to).
-  nlohmann::json signal;
+  /// The signal the row's design ends in, as played; unset when the result carries none (an
+  /// experiment too large to).
+  std::optional<result::Signal> signal;
 };
 
 /// What the figures read from a result: its rows, θ0, the free set, the application
@@ -50,10 +51,11 @@ struct PlotInput {
   std::vector<const DesignRow*> SolvedRows() const;
 };
 
-/// Reads a result document (the envelope {kind, status, result, …} or its result object).
-/// Throws InvalidArgument naming the missing field when the document lacks what plots need
-/// (e.g. a result written before results carried their setup).
+/// Reads a result document (docs/results.md) strictly through JobResultFromJson. Throws
+/// InvalidArgument naming the field when the document breaks the contract or lacks what plots
+/// need (a structure-only identification has no plant model).
 PlotInput ReadPlotInput(const nlohmann::json& document);
+PlotInput ReadPlotInput(const JobResult& job);
 
 /// "δ = 170" or "no power bound".
 std::string BoundLabel(const DesignRow& row);

@@ -18,18 +18,19 @@ Figure SignalFigure(const PlotInput& input, const FigureOptions& options) {
   // The result's own signal as played (offset and lead-in included); a row that carries none
   // (an experiment too large to) is realized here as the Gaussian design signal is, from the
   // same spectrum, N and signal seed.
-  const json& signal = row.signal;
-  const bool stored = signal.is_object();
-  const std::vector<double> u = stored ? signal["u"].get<std::vector<double>>()
+  const std::optional<result::Signal>& signal = row.signal;
+  const bool stored = signal && signal->u;
+  const std::vector<double> u = stored ? *signal->u
                                        : RealizeInput(row.c, static_cast<std::size_t>(input.samples),
                                                       input.signal_seed).u;
-  const double offset = stored ? signal.value("offset", 0.0) : 0.0;
-  const std::string type = stored ? signal.value("type", "gaussian") : "gaussian";
-  const json bound = stored ? signal.value("amplitude_bound", json()) : json();
+  const double offset = stored ? signal->offset : 0.0;
+  const std::string type = stored ? ToString(signal->type) : "gaussian";
+  const std::optional<double> bound = stored ? signal->amplitude_bound : std::nullopt;
   const std::string making =
-      type == "gaussian" ? "seed " + std::to_string(stored ? signal.value("seed", input.signal_seed) : input.signal_seed)
-                         : "period " + std::to_string(signal.value("period", 0)) + ", lead-in " +
-                               std::to_string(signal.value("lead_in", 0));
+      stored && signal->periodic
+          ? "period " + std::to_string(signal->periodic->period) + ", lead-in " +
+                std::to_string(signal->periodic->lead_in)
+          : "seed " + std::to_string(stored && signal->gaussian ? signal->gaussian->seed : input.signal_seed);
   const double ts = input.setup.sampling_period_s;
   std::vector<std::vector<double>> points;
   double sum = 0.0, peak = 0.0;
@@ -54,8 +55,8 @@ Figure SignalFigure(const PlotInput& input, const FigureOptions& options) {
   script.Line("set xrange [0:" + FormatNumber(static_cast<double>(u.size() - 1) * ts) + "]");
   // The bound is named in the panel's title, not a key: a multisine fills the panel's area.
   std::string bound_lines;
-  if (bound.is_number()) {
-    const double u_max = bound.get<double>();
+  if (bound) {
+    const double u_max = *bound;
     for (double level : {offset + u_max, offset - u_max})
       bound_lines += ", " + FormatNumber(level) + " with lines dt 2 lw 2 lc rgb 'black' notitle";
     script.Line("set title " + GnuplotScript::Quote("Input signal within u0 ± u_max = " + FormatNumber(offset) +

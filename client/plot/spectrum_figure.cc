@@ -17,11 +17,11 @@ namespace {
 // ω_k = 2πk/(n Ts), k = 1 … ⌊n/2⌋: for a multisine of whole periods its lines lie on Φu; for a
 // binary or Gaussian signal it scatters about Φu. A periodic signal is transformed over one
 // period (its lines), any other over its N samples.
-std::vector<std::vector<double>> Periodogram(const nlohmann::json& signal, double ts) {
-  const std::vector<double> u = signal["u"].get<std::vector<double>>();
-  const double offset = signal.value("offset", 0.0);
-  const std::size_t lead_in = signal.value("lead_in", std::size_t{0});
-  const std::size_t period = signal.value("period", std::size_t{0});
+std::vector<std::vector<double>> Periodogram(const result::Signal& signal, double ts) {
+  const std::vector<double>& u = *signal.u;
+  const double offset = signal.offset;
+  const std::size_t lead_in = signal.periodic ? static_cast<std::size_t>(signal.periodic->lead_in) : 0;
+  const std::size_t period = signal.periodic ? static_cast<std::size_t>(signal.periodic->period) : 0;
   const std::size_t n = period > 0 ? period : u.size() - lead_in;
   std::vector<double> measured(n);
   for (std::size_t t = 0; t < n; ++t) measured[t] = u[lead_in + t] - offset;
@@ -60,11 +60,11 @@ Figure SpectrumFigure(const PlotInput& input) {
     plots += (plots.empty() ? "plot " : ", ") + std::string("$") + name +
              " using 1:2 with lines lw 2 lc " + std::to_string(series) + " title " +
              GnuplotScript::Quote("Φu(ω), " + BoundLabel(*row));
-    if (row->signal.is_object()) {
+    if (row->signal && row->signal->u) {
       const std::string lines = name + "_periodogram";
-      script.DataBlock(lines, Periodogram(row->signal, ts));
+      script.DataBlock(lines, Periodogram(*row->signal, ts));
       plots += ", $" + lines + " using 1:2 with points pt 7 ps 0.5 lc " + std::to_string(series) +
-               " title " + GnuplotScript::Quote("periodogram of the " + row->signal.value("type", std::string("gaussian")) +
+               " title " + GnuplotScript::Quote("periodogram of the " + std::string(ToString(row->signal->type)) +
                                                 " signal, " + BoundLabel(*row));
     }
   }

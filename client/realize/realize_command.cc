@@ -12,6 +12,8 @@
 #include "client/result_source.h"
 #include "core/design/fisher_information.h"
 #include "core/invalid_argument.h"
+#include "core/job/json_archive.h"
+#include "core/job/result_parts.h"
 #include "core/job/signal_jobs.h"
 #include "core/job/signal_section.h"
 
@@ -121,9 +123,9 @@ int Realize(const RealizeCli& cli) {
   const double ts = input.setup.sampling_period_s;
   WriteCsv(cli.out, ts, PlayedSignal(signal));
   if (cli.json_output) {
-    json summary = SignalJson(signal, cost);
-    summary.erase("u");
-    std::cout << json{{"out", cli.out}, {"sampling_time", ts}, {"signal", summary}}.dump(2) << "\n";
+    result::Signal summary = SignalResult(signal, cost);
+    summary.u.reset();  // the CSV holds the samples
+    std::cout << json{{"out", cli.out}, {"sampling_time", ts}, {"signal", ToJson(summary)}}.dump(2) << "\n";
   } else {
     PrintText(cli, signal, cost, ts);
   }

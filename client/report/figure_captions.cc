@@ -23,17 +23,16 @@ std::string EstimateClause(const PlotInput& input, const std::string& what) {
 
 // The signal a design ends in: its family, how it was made, and its bound.
 std::string SignalCaption(const DesignRow& row, const PlotInput& input) {
-  const nlohmann::json& signal = row.signal;
-  const std::string type = signal.is_object() ? signal.value("type", std::string("gaussian")) : "gaussian";
-  std::string making = type == "gaussian"
-                           ? "seed " + std::to_string(signal.is_object() ? signal.value("seed", input.signal_seed)
-                                                                         : input.signal_seed)
-                           : "period " + std::to_string(signal.value("period", 0)) + " samples after a lead-in of " +
-                                 std::to_string(signal.value("lead_in", 0));
+  const std::optional<result::Signal>& signal = row.signal;
+  const std::string type = signal ? ToString(signal->type) : "gaussian";
+  std::string making = signal && signal->periodic
+                           ? "period " + std::to_string(signal->periodic->period) + " samples after a lead-in of " +
+                                 std::to_string(signal->periodic->lead_in)
+                           : "seed " + std::to_string(signal && signal->gaussian ? signal->gaussian->seed
+                                                                                 : input.signal_seed);
   std::string text = "The " + type + " input u(t) the design for " + BoundLabel(row) + " ends in (" + making +
                      ") and its instantaneous power (u(t) − u0)² with the sample mean";
-  if (signal.is_object() && signal.value("amplitude_bound", nlohmann::json()).is_number())
-    text += "; dashed: the amplitude bound u0 ± u_max";
+  if (signal && signal->amplitude_bound) text += "; dashed: the amplitude bound u0 ± u_max";
   return text + ".";
 }
 

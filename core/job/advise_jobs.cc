@@ -7,11 +7,10 @@
 #include "core/job/design_jobs.h"
 #include "core/job/identify_jobs.h"
 #include "core/job/job_work_bounds.h"
+#include "core/job/result_parts.h"
 
 namespace foid {
 namespace {
-
-using nlohmann::json;
 
 bool SameOra(const OraOptions& a, const OraOptions& b) {
   return a.pairs == b.pairs && a.band_low_rad_s == b.band_low_rad_s &&
@@ -24,44 +23,35 @@ AdvisedFree AdvisedFreeOf(const JobSpec& spec) {
   return AdvisedFree::kAll;
 }
 
-json CandidateJson(const OraCandidate& candidate) {
-  json out = OraJson(candidate.ora);
-  out.update({{"states", candidate.states},
-              {"parameters", candidate.parameters},
-              {"bias_power", candidate.bias_power},
-              {"quadrature_error", candidate.quadrature_error},
-              {"error_power", candidate.error_power},
-              {"ratio", candidate.ratio},
-              {"meets", candidate.ratio <= 1.0}});
-  return out;
+result::OraCandidate CandidateResult(const OraCandidate& candidate) {
+  return {OraResult(candidate.ora), candidate.states,    candidate.parameters,
+          candidate.bias_power,     candidate.quadrature_error, candidate.error_power,
+          candidate.ratio,          candidate.ratio <= 1.0};
 }
 
-json AdviceJson(const OraAdvice& advice, const OraAdviceProblem& problem, bool designed) {
-  json candidates = json::array();
+result::Advice AdviceResult(const OraAdvice& advice, const OraAdviceProblem& problem, bool designed) {
+  result::Advice out;
+  out.criterion = "bias_power <= error_power = noise_variance * parameters / samples";
+  out.units = {"rad/s", "(output units)^2", "(output units)^2", "(input units)^2"};
+  out.reference = {OraResult(advice.reference), advice.reference_from_spec ? "plant_ora" : "default",
+                   advice.reference_change};
+  out.data_band = {advice.data_band_low_rad_s, advice.data_band_high_rad_s};
+  out.input = {designed ? "design" : "white", problem.spectrum[0], static_cast<int>(problem.spectrum.size())};
+  out.noise_variance = problem.noise_variance;
+  out.samples = problem.samples;
   double quadrature_error = advice.model_ora.quadrature_error;
   for (const OraCandidate& candidate : advice.candidates) {
-    candidates.push_back(CandidateJson(candidate));
+    out.candidates.push_back(CandidateResult(candidate));
     quadrature_error = std::max(quadrature_error, candidate.quadrature_error);
   }
-  json reference = OraJson(advice.reference);
-  reference["source"] = advice.reference_from_spec ? "plant_ora" : "default";
-  reference["change"] = advice.reference_change;
-  return {{"criterion", "bias_power <= error_power = noise_variance * parameters / samples"},
-          {"units", {{"band", "rad/s"}, {"bias_power", "(output units)^2"},
-                     {"error_power", "(output units)^2"}, {"input_power", "(input units)^2"}}},
-          {"reference", reference},
-          {"data_band", {advice.data_band_low_rad_s, advice.data_band_high_rad_s}},
-          {"input", {{"source", designed ? "design" : "white"},
-                     {"power", problem.spectrum[0]},
-                     {"fir_length", problem.spectrum.size()}}},
-          {"noise_variance", problem.noise_variance},
-          {"samples", problem.samples},
-          {"quadrature", {{"grid_points", advice.grid_points}, {"max_error", quadrature_error}}},
-          {"candidates", candidates},
-          {"chosen", advice.chosen ? json(*advice.chosen) : json(nullptr)},
-          {"choice", advice.chosen ? CandidateJson(advice.candidates[*advice.chosen]) : json(nullptr)},
-          {"model_ora", CandidateJson(advice.model_ora)},
-          {"warnings", advice.warnings}};
+  out.quadrature = {advice.grid_points, quadrature_error};
+  if (advice.chosen) {
+    out.chosen = static_cast<int>(*advice.chosen);
+    out.choice = CandidateResult(advice.candidates[*advice.chosen]);
+  }
+  out.model_ora = CandidateResult(advice.model_ora);
+  out.warnings = advice.warnings;
+  return out;
 }
 
 }  // namespace
@@ -80,7 +70,7 @@ JobSpec AsAdviseSpec(JobSpec spec) {
   return spec;
 }
 
-json RunAdviseJob(const JobSpec& spec, const PlantModel& model, const std::vector<int>& free) {
+JobResult RunAdviseJob(const JobSpec& spec, const PlantModel& model, const std::vector<int>& free) {
   OraAdviceProblem problem;
   problem.plant = spec.plant;
   problem.model_ora = spec.model_ora;
@@ -93,25 +83,18 @@ json RunAdviseJob(const JobSpec& spec, const PlantModel& model, const std::vecto
       IsFinerReference(spec.plant_ora, spec.model_ora, spec.sampling_period_s, spec.samples,
                        spec.advise.max_pairs))
     problem.reference = spec.plant_ora;
-  json design = nullptr;
+  AdviseResult result;
   if (spec.advise.has_design) {
     const SpecDesign designed = DesignSpecInput(spec, model, free);
-    if (!designed.error.is_null())
-      return {{"kind", "advise"}, {"status", "failed"}, {"error", designed.error},
-              {"result", {{"design", designed.design_json}}}};
+    result.design = result::AdviceDesign{designed.report.spectrum, designed.report.objective,
+                                         spec.design.power_bound};
+    if (designed.error) return FinishedJob(JobKind::kAdvise, designed.error, std::move(result));
     problem.spectrum = designed.design.c;
-    design = {{"spectrum", designed.design_json["spectrum"]},
-              {"objective", designed.design_json["objective"]},
-              {"power_bound", spec.design.power_bound ? json(*spec.design.power_bound) : json(nullptr)}};
   } else {
     problem.spectrum = {spec.advise.input_power};
   }
-  const OraAdvice advice = AdviseOra(problem);
-  return {{"kind", "advise"},
-          {"status", "done"},
-          {"error", nullptr},
-          {"result", {{"advice", AdviceJson(advice, problem, spec.advise.has_design)},
-                      {"design", design}}}};
+  result.advice = AdviceResult(AdviseOra(problem), problem, spec.advise.has_design);
+  return FinishedJob(JobKind::kAdvise, std::nullopt, std::move(result));
 }
 
 }  // namespace foid

@@ -2,8 +2,8 @@
 
 #include <vector>
 
-#include <nlohmann/json.hpp>
 
+#include "core/job/job_result.h"
 #include "core/job/job_runner.h"
 
 namespace foid {
@@ -19,10 +19,8 @@ JobSpec AsAdviseSpec(JobSpec spec);
 /// The `advise` job (core/design/ora_advisor.h; docs/design.md, "ORA advisor"): Φu from the spec's
 /// design (solved here on `model`, the spec's model_ora) or a white input of advise.input_power;
 /// the reference is plant_ora when it differs from model_ora and is finer than every candidate,
-/// else the default. Result: {"advice": {criterion, reference, data_band, input, quadrature,
-/// candidates [...], chosen, model_ora, warnings}, "design": {spectrum, objective} or null}. A
-/// design that fails makes the job fail with the design's error.
-nlohmann::json RunAdviseJob(const JobSpec& spec, const PlantModel& model,
-                            const std::vector<int>& free);
+/// else the default. A design that fails makes the job fail with the design's error (and no
+/// advice; `design` then shows the failed spectrum).
+JobResult RunAdviseJob(const JobSpec& spec, const PlantModel& model, const std::vector<int>& free);
 
 }  // namespace foid

@@ -13,8 +13,6 @@
 namespace foid {
 namespace {
 
-using nlohmann::json;
-
 // A/D/E solves under an amplitude bound: the second is the fixed point when only a power bound
 // binds (the design's shape does not change with it); an application constraint or a spectrum
 // bound may move the shape, and a few more solves settle it.
@@ -22,10 +20,6 @@ constexpr int kMaxAmplitudeSolves = 6;
 // The min-power signal is scaled this much above the exact power its information needs, so
 // that the check with the realized information is satisfied after rounding.
 constexpr double kRequirementSafety = 1.0 + 1e-9;
-
-json ErrorJson(const std::string& field, const std::string& rule) {
-  return {{"field", field}, {"rule", rule}};
-}
 
 const char* FamilyName(const JobSpec& spec) { return ToString(spec.design.signal.family); }
 
@@ -61,10 +55,10 @@ void DesignMinPower(const JobSpec& spec, const DiscreteOeModel& model, const std
   FOID_INVARIANT(requirement);
   const double bound = *spec.design.signal.amplitude_bound;
   out.designed = solve(problem);
-  if (!out.designed.error.is_null()) return;
+  if (out.designed.error) return;
   const double least_power = out.designed.design.power;
   if (least_power > bound * bound) {
-    out.designed.error = ErrorJson(
+    out.designed.error = JobError(
         "design.signal.amplitude_bound",
         "no signal with |u − u0| ≤ u_max = " + FormatValue(bound) +
             " has a mean square above u_max² = " + FormatValue(bound * bound) +
@@ -79,7 +73,7 @@ void DesignMinPower(const JobSpec& spec, const DiscreteOeModel& model, const std
   const ApplicationCheck check =
       CheckApplicationInformation(fim, signal.sample_power, spec.samples, *requirement);
   if (!std::isfinite(check.power_needed) || check.power_needed <= 0.0) {
-    out.designed.error = ErrorJson(
+    out.designed.error = JobError(
         "design.signal.type",
         std::string("the ") + FamilyName(spec) +
             " signal of the least-costly spectrum carries no information in some direction of θ "
@@ -88,12 +82,9 @@ void DesignMinPower(const JobSpec& spec, const DiscreteOeModel& model, const std
   }
   const double factor = std::sqrt(check.power_needed / signal.sample_power) * kRequirementSafety;
   out.signal = ScaleSignal(signal, factor);
-  out.steps.push_back({{"bound", least_power},
-                       {"power", out.signal.sample_power},
-                       {"peak", out.signal.peak},
-                       {"scale", factor}});
+  out.steps.push_back({least_power, out.signal.sample_power, out.signal.peak, factor});
   if (out.signal.peak > bound) {
-    out.designed.error = ErrorJson(
+    out.designed.error = JobError(
         "design.signal.amplitude_bound",
         std::string("the ") + FamilyName(spec) +
             " signal that meets the application requirement (power " +
@@ -119,13 +110,11 @@ void DesignLargestFit(const JobSpec& spec, const DiscreteOeModel& model, const s
   if (problem.power_bound) problem.power_bound = std::min(*problem.power_bound, bound * bound);
   for (int solve_count = 1;; ++solve_count) {
     out.designed = solve(problem);
-    if (!out.designed.error.is_null()) return;
+    if (out.designed.error) return;
     out.signal = Realize(spec, model, out.designed.design, true);
     const double fit = out.signal.scale;  // u_max / peak when the bound scaled it, else 1
-    out.steps.push_back({{"bound", problem.power_bound ? *problem.power_bound : *problem.spectrum_bound},
-                         {"power", out.designed.design.power},
-                         {"peak", out.signal.peak / fit},
-                         {"scale", fit}});
+    out.steps.push_back({problem.power_bound ? *problem.power_bound : *problem.spectrum_bound,
+                         out.designed.design.power, out.signal.peak / fit, fit});
     // Within a part in 10^6 of the bound, or out of solves: the scaled signal is the answer.
     if (fit >= 1.0 - 1e-6 || solve_count == kMaxAmplitudeSolves) break;
     amplitude_limited = true;
@@ -146,7 +135,7 @@ SignalDesign DesignSignal(const JobSpec& spec, const DiscreteOeModel& model,
   SignalDesign out;
   if (!spec.design.signal.amplitude_bound) {
     out.designed = solve(problem);
-    if (!out.designed.error.is_null()) return out;
+    if (out.designed.error) return out;
     out.signal = Realize(spec, model, out.designed.design, false);
     Finish(spec, model, free, requirement, out);
   } else if (problem.objective == DesignObjective::kMinPower) {

@@ -6,11 +6,12 @@
 
 #include <functional>
 #include <optional>
+#include <vector>
 
 #include <Eigen/Dense>
-#include <nlohmann/json.hpp>
-
 #include "core/design/input_design.h"
+#include "core/job/design_result.h"
+#include "core/job/job_error.h"
 #include "core/job/job_spec.h"
 #include "core/job/signal_jobs.h"
 #include "core/simulation/signal_family.h"
@@ -20,8 +21,8 @@ namespace foid {
 /// The design of a spec with the design job's descriptions (core/job/design_jobs.h).
 struct SpecDesign {
   InputDesign design;
-  nlohmann::json design_json;  ///< The design job's result object, less "signal".
-  nlohmann::json error;        ///< {"field", "rule"} when no design was found, else null.
+  DesignResult report;             ///< What the design job reports, less the signal.
+  std::optional<JobError> error;   ///< Why no design was found.
 };
 
 /// A design and the signal it ends in.
@@ -29,9 +30,8 @@ struct SignalDesign {
   SpecDesign designed;
   RealizedSignal signal;  ///< Meaningful only when designed.error is null.
   SignalCost cost;        ///< Likewise.
-  /// The amplitude-limited search, one entry a step: {"bound", "power", "peak", "scale"};
-  /// empty without an amplitude bound.
-  nlohmann::json steps = nlohmann::json::array();
+  /// The amplitude-limited search, one entry a solve; empty without an amplitude bound.
+  std::vector<result::AmplitudeStep> steps;
 };
 
 /// Solves the design by `solve` and realizes it with spec.design.signal:

@@ -10,7 +10,8 @@
 #include "core/job/signal_jobs.h"
 #include "core/invalid_argument.h"
 #include "core/job/job_work_bounds.h"
-#include "core/job/json_matrix.h"
+#include "core/job/json_archive.h"
+#include "core/job/result_parts.h"
 #include "core/job/min_power_jobs.h"
 #include "core/job/monte_carlo_json.h"
 #include "core/job/robust_jobs.h"
@@ -70,51 +71,18 @@ InputDesignProblem DesignProblemOf(const JobSpec& spec, const Eigen::MatrixXd& h
   return problem;
 }
 
-// DesignInput, or with design.robust the robust design beside its nominal twin: then
-// `robust` receives RobustJson (else it is left null).
-InputDesign SolveDesign(const JobSpec& spec, const FisherInformationBasis& basis,
-                        InputDesignProblem problem, json& robust) {
-  if (!spec.design.robust) return DesignInput(basis, problem, SolverOptions(spec));
+// DesignInput, or with design.robust the robust design beside its nominal twin.
+struct SolvedDesign {
+  InputDesign design;
+  std::optional<result::Robust> robust;
+};
+SolvedDesign SolveDesign(const JobSpec& spec, const FisherInformationBasis& basis,
+                         InputDesignProblem problem) {
+  if (!spec.design.robust) return {DesignInput(basis, problem, SolverOptions(spec)), std::nullopt};
   problem.scenarios = RobustScenarios(spec, CriterionOf(spec));
   RobustDesign design = DesignRobustInput(basis, problem, SolverOptions(spec));
-  robust = RobustJson(spec, design);
-  return std::move(design.robust);
-}
-
-// Every solve of the recovery ladder, in order; seconds are the sum over them.
-json SolverJson(const InputDesign& design) {
-  json attempts = json::array();
-  for (const SolverAttempt& attempt : design.attempts) {
-    attempts.push_back({{"name", attempt.name},
-                        {"variant", attempt.variant},
-                        {"status", ToString(attempt.status)},
-                        {"iterations", attempt.iterations},
-                        {"seconds", attempt.seconds},
-                        {"message", attempt.message}});
-  }
-  return {{"name", design.solver},
-          {"status", ToString(design.status)},
-          {"iterations", design.iterations},
-          {"seconds", design.solver_seconds},
-          {"message", design.reason},
-          {"attempts", std::move(attempts)},
-          {"least_costly_power",
-           design.least_costly_power ? json(*design.least_costly_power) : json(nullptr)},
-          {"certificate", design.certificate.empty() ? json(nullptr) : json(design.certificate)}};
-}
-
-json DesignJson(const InputDesign& design, const DesignObjective objective) {
-  const bool solved = !design.c.empty();
-  return {{"spectrum",
-           {{"c", design.c},
-            {"power", design.power},
-            {"max", solved ? SpectrumMaximum(design.c) : 0.0}}},
-          {"fim", MatrixJson(design.fim)},
-          {"covariance_bound", MatrixJson(design.covariance_bound)},
-          {"objective", {{"name", ToString(objective)}, {"value", design.objective_value}}},
-          {"application", ApplicationCheckJson(design.application)},
-          {"condition_number", design.whitened_condition_number},
-          {"solver", SolverJson(design)}};
+  result::Robust robust = RobustResult(spec, design);
+  return {std::move(design.robust), std::move(robust)};
 }
 
 bool Solved(const InputDesign& design) { return !design.c.empty(); }
@@ -138,28 +106,22 @@ MonteCarloSetup MonteCarloSetupOf(const JobSpec& spec, const std::vector<double>
   return setup;
 }
 
-json Envelope(const char* kind, bool done, const json& error, json result) {
-  return {{"kind", kind}, {"status", done ? "done" : "failed"}, {"error", error},
-          {"result", std::move(result)}};
-}
-
-json SolverError(const InputDesign& design) {
-  if (design.field != "design") return {{"field", design.field}, {"rule", design.reason}};
-  return {{"field", design.field},
-          {"rule", std::string("the design SDP ended ") + ToString(design.status) +
-                       (design.reason.empty() ? "" : ": " + design.reason)}};
+JobError SolverError(const InputDesign& design) {
+  if (design.field != "design") return {design.field, design.reason};
+  return {design.field, std::string("the design SDP ended ") + ToString(design.status) +
+                            (design.reason.empty() ? "" : ": " + design.reason)};
 }
 
 // The SDP of `problem` solved for the spec, checked and described as the design job reports
 // it: what the design job, the advisor and each power bound of an experiment share.
 SpecDesign SolveSpecDesign(const JobSpec& spec, const FisherInformationBasis& basis,
                            const Eigen::MatrixXd& hessian, const InputDesignProblem& problem) {
-  json robust;
+  SolvedDesign solved = SolveDesign(spec, basis, problem);
   SpecDesign out;
-  out.design = SolveDesign(spec, basis, problem, robust);
+  out.design = std::move(solved.design);
   CheckIfUnconstrained(spec, basis, hessian, out.design);
-  out.design_json = DesignJson(out.design, spec.design.objective);
-  if (!robust.is_null()) out.design_json["robust"] = std::move(robust);
+  out.report = DesignResultOf(out.design, spec.design.objective);
+  out.report.robust = std::move(solved.robust);
   if (!Solved(out.design)) out.error = SolverError(out.design);
   return out;
 }
@@ -174,11 +136,11 @@ SpecDesign DesignSpecInput(const JobSpec& spec, const PlantModel& model,
                                       ? ApplicationHessianOf(spec, model, free)
                                       : Eigen::MatrixXd();
   SpecDesign out = SolveSpecDesign(spec, basis, hessian, DesignProblemOf(spec, hessian));
-  if (spec.design.has_application) out.design_json["application_hessian"] = MatrixJson(hessian);
+  if (spec.design.has_application) out.report.application_hessian = hessian;
   return out;
 }
 
-json RunDesignJob(const JobSpec& spec, const PlantModel& model, const std::vector<int>& free) {
+JobResult RunDesignJob(const JobSpec& spec, const PlantModel& model, const std::vector<int>& free) {
   const FisherInformationBasis basis =
       ComputeFisherInformationBasis(model.oe, free, spec.noise_variance, spec.design.fir_length);
   const Eigen::MatrixXd hessian = spec.design.has_application
@@ -187,12 +149,12 @@ json RunDesignJob(const JobSpec& spec, const PlantModel& model, const std::vecto
   SignalDesign out = DesignSignal(
       spec, model.oe, free, DesignProblemOf(spec, hessian), RequirementOf(spec, hessian),
       [&](const InputDesignProblem& problem) { return SolveSpecDesign(spec, basis, hessian, problem); });
-  json& design_json = out.designed.design_json;
-  if (spec.design.has_application) design_json["application_hessian"] = MatrixJson(hessian);
-  if (!out.steps.empty()) design_json["amplitude_search"] = out.steps;
-  const bool solved = out.designed.error.is_null();
-  if (solved) design_json["signal"] = SignalJson(out.signal, out.cost);
-  return Envelope("design", solved, out.designed.error, std::move(design_json));
+  DesignJobResult result;
+  result.design = std::move(out.designed.report);
+  if (spec.design.has_application) result.design.application_hessian = hessian;
+  if (!out.steps.empty()) result.design.amplitude_search = std::move(out.steps);
+  if (!out.designed.error) result.design.signal = SignalResult(out.signal, out.cost);
+  return FinishedJob(JobKind::kDesign, out.designed.error, std::move(result));
 }
 
 std::vector<std::optional<double>> ExperimentPowerBounds(const JobSpec& spec) {
@@ -218,8 +180,8 @@ ExperimentInput DesignExperimentInput(const JobSpec& spec, const PlantModel& mod
       spec, model.oe, free, problem, Requirement(spec, input.hessian),
       [&](const InputDesignProblem& p) { return SolveSpecDesign(spec, basis, input.hessian, p); });
   input.designed = std::move(designed.designed);
-  if (!designed.steps.empty()) input.designed.design_json["amplitude_search"] = designed.steps;
-  if (!input.designed.error.is_null()) return input;
+  if (!designed.steps.empty()) input.designed.report.amplitude_search = std::move(designed.steps);
+  if (input.designed.error) return input;
   input.signal = std::move(designed.signal);
   input.cost = std::move(designed.cost);
   input.setup = MonteCarloSetupOf(spec, input.designed.design.c, plant.continuous.state_space,
@@ -258,11 +220,12 @@ json RunExperimentRuns(const JobSpec& spec, const ExperimentInput& input, int bo
   // The bound's design is carried by its first unit only, whose row the merge keeps: copies in
   // the other units made a 10^4-run experiment's 400 unit outputs twice as long to store,
   // parse and merge.
-  json row = {{"power_bound", bound ? json(*bound) : json(nullptr)}};
-  if (first_run == 0) row["design"] = input.designed.design_json;
+  result::ExperimentRow row;
+  row.power_bound = bound;
+  if (first_run == 0) row.design = input.designed.report;
   json runs = json::array();
-  if (!input.designed.error.is_null()) {
-    row["error"] = input.designed.error;
+  if (input.designed.error) {
+    row.error = input.designed.error;
   } else {
     // The input a user takes to the lab (and `foid export` to MATLAB); each Monte-Carlo run
     // draws its own realization from the same spectrum. Carried by the bound's first unit too,
@@ -271,41 +234,47 @@ json RunExperimentRuns(const JobSpec& spec, const ExperimentInput& input, int bo
     // size could not be stored or sent.
     if (first_run == 0 && static_cast<std::int64_t>(bound_count) * spec.samples <=
                               kMaximumExperimentSignalSamples)
-      row["signal"] = SignalJson(input.signal, input.cost);
+      row.signal = SignalResult(input.signal, input.cost);
     for (const MonteCarloRun& run : RunMonteCarloTrials(input.setup, first_run, run_count))
       runs.push_back(ToJson(run));
   }
   return {{"bound_index", bound_index},
           {"first_run", first_run},
-          {"row", row},
+          {"row", ToJson(row)},
           {"runs", runs},
           {"plant_states", input.plant_states},
-          {"application_hessian", MatrixJson(input.hessian)}};
+          {"application_hessian", WriteJsonValue(input.hessian)}};
 }
 
-json MergeExperimentBounds(const JobSpec& spec, const DiscreteOeModel& model,
-                           const std::vector<int>& free, const std::vector<json>& outputs) {
+JobResult MergeExperimentBounds(const JobSpec& spec, const DiscreteOeModel& model,
+                                const std::vector<int>& free, const std::vector<json>& outputs) {
   const std::size_t bound_count = ExperimentPowerBounds(spec).size();
   Require(!outputs.empty(), "units", "an experiment needs the output of every unit");
-  std::vector<json> rows(bound_count);
+  std::vector<std::optional<result::ExperimentRow>> rows(bound_count);
   std::vector<std::vector<MonteCarloRun>> runs(bound_count);
   for (const json& output : outputs) {
     const std::size_t b = output.at("bound_index").get<std::size_t>();
     Require(b < bound_count, "units.bound_index", "must index experiment.power_bounds");
     // The first unit's row carries the bound's design and realized input.
-    if (output.at("first_run").get<int>() == 0) rows[b] = output.at("row");
+    if (output.at("first_run").get<int>() == 0)
+      rows[b] = FromJson<result::ExperimentRow>(output.at("row"), "units.row");
     for (const json& run : output.at("runs")) runs[b].push_back(MonteCarloRunFromJson(run));
   }
-  json table = json::array();
-  json last_summary;
+  ExperimentResult result;
+  result::MonteCarlo& monte_carlo = result.monte_carlo;
+  monte_carlo.runs = spec.experiment.runs;
+  monte_carlo.seed = spec.experiment.seed;
+  monte_carlo.plant_states = outputs.front().at("plant_states").get<int>();
+  ReadJsonValue(outputs.front().at("application_hessian"), "units.application_hessian",
+                result.application_hessian);
   MonteCarloSetup setup;  // SummarizeMonteCarlo reads only θ0 and the free indices.
   setup.model = model;
   setup.free = free;
   for (std::size_t b = 0; b < bound_count; ++b) {
-    Require(!rows[b].is_null(), "units",
+    Require(rows[b].has_value(), "units",
             "the first unit (run 0) of power bound " + std::to_string(b) + " is missing");
-    json row = rows[b];
-    if (!row.contains("error")) {
+    result::ExperimentRow row = std::move(*rows[b]);
+    if (!row.error) {
       std::sort(runs[b].begin(), runs[b].end(),
                 [](const MonteCarloRun& x, const MonteCarloRun& y) { return x.index < y.index; });
       for (int r = 0; r < spec.experiment.runs; ++r) {
@@ -316,34 +285,25 @@ json MergeExperimentBounds(const JobSpec& spec, const DiscreteOeModel& model,
       Require(static_cast<int>(runs[b].size()) == spec.experiment.runs, "units",
               "power bound " + std::to_string(b) + " has more runs than experiment.runs");
       const MonteCarloSummary summary = SummarizeMonteCarlo(setup, runs[b]);
-      json estimates = json::array();
-      for (const MonteCarloRun& run : runs[b]) estimates.push_back(run.theta);
-      row.update({{"mape", summary.mape_percent},
-                  {"mean_estimate", summary.mean_estimate},
-                  {"standard_deviation", summary.standard_deviation},
-                  {"inside_share", summary.inside_share},
-                  {"mean_sample_power", summary.mean_sample_power},
-                  {"max_instantaneous_power", summary.max_instantaneous_power},
-                  {"failed_runs", summary.failed_runs},
-                  {"estimates", estimates}});
-      last_summary = row;
+      result::RowStatistics statistics{summary.mape_percent,       summary.mean_estimate,
+                                       summary.standard_deviation, summary.inside_share,
+                                       summary.mean_sample_power,  summary.max_instantaneous_power,
+                                       summary.failed_runs,        {}};
+      for (const MonteCarloRun& run : runs[b]) statistics.estimates.push_back(run.theta);
+      monte_carlo.mape = statistics.mape;
+      monte_carlo.inside_share = statistics.inside_share;
+      row.statistics = std::move(statistics);
     }
-    table.push_back(row);
+    monte_carlo.table.push_back(std::move(row));
   }
-  json monte_carlo = {{"runs", spec.experiment.runs},
-                      {"seed", spec.experiment.seed},
-                      {"plant_states", outputs.front().at("plant_states")},
-                      {"table", table}};
-  if (!last_summary.is_null()) {
-    monte_carlo["mape"] = last_summary["mape"];
-    monte_carlo["inside_share"] = last_summary["inside_share"];
-  }
-  return Envelope("experiment", !last_summary.is_null(), nullptr,
-                  {{"monte_carlo", monte_carlo},
-                   {"application_hessian", outputs.front().at("application_hessian")}});
+  // A row's failure is reported in its row; the experiment is done when any row was solved.
+  const bool any_row_solved = monte_carlo.mape.has_value();
+  JobResult out = FinishedJob(JobKind::kExperiment, std::nullopt, std::move(result));
+  if (!any_row_solved) out.status = JobStatus::kFailed;
+  return out;
 }
 
-json RunExperimentJob(const JobSpec& spec, const PlantModel& model, const std::vector<int>& free) {
+JobResult RunExperimentJob(const JobSpec& spec, const PlantModel& model, const std::vector<int>& free) {
   if (spec.experiment.mode == ExperimentMode::kMinPower) return RunMinPowerExperiment(spec, model, free);
   std::vector<json> outputs;
   const int bound_count = static_cast<int>(ExperimentPowerBounds(spec).size());

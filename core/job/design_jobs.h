@@ -7,6 +7,7 @@
 
 #include "core/experiment/monte_carlo.h"
 #include "core/job/amplitude_design.h"
+#include "core/job/job_result.h"
 #include "core/job/job_runner.h"
 
 namespace foid {
@@ -20,8 +21,7 @@ SpecDesign DesignSpecInput(const JobSpec& spec, const PlantModel& model,
 /// (DesignSignal: design.signal's family within its amplitude bound). Result keys: spectrum,
 /// fim, covariance_bound, objective, application, solver, signal, and amplitude_search with an
 /// amplitude bound.
-nlohmann::json RunDesignJob(const JobSpec& spec, const PlantModel& model,
-                            const std::vector<int>& free);
+JobResult RunDesignJob(const JobSpec& spec, const PlantModel& model, const std::vector<int>& free);
 
 /// The power bounds an experiment sweeps: experiment.power_bounds, or design.power_bound alone.
 std::vector<std::optional<double>> ExperimentPowerBounds(const JobSpec& spec);
@@ -30,7 +30,7 @@ std::vector<std::optional<double>> ExperimentPowerBounds(const JobSpec& spec);
 /// bound and with objective min-power), V''app over the free parameters, and the Monte-Carlo
 /// setup along the designed spectrum, simulating the plant at plant_ora.
 struct ExperimentInput {
-  SpecDesign designed;      ///< design_json is the result's "design" object.
+  SpecDesign designed;      ///< report is the result's "design" object.
   RealizedSignal signal;    ///< The signal the design ends in (design.signal), with its cost.
   SignalCost cost;
   Eigen::MatrixXd hessian;  ///< V''app by the spec's criterion (the default without one).
@@ -62,13 +62,13 @@ nlohmann::json RunExperimentRuns(const JobSpec& spec, const ExperimentInput& inp
 
 /// Combines the outputs of RunExperimentBound covering every run of every bound (any order,
 /// any split) into the experiment's result; the split does not change a single number.
-nlohmann::json MergeExperimentBounds(const JobSpec& spec, const DiscreteOeModel& model,
-                                     const std::vector<int>& free,
-                                     const std::vector<nlohmann::json>& outputs);
+JobResult MergeExperimentBounds(const JobSpec& spec, const DiscreteOeModel& model,
+                                const std::vector<int>& free,
+                                const std::vector<nlohmann::json>& outputs);
 
 /// The `experiment` job: for each power bound, design → R Monte-Carlo runs of realize →
 /// simulate (plant_ora) → identify; the paper's Table 1-3 layout in monte_carlo.table.
-nlohmann::json RunExperimentJob(const JobSpec& spec, const PlantModel& model,
-                                const std::vector<int>& free);
+JobResult RunExperimentJob(const JobSpec& spec, const PlantModel& model,
+                           const std::vector<int>& free);
 
 }  // namespace foid

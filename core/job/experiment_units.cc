@@ -70,7 +70,7 @@ nlohmann::json RunJobUnit(const JobSpec& spec, const JobUnit& unit) {
 
 nlohmann::json RunJobUnit(const JobSpec& spec, const JobUnit& unit, ExperimentInputCache& inputs,
                           std::string_view spec_key) {
-  if (unit.run_count == 0) return RunJob(spec);
+  if (unit.run_count == 0) return RunJobJson(spec);
   Require(spec.kind == JobKind::kExperiment, "unit.run_count",
           "must be 0 for a job that is not an experiment");
   const std::optional<double> bound =
@@ -82,23 +82,25 @@ nlohmann::json RunJobUnit(const JobSpec& spec, const JobUnit& unit, ExperimentIn
   return RunExperimentRuns(spec, input, unit.bound_index, unit.first_run, unit.run_count);
 }
 
-nlohmann::json MergeJobUnits(const JobSpec& spec, const std::vector<nlohmann::json>& outputs) {
+nlohmann::json MergePartUnits(const JobSpec& spec, const std::vector<nlohmann::json>& outputs) {
+  Require(spec.placement.part.has_value(), "placement.part", "only a part's units are merged as a part");
+  const JobPart& part = *spec.placement.part;
+  Require(outputs.size() == part.units.size(), "units", "a part needs every unit it names");
+  return {{"kind", ToString(spec.kind)},
+          {"status", ToString(JobStatus::kDone)},
+          {"part", {{"job", part.parent_job}, {"coordinator", part.coordinator}, {"index", part.index}}},
+          {"units", outputs}};
+}
+
+JobResult MergeJobUnits(const JobSpec& spec, const std::vector<nlohmann::json>& outputs) {
   Require(!outputs.empty(), "units", "a job needs the output of at least one unit");
-  if (spec.placement.part) {
-    const JobPart& part = *spec.placement.part;
-    Require(outputs.size() == part.units.size(), "units", "a part needs every unit it names");
-    return {{"kind", ToString(spec.kind)},
-            {"status", "done"},
-            {"part", {{"job", part.parent_job}, {"coordinator", part.coordinator},
-                      {"index", part.index}}},
-            {"units", outputs}};
-  }
+  Require(!spec.placement.part, "placement.part", "a part's units are merged by MergePartUnits");
   const bool whole_job = outputs.size() == 1 && outputs.front().contains("kind");
-  if (whole_job) return outputs.front();
+  if (whole_job) return JobResultFromJson(outputs.front());
   Require(spec.kind == JobKind::kExperiment, "units", "only an experiment is split into units");
   const PlantModel model = BuildPlantModel(spec.plant, spec.model_ora, spec.sampling_period_s);
   const std::vector<int> free = ResolveFreeParameters(spec, model.oe);
-  nlohmann::json merged = MergeExperimentBounds(spec, model.oe, free, outputs);
+  JobResult merged = MergeExperimentBounds(spec, model.oe, free, outputs);
   AddJobModel(merged, spec, model, free);
   return merged;
 }

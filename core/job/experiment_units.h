@@ -6,6 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/job/job_result.h"
+
 #include "core/job/job_spec.h"
 
 namespace foid {
@@ -55,9 +57,13 @@ nlohmann::json RunJobUnit(const JobSpec& spec, const JobUnit& unit, ExperimentIn
                           std::string_view spec_key);
 
 /// Combines the outputs of every unit of PlanJobUnits (any order) into the job's result,
-/// exactly what RunJob(spec) returns. Throws InvalidArgument if a unit is missing. A part's
-/// result is not merged: {"kind", "status": "done", "part": {job, coordinator, index},
-/// "units": [outputs in the part's order]}, which its coordinator merges with its other units.
-nlohmann::json MergeJobUnits(const JobSpec& spec, const std::vector<nlohmann::json>& outputs);
+/// exactly what RunJob(spec) returns; a whole-job unit's output is read strictly (a worker's
+/// bytes are checked against the contract). Throws InvalidArgument if a unit is missing.
+JobResult MergeJobUnits(const JobSpec& spec, const std::vector<nlohmann::json>& outputs);
+
+/// A part of a spread experiment (placement.part) is not merged: {"kind", "status": "done",
+/// "part": {job, coordinator, index}, "units": [outputs in the part's order]}, which its
+/// coordinator merges with its other units.
+nlohmann::json MergePartUnits(const JobSpec& spec, const std::vector<nlohmann::json>& outputs);
 
 }  // namespace foid

@@ -34,8 +34,8 @@ std::string Short(double value) {
   return buffer;
 }
 
-nlohmann::json RemovedJson(const RemovedTrend& removed, double sampling_period_s) {
-  return {{"offset", removed.offset}, {"slope_per_s", removed.slope_per_sample / sampling_period_s}};
+result::Trend RemovedTrendResult(const RemovedTrend& removed, double sampling_period_s) {
+  return {removed.offset, removed.slope_per_sample / sampling_period_s};
 }
 
 // G(0) of the plant: the order-0 coefficients' ratio (nullopt for a plant with a pole at 0).
@@ -86,13 +86,13 @@ std::vector<std::string> IdentifyDataWarnings(const JobSpec& spec) {
   return warnings;
 }
 
-nlohmann::json PreprocessIdentifyData(JobSpec& spec) {
-  nlohmann::json out = {{"method", ToString(spec.data_preprocessing)}};
+result::Preprocess PreprocessIdentifyData(JobSpec& spec) {
+  result::Preprocess out{ToString(spec.data_preprocessing), std::nullopt, std::nullopt};
   if (spec.data_preprocessing == DataPreprocessing::kNone) return out;
   PreprocessedSignal u = PreprocessSignal(spec.data_u, spec.data_preprocessing);
   PreprocessedSignal y = PreprocessSignal(spec.data_y, spec.data_preprocessing);
-  out["u"] = RemovedJson(u.removed, spec.sampling_period_s);
-  out["y"] = RemovedJson(y.removed, spec.sampling_period_s);
+  out.u = RemovedTrendResult(u.removed, spec.sampling_period_s);
+  out.y = RemovedTrendResult(y.removed, spec.sampling_period_s);
   spec.data_u = std::move(u.values);
   spec.data_y = std::move(y.values);
   return out;

@@ -7,8 +7,7 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
+#include "core/job/identify_result.h"
 #include "core/job/job_spec.h"
 
 namespace foid {
@@ -22,8 +21,7 @@ namespace foid {
 std::vector<std::string> IdentifyDataWarnings(const JobSpec& spec);
 
 /// Applies spec.data_preprocessing to spec.data_u and spec.data_y in place and returns what
-/// was removed: {"method", "u": {"offset", "slope_per_s"}, "y": {…}} (only {"method"} for
-/// "none", which changes nothing).
-nlohmann::json PreprocessIdentifyData(JobSpec& spec);
+/// was removed from each channel (only the method for "none", which changes nothing).
+result::Preprocess PreprocessIdentifyData(JobSpec& spec);
 
 }  // namespace foid

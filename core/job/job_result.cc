@@ -41,6 +41,16 @@ KindResult EmptyKindResult(JobKind kind) {
   FOID_UNREACHABLE("a JobKind outside the enum");
 }
 
+JobResult FinishedJob(JobKind kind, std::optional<JobError> error, KindResult result) {
+  FOID_INVARIANT(KindOf(result) == kind);
+  JobResult out;
+  out.kind = kind;
+  out.status = error ? JobStatus::kFailed : JobStatus::kDone;
+  out.error = std::move(error);
+  out.result = std::move(result);
+  return out;
+}
+
 nlohmann::json ToJson(const JobResult& job) {
   nlohmann::json out = {{"job", WriteJsonValue(job.job)},
                         {"kind", ToString(job.kind)},
@@ -52,6 +62,7 @@ nlohmann::json ToJson(const JobResult& job) {
     FOID_INVARIANT(KindOf(*job.result) == job.kind);
     out["result"] = std::visit([](const auto& result) { return WriteJsonValue(result); }, *job.result);
   }
+  if (job.daemon) out["daemon"] = *job.daemon;
   return out;
 }
 
@@ -65,6 +76,7 @@ JobResult JobResultFromJson(const nlohmann::json& document) {
   archive.Field("timing", job.timing);
   std::optional<nlohmann::json> result;
   archive.Field("result", result);
+  archive.OmittableField("daemon", job.daemon);
   archive.Finish();
   if (result && !result->is_null()) {
     KindResult typed = EmptyKindResult(job.kind);

@@ -39,6 +39,8 @@ struct JobResult {
   std::optional<JobError> error;
   std::optional<JobTiming> timing;  ///< null for a job that failed or was cancelled before it ran
   std::optional<KindResult> result;  ///< null for a job that ended before it produced one
+  /// The daemon that holds the job, as `foid result` adds it (absent in-process and in the store).
+  std::optional<std::string> daemon;
 
   bool Done() const { return status == JobStatus::kDone; }
 };
@@ -49,6 +51,9 @@ nlohmann::json ToJson(const JobResult& job);
 /// Reads a job result strictly; throws InvalidArgument naming the first field that breaks
 /// the contract (path from the document root, e.g. "result.spectrum.c[3]").
 JobResult JobResultFromJson(const nlohmann::json& document);
+
+/// A job that ran in this process: done unless `error`, with `result` (of `kind`).
+JobResult FinishedJob(JobKind kind, std::optional<JobError> error, KindResult result);
 
 /// The alternative of KindResult that holds `kind`'s result.
 KindResult EmptyKindResult(JobKind kind);

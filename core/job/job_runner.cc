@@ -7,6 +7,7 @@
 
 #include "core/invalid_argument.h"
 #include "core/job/json_matrix.h"
+#include "core/job/result_parts.h"
 #include "core/job/advise_jobs.h"
 #include "core/job/design_jobs.h"
 #include "core/job/identify_data.h"
@@ -27,46 +28,6 @@ json ComplexList(const std::vector<std::complex<double>>& values) {
   return list;
 }
 
-
-// The "model" object of every job result: the OE structure, θ0 and the free set, and the
-// continuous ORA model and the discrete state space behind it. The last two are a few dozen
-// numbers; they are here so that `foid export` can hand a result's models to MATLAB or
-// python-control without the spec (a result file does not carry its spec).
-json JobModelJson(const PlantModel& model, const std::vector<int>& free) {
-  json out = OeModelJson(model.oe);
-  out["theta0"] = model.oe.Theta();
-  out["free"] = free;
-  out["dc_gain"] = model.discrete.DcGain();
-  out["states"] = model.continuous.state_space.states();
-  out["continuous"] = {{"num", model.continuous.numerator},
-                       {"den", model.continuous.denominator},
-                       {"state_space", StateSpaceJson(model.continuous.state_space)}};
-  out["state_space"] = StateSpaceJson(model.discrete);
-  return out;
-}
-
-json TermsJson(const std::vector<FractionalTerm>& terms) {
-  json list = json::array();
-  for (const FractionalTerm& term : terms) list.push_back({term.coefficient, term.order});
-  return list;
-}
-
-// The spec's model section and the numbers a plot or report of the result needs (the plant,
-// N, γ, the signal seed), so that a stored result stands alone: `foid plot` rebuilds the
-// models from it with ParseModelSpec. Bounded: no data, no signal.
-json JobSetupJson(const JobSpec& spec) {
-  return {{"plant", {{"num", TermsJson(spec.plant.numerator)}, {"den", TermsJson(spec.plant.denominator)}}},
-          {"model_ora", OraJson(spec.model_ora)},
-          {"plant_ora", OraJson(spec.plant_ora)},
-          {"sampling_time", spec.sampling_period_s},
-          {"samples", spec.samples},
-          {"noise_variance", spec.noise_variance},
-          {"design",
-           {{"gamma", spec.design.gamma},
-            {"confidence", spec.design.confidence},
-            {"power_bound", spec.design.power_bound ? json(*spec.design.power_bound) : json(nullptr)},
-            {"signal_seed", spec.design.signal_seed}}}};
-}
 
 const char* MethodName(SimulationMethod method) {
   switch (method) {
@@ -93,50 +54,38 @@ std::vector<double> SimulationInput(const JobSpec& spec, const std::optional<Rea
                            spec.input.power, spec.input.seed);
 }
 
-json RunSimulate(const JobSpec& spec, const PlantModel& model, const std::vector<int>& free) {
+JobResult RunSimulate(const JobSpec& spec) {
   const PlantModel plant = BuildPlantModel(spec.plant, spec.plant_ora, spec.sampling_period_s);
   const std::optional<RealizedSignal> periodic = PeriodicInput(spec);
-  const SampledSimulation simulation =
+  SampledSimulation simulation =
       SimulateSampled(plant.continuous.state_space, SimulationInput(spec, periodic), spec.sampling_period_s,
                       spec.noise_variance, spec.noise_seed, spec.simulation);
   const SimulationDiagnostics& d = simulation.diagnostics;
-  json result = {
-      {"model", JobModelJson(model, free)},
-      {"simulation",
-       {{"t", simulation.time_s},
-        {"u", simulation.input},
-        {"y", simulation.output},
-        {"y_noiseless", simulation.noiseless_output},
-        {"plant_states", plant.continuous.state_space.states()},
-        {"noise_variance", spec.noise_variance},
-        {"solver",
-         {{"name", d.solver},
-          {"method", MethodName(spec.simulation.method)},
-          {"steps", d.internal_steps},
-          {"rhs_evaluations", d.rhs_evaluations},
-          {"jacobian_evaluations", d.jacobian_evaluations},
-          {"succeeded", d.succeeded},
-          {"message", d.message}}}}}};
+  SimulateResult result;
+  result.simulation = {std::move(simulation.time_s),
+                       std::move(simulation.input),
+                       std::move(simulation.output),
+                       std::move(simulation.noiseless_output),
+                       plant.continuous.state_space.states(),
+                       spec.noise_variance,
+                       {d.solver, MethodName(spec.simulation.method), d.internal_steps, d.rhs_evaluations,
+                        d.jacobian_evaluations, d.succeeded, d.message}};
   if (periodic) {
-    json signal = SignalJson(*periodic, std::nullopt);
-    signal.erase("u");  // simulation.u holds the samples
-    result["input_signal"] = std::move(signal);
+    result.input_signal = SignalResult(*periodic, std::nullopt);
+    result.input_signal->u.reset();  // simulation.u holds the samples
   }
-  json out = {{"kind", "simulate"}, {"status", d.succeeded ? "done" : "failed"},
-              {"error", nullptr}, {"result", result}};
-  if (!d.succeeded) out["error"] = {{"field", "simulation"}, {"rule", d.message}};
-  return out;
+  std::optional<JobError> error;
+  if (!d.succeeded) error = JobError{"simulation", d.message};
+  return FinishedJob(JobKind::kSimulate, std::move(error), std::move(result));
 }
 
-json RunIdentify(const JobSpec& spec, const PlantModel& model, const std::vector<int>& free) {
+JobResult RunIdentify(const JobSpec& spec, const PlantModel& model, const std::vector<int>& free) {
   const OeEstimate estimate =
       IdentifyOutputError(spec.data_u, spec.data_y, model.oe, free, spec.identification);
-  json estimate_json = OeEstimateJson(estimate);
-  if (!spec.fractional_estimate.empty()) estimate_json["fractional"] = FractionalEstimateJson(spec);
-  return {{"kind", "identify"},
-          {"status", "done"},
-          {"error", nullptr},
-          {"result", {{"model", JobModelJson(model, free)}, {"estimate", estimate_json}}}};
+  IdentifyResult result;
+  result.estimate = EstimateResult(estimate);
+  if (!spec.fractional_estimate.empty()) result.estimate.fractional = FractionalEstimateResult(spec);
+  return FinishedJob(JobKind::kIdentify, std::nullopt, std::move(result));
 }
 
 }  // namespace
@@ -200,13 +149,13 @@ json ModelReport(const JobSpec& spec) {
 namespace {
 
 // RunJob once an identify job's data are preprocessed.
-json RunPreparedJob(const JobSpec& spec) {
+JobResult RunPreparedJob(const JobSpec& spec) {
   if (spec.structure) return RunStructureIdentify(spec);  // no plant, so no PlantModel
   const PlantModel model = BuildPlantModel(spec.plant, spec.model_ora, spec.sampling_period_s);
   const std::vector<int> free = ResolveFreeParameters(spec, model.oe);
-  json out;
+  JobResult out;
   switch (spec.kind) {
-    case JobKind::kSimulate: out = RunSimulate(spec, model, free); break;
+    case JobKind::kSimulate: out = RunSimulate(spec); break;
     case JobKind::kIdentify: out = RunIdentify(spec, model, free); break;
     case JobKind::kDesign: out = RunDesignJob(spec, model, free); break;
     case JobKind::kExperiment: out = RunExperimentJob(spec, model, free); break;
@@ -218,10 +167,10 @@ json RunPreparedJob(const JobSpec& spec) {
 
 }  // namespace
 
-json RunJob(const JobSpec& spec) {
+JobResult RunJob(const JobSpec& spec) {
   if (spec.kind != JobKind::kIdentify) return RunPreparedJob(spec);
-  json preprocess = {{"method", ToString(DataPreprocessing::kNone)}};
-  json out;
+  result::Preprocess preprocess{ToString(DataPreprocessing::kNone), std::nullopt, std::nullopt};
+  JobResult out;
   if (spec.data_preprocessing == DataPreprocessing::kNone) {
     out = RunPreparedJob(spec);
   } else {
@@ -229,18 +178,25 @@ json RunJob(const JobSpec& spec) {
     preprocess = PreprocessIdentifyData(prepared);
     out = RunPreparedJob(prepared);
   }
-  if (out["result"].is_object()) {
-    out["result"]["preprocess"] = preprocess;
-    out["result"]["warnings"] = IdentifyDataWarnings(spec);  // on the data as measured
+  if (out.result) {
+    IdentifyResult& identified = std::get<IdentifyResult>(*out.result);
+    identified.preprocess = std::move(preprocess);
+    identified.warnings = IdentifyDataWarnings(spec);  // on the data as measured
   }
   return out;
 }
 
-void AddJobModel(json& job_output, const JobSpec& spec, const PlantModel& model,
+nlohmann::json RunJobJson(const JobSpec& spec) { return ToJson(RunJob(spec)); }
+
+void AddJobModel(JobResult& job, const JobSpec& spec, const PlantModel& model,
                  const std::vector<int>& free) {
-  if (!job_output["result"].is_object()) return;
-  if (!job_output["result"].contains("model")) job_output["result"]["model"] = JobModelJson(model, free);
-  job_output["result"]["setup"] = JobSetupJson(spec);
+  if (!job.result) return;
+  std::visit(
+      [&](auto& result) {
+        result.model = ModelResult(model, free);
+        result.setup = SetupResult(spec);
+      },
+      *job.result);
 }
 
 }  // namespace foid

@@ -6,6 +6,7 @@
 
 #include "core/model/continuous_model.h"
 #include "core/model/discrete_oe_model.h"
+#include "core/job/job_result.h"
 #include "core/job/job_spec.h"
 
 namespace foid {
@@ -28,17 +29,18 @@ std::vector<int> ResolveFreeParameters(const JobSpec& spec, const DiscreteOeMode
 ///                          "discrete": {b, f, nk, ts, dc_gain}}}.
 nlohmann::json ModelReport(const JobSpec& spec);
 
-/// Runs a simulate or identify job in this process and returns the result object of
-/// docs/design.md §4 without the envelope fields the caller owns (job id, timing):
-/// {"kind", "status": "done"|"failed", "error", "result": {...}}. Throws InvalidArgument
-/// only for inputs that the spec alone could not reveal (e.g. a free index out of range).
-nlohmann::json RunJob(const JobSpec& spec);
+/// Runs a job of any kind in this process (docs/results.md); `job` and `timing` are the
+/// caller's. Throws InvalidArgument only for inputs that the spec alone could not reveal
+/// (e.g. a free index out of range); outcomes (an infeasible design, a failed integration)
+/// are a failed result.
+JobResult RunJob(const JobSpec& spec);
 
-/// Adds result.model {b, f, nk, ts, theta0, free} to a job's output unless it has one, and
-/// result.setup: {plant {num, den}, model_ora, plant_ora, sampling_time, samples,
-/// noise_variance, design {gamma, confidence, power_bound, signal_seed}}, a model spec (ParseModelSpec
-/// reads it) with the numbers a plot of the result needs besides.
-void AddJobModel(nlohmann::json& job_output, const JobSpec& spec, const PlantModel& model,
+/// ToJson(RunJob(spec)): what `foid run --json` prints and a worker returns.
+nlohmann::json RunJobJson(const JobSpec& spec);
+
+/// Sets result.model (the OE model at model_ora, θ0, free, the ORA model behind it) and
+/// result.setup (the spec's model part in spec form, with the numbers a plot needs).
+void AddJobModel(JobResult& job, const JobSpec& spec, const PlantModel& model,
                  const std::vector<int>& free);
 
 }  // namespace foid

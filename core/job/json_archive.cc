@@ -35,16 +35,6 @@ Eigen::MatrixXd ReadMatrix(const nlohmann::json& value, const std::string& path)
   return matrix;
 }
 
-nlohmann::json WriteMatrix(const Eigen::MatrixXd& matrix) {
-  nlohmann::json rows = nlohmann::json::array();
-  for (Eigen::Index i = 0; i < matrix.rows(); ++i) {
-    nlohmann::json row = nlohmann::json::array();
-    for (Eigen::Index j = 0; j < matrix.cols(); ++j) row.push_back(matrix(i, j));
-    rows.push_back(std::move(row));
-  }
-  return rows;
-}
-
 void ThrowUnknownName(const std::string& path, const std::string& text,
                       const std::vector<std::string>& names) {
   std::string list;

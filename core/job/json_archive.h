@@ -27,6 +27,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/invalid_argument.h"
+#include "core/job/json_matrix.h"
 #include "core/job/json_reader.h"
 
 namespace foid {
@@ -74,7 +75,6 @@ bool ReadBoolean(const nlohmann::json& value, const std::string& path);
 std::string ReadText(const nlohmann::json& value, const std::string& path);
 void RequireArray(const nlohmann::json& value, const std::string& path);
 Eigen::MatrixXd ReadMatrix(const nlohmann::json& value, const std::string& path);
-nlohmann::json WriteMatrix(const Eigen::MatrixXd& matrix);
 [[noreturn]] void ThrowUnknownName(const std::string& path, const std::string& text,
                                    const std::vector<std::string>& names);
 
@@ -110,7 +110,7 @@ nlohmann::json WriteJsonValue(const T& value) {
   } else if constexpr (std::is_enum_v<T>) {
     return nlohmann::json(ToString(value));
   } else if constexpr (std::is_same_v<T, Eigen::MatrixXd>) {
-    return WriteMatrix(value);
+    return MatrixJson(value);
   } else if constexpr (IsOptional<T>::value) {
     return value ? WriteJsonValue(*value) : nlohmann::json(nullptr);
   } else if constexpr (IsVector<T>::value) {

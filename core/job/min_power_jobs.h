@@ -2,8 +2,7 @@
 
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
+#include "core/job/job_result.h"
 #include "core/job/job_runner.h"
 
 namespace foid {
@@ -14,7 +13,7 @@ namespace foid {
 /// Monte-Carlo estimates inside the application set reaches experiment.probability. One unit: the
 /// levels run in sequence, each choosing the next. Result: monte_carlo.min_power {asymptotic_power,
 /// monte_carlo_power, ratio, probability, runs, steps, confidence_interval, …}.
-nlohmann::json RunMinPowerExperiment(const JobSpec& spec, const PlantModel& model,
-                                     const std::vector<int>& free);
+JobResult RunMinPowerExperiment(const JobSpec& spec, const PlantModel& model,
+                                const std::vector<int>& free);
 
 }  // namespace foid

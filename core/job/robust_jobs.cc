@@ -5,15 +5,14 @@
 namespace foid {
 namespace {
 
-using nlohmann::json;
-
-json CheckJson(const ApplicationCheck& check) {
-  return {{"satisfied", check.satisfied},
-          {"margin", check.margin},
-          {"power_needed", check.power_needed}};
+result::ApplicationCheck CheckResult(const ApplicationCheck& check) {
+  return {check.satisfied, check.margin, check.power_needed};
 }
 
-json OptionalNumber(bool present, double value) { return present ? json(value) : json(nullptr); }
+std::optional<double> IfSolved(bool solved, double value) {
+  if (!solved) return std::nullopt;
+  return value;
+}
 
 }  // namespace
 
@@ -33,30 +32,25 @@ std::vector<ScenarioRequirement> RobustScenarios(const JobSpec& spec,
   return scenarios;
 }
 
-json RobustJson(const JobSpec& spec, const RobustDesign& design) {
+result::Robust RobustResult(const JobSpec& spec, const RobustDesign& design) {
   const std::vector<double> alphas = RobustAlphas(*spec.design.robust);
-  json scenarios = json::array();
+  result::Robust out;
   for (std::size_t i = 0; i < alphas.size(); ++i) {
-    json row = {{"alpha", alphas[i]}};
-    if (i < design.robust.scenario_checks.size())
-      row.update(CheckJson(design.robust.scenario_checks[i]));
-    row["nominal"] =
-        i < design.nominal_checks.size() ? CheckJson(design.nominal_checks[i]) : json(nullptr);
-    scenarios.push_back(std::move(row));
+    result::RobustScenario row;
+    row.alpha = alphas[i];
+    if (i < design.robust.scenario_checks.size()) row.robust = CheckResult(design.robust.scenario_checks[i]);
+    if (i < design.nominal_checks.size()) row.nominal = CheckResult(design.nominal_checks[i]);
+    out.scenarios.push_back(std::move(row));
   }
   const bool robust_solved = !design.robust.c.empty();
   const bool nominal_solved = !design.nominal.c.empty();
-  return {{"scenarios", std::move(scenarios)},
-          {"nominal_power", OptionalNumber(nominal_solved, design.nominal.power)},
-          {"robust_power", OptionalNumber(robust_solved, design.robust.power)},
-          {"price_of_robustness",
-           OptionalNumber(design.price_of_robustness.has_value(),
-                          design.price_of_robustness.value_or(0.0))},
-          {"objective",
-           {{"name", ToString(spec.design.objective)},
-            {"nominal", OptionalNumber(nominal_solved, design.nominal.objective_value)},
-            {"robust", OptionalNumber(robust_solved, design.robust.objective_value)}}},
-          {"nominal_status", ToString(design.nominal.status)}};
+  out.nominal_power = IfSolved(nominal_solved, design.nominal.power);
+  out.robust_power = IfSolved(robust_solved, design.robust.power);
+  out.price_of_robustness = design.price_of_robustness;
+  out.objective = {spec.design.objective, IfSolved(nominal_solved, design.nominal.objective_value),
+                   IfSolved(robust_solved, design.robust.objective_value)};
+  out.nominal_status = design.nominal.status;
+  return out;
 }
 
 }  // namespace foid

@@ -2,9 +2,8 @@
 
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "core/design/robust_design.h"
+#include "core/job/design_result.h"
 #include "core/job/job_runner.h"
 
 namespace foid {
@@ -16,12 +15,9 @@ namespace foid {
 std::vector<ScenarioRequirement> RobustScenarios(const JobSpec& spec,
                                                  ApplicationCriterion criterion);
 
-/// result.robust of a design (and of an experiment row's design):
-/// {"scenarios": [{"alpha", "satisfied", "margin", "power_needed",
-///                 "nominal": {"satisfied", "margin", "power_needed"}}],
-///  "nominal_power", "robust_power", "price_of_robustness" (null unless both solved),
-///  "objective": {"name", "nominal", "robust"}, "nominal_status"}.
-/// Powers are (input units)²; margins dimensionless (ApplicationCheck).
-nlohmann::json RobustJson(const JobSpec& spec, const RobustDesign& design);
+/// result.robust of a design (and of an experiment row's design): each scenario's check of
+/// the robust and of the nominal design, both powers, the price of robustness (null unless
+/// both solved), the objective of each and the nominal's status.
+result::Robust RobustResult(const JobSpec& spec, const RobustDesign& design);
 
 }  // namespace foid

@@ -8,7 +8,6 @@
 #include <vector>
 
 #include <Eigen/Dense>
-#include <nlohmann/json.hpp>
 
 #include "core/design/input_design.h"
 #include "core/design/realized_information.h"
@@ -29,14 +28,5 @@ SignalCost CostOfSignal(const RealizedSignal& signal, const DiscreteOeModel& mod
                         const std::vector<int>& free, double noise_variance,
                         const Eigen::MatrixXd& designed_fim,
                         const std::optional<ApplicationRequirement>& requirement);
-
-/// {"satisfied", "margin", "power_needed", "lmi_min_eigenvalue"}, or null.
-nlohmann::json ApplicationCheckJson(const std::optional<ApplicationCheck>& check);
-
-/// The result's "signal" object: the samples played ("u", offset included), the family and
-/// its parameters, power, peak, crest factor, scale, and with `cost` the realized
-/// information ("information": fim, kept, designed and realized criteria) and the
-/// application check with it ("application").
-nlohmann::json SignalJson(const RealizedSignal& signal, const std::optional<SignalCost>& cost);
 
 }  // namespace foid

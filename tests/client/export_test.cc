@@ -181,12 +181,13 @@ TEST(Export, BadSourceOrFormatNamesTheField) {
   const CommandOutcome not_result =
       RunFoid("export " + spec + " --format json --out " + folder.File("m.json") + " --json");
   EXPECT_EQ(not_result.exit_code, 2);
-  EXPECT_EQ(json::parse(not_result.output)["error"]["field"], "result.result") << not_result.output;
+  // A spec is not a result: the strict reader names the first field a result must have.
+  EXPECT_EQ(json::parse(not_result.output)["error"]["field"], "status") << not_result.output;
   const std::string wrong_type = folder.File("wrong.json");
   std::ofstream(wrong_type) << R"({"kind": 3, "result": {}})";
   const CommandOutcome typed = RunFoid("export " + wrong_type + " --format json --out " + folder.File("w.json"));
   EXPECT_EQ(typed.exit_code, 2) << typed.output;
-  EXPECT_NE(typed.output.find("RESULT: not a result document"), std::string::npos) << typed.output;
+  EXPECT_NE(typed.output.find("kind: must be a string (got number)"), std::string::npos) << typed.output;
   const CommandOutcome format = RunFoid("export " + spec + " --format xls --out x");
   EXPECT_EQ(format.exit_code, 2);
   EXPECT_NE(format.output.find("--format"), std::string::npos) << format.output;

@@ -43,7 +43,7 @@ std::size_t Column(const std::string& line, const std::string& part) {
   return column;
 }
 
-json RunSpec(const std::string& spec) { return RunJob(ParseJobSpec(json::parse(spec))); }
+json RunSpec(const std::string& spec) { return RunJobJson(ParseJobSpec(json::parse(spec))); }
 
 const char* const kModel = R"("plant": {"gain": 1.0, "time_constant": 1.0, "alpha": 1.1},
     "model_ora": {"band": [0.1, 100.0], "pairs": 1}, "sampling_time": 0.05)";

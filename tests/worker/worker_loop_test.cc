@@ -87,7 +87,7 @@ TEST_F(WorkerLoopTest, DesignJobEqualsRunJob) {
   const double solver_seconds = result["output"]["result"]["solver"]["seconds"].get<double>();
   EXPECT_GT(solver_seconds, 0.0);
   EXPECT_LE(solver_seconds, result.at("seconds").get<double>());
-  const json expected = RunJob(ParseJobSpec(spec));
+  const json expected = RunJobJson(ParseJobSpec(spec));
   EXPECT_EQ(result["output"]["status"], "done");
   EXPECT_EQ(WithoutTiming(result["output"]), WithoutTiming(expected));
   EXPECT_EQ(LoopStatus(), 0);

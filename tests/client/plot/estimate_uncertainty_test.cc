@@ -48,7 +48,7 @@ double StandardDeviation(const std::vector<double>& values) {
 // b0, b1 free (the example of docs/client.md "Export") and, with a wider covariance, b0, b1 and f1 free, so
 // that the f-sensitivity (−z^{-i} Ĝ/F) is exercised too.
 std::vector<IdentifiedModel> Estimates() {
-  const IdentifiedModel numerator = *ReadIdentifiedModel(testing::SmallIdentificationResult()["result"]);
+  const IdentifiedModel numerator = *ReadIdentifiedModel(JobResultFromJson(testing::SmallIdentificationResult()));
   IdentifiedModel all = numerator;
   all.free = {0, 1, 2};
   all.covariance = Eigen::MatrixXd(3, 3);

@@ -70,7 +70,7 @@ TEST_F(FiguresTest, AMultisineUnderABoundShowsTheBoundAndItsLinesOnTheSpectrum) 
   json spec = {{"kind", "design"}, {"plant", {{"alpha", 0.9}}}, {"samples", 500}, {"noise_variance", 0.1},
                {"model", {{"free", "numerator"}}},
                {"design", {{"objective", "A"}, {"signal", {{"type", "multisine"}, {"range", {0, 10}}}}}}};
-  const PlotInput input = ReadPlotInput(RunJob(ParseJobSpec(spec)));
+  const PlotInput input = ReadPlotInput(RunJobJson(ParseJobSpec(spec)));
   const SvgFigure signal = Draw(FigureKind::kSignal, {input});
   EXPECT_TRUE(HasText(signal, "Input signal within u0 ± u_max = 5 ± 5 (dashed)"));
   EXPECT_EQ(signal.series.size(), 5u);  // u(t), the two bound lines; (u − u0)², mean power

@@ -20,7 +20,7 @@ inline void SkipOrFailWithoutGnuplot() {
 // The paper's α = 1.1 case (four free parameters) at two bounds and 12 runs with the exact
 // recursion: the smallest experiment that still has every figure's features.
 inline const nlohmann::json& SmallExperimentResult() {
-  static const nlohmann::json result = RunJob(ParseJobSpec(nlohmann::json::parse(R"({
+  static const nlohmann::json result = RunJobJson(ParseJobSpec(nlohmann::json::parse(R"({
     "kind": "experiment",
     "plant": {"gain": 1.0, "time_constant": 1.0, "alpha": 1.1},
     "model_ora": {"band": [0.1, 100.0], "pairs": 1},

@@ -12,7 +12,7 @@ namespace foid::client::testing {
 // examples/identify_alpha_0.9.json does, and with the fractional fit of k, T, α when
 // `fractional` is set (the fit's estimate.fractional).
 inline nlohmann::json RunSmallIdentification(bool fractional) {
-  const nlohmann::json simulated = RunJob(ParseJobSpec(nlohmann::json::parse(R"({
+  const nlohmann::json simulated = RunJobJson(ParseJobSpec(nlohmann::json::parse(R"({
     "kind": "simulate",
     "plant": {"gain": 1.0, "time_constant": 1.0, "alpha": 0.9},
     "model_ora": {"band": [0.1, 100.0], "pairs": 1},
@@ -27,7 +27,7 @@ inline nlohmann::json RunSmallIdentification(bool fractional) {
     "model": {"free": "numerator"}})");
   spec["data"] = {{"u", simulated["result"]["simulation"]["u"]}, {"y", simulated["result"]["simulation"]["y"]}};
   if (fractional) spec["identification"] = {{"estimate", {"gain", "time_constant", "alpha"}}};
-  return RunJob(ParseJobSpec(spec));
+  return RunJobJson(ParseJobSpec(spec));
 }
 
 inline const nlohmann::json& SmallIdentificationResult() {

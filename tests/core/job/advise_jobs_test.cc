@@ -62,7 +62,7 @@ TEST(AdviseJobs, BadSpecsNameTheField) {
 }
 
 TEST(AdviseJobs, TheJobReportsEveryCandidateAndTheChoice) {
-  const json out = RunJob(ParseJobSpec(WhiteAdviseSpec()));
+  const json out = RunJobJson(ParseJobSpec(WhiteAdviseSpec()));
   ASSERT_EQ(out["status"], "done") << out["error"];
   const json& advice = out["result"]["advice"];
   EXPECT_EQ(advice["candidates"].size(), 12u);  // 4 bands × 3 pairs
@@ -84,9 +84,9 @@ TEST(AdviseJobs, AnExperimentSpecIsAdvisedAtItsLargestPowerBound) {
   EXPECT_TRUE(spec.advise.has_design);
   ASSERT_TRUE(spec.design.power_bound.has_value());
   EXPECT_EQ(*spec.design.power_bound, 1000.0);
-  const json out = RunJob(spec);
+  const json out = RunJobJson(spec);
   ASSERT_EQ(out["status"], "done") << out["error"];
-  const json example = RunJob(ParseJobSpec(Example("advise_alpha_0.9.json")));
+  const json example = RunJobJson(ParseJobSpec(Example("advise_alpha_0.9.json")));
   EXPECT_EQ(out["result"]["advice"], example["result"]["advice"]);
   const json& advice = out["result"]["advice"];
   EXPECT_EQ(advice["input"]["source"], "design");
@@ -101,7 +101,7 @@ TEST(AdviseJobs, AnIdentifySpecHasNoNoiseVarianceToCompareWith) {
   identify.erase("samples");
   const JobSpec spec = AsAdviseSpec(ParseJobSpec(identify));
   try {
-    RunJob(spec);
+    RunJobJson(spec);
     ADD_FAILURE() << "an identify spec was advised";
   } catch (const InvalidArgument& error) {
     EXPECT_EQ(error.field(), "noise_variance");

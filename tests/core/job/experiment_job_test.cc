@@ -25,14 +25,14 @@ json Experiment(double alpha, const json& free, const json& bounds, int runs) {
 
 TEST(ExperimentJob, IsReproducibleBySeed) {
   const json spec = Experiment(1.0, "all", {10.0}, 5);
-  const json first = RunJob(ParseJobSpec(spec));
-  const json second = RunJob(ParseJobSpec(spec));
+  const json first = RunJobJson(ParseJobSpec(spec));
+  const json second = RunJobJson(ParseJobSpec(spec));
   ASSERT_EQ(first["status"], "done");
   EXPECT_EQ(first["result"]["monte_carlo"]["table"][0]["estimates"],
             second["result"]["monte_carlo"]["table"][0]["estimates"]);
   json other = spec;
   other["experiment"]["seed"] = 5;
-  EXPECT_NE(RunJob(ParseJobSpec(other))["result"]["monte_carlo"]["table"][0]["estimates"],
+  EXPECT_NE(RunJobJson(ParseJobSpec(other))["result"]["monte_carlo"]["table"][0]["estimates"],
             first["result"]["monte_carlo"]["table"][0]["estimates"]);
 }
 
@@ -40,7 +40,7 @@ TEST(ExperimentJob, IsReproducibleBySeed) {
 // ≈ √(δ2/δ1) = 10 for δ ∈ {1, 100}. With 200 runs the MAPE of each row has a relative
 // Monte-Carlo error of about 5 %, so the ratio is tested within ±25 %.
 TEST(ExperimentJob, MapeFallsAsOneOverRootPowerForAlphaOne) {
-  const json result = RunJob(ParseJobSpec(Experiment(1.0, "all", {1.0, 100.0}, 200)));
+  const json result = RunJobJson(ParseJobSpec(Experiment(1.0, "all", {1.0, 100.0}, 200)));
   ASSERT_EQ(result["status"], "done");
   const json& table = result["result"]["monte_carlo"]["table"];
   for (int k = 0; k < 2; ++k) {
@@ -52,7 +52,7 @@ TEST(ExperimentJob, MapeFallsAsOneOverRootPowerForAlphaOne) {
 }
 
 TEST(ExperimentJob, ReportsTheApplicationCheckPerRow) {
-  const json result = RunJob(ParseJobSpec(Experiment(0.9, "numerator", {1.0, 1000.0}, 3)));
+  const json result = RunJobJson(ParseJobSpec(Experiment(0.9, "numerator", {1.0, 1000.0}, 3)));
   const json& table = result["result"]["monte_carlo"]["table"];
   EXPECT_FALSE(table[0]["design"]["application"]["satisfied"].get<bool>());
   EXPECT_TRUE(table[1]["design"]["application"]["satisfied"].get<bool>());

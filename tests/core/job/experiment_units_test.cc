@@ -78,13 +78,13 @@ TEST(JobUnits, PlanCoversEveryRunOfEveryBoundOnce) {
 // The split and the order in which units finish must not change a single number.
 TEST(JobUnits, MergedUnitsEqualTheWholeJobInAnyOrder) {
   const JobSpec spec = ParseJobSpec(Experiment({1.0, 170.0}, 5));
-  const json whole = RunJob(spec);
+  const json whole = RunJobJson(spec);
   std::vector<json> outputs;
   for (const JobUnit& unit : PlanJobUnits(spec, 2)) {
     outputs.push_back(json::parse(RunJobUnit(spec, JobUnitFromJson(ToJson(unit))).dump()));
   }
   std::shuffle(outputs.begin(), outputs.end(), std::mt19937(3));
-  EXPECT_EQ(WithoutSolverSeconds(MergeJobUnits(spec, outputs)), WithoutSolverSeconds(whole));
+  EXPECT_EQ(WithoutSolverSeconds(ToJson(MergeJobUnits(spec, outputs))), WithoutSolverSeconds(whole));
 }
 
 // The design and the realized input of a bound are carried once, by its first unit, and the
@@ -102,8 +102,8 @@ TEST(JobUnits, OnlyABoundsFirstUnitCarriesItsDesignAndSignal) {
   design["design"]["power_bound"] = 1.0;
   design.erase("experiment");
   design.erase("simulation");
-  const json designed = RunJob(ParseJobSpec(design));
-  const json merged = RunJob(spec);
+  const json designed = RunJobJson(ParseJobSpec(design));
+  const json merged = RunJobJson(spec);
   const json& row = merged["result"]["monte_carlo"]["table"][0];
   ASSERT_TRUE(row.contains("signal"));
   EXPECT_EQ(row["signal"]["u"], designed["result"]["signal"]["u"]);

@@ -53,13 +53,13 @@ TEST(IdentifyDataWarnings, WarnsWhenNyquistLiesBelowTheOraBand) {
 // Data of the α = 0.9 plant (examples/simulate_alpha_0.9.json, exact recursion) with an offset
 // of 5 on the output: removing means makes the fit blind to the offset, to rounding.
 TEST(PreprocessIdentifyData, RemovingMeansMakesTheFitBlindToAnOffset) {
-  const json simulated = RunJob(ParseJobSpec(json::parse(R"({
+  const json simulated = RunJobJson(ParseJobSpec(json::parse(R"({
       "kind": "simulate", "plant": {"alpha": 0.9}, "sampling_time": 0.05, "samples": 500,
       "noise_variance": 0.01, "simulation": {"method": "exact"}})")));
   const std::vector<double> u = simulated["result"]["simulation"]["u"];
   std::vector<double> y = simulated["result"]["simulation"]["y"];
   const auto identify = [&](const std::vector<double>& output, const std::string& preprocess) {
-    return RunJob(ParseJobSpec({{"kind", "identify"},
+    return RunJobJson(ParseJobSpec({{"kind", "identify"},
                                 {"plant", {{"alpha", 0.9}}},
                                 {"model", {{"free", "numerator"}}},
                                 {"identification", {{"preprocess", preprocess}}},

@@ -22,7 +22,7 @@ json ReadExample(const std::string& name) {
 
 // An in-process result as `foid run --json` prints it (job null, timing of this process).
 json RunEnvelope(const json& spec) {
-  json out = RunJob(ParseJobSpec(spec));
+  json out = RunJobJson(ParseJobSpec(spec));
   out["job"] = nullptr;
   out["timing"] = {{"seconds", 0.25}};
   return out;
@@ -30,7 +30,7 @@ json RunEnvelope(const json& spec) {
 
 // The samples a simulate example produces, as an identify spec's data.
 json SimulatedData(const std::string& simulate_example) {
-  const json simulated = RunJob(ParseJobSpec(ReadExample(simulate_example)));
+  const json simulated = RunJobJson(ParseJobSpec(ReadExample(simulate_example)));
   return {{"u", simulated["result"]["simulation"]["u"]}, {"y", simulated["result"]["simulation"]["y"]}};
 }
 

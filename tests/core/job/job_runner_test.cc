@@ -33,13 +33,13 @@ json IdentifySpecFor(const json& simulated, double alpha, const json& free) {
 }
 
 TEST(RunJob, SimulateIsReproducibleBySeed) {
-  const json first = RunJob(ParseJobSpec(SimulateSpec(0.9)));
-  const json second = RunJob(ParseJobSpec(SimulateSpec(0.9)));
+  const json first = RunJobJson(ParseJobSpec(SimulateSpec(0.9)));
+  const json second = RunJobJson(ParseJobSpec(SimulateSpec(0.9)));
   EXPECT_EQ(first["status"], "done");
   EXPECT_EQ(first["result"]["simulation"]["y"], second["result"]["simulation"]["y"]);
   json other = SimulateSpec(0.9);
   other["noise_seed"] = 6;
-  EXPECT_NE(RunJob(ParseJobSpec(other))["result"]["simulation"]["y"],
+  EXPECT_NE(RunJobJson(ParseJobSpec(other))["result"]["simulation"]["y"],
             first["result"]["simulation"]["y"]);
   EXPECT_EQ(first["result"]["simulation"]["y"].size(), 500u);
   EXPECT_EQ(first["result"]["simulation"]["solver"]["name"], "cvode-adams");
@@ -49,9 +49,9 @@ TEST(RunJob, CvodeAndExactRecursionAgree) {
   json exact = SimulateSpec(1.1);
   exact["simulation"] = {{"method", "exact"}};
   const std::vector<double> y_exact =
-      RunJob(ParseJobSpec(exact))["result"]["simulation"]["y_noiseless"];
+      RunJobJson(ParseJobSpec(exact))["result"]["simulation"]["y_noiseless"];
   const std::vector<double> y_cvode =
-      RunJob(ParseJobSpec(SimulateSpec(1.1)))["result"]["simulation"]["y_noiseless"];
+      RunJobJson(ParseJobSpec(SimulateSpec(1.1)))["result"]["simulation"]["y_noiseless"];
   double largest = 0.0, difference = 0.0;
   for (std::size_t i = 0; i < y_exact.size(); ++i) {
     largest = std::max(largest, std::abs(y_exact[i]));
@@ -66,8 +66,8 @@ TEST(RunJob, ArkodeAndExactRecursionAgree) {
   exact["simulation"] = {{"method", "exact"}};
   json arkode = SimulateSpec(0.9);
   arkode["simulation"] = {{"method", "arkode"}};
-  const json exact_result = RunJob(ParseJobSpec(exact));
-  const json arkode_result = RunJob(ParseJobSpec(arkode));
+  const json exact_result = RunJobJson(ParseJobSpec(exact));
+  const json arkode_result = RunJobJson(ParseJobSpec(arkode));
   ASSERT_EQ(arkode_result["status"], "done");
   EXPECT_EQ(arkode_result["result"]["simulation"]["solver"]["method"], "arkode");
   EXPECT_EQ(arkode_result["result"]["simulation"]["solver"]["name"], "arkode-erk");
@@ -87,8 +87,8 @@ TEST(RunJob, ArkodeAndExactRecursionAgree) {
 TEST(RunJob, IdentifiesSimulatedDataWithinThreeSigma) {
   for (const auto& [alpha, free] : std::vector<std::pair<double, json>>{
            {1.0, "all"}, {0.9, "numerator"}, {1.1, "numerator"}}) {
-    const json simulated = RunJob(ParseJobSpec(SimulateSpec(alpha)));
-    const json identified = RunJob(ParseJobSpec(IdentifySpecFor(simulated, alpha, free)));
+    const json simulated = RunJobJson(ParseJobSpec(SimulateSpec(alpha)));
+    const json identified = RunJobJson(ParseJobSpec(IdentifySpecFor(simulated, alpha, free)));
     ASSERT_EQ(identified["status"], "done");
     const json& estimate = identified["result"]["estimate"];
     EXPECT_EQ(estimate["status"], "converged") << alpha;
@@ -109,11 +109,11 @@ TEST(RunJob, HighFidelityPlantDiffersFromItsOnePairModel) {
   json spec = SimulateSpec(0.9);
   spec["plant_ora"] = {{"band", {1e-3, 1e3}}, {"pairs", 8}};
   spec["noise_variance"] = 0.0;
-  const json high = RunJob(ParseJobSpec(spec));
+  const json high = RunJobJson(ParseJobSpec(spec));
   EXPECT_EQ(high["result"]["simulation"]["plant_states"], 8);
   EXPECT_EQ(high["result"]["model"]["states"], 1);
   spec.erase("plant_ora");
-  const json low = RunJob(ParseJobSpec(spec));
+  const json low = RunJobJson(ParseJobSpec(spec));
   EXPECT_NE(high["result"]["simulation"]["y"], low["result"]["simulation"]["y"]);
 }
 
@@ -121,15 +121,15 @@ TEST(RunJob, RejectsFreeIndicesOutsideTheModel) {
   json spec = SimulateSpec(1.0);
   spec["model"] = {{"free", {0, 2}}};
   try {
-    RunJob(ParseJobSpec(spec));
+    RunJobJson(ParseJobSpec(spec));
     FAIL();
   } catch (const InvalidArgument& error) {
     EXPECT_EQ(error.field(), "model.free[1]");
   }
   spec["model"] = {{"free", {1, 1}}};
-  EXPECT_THROW(RunJob(ParseJobSpec(spec)), InvalidArgument);
+  EXPECT_THROW(RunJobJson(ParseJobSpec(spec)), InvalidArgument);
   spec["model"] = {{"free", "denominator"}};
-  EXPECT_NO_THROW(RunJob(ParseJobSpec(spec)));
+  EXPECT_NO_THROW(RunJobJson(ParseJobSpec(spec)));
 }
 
 TEST(ModelReport, PrintsThePapersModels) {
@@ -157,7 +157,7 @@ TEST(RunJob, DesignReportsSpectrumApplicationSolverAndSignal) {
       {"noise_variance", 0.1},
       {"design", {{"objective", "A"}, {"power_bound", 1.0}, {"signal_seed", 3},
                   {"application", {{"gamma", 100}, {"mode", "check"}}}}}};
-  const nlohmann::json result = RunJob(ParseJobSpec(spec));
+  const nlohmann::json result = RunJobJson(ParseJobSpec(spec));
   ASSERT_EQ(result["status"], "done");
   const nlohmann::json& body = result["result"];
   EXPECT_NEAR(body["spectrum"]["power"].get<double>(), 1.0, 1e-6);
@@ -166,7 +166,7 @@ TEST(RunJob, DesignReportsSpectrumApplicationSolverAndSignal) {
   EXPECT_TRUE(body["application"]["satisfied"].get<bool>());  // the paper: α = 1 passes at δ = 1
   EXPECT_EQ(body["solver"]["status"], "optimal");
   EXPECT_EQ(body["signal"]["u"].size(), 500u);
-  EXPECT_EQ(RunJob(ParseJobSpec(spec))["result"]["signal"]["u"], body["signal"]["u"]);
+  EXPECT_EQ(RunJobJson(ParseJobSpec(spec))["result"]["signal"]["u"], body["signal"]["u"]);
   EXPECT_GE(body["signal"]["max_instantaneous_power"].get<double>(),
             body["signal"]["sample_power"].get<double>());
   // An infeasible constrained design is a failed job with the reason, not an exception.
@@ -174,7 +174,7 @@ TEST(RunJob, DesignReportsSpectrumApplicationSolverAndSignal) {
   constrained["plant"]["alpha"] = 0.9;
   constrained["model"] = {{"free", "numerator"}};
   constrained["design"]["application"]["mode"] = "constrain";
-  const nlohmann::json infeasible = RunJob(ParseJobSpec(constrained));
+  const nlohmann::json infeasible = RunJobJson(ParseJobSpec(constrained));
   EXPECT_EQ(infeasible["status"], "failed");
   EXPECT_EQ(infeasible["result"]["solver"]["status"], "primal-infeasible");
   // Certified by the least-costly power (≈ 266 for α = 0.9), which the error names.

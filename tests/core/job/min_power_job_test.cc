@@ -117,7 +117,7 @@ TEST(MinPowerExperiment, WellIdentifiedRatioMatchesTheLinearizedTheory) {
   const int samples = 2000;
   const json spec_json = MinPowerSpec(samples, runs);
   const JobSpec spec = ParseJobSpec(spec_json);
-  const json out = RunJob(spec);
+  const json out = RunJobJson(spec);
   ASSERT_EQ(out["status"], "done") << out["error"].dump();
   const json& search = out["result"]["monte_carlo"]["min_power"];
   const json& design = out["result"]["monte_carlo"]["least_costly_design"];

@@ -47,7 +47,7 @@ TEST(PlacementSection, APartIsTheUnitsItNames) {
   EXPECT_EQ(units[0].first_run, 5);
   EXPECT_EQ(units[1].bound_index, 1);
   EXPECT_EQ(units[1].run_count, 3);
-  const json result = MergeJobUnits(spec, {json{{"a", 1}}, json{{"b", 2}}});
+  const json result = MergePartUnits(spec, {json{{"a", 1}}, json{{"b", 2}}});
   EXPECT_EQ(result["part"]["index"], 1);
   EXPECT_EQ(result["units"][1]["b"], 2);
   EXPECT_EQ(result["status"], "done");

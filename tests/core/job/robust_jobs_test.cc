@@ -21,7 +21,7 @@ json Example() {
 constexpr double kSolveTolerance = 1e-6;
 
 TEST(RobustJobs, TheExampleCostsMoreThanTheNominalAndSatisfiesEveryScenario) {
-  const json out = RunJob(ParseJobSpec(Example()));
+  const json out = RunJobJson(ParseJobSpec(Example()));
   ASSERT_EQ(out["status"], "done") << out["error"].dump();
   const json& robust = out["result"]["robust"];
   ASSERT_EQ(robust["scenarios"].size(), 3u);
@@ -36,7 +36,7 @@ TEST(RobustJobs, TheExampleCostsMoreThanTheNominalAndSatisfiesEveryScenario) {
   // The nominal twin is the same spec without design.robust.
   json plain = Example();
   plain["design"].erase("robust");
-  const json nominal = RunJob(ParseJobSpec(plain));
+  const json nominal = RunJobJson(ParseJobSpec(plain));
   EXPECT_NEAR(robust["nominal_power"].get<double>(),
               nominal["result"]["spectrum"]["power"].get<double>(),
               kSolveTolerance * robust["nominal_power"].get<double>());
@@ -45,7 +45,7 @@ TEST(RobustJobs, TheExampleCostsMoreThanTheNominalAndSatisfiesEveryScenario) {
   for (double alpha : {0.85, 0.95}) {
     json alone = plain;
     alone["plant"]["alpha"] = alpha;
-    const json design = RunJob(ParseJobSpec(alone));
+    const json design = RunJobJson(ParseJobSpec(alone));
     ASSERT_EQ(design["status"], "done") << alpha;
     EXPECT_GE(robust["robust_power"].get<double>(),
               design["result"]["spectrum"]["power"].get<double>() * (1.0 - kSolveTolerance))
@@ -61,7 +61,7 @@ TEST(RobustJobs, AnAOptimalDesignAtABoundReportsBothObjectives) {
   spec["design"]["objective"] = "A";
   spec["design"]["power_bound"] = 1000.0;
   spec["design"]["robust"] = {{"alpha", {0.9}}};
-  const json out = RunJob(ParseJobSpec(spec));
+  const json out = RunJobJson(ParseJobSpec(spec));
   ASSERT_EQ(out["status"], "done") << out["error"].dump();
   const json& objective = out["result"]["robust"]["objective"];
   EXPECT_EQ(objective["name"], "A");
@@ -74,7 +74,7 @@ TEST(RobustJobs, ABoundBelowTheRobustLeastCostlyPowerIsCertifiedInfeasible) {
   json spec = Example();
   spec["design"]["objective"] = "A";
   spec["design"]["power_bound"] = 300.0;  // above the nominal 266, below the robust 354
-  const json out = RunJob(ParseJobSpec(spec));
+  const json out = RunJobJson(ParseJobSpec(spec));
   EXPECT_EQ(out["status"], "failed");
   EXPECT_EQ(out["error"]["field"], "design.power_bound") << out["error"].dump();
   EXPECT_EQ(out["result"]["solver"]["certificate"], "least-costly power");
@@ -85,7 +85,7 @@ TEST(RobustJobs, AnExperimentRowCarriesTheRobustDesign) {
   spec["kind"] = "experiment";
   spec["simulation"] = {{"method", "exact"}};
   spec["experiment"] = {{"runs", 2}, {"seed", 1}};
-  const json out = RunJob(ParseJobSpec(spec));
+  const json out = RunJobJson(ParseJobSpec(spec));
   ASSERT_EQ(out["status"], "done") << out["error"].dump();
   const json& row = out["result"]["monte_carlo"]["table"][0];
   ASSERT_TRUE(row["design"].contains("robust"));

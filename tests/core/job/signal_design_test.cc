@@ -40,7 +40,7 @@ double MaxDeviation(const json& signal) {
 }
 
 TEST(SignalDesign, GaussianDefaultKeepsTodaysRealization) {
-  const json result = RunJob(ParseJobSpec(Design(1.0, nullptr)));
+  const json result = RunJobJson(ParseJobSpec(Design(1.0, nullptr)));
   ASSERT_EQ(result["status"], "done") << result.dump();
   const json& design = result["result"];
   const std::vector<double> c = design["spectrum"]["c"].get<std::vector<double>>();
@@ -54,7 +54,7 @@ TEST(SignalDesign, GaussianDefaultKeepsTodaysRealization) {
 // Under u_max = 1 the multisine's crest factor sets the power: (u_max / CF)², with its own
 // information nearly the designed one (the start-up transient costs a few per cent).
 TEST(SignalDesign, MultisineUnderAnAmplitudeBoundFillsItAndKeepsTheInformation) {
-  const json result = RunJob(ParseJobSpec(Design(1.0, {{"type", "multisine"}, {"amplitude_bound", 1.0}})));
+  const json result = RunJobJson(ParseJobSpec(Design(1.0, {{"type", "multisine"}, {"amplitude_bound", 1.0}})));
   ASSERT_EQ(result["status"], "done") << result.dump();
   const json& signal = result["result"]["signal"];
   EXPECT_EQ(signal["type"], "multisine");
@@ -75,7 +75,7 @@ TEST(SignalDesign, BinaryTakesTwoValuesAtTheBoundAroundTheOffset) {
   // No power bound: the amplitude alone limits the design (a power of at most u_max² = 4).
   json spec = Design(1.0, {{"type", "binary"}, {"range", {0.0, 10.0}}, {"amplitude_bound", 2.0}});
   spec["design"].erase("power_bound");
-  const json result = RunJob(ParseJobSpec(spec));
+  const json result = RunJobJson(ParseJobSpec(spec));
   ASSERT_EQ(result["status"], "done") << result.dump();
   const json& signal = result["result"]["signal"];
   const std::vector<double> u = signal["u"].get<std::vector<double>>();
@@ -99,7 +99,7 @@ json MinPower(double amplitude, const std::string& type) {
 // No |u − u0| ≤ u_max signal has a mean square above u_max²: a least-costly power beyond it
 // certifies that no family can meet the requirement.
 TEST(SignalDesign, MinPowerAboveTheSquaredBoundIsCertifiedInfeasible) {
-  const json result = RunJob(ParseJobSpec(MinPower(0.5, "binary")));
+  const json result = RunJobJson(ParseJobSpec(MinPower(0.5, "binary")));
   ASSERT_EQ(result["status"], "failed");
   EXPECT_EQ(result["error"]["field"], "design.signal.amplitude_bound");
   const std::string rule = result["error"]["rule"];
@@ -110,7 +110,7 @@ TEST(SignalDesign, MinPowerAboveTheSquaredBoundIsCertifiedInfeasible) {
 // With room, the multisine is scaled to the least power at which its own information meets
 // the requirement: the check with the realized information holds with a margin of ~0.
 TEST(SignalDesign, MinPowerMultisineMeetsTheRequirementWithItsOwnInformation) {
-  const json result = RunJob(ParseJobSpec(MinPower(100.0, "multisine")));
+  const json result = RunJobJson(ParseJobSpec(MinPower(100.0, "multisine")));
   ASSERT_EQ(result["status"], "done") << result.dump();
   const json& signal = result["result"]["signal"];
   EXPECT_TRUE(signal["application"]["satisfied"].get<bool>());
@@ -125,12 +125,12 @@ TEST(SignalDesign, MinPowerMultisineMeetsTheRequirementWithItsOwnInformation) {
 
 TEST(SignalDesign, MinPowerMultisineThatDoesNotFitNamesItsPeak) {
   // Fits in power (P* < u_max²) but not in amplitude at the multisine's crest factor.
-  const json least = RunJob(ParseJobSpec(MinPower(100.0, "multisine")));
+  const json least = RunJobJson(ParseJobSpec(MinPower(100.0, "multisine")));
   ASSERT_EQ(least["status"], "done");
   const double needed_peak = least["result"]["signal"]["peak"].get<double>();
   const double power = least["result"]["signal"]["sample_power"].get<double>();
   const double bound = 0.5 * (needed_peak + std::sqrt(power));  // between rms and peak
-  const json result = RunJob(ParseJobSpec(MinPower(bound, "multisine")));
+  const json result = RunJobJson(ParseJobSpec(MinPower(bound, "multisine")));
   ASSERT_EQ(result["status"], "failed") << result.dump();
   EXPECT_EQ(result["error"]["field"], "design.signal.amplitude_bound");
   EXPECT_NE(result["error"]["rule"].get<std::string>().find("peaks at |u − u0|"), std::string::npos);
@@ -174,7 +174,7 @@ TEST(SignalDesign, ExperimentRowsPlayTheFamilySignal) {
   spec["kind"] = "experiment";
   spec["simulation"] = {{"method", "exact"}};
   spec["experiment"] = {{"runs", 4}, {"seed", 2}};
-  const json result = RunJob(ParseJobSpec(spec));
+  const json result = RunJobJson(ParseJobSpec(spec));
   ASSERT_EQ(result["status"], "done") << result.dump();
   const json& row = result["result"]["monte_carlo"]["table"][0];
   EXPECT_EQ(row["signal"]["type"], "multisine");
@@ -192,7 +192,7 @@ TEST(SignalDesign, SimulateJobsPlayAPeriodicInputOfAGivenSpectrum) {
                      {"noise_variance", 0.0},
                      {"simulation", {{"method", "exact"}}},
                      {"input", {{"type", "multisine"}, {"c", {2.0, 0.5}}, {"period", 200}, {"offset", 1.0}, {"amplitude_bound", 1.5}}}};
-  const json result = RunJob(ParseJobSpec(spec));
+  const json result = RunJobJson(ParseJobSpec(spec));
   ASSERT_EQ(result["status"], "done") << result.dump();
   const std::vector<double> u = result["result"]["simulation"]["u"].get<std::vector<double>>();
   ASSERT_EQ(u.size(), 400u);
@@ -213,7 +213,7 @@ TEST(SignalDesign, SimulateJobsPlayAPeriodicInputOfAGivenSpectrum) {
 // it. A warm-up that leaves nothing is named.
 TEST(SignalDesign, IdentifyLeavesTheLeadInOutOfTheFit) {
   json design = Design(1.0, {{"type", "multisine"}});
-  const json designed = RunJob(ParseJobSpec(design));
+  const json designed = RunJobJson(ParseJobSpec(design));
   ASSERT_EQ(designed["status"], "done");
   const json& signal = designed["result"]["signal"];
   const std::vector<double> u = signal["u"].get<std::vector<double>>();
@@ -225,7 +225,7 @@ TEST(SignalDesign, IdentifyLeavesTheLeadInOutOfTheFit) {
   std::fill(y.begin(), y.begin() + lead_in, 0.0);
   json identify = {{"kind", "identify"}, {"plant", {{"alpha", 0.9}}}, {"model", {{"free", "numerator"}}},
                    {"data", {{"u", u}, {"y", y}}}, {"identification", {{"warm_up_samples", lead_in}}}};
-  const json result = RunJob(ParseJobSpec(identify));
+  const json result = RunJobJson(ParseJobSpec(identify));
   ASSERT_EQ(result["status"], "done") << result.dump();
   const std::vector<double> theta = result["result"]["estimate"]["theta"].get<std::vector<double>>();
   const std::vector<double> theta0 = model.Theta();
@@ -233,7 +233,7 @@ TEST(SignalDesign, IdentifyLeavesTheLeadInOutOfTheFit) {
   json without = identify;
   without.erase("identification");
   const std::vector<double> biased =
-      RunJob(ParseJobSpec(without))["result"]["estimate"]["theta"].get<std::vector<double>>();
+      RunJobJson(ParseJobSpec(without))["result"]["estimate"]["theta"].get<std::vector<double>>();
   EXPECT_GT(std::abs(biased[0] - theta0[0]), 1e-3 * std::abs(theta0[0]));
   identify["identification"]["warm_up_samples"] = static_cast<long>(u.size());
   EXPECT_EQ(RejectedRule(identify, "identification.warm_up_samples"),
