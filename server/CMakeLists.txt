@@ -1,6 +1,8 @@
 # foidd: the DDS front, the scheduler, the SQLite store and the supervised worker processes.
 add_subdirectory(store)
 add_subdirectory(worker)
+add_subdirectory(metrics)
+add_subdirectory(http)
 
 add_library(foid_server admission_queue.cc daemon.cc daemon_id.cc disk_full_spell.cc fair_request_queue.cc
   job_admission.cc job_views.cc recent_replies.cc
@@ -8,7 +10,8 @@ add_library(foid_server admission_queue.cc daemon.cc daemon_id.cc disk_full_spel
   spread_coordinator.cc spread_plan.cc time_format.cc)
 target_include_directories(foid_server PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(foid_server PRIVATE FOID_VERSION="${PROJECT_VERSION}")
-target_link_libraries(foid_server PUBLIC foid_job foid_store foid_worker_pool foid_transport)
+target_link_libraries(foid_server PUBLIC foid_job foid_store foid_worker_pool foid_transport foid_metrics
+                                  foid_http)
 
 add_executable(foidd main.cc)
 target_link_libraries(foidd PRIVATE foid_server CLI11::CLI11)

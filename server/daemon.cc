@@ -12,6 +12,8 @@
 #include "proto/uuid.h"
 #include "server/daemon_id.h"
 #include "server/fair_request_queue.h"
+#include "server/http/http_front.h"
+#include "server/metrics/service_metrics.h"
 #include "server/peer_reconcile.h"
 #include "server/request_handlers.h"
 #include "server/scheduler.h"
@@ -87,14 +89,20 @@ struct Daemon::Parts {
         directory(participant),
         scheduler(options.database_path,
                   SchedulerOptions{WorkerPoolOptions{options.workers, options.worker_executable,
-                                                     options.worker_memory_limit_mib}},
+                                                     options.worker_memory_limit_mib},
+                                   /*max_unit_attempts=*/3,
+                                   [this](const TaskOutcome& outcome) { metrics.UnitEnded(outcome); }},
                   [this](const transport::JobEventMessage& event) { Publish(event); }),
         spread(options.database_path, participant, id, scheduler,
                [this](const transport::JobEventMessage& event) { Publish(event); }),
         handlers(store, scheduler, options.admission,
                  DaemonIdentity{id, options.database_path, host, options.domain_id.value_or(0), started},
                  [this](const transport::JobEventMessage& event) { Publish(event); },
-                 [this](const transport::ReplyMessage& reply) { server.SendReply(reply); }) {
+                 [this](const transport::ReplyMessage& reply) {
+                   server.SendReply(reply);
+                   metrics.RequestAnswered(reply);
+                 }),
+        http(StartHttp(options)) {
     handlers.SetPartPlanner([this](std::size_t unit_count) {
       return PlanParts(unit_count, scheduler.workers(), spread.LivePeers());
     });
@@ -107,6 +115,7 @@ struct Daemon::Parts {
   }
 
   void Publish(const transport::JobEventMessage& event) {
+    metrics.JobEvent(event);
     try {
       server.PublishJobEvent(event);
     } catch (const std::exception& error) {
@@ -157,9 +166,23 @@ struct Daemon::Parts {
     return false;
   }
 
+  // Off (null) without --http; else serving until the daemon is destroyed, first of its parts.
+  std::unique_ptr<HttpFront> StartHttp(const DaemonOptions& options) {
+    if (options.http.listen.empty()) return nullptr;
+    auto front = std::make_unique<HttpFront>(
+        options.http,
+        HttpSources{options.database_path, id, host, FOID_VERSION, started, &metrics,
+                    [this] { return scheduler.workers(); },
+                    [this] { return scheduler.busy_workers(); },
+                    [this] { return spread.LivePeers(); }});
+    std::cerr << "foidd: HTTP (metrics and dashboard) on " << front->url() << "\n";
+    return front;
+  }
+
   std::string host = HostName();
   double started;
   std::chrono::steady_clock::time_point peers_settle_at;
+  ServiceMetrics metrics;  // before everything that feeds it
   store::DatabaseLock lock;
   store::JobStore store;  // the request front's connection
   std::string id;
@@ -174,6 +197,7 @@ struct Daemon::Parts {
   transport::DaemonAnnouncementMessage announced;
   std::chrono::steady_clock::time_point last_announced{};
   FairRequestQueue fair_queue;  // requests taken from DDS, waiting for their sender's turn
+  std::unique_ptr<HttpFront> http;  // last: its threads read the parts above
 };
 
 Daemon::Daemon(DaemonOptions options) : parts_(std::make_unique<Parts>(options)) {
@@ -229,11 +253,13 @@ void Daemon::Serve() {
 }
 
 void Daemon::ServeOne(transport::RequestMessage request) {
+  parts_->metrics.RequestTaken(request);
   // nullopt: a submit, answered by the admission queue's thread.
   const std::optional<transport::ReplyMessage> reply = parts_->handlers.Handle(std::move(request));
   if (!reply) return;
   try {
     parts_->server.SendReply(*reply);
+    parts_->metrics.RequestAnswered(*reply);
   } catch (const std::exception& error) {
     // The client resends with the same request id; a submit was already committed and its
     // duplicate returns the original job.

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "proto/wire_messages.h"
+#include "server/http/http_options.h"
 #include "server/job_admission.h"
 
 namespace foid::server {
@@ -31,6 +32,8 @@ struct DaemonOptions {
   std::size_t worker_memory_limit_mib = 4096;  ///< RLIMIT_AS per worker; 0 = none.
   /// --runs-per-unit (exact_units_by_samples false once it is given) and --default-time-limit.
   AdmissionPolicy admission;
+  /// --http, --http-token: off unless http.listen is set (server/http/http_front.h).
+  HttpOptions http;
 };
 
 /// The daemon, assembled: takes the database lock, opens and migrates the store, re-queues the

@@ -26,6 +26,7 @@
 
 #include "server/daemon.h"
 #include "server/daemon_id.h"
+#include "server/http/http_options.h"
 #include "server/store/store_error.h"
 
 namespace {
@@ -98,6 +99,17 @@ int main(int argc, char** argv) {
                  "time limit in s for jobs without limits.time_s, 0 for none")
       ->check(CLI::Range(0.0, 604800.0))
       ->capture_default_str();
+  app.add_option("--http", options.http.listen,
+                 "HOST:PORT to serve /metrics (Prometheus) and a read-only dashboard on, e.g. "
+                 "127.0.0.1:9464 (port 0: any free one); off by default. A host that is not "
+                 "loopback needs a token");
+  auto* token_option = app.add_option("--http-token", options.http.token,
+                                      "the token every HTTP request must carry (Authorization: "
+                                      "Bearer TOKEN); 16-256 characters");
+  std::string token_file;
+  app.add_option("--http-token-file", token_file,
+                 "a file whose first line is the HTTP token (keeps it out of the process list)")
+      ->excludes(token_option);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
@@ -112,6 +124,15 @@ int main(int argc, char** argv) {
       std::cerr << "foidd: " << error.what() << "\n";
       return 2;
     }
+  }
+  try {
+    if (!token_file.empty()) options.http.token = foid::server::ReadHttpTokenFile(token_file);
+    if (!options.http.token.empty() && options.http.listen.empty())
+      throw std::invalid_argument("--http-token: needs --http HOST:PORT");
+    if (!options.http.listen.empty()) foid::server::CheckHttpOptions(options.http);
+  } catch (const std::exception& error) {
+    std::cerr << "foidd: " << error.what() << "\n";
+    return 2;
   }
   if (options.worker_executable.empty())
     options.worker_executable = (SelfDirectory() / "foid-worker").string();

@@ -42,6 +42,7 @@ Scheduler::Scheduler(const std::string& database_path, SchedulerOptions options,
       options_(std::move(options)),
       events_(std::move(events)),
       pool_(options_.pool, [this](TaskOutcome outcome) {
+        if (options_.unit_ended) options_.unit_ended(outcome);
         {
           std::lock_guard lock(mutex_);
           outcomes_.push_back(std::move(outcome));

@@ -26,6 +26,9 @@ struct SchedulerOptions {
   /// A unit whose worker died this many times fails its job (a crash is retried, since it
   /// may have been the machine; a spec that kills every worker is not).
   int max_unit_attempts = 3;
+  /// Given, told of every unit's end from the worker slot's thread (foidd's metrics); must
+  /// be quick and must not throw.
+  std::function<void(const TaskOutcome&)> unit_ended{};
 };
 
 /// Called with every state or progress change of a job (from the scheduler's thread).

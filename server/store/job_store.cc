@@ -52,6 +52,16 @@ JobStore JobStore::Open(const std::string& path) {
   return JobStore(std::move(database));
 }
 
+JobStore JobStore::OpenReadOnly(const std::string& path) {
+  SqliteDatabase database = SqliteDatabase::OpenReadOnly(path);
+  RequireFoidDatabase(database);
+  const int version = SchemaVersion(database);
+  if (version != CurrentSchemaVersion())
+    throw StoreError("database " + path + " has schema version " + std::to_string(version) +
+                     ", not this foidd's " + std::to_string(CurrentSchemaVersion()));
+  return JobStore(std::move(database));
+}
+
 std::string JobStore::UnusedJobId() {
   // 64 random bits: a collision is not expected in the life of the database, but costs nothing
   // to rule out inside the transaction.

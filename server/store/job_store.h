@@ -29,6 +29,10 @@ class JobStore {
  public:
   /// Opens (creating if needed) and migrates the database at `path`.
   static JobStore Open(const std::string& path);
+  /// Opens an existing database of the current schema for reading only (foidd's HTTP
+  /// dashboard, server/http): no migration, and every mutating call fails with StoreError.
+  /// Throws StoreError for a file of another schema version or program.
+  static JobStore OpenReadOnly(const std::string& path);
 
   JobStore(JobStore&&) noexcept = default;
   JobStore& operator=(JobStore&&) noexcept = default;
