@@ -110,6 +110,7 @@ add_executable(foid_request_flooder support/request_flooder_main.cc)
 target_link_libraries(foid_request_flooder PRIVATE foid_transport foid_wire foid_test_support
                                                    CLI11::CLI11 nlohmann_json::nlohmann_json)
 add_library(foid_daemon_harness STATIC server/daemon_harness.cc server/flood_probe.cc server/crowd_probe.cc
+                                       server/http_exchange.cc server/prometheus_text_parser.cc
                                        support/netns_hosts.cc)
 target_link_libraries(foid_daemon_harness PUBLIC foid_transport nlohmann_json::nlohmann_json)
 target_compile_definitions(foid_daemon_harness PUBLIC
@@ -136,6 +137,8 @@ target_link_libraries(daemon_faults_test PRIVATE foid_store)
 target_link_libraries(daemon_identity_test PRIVATE foid_store)
 target_link_libraries(daemon_kill_test PRIVATE foid_store)
 target_link_libraries(damaged_database_test PRIVATE foid_store)
+# The HTTP test reads the store's ISO times back (server/time_format.h).
+target_link_libraries(daemon_http_test PRIVATE foid_server)
 # The security test writes a raw Request as a viewer (the generated C types of foid.idl).
 target_link_libraries(daemon_security_test PRIVATE foid_wire)
 
