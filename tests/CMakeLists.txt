@@ -2,9 +2,10 @@ include(GoogleTest)
 
 # What every test may use (tests/support): the one polling wait, and the skip that CI turns into
 # a failure for a missing tool.
-add_library(foid_test_support STATIC support/wait_until.cc support/required_tool.cc)
+add_library(foid_test_support STATIC support/wait_until.cc support/required_tool.cc
+                                     support/headless_chromium.cc)
 target_include_directories(foid_test_support PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(foid_test_support PUBLIC GTest::gtest)
+target_link_libraries(foid_test_support PUBLIC GTest::gtest nlohmann_json::nlohmann_json)
 
 # One executable per unit: tests/<area>/<unit>_test.cc.
 function(foid_add_test_directory directory library)
@@ -139,6 +140,7 @@ target_link_libraries(daemon_kill_test PRIVATE foid_store)
 target_link_libraries(damaged_database_test PRIVATE foid_store)
 # The HTTP test reads the store's ISO times back (server/time_format.h).
 target_link_libraries(daemon_http_test PRIVATE foid_server)
+target_link_libraries(daemon_dashboard_test PRIVATE PNG::PNG)  # reads Chromium's screenshot
 # The security test writes a raw Request as a viewer (the generated C types of foid.idl).
 target_link_libraries(daemon_security_test PRIVATE foid_wire)
 

@@ -20,6 +20,7 @@
 
 #include "tests/client/plot/small_experiment.h"
 #include "tests/client/plot/small_identification.h"
+#include "tests/support/headless_chromium.h"
 #include "tests/support/required_tool.h"
 #include "tests/support/temp_directory.h"
 
@@ -28,61 +29,10 @@ namespace {
 
 using testing::SmallExperimentResult;
 
-std::string ReadText(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 int Count(const std::string& text, const std::string& what) {
   int count = 0;
   for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++count;
   return count;
-}
-
-// Runs headless Chromium on `page` with `mode` (--screenshot=… or --dump-dom) and returns
-// its standard output. A generous deadline guards against a hang; it is no speed check.
-std::string RunChromium(const std::filesystem::path& page, const std::string& mode,
-                        const std::filesystem::path& scratch) {
-  const std::filesystem::path out = scratch / "chromium.out", log = scratch / "chromium.log";
-  // A profile of its own: no dependence on HOME, no clash with another Chromium.
-  const std::string command = "timeout 180 chromium --headless --no-sandbox --disable-gpu "
-                              "--user-data-dir='" + (scratch / "profile").string() + "' "
-                              "--window-size=1400,6000 " + mode + " 'file://" + page.string() +
-                              "' >'" + out.string() + "' 2>'" + log.string() + "'";
-  EXPECT_EQ(std::system(command.c_str()), 0) << ReadText(log);
-  return ReadText(out);
-}
-
-// Chromium 156 (bookworm) does not copy page console messages to --enable-logging, so a
-// test copy of the page gets this probe first in <head>: it records console.error calls,
-// uncaught errors and failed loads (the capturing 'error' listener sees <img>, <link> …),
-// and after load writes them, with every <svg>'s rendered size, into <pre id="probe">,
-// which --dump-dom returns.
-constexpr const char* kProbe = R"(<script>(function(){var errors=[];
-var keep=function(m){errors.push(String(m));};var original=console.error;
-console.error=function(){keep(Array.prototype.join.call(arguments,' '));original.apply(console,arguments);};
-window.addEventListener('error',function(e){keep(e.message||('cannot load '+(e.target&&(e.target.src||e.target.href))));},true);
-window.addEventListener('load',function(){var boxes=[];document.querySelectorAll('svg').forEach(function(s){
-var r=s.getBoundingClientRect();boxes.push([r.width,r.height]);});var p=document.createElement('pre');
-p.id='probe';p.textContent=JSON.stringify({errors:errors,svg:boxes});document.body.appendChild(p);});})();</script>)";
-
-// What the probe saw on `html`: {"errors": [...], "svg": [[width, height], ...]}.
-nlohmann::json ProbePage(const std::string& html, const std::filesystem::path& scratch) {
-  std::string instrumented = html;
-  const std::size_t head = instrumented.find("<head>");
-  instrumented.insert(head == std::string::npos ? 0 : head + 6, kProbe);
-  const std::filesystem::path page = scratch / "probed.html";
-  WriteTextFile(page.string(), instrumented);
-  const std::string dom = RunChromium(page, "--dump-dom", scratch);
-  std::smatch found;
-  if (!std::regex_search(dom, found, std::regex(R"(<pre id="probe">([^<]*)</pre>)"))) return nullptr;
-  std::string text = found[1].str();
-  for (const auto& [entity, plain] : {std::pair<std::string, std::string>{"&lt;", "<"}, {"&gt;", ">"}, {"&amp;", "&"}})
-    for (std::size_t at = text.find(entity); at != std::string::npos; at = text.find(entity, at))
-      text.replace(at, entity.size(), plain);
-  return nlohmann::json::parse(text, nullptr, false);
 }
 
 // Pixels whose channels differ by more than 60: saturated colour, not black, grey or white.
@@ -195,6 +145,7 @@ TEST_F(HtmlReportTest, OpensInHeadlessChromiumWithoutConsoleErrorsAndShowsTheFig
   const test_support::TempDirectory directory("foid-report");
 
   // The probe itself sees an error and a missing file, so the checks below can fail.
+  using test_support::ProbePage;
   const nlohmann::json control = ProbePage(
       "<!DOCTYPE html><html><head></head><body><script>console.error('probe')</script>"
       "<img src='missing.png'></body></html>", directory.path());
@@ -214,7 +165,10 @@ TEST_F(HtmlReportTest, OpensInHeadlessChromiumWithoutConsoleErrorsAndShowsTheFig
   // colour, thousands of pixels; the tables are black, grey and white, with none.
   const std::filesystem::path page = directory.path() / "report.html";
   WriteTextFile(page.string(), html_);
-  RunChromium(page, "--screenshot='" + (directory.path() / "report.png").string() + "'", directory.path());
+  test_support::RunChromium("file://" + page.string(),
+                            "--window-size=1400,6000 --screenshot='" +
+                                (directory.path() / "report.png").string() + "'",
+                            directory.path());
   EXPECT_GT(ColouredPixels(directory.path() / "report.png"), 5000);
 }
 
