@@ -49,12 +49,12 @@ std::string_view TrimSpaces(std::string_view text) {
 }  // namespace
 
 HeadState ClassifyRequestHead(std::string_view received) {
-  const std::size_t end = received.find("\r\n\r\n");
-  if (end != std::string_view::npos && end + 4 <= kMaxHttpHeadBytes) return HeadState::kComplete;
   const std::size_t line_end = received.find("\r\n");
   if ((line_end == std::string_view::npos && received.size() > kMaxHttpRequestLineBytes) ||
       (line_end != std::string_view::npos && line_end > kMaxHttpRequestLineBytes))
     return HeadState::kRequestLineTooLong;
+  const std::size_t end = received.find("\r\n\r\n");
+  if (end != std::string_view::npos && end + 4 <= kMaxHttpHeadBytes) return HeadState::kComplete;
   if (received.size() >= kMaxHttpHeadBytes) return HeadState::kHeadTooLarge;
   return HeadState::kIncomplete;
 }
