@@ -47,3 +47,5 @@ foid_add_fuzzer(request_decoder_fuzzer server_parts/request_decoder_fuzzer.cc)
 foid_add_fuzzer(csv_data_fuzzer client/csv_data_fuzzer.cc ${PROJECT_SOURCE_DIR}/client/csv_data.cc)
 foid_add_fuzzer(query_filter_fuzzer server_parts/query_filter_fuzzer.cc
   ${PROJECT_SOURCE_DIR}/client/query_filter.cc)
+foid_add_fuzzer(http_request_guard_fuzzer server_parts/http_request_guard_fuzzer.cc
+  ${PROJECT_SOURCE_DIR}/server/http/request_guard.cc)

@@ -30,7 +30,7 @@ fi
 # Seeds: fresh each time (the grown corpus of an earlier run is not kept).
 seeds=$build/seeds
 rm -rf "$seeds"
-mkdir -p "$seeds"/{job_spec,request_decoder,csv_data,query_filter}
+mkdir -p "$seeds"/{job_spec,request_decoder,csv_data,query_filter,http_request_guard}
 cp tests/hostile/specs/*.json examples/*.json "$seeds/job_spec/"
 cp tests/hostile/csv/*.csv "$seeds/csv_data/"
 printf 't,u,y\n0,1,0\n0.05,-1,0.5\n0.1,1,0.25\n' >"$seeds/csv_data/valid.csv"
@@ -55,11 +55,14 @@ printf 'alpha=0.9\nobjective=A,power_bound>=10\n' >"$seeds/query_filter/a"
 printf 'created>=2026-12-01\ncreated<=2026-12-14T12:00\nkind=design,status=done\n' \
   >"$seeds/query_filter/b"
 printf 'alpha>=0.8,alpha<=1.0\ndelta=170\n' >"$seeds/query_filter/c"
+printf 'GET /metrics HTTP/1.1\r\nHost: x\r\n\r\n' >"$seeds/http_request_guard/get"
+printf 'Bearer 0123456789abcdefXYZ' >"$seeds/http_request_guard/bearer"
+printf 'Basic bWU6MDEyMzQ1Njc4OWFiY2RlZlhZWg==' >"$seeds/http_request_guard/basic"
 
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 status=0
-for target in job_spec request_decoder csv_data query_filter; do
+for target in job_spec request_decoder csv_data query_filter http_request_guard; do
   corpus=$build/corpus/$target
   findings=$build/findings/$target
   rm -rf "$corpus"
