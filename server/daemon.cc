@@ -88,10 +88,12 @@ struct Daemon::Parts {
         announcer(participant),
         directory(participant),
         scheduler(options.database_path,
-                  SchedulerOptions{WorkerPoolOptions{options.workers, options.worker_executable,
-                                                     options.worker_memory_limit_mib},
-                                   /*max_unit_attempts=*/3,
-                                   [this](const TaskOutcome& outcome) { metrics.UnitEnded(outcome); }},
+                  SchedulerOptions{.pool = WorkerPoolOptions{options.workers,
+                                                             options.worker_executable,
+                                                             options.worker_memory_limit_mib},
+                                   .unit_ended = [this](const TaskOutcome& outcome) {
+                                     metrics.UnitEnded(outcome);
+                                   }},
                   [this](const transport::JobEventMessage& event) { Publish(event); }),
         spread(options.database_path, participant, id, scheduler,
                [this](const transport::JobEventMessage& event) { Publish(event); }),

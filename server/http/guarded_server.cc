@@ -1,6 +1,7 @@
 #include "server/http/guarded_server.h"
 
 #include <arpa/inet.h>
+#include <fcntl.h>
 #include <netinet/in.h>
 #include <poll.h>
 #include <sys/socket.h>
@@ -169,6 +170,9 @@ void BoundedThreadPool::Run() {
 }
 
 bool GuardedHttpServer::process_and_close_socket(socket_t sock) {
+  // cpp-httplib accepts without SOCK_CLOEXEC: a gnuplot that a report starts meanwhile must not
+  // inherit the connection and hold it open past its close.
+  fcntl(sock, F_SETFD, FD_CLOEXEC);
   const Clock::time_point accepted = Clock::now();
   const Clock::time_point head_deadline = accepted + kHeadTimeout;
   const Clock::time_point deadline = accepted + kConnectionTimeout;
