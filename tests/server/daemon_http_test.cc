@@ -72,7 +72,12 @@ TEST(DaemonHttp, MetricsAreWellFormedAndFollowRealJobs) {
   const std::string design = std::string(FOID_EXAMPLES) + "/design_alpha_1.0.json";
   const std::string job = SubmitAndWait(daemon, design);
   const json status = daemon.Call("status", json{{"job", job}}.dump()).body;
-  const PrometheusScrape after = Scrape(port);
+  // A reply is counted just after it is sent, so the client may read it a moment before.
+  PrometheusScrape after;
+  ASSERT_TRUE(test_support::WaitUntil(std::chrono::steady_clock::now() + std::chrono::seconds(30), [&] {
+    after = Scrape(port);
+    return ValueOr0(after, "foid_requests_total", {{"method", "status"}, {"status", "ok"}}) >= 1;
+  }));
   EXPECT_EQ(after.Value("foid_jobs", {{"state", "done"}}), 1.0);
   EXPECT_EQ(after.Value("foid_queue_length"), 0.0);
   EXPECT_EQ(after.Value("foid_jobs_ended_total", {{"state", "done"}}), 1.0);
