@@ -6,19 +6,30 @@
 //      per unit;
 //   b. an identify job whose inline data fills the 16 MiB body bound (8.3·10^5 samples);
 //   c. a 600 kB body of nested brackets (refused at depth 65).
-// For each it prints the submit's round trip and the health round trips that overlapped it
-// (count, median, max), beside health alone before any submit. "Promptly" means: no health
-// waits longer than the submit's own admission, and none a whole client resend (1 s).
+// `health` is asked by another process (this program re-run as `--health-loop DOMAIN FILE`,
+// with a participant of its own, as a user's `foid health` would be), every 10 ms. For each
+// submit it prints the submit's round trip and the health round trips that overlapped it
+// (count, median, p99, max), beside health alone before any submit, and the UDP datagrams the
+// kernel dropped for a full receive buffer meanwhile (/proc/net/snmp RcvbufErrors, counted for
+// the whole machine). The goal (docs/limits-and-faults.md "Hostile input"): no health waits
+// longer than 100 ms.
 //
 //   build/bench/foid_admission_bench [--json]
 
+#include <poll.h>
+#include <unistd.h>
+
 #include <algorithm>
-#include <atomic>
 #include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <sstream>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -37,52 +48,74 @@ double Milliseconds(Clock::duration duration) {
   return std::chrono::duration<double, std::milli>(duration).count();
 }
 
-struct Overlap {
-  double submit_ms = 0;
-  int submit_status = -1;
-  std::vector<double> health_ms;  // health calls that were in flight while the submit was
-};
+using Call = std::pair<Clock::time_point, Clock::time_point>;
 
 json Summary(const std::vector<double>& samples) {
   if (samples.empty()) return {{"count", 0}};
   std::vector<double> sorted = samples;
   std::sort(sorted.begin(), sorted.end());
+  const auto at = [&sorted](double quantile) {
+    return sorted[static_cast<std::size_t>(quantile * static_cast<double>(sorted.size() - 1))];
+  };
   return {{"count", sorted.size()},
-          {"median_ms", sorted[sorted.size() / 2]},
+          {"median_ms", at(0.5)},
+          {"p99_ms", at(0.99)},
           {"max_ms", sorted.back()}};
 }
 
-// Sends `body` as a submit while `health_client` calls health without pause.
-Overlap SubmitWhileHealthRuns(foid::transport::RequestClient& submitter,
-                              foid::transport::RequestClient& health_client,
-                              const std::string& body) {
-  std::atomic<bool> submitting{true};
-  std::atomic<Clock::rep> submit_start{0}, submit_end{0};
-  std::vector<std::pair<Clock::time_point, Clock::time_point>> calls;
-  std::thread health([&] {
-    while (submitting.load() || Clock::now().time_since_epoch().count() < submit_end.load()) {
-      const Clock::time_point start = Clock::now();
-      const auto reply =
-          health_client.Call("health", "{}", milliseconds(30'000), milliseconds(1000));
-      if (!reply) throw std::runtime_error("health went unanswered for 30 s");
-      calls.emplace_back(start, Clock::now());
-    }
-  });
-  std::this_thread::sleep_for(milliseconds(200));  // health calls are already flowing
-  const Clock::time_point start = Clock::now();
-  submit_start = start.time_since_epoch().count();
-  const auto reply = submitter.Call("submit", body, milliseconds(120'000), milliseconds(1000));
-  const Clock::time_point end = Clock::now();
-  submit_end = (end + milliseconds(200)).time_since_epoch().count();
-  submitting = false;
-  health.join();
-  Overlap overlap;
-  overlap.submit_ms = Milliseconds(end - start);
-  overlap.submit_status = reply ? static_cast<int>(reply->status) : -1;
+// The health round trips that were in flight during [start, end).
+std::vector<double> Overlapping(const std::vector<Call>& calls, Clock::time_point start,
+                                Clock::time_point end) {
+  std::vector<double> overlapping;
   for (const auto& [call_start, call_end] : calls)
     if (call_end > start && call_start < end)
-      overlap.health_ms.push_back(Milliseconds(call_end - call_start));
-  return overlap;
+      overlapping.push_back(Milliseconds(call_end - call_start));
+  return overlapping;
+}
+
+// UDP datagrams dropped for a full socket receive buffer, machine-wide.
+long long UdpReceiveBufferDrops() {
+  std::ifstream snmp("/proc/net/snmp");
+  std::string header, values;
+  while (std::getline(snmp, header) && std::getline(snmp, values)) {
+    if (header.rfind("Udp:", 0) != 0) continue;
+    std::istringstream names(header), numbers(values);
+    std::string name, number;
+    while (names >> name && numbers >> number)
+      if (name == "RcvbufErrors") return std::stoll(number);
+  }
+  return -1;
+}
+
+// --health-loop: asks health every 10 ms until stdin closes, and writes each round trip's
+// start and end (steady clock, ns: the same clock in every process) to `path`.
+int HealthLoop(std::uint32_t domain, const std::string& path) {
+  foid::transport::Participant participant(domain);
+  foid::transport::RequestClient client(participant, "bench-health");
+  if (!client.WaitForService(milliseconds(10'000))) return 1;
+  std::ofstream out(path);
+  std::cout << "ready" << std::endl;
+  Clock::time_point next = Clock::now();
+  for (;;) {
+    pollfd input{STDIN_FILENO, POLLIN, 0};
+    if (poll(&input, 1, 0) > 0) return 0;  // EOF (or anything) on stdin: stop
+    const Clock::time_point start = Clock::now();
+    if (!client.Call("health", "{}", milliseconds(30'000), milliseconds(1000))) return 1;
+    out << start.time_since_epoch().count() << " " << Clock::now().time_since_epoch().count()
+        << "\n";
+    next += milliseconds(10);
+    std::this_thread::sleep_until(std::max(next, Clock::now()));
+  }
+}
+
+std::vector<Call> ReadCalls(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<Call> calls;
+  Clock::rep start = 0, end = 0;
+  while (in >> start >> end)
+    calls.emplace_back(Clock::time_point(Clock::duration(start)),
+                       Clock::time_point(Clock::duration(end)));
+  return calls;
 }
 
 std::string LargestExperiment() {
@@ -108,53 +141,89 @@ std::string LargestIdentify() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc == 4 && std::string(argv[1]) == "--health-loop")
+    return HealthLoop(static_cast<std::uint32_t>(std::stoul(argv[2])), argv[3]);
   const bool as_json = argc > 1 && std::string(argv[1]) == "--json";
   foid::testing::DaemonProcess daemon;
   daemon.Start();
   foid::transport::Participant participant(daemon.domain());
   foid::transport::RequestClient submitter(participant, "bench-submitter");
-  foid::transport::RequestClient health_client(participant, "bench-health");
-  if (!submitter.WaitForService(milliseconds(10'000)) ||
-      !health_client.WaitForService(milliseconds(10'000))) {
+  if (!submitter.WaitForService(milliseconds(10'000))) {
     std::cerr << "foid_admission_bench: foidd was not found\n";
     return 1;
   }
-  std::vector<double> alone;
-  for (int i = 0; i < 50; ++i) {
-    const Clock::time_point start = Clock::now();
-    if (!health_client.Call("health", "{}", milliseconds(10'000))) return 1;
-    alone.push_back(Milliseconds(Clock::now() - start));
+  const std::string calls_path = (daemon.folder() / "health_calls.txt").string();
+  const std::string command = std::filesystem::read_symlink("/proc/self/exe").string() +
+                              " --health-loop " + std::to_string(daemon.domain()) +
+                              " " + calls_path;
+  // The loop's stdin is our pipe (closing it stops the loop); its "ready" comes on its stdout,
+  // which the shell sends to a file that this process then waits on.
+  const std::string ready_path = (daemon.folder() / "health_ready.txt").string();
+  FILE* health_loop = popen((command + " > " + ready_path).c_str(), "w");
+  if (!health_loop) return 1;
+  for (int i = 0; i < 300; ++i) {
+    std::ifstream ready(ready_path);
+    std::string word;
+    if (ready >> word && word == "ready") break;
+    std::this_thread::sleep_for(milliseconds(100));
   }
-  json report = {{"health_alone", Summary(alone)}};
-  const std::vector<std::pair<std::string, std::string>> cases = {
-      {"experiment_1e5_runs", LargestExperiment()},
-      {"identify_16MiB_body", LargestIdentify()},
-      {"nested_600kB_body", std::string(300'000, '[') + std::string(300'000, ']')}};
-  for (const auto& [name, body] : cases) {
-    std::cerr << "foid_admission_bench: " << name << " (" << body.size() << " bytes)\n";
-    const Overlap overlap = SubmitWhileHealthRuns(submitter, health_client, body);
-    report[name] = {{"body_bytes", body.size()},
-                    {"submit_ms", overlap.submit_ms},
-                    {"submit_status", overlap.submit_status},
-                    {"health_during_submit", Summary(overlap.health_ms)}};
+  const Clock::time_point alone_start = Clock::now();
+  std::this_thread::sleep_for(milliseconds(1000));  // health alone
+  const Clock::time_point alone_end = Clock::now();
+  struct Case {
+    std::string name, body;
+    Clock::time_point start, end;
+    int status = -1;
+    long long udp_drops = 0;
+  };
+  std::vector<Case> cases = {{"experiment_1e5_runs", LargestExperiment(), {}, {}},
+                             {"identify_16MiB_body", LargestIdentify(), {}, {}},
+                             {"nested_600kB_body",
+                              std::string(300'000, '[') + std::string(300'000, ']'), {}, {}}};
+  for (Case& submit : cases) {
+    std::cerr << "foid_admission_bench: " << submit.name << " (" << submit.body.size()
+              << " bytes)\n";
+    const long long drops_before = UdpReceiveBufferDrops();
+    submit.start = Clock::now();
+    const auto reply =
+        submitter.Call("submit", submit.body, milliseconds(120'000), milliseconds(1000));
+    submit.end = Clock::now();
+    submit.udp_drops = UdpReceiveBufferDrops() - drops_before;
+    submit.status = reply ? static_cast<int>(reply->status) : -1;
+    std::this_thread::sleep_for(milliseconds(500));  // health calls resume between cases
   }
+  pclose(health_loop);
   daemon.Stop();
+  const std::vector<Call> calls = ReadCalls(calls_path);
+  json report = {{"health_alone", Summary(Overlapping(calls, alone_start, alone_end))}};
+  for (const Case& submit : cases)
+    report[submit.name] = {{"body_bytes", submit.body.size()},
+                           {"submit_ms", Milliseconds(submit.end - submit.start)},
+                           {"submit_status", submit.status},
+                           {"udp_receive_buffer_drops", submit.udp_drops},
+                           {"health_during_submit",
+                            Summary(Overlapping(calls, submit.start, submit.end))}};
   if (as_json) {
     std::cout << report.dump(2) << "\n";
     return 0;
   }
-  std::cout << std::fixed << std::setprecision(1) << "health alone: median "
-            << report["health_alone"]["median_ms"].get<double>() << " ms, max "
-            << report["health_alone"]["max_ms"].get<double>() << " ms\n";
-  for (const auto& [name, body] : cases) {
-    const json& row = report[name];
-    const json& health = row["health_during_submit"];
-    std::cout << name << ": " << row["body_bytes"] << " bytes, submit "
-              << row["submit_ms"].get<double>() << " ms (status " << row["submit_status"] << "); health during it: "
-              << health["count"] << " calls";
+  std::cout << std::fixed << std::setprecision(1);
+  const auto print_health = [](const json& health) {
+    std::cout << health["count"] << " calls";
     if (health["count"] > 0)
-      std::cout << ", median " << health["median_ms"].get<double>() << " ms, max "
+      std::cout << ", median " << health["median_ms"].get<double>() << " ms, p99 "
+                << health["p99_ms"].get<double>() << " ms, max "
                 << health["max_ms"].get<double>() << " ms";
+  };
+  std::cout << "health alone: ";
+  print_health(report["health_alone"]);
+  std::cout << "\n";
+  for (const Case& submit : cases) {
+    const json& row = report[submit.name];
+    std::cout << submit.name << ": " << row["body_bytes"] << " bytes, submit "
+              << row["submit_ms"].get<double>() << " ms (status " << row["submit_status"]
+              << ", " << row["udp_receive_buffer_drops"] << " UDP drops); health during it: ";
+    print_health(row["health_during_submit"]);
     std::cout << "\n";
   }
   return 0;

@@ -158,6 +158,23 @@ std::map<std::string, ReplyMessage> RequestClient::CallEach(
   return replies;
 }
 
+namespace {
+
+// Bytes of body per resend_interval between two writes of one request. A resend only helps
+// when the daemon never got the first write (it was not matched yet, or it restarted): a
+// daemon that holds the request drops the copy. Every copy of a 16 MiB submit, though, costs
+// the daemon's DDS receive thread its reassembly, during which no other request is delivered
+// (bench/results.md "A large submit beside health"), so a large request is resent less often.
+constexpr std::size_t kResendBytesPerInterval = 2u << 20;
+
+std::chrono::milliseconds ResendStep(std::chrono::milliseconds resend_interval,
+                                     std::size_t body_bytes) {
+  const auto intervals = static_cast<long long>(1 + body_bytes / kResendBytesPerInterval);
+  return std::max(resend_interval, std::chrono::milliseconds(1)) * intervals;
+}
+
+}  // namespace
+
 void RequestClient::Exchange(const std::string& request_id, const std::string& method,
                              const std::string& body, const std::string& target,
                              std::chrono::milliseconds timeout,
@@ -170,7 +187,7 @@ void RequestClient::Exchange(const std::string& request_id, const std::string& m
   const RequestMessage request{request_id, impl_->client_id, method, body, control, target};
   const foid_wire_Request sample = ToWire(request);
   const Clock::time_point deadline = DeadlineAfter(timeout);
-  const auto resend_step = std::max(resend_interval, std::chrono::milliseconds(1));
+  const auto resend_step = ResendStep(resend_interval, body.size());
 
   WriteRequest(writer, sample);
   Clock::time_point next_resend = DeadlineAfter(resend_step);

@@ -45,8 +45,9 @@ class RequestClient {
   void CheckPermitted(const std::string& method) const;
 
   // Sends a request with a fresh UUID request_id and waits for the reply with that id. If none
-  // arrives within resend_interval, the same request (same id) is written again, until
-  // `timeout` passes: std::nullopt. A submit or cancel when this participant may not publish
+  // arrives within resend_interval (once more for every 2 MiB of body, so a 16 MiB submit is
+  // resent every 9 intervals), the same request (same id) is written again, until `timeout`
+  // passes: std::nullopt. A submit or cancel when this participant may not publish
   // on kControlTopic throws NotPermittedError without sending anything. Replies to earlier
   // calls that arrive late are discarded. A write held up by flow control for longer than 1 s
   // is retried at the next resend, so the call may overrun `timeout` by up to 1 s. Throws

@@ -12,7 +12,9 @@ namespace foid::transport {
 // The daemon's end of the service: reads requests, writes replies and job events.
 //
 // Wake, SendReply and PublishJobEvent may be called from any thread; WaitForRequests from one
-// thread at a time. Destroy the server before its Participant.
+// thread at a time. Destroy the server before its Participant. Each of the two request readers
+// is taken by a thread of the server's own, so that copying a large request out of DDS never
+// holds up WaitForRequests' caller or the other topic's requests.
 //
 // daemon_id: this daemon's id. A request whose target is another daemon's id is dropped (it is
 // that daemon's); an empty target is for any daemon. Every reply carries daemon_id. A server
@@ -31,8 +33,7 @@ class RequestServer {
   // came while no one was waiting makes the next call return at once.
   std::vector<RequestMessage> WaitForRequests(std::chrono::milliseconds timeout);
 
-  // Thread-safe (a guard condition in the waitset); safe in the thread that handles SIGTERM,
-  // not inside an async signal handler.
+  // Thread-safe; safe in the thread that handles SIGTERM, not inside an async signal handler.
   void Wake();
 
   // Writes the reply (a sample of the keyless Reply topic, proto/foid.idl, so nothing per
