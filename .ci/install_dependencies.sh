@@ -25,6 +25,7 @@ packages=(
   libboost-dev                # header-only Boost.Math (core/design, core/experiment, client)
   libmatio-dev                # `foid export --format mat` writes MATLAB v5 files
   libfftw3-dev                # the multisine and binary signals' DFTs (core/simulation)
+  libsystemd-dev              # foidd's sd_notify: READY, WATCHDOG, STOPPING (deploy/systemd)
 )
 # The test suite, benchmarks and fuzzers, the tools the tests run, and lld.
 test_packages=(
@@ -38,6 +39,7 @@ test_packages=(
   libomp-14-dev
   gnuplot-nox chromium libpng-dev  # foid plot / foid report, and the report's browser test
   iproute2  # `ip netns`: the remote-host tests' network namespaces (a minimal bookworm lacks it)
+  systemd  # `systemd-analyze verify` of deploy/systemd/foidd.service (tests/server/systemd_unit_test)
 )
 
 ((install_test_tools == 0)) || packages+=("${test_packages[@]}")

@@ -1,7 +1,8 @@
 #include "server/admission_queue.h"
 
 #include <exception>
-#include <iostream>
+
+#include "server/log/logger.h"
 
 namespace foid::server {
 namespace {
@@ -37,14 +38,19 @@ AdmissionQueue::Outcome AdmissionQueue::Enqueue(transport::RequestMessage reques
       // One line when the queue fills, not one per dropped submit: a flood must not fill
       // the log either.
       if (dropped_++ == 0)
-        std::cerr << "foidd: the admission queue is full (" << queue_.size() << " submits, "
-                  << queued_bytes_ << " bytes); submits are dropped until it drains, and "
-                  << "their clients' resends bring them back\n";
+        Log(LogLevel::kWarning, "admission_queue_full",
+            "the admission queue is full (" + std::to_string(queue_.size()) + " submits, " +
+                std::to_string(queued_bytes_) +
+                " bytes); submits are dropped until it drains, and their clients' resends "
+                "bring them back",
+            {{"submits", queue_.size()}, {"bytes", queued_bytes_}});
       return Outcome::kFull;
     }
     if (dropped_ != 0) {
-      std::cerr << "foidd: the admission queue accepts submits again (" << dropped_
-                << " dropped while it was full)\n";
+      Log(LogLevel::kInfo, "admission_queue_drained",
+          "the admission queue accepts submits again (" + std::to_string(dropped_) +
+              " dropped while it was full)",
+          {{"dropped", dropped_}});
       dropped_ = 0;
     }
     in_flight_.insert(key);
@@ -69,8 +75,9 @@ void AdmissionQueue::Run() {
       send_(reply);
     } catch (const std::exception& error) {
       // As on the request thread: the client resends, and the store knows the request id.
-      std::cerr << "foidd: could not send the reply to " << request.request_id << ": "
-                << error.what() << "\n";
+      Log(LogLevel::kWarning, "reply_send_failed",
+          "could not send the reply to " + request.request_id + ": " + error.what(),
+          {{"request_id", request.request_id}, {"error", error.what()}});
     }
     lock.lock();
     in_flight_.erase(Key(request));

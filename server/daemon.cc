@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
-#include <iostream>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -10,6 +10,7 @@
 #include "proto/participant.h"
 #include "proto/request_server.h"
 #include "proto/uuid.h"
+#include "server/log/logger.h"
 #include "server/daemon_id.h"
 #include "server/fair_request_queue.h"
 #include "server/peer_reconcile.h"
@@ -31,7 +32,8 @@ int RequeueAtStart(store::JobStore& store) {
   std::vector<std::string> refused;
   const int requeued = store.RequeueInterrupted(&refused);
   for (const std::string& job : refused)
-    std::cerr << "foidd: could not re-queue the interrupted job " << job << "\n";
+    Log(LogLevel::kError, "requeue_failed", "could not re-queue the interrupted job " + job, {},
+        job);
   return requeued;
 }
 
@@ -44,11 +46,18 @@ store::JobStore OpenCheckedStore(const std::string& database_path) {
 
 // --daemon-id as given, else the id kept in the database (the default one of its first start:
 // a restart in another container, with another host name, is still the same daemon).
+// Every log line names it from here on, the workers' too (FOID_DAEMON_ID, set before the
+// participant's threads and the workers start: setenv is safe only while no thread reads the
+// environment).
 std::string ChosenId(const DaemonOptions& options, store::JobStore& store) {
-  if (options.daemon_id.empty())
-    return store.AdoptDaemonId(DefaultDaemonId(options.database_path));
-  CheckDaemonId(options.daemon_id);
-  return options.daemon_id;
+  std::string id = options.daemon_id;
+  if (id.empty())
+    id = store.AdoptDaemonId(DefaultDaemonId(options.database_path));
+  else
+    CheckDaemonId(id);
+  Logger::Process().SetDaemonId(id);
+  setenv("FOID_DAEMON_ID", id.c_str(), /*overwrite=*/1);
+  return id;
 }
 
 // How often a changed load is announced at most, and (the request loop's wait) at least.
@@ -111,8 +120,9 @@ struct Daemon::Parts {
       server.PublishJobEvent(event);
     } catch (const std::exception& error) {
       // Events are advisory (status is always in the store): losing one must not fail a job.
-      std::cerr << "foidd: could not publish the event of job " << event.job_id << ": "
-                << error.what() << "\n";
+      Log(LogLevel::kWarning, "event_publish_failed",
+          "could not publish the event of job " + event.job_id + ": " + error.what(),
+          {{"error", error.what()}, {"state", event.state}}, event.job_id);
     }
   }
 
@@ -145,7 +155,8 @@ struct Daemon::Parts {
       announced = std::move(announcement);
     } catch (const std::exception& error) {
       // Advisory like events: clients then see the previous load until the next change.
-      std::cerr << "foidd: could not announce the load: " << error.what() << "\n";
+      Log(LogLevel::kWarning, "announce_failed",
+          std::string("could not announce the load: ") + error.what(), {{"error", error.what()}});
     }
   }
 
@@ -177,20 +188,28 @@ struct Daemon::Parts {
 };
 
 Daemon::Daemon(DaemonOptions options) : parts_(std::make_unique<Parts>(options)) {
-  std::cerr << "foidd: serving " << options.database_path << " with " << options.workers
-            << " workers";
-  if (options.domain_id) std::cerr << " on DDS domain " << *options.domain_id;
+  std::string serving = "serving " + options.database_path + " with " +
+                        std::to_string(options.workers) + " workers";
+  if (options.domain_id) serving += " on DDS domain " + std::to_string(*options.domain_id);
   if (!options.security_folder.empty())
-    std::cerr << " with DDS Security (" << options.security_folder << ")";
-  std::cerr << " as daemon " << parts_->id << " (" << parts_->requeued
-            << " interrupted jobs re-queued)\n";
+    serving += " with DDS Security (" + options.security_folder + ")";
+  Log(LogLevel::kInfo, "serving",
+      serving + " as daemon " + parts_->id + " (" + std::to_string(parts_->requeued) +
+          " interrupted jobs re-queued)",
+      {{"database", options.database_path},
+       {"workers", options.workers},
+       {"domain", options.domain_id ? nlohmann::json(*options.domain_id) : nlohmann::json()},
+       {"security", !options.security_folder.empty()},
+       {"requeued", parts_->requeued}});
   parts_->Announce(/*force=*/true);
   // Before anything runs: a copy of a request that a peer already holds is superseded.
   const int superseded = SupersedeCopiesHeldByPeers(
       parts_->store, parts_->directory, parts_->participant, PeerSelf{parts_->id, parts_->started},
       std::chrono::milliseconds(static_cast<long long>(options.peer_discovery_s * 1000)));
   if (superseded > 0) {
-    std::cerr << "foidd: " << superseded << " jobs superseded by peers' copies\n";
+    Log(LogLevel::kInfo, "jobs_superseded",
+        std::to_string(superseded) + " jobs superseded by peers' copies",
+        {{"count", superseded}});
     parts_->Announce(/*force=*/true);
   }
   parts_->scheduler.Start();
@@ -202,7 +221,7 @@ Daemon::~Daemon() = default;
 // Every request DDS holds is taken at once into the fair queue (so that DDS's own bounded
 // reader queue never fills behind a flooder and holds up everyone's writers), then served by
 // sender in turn.
-void Daemon::Serve() {
+void Daemon::Serve(const std::function<void()>& each_turn) {
   while (!stop_requested_.load()) {
     for (transport::RequestMessage& request :
          parts_->server.WaitForRequests(RequestWait(parts_->fair_queue))) {
@@ -210,22 +229,26 @@ void Daemon::Serve() {
         continue;
       parts_->fair_queue.Add(std::move(request));
     }
-    for (const std::string& notice : parts_->fair_queue.TakeNotices()) std::cerr << notice << "\n";
+    for (const std::string& notice : parts_->fair_queue.TakeNotices())
+      Log(LogLevel::kWarning, "request_flood", notice);
     for (int served = 0; served < kServedBetweenTakes; ++served) {
       std::optional<transport::RequestMessage> request = parts_->fair_queue.Next();
       if (!request) break;
       ServeOne(std::move(*request));
     }
     parts_->Announce(/*force=*/false);
+    if (each_turn) each_turn();
   }
   try {
     parts_->announcer.Withdraw();  // clients stop choosing this daemon at once
   } catch (const std::exception& error) {
-    std::cerr << "foidd: could not withdraw the announcement: " << error.what() << "\n";
+    Log(LogLevel::kWarning, "withdraw_failed",
+        std::string("could not withdraw the announcement: ") + error.what(),
+        {{"error", error.what()}});
   }
   parts_->spread.Stop();
   parts_->scheduler.Stop();
-  std::cerr << "foidd: stopped\n";
+  Log(LogLevel::kInfo, "stopped", "stopped");
 }
 
 void Daemon::ServeOne(transport::RequestMessage request) {
@@ -237,8 +260,9 @@ void Daemon::ServeOne(transport::RequestMessage request) {
   } catch (const std::exception& error) {
     // The client resends with the same request id; a submit was already committed and its
     // duplicate returns the original job.
-    std::cerr << "foidd: could not send the reply to " << reply->request_id << ": "
-              << error.what() << "\n";
+    Log(LogLevel::kWarning, "reply_send_failed",
+        "could not send the reply to " + reply->request_id + ": " + error.what(),
+        {{"request_id", reply->request_id}, {"error", error.what()}});
   }
 }
 
@@ -248,7 +272,9 @@ void Daemon::Stop() {
     parts_->server.Wake();
   } catch (const std::exception& error) {
     // Serve sees the flag within its 500 ms wait anyway.
-    std::cerr << "foidd: could not wake the request loop: " << error.what() << "\n";
+    Log(LogLevel::kWarning, "wake_failed",
+        std::string("could not wake the request loop: ") + error.what(),
+        {{"error", error.what()}});
   }
 }
 

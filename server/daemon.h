@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -45,7 +46,9 @@ class Daemon {
   Daemon& operator=(const Daemon&) = delete;
 
   /// Serves until Stop(); then stops the scheduler (running units go back to the queue).
-  void Serve();
+  /// `each_turn`, if given, runs once per turn of the request loop (at least every 0.5 s):
+  /// the systemd watchdog's proof that the loop is alive (server/log/service_notify.h).
+  void Serve(const std::function<void()>& each_turn = {});
   /// Thread-safe; not async-signal-safe (call it from a thread that waited for the signal).
   void Stop();
 

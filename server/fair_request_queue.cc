@@ -35,7 +35,7 @@ void FairRequestQueue::Drop(const std::string& name, Sender& sender, const std::
   sender.last_drop = now_();
   if (sender.dropped_in_spell++ > 0) return;
   open_spells_.insert(name);
-  notices_.push_back("foidd: " + name + " sends requests faster than it is served (" + reason +
+  notices_.push_back(name + " sends requests faster than it is served (" + reason +
                      "): its further requests are dropped unanswered until it slows down");
 }
 
@@ -142,7 +142,7 @@ std::vector<std::string> FairRequestQueue::TakeNotices() {
       ++it;
       continue;
     }
-    notices_.push_back("foidd: " + *it + " has slowed down: " +
+    notices_.push_back(*it + " has slowed down: " +
                        std::to_string(sender.dropped_in_spell) +
                        " of its requests were dropped unanswered");
     sender.dropped_in_spell = 0;

@@ -1,13 +1,15 @@
 // foidd — the foid daemon: answers requests over Cyclone DDS, runs jobs on supervised worker
 // processes, keeps every job and result in SQLite. SIGTERM or SIGINT stops it cleanly: the
-// request loop ends, running units are killed and re-queued, the database is closed.
+// request loop ends, running units are killed and re-queued, the database is closed. SIGHUP
+// reopens --log-file (docs/service.md "Logs"); under systemd it reports READY=1, WATCHDOG=1 and
+// STOPPING=1 (server/log/service_notify.h).
 //
 // Exit codes (docs/service.md "Exit codes of foidd"): 0 clean stop, 2 invalid command line,
 // 3 could not start (database in use, unreadable, not a foid database or newer than this
 // foidd, DDS failure, unusable --security folder, no worker executable), 4 a fatal error while
 // serving (DDS failed under the request loop), 5 the database is damaged (the start-up check
 // refused it; the message says how to restore or salvage it: docs/limits-and-faults.md
-// "A damaged file"). Each is printed as one line "foidd: ..." on stderr; nothing ends in
+// "A damaged file"). Each is logged as one line (--log-format); nothing ends in
 // std::terminate.
 
 #include <csignal>
@@ -17,7 +19,6 @@
 #include <string>
 #include <cstring>
 #include <filesystem>
-#include <iostream>
 #include <thread>
 
 #include <unistd.h>
@@ -26,9 +27,15 @@
 
 #include "server/daemon.h"
 #include "server/daemon_id.h"
+#include "server/log/log_file.h"
+#include "server/log/logger.h"
+#include "server/log/service_notify.h"
 #include "server/store/store_error.h"
 
 namespace {
+
+using foid::server::Log;
+using foid::server::LogLevel;
 
 constexpr int kExitCannotStart = 3;
 constexpr int kExitFatal = 4;
@@ -98,10 +105,32 @@ int main(int argc, char** argv) {
                  "time limit in s for jobs without limits.time_s, 0 for none")
       ->check(CLI::Range(0.0, 604800.0))
       ->capture_default_str();
+  std::string log_format = "text";
+  app.add_option("--log-format", log_format,
+                 "text: one \"foidd: ...\" line per event; json: one JSON object a line "
+                 "(docs/service.md, Logs)")
+      ->check(CLI::IsMember({"text", "json"}))
+      ->capture_default_str();
+  std::string log_file;
+  app.add_option("--log-file", log_file,
+                 "append the log (and the workers' lines) to this file instead of stderr; "
+                 "SIGHUP reopens it, for logrotate");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
     return app.exit(error) == 0 ? 0 : 2;
+  }
+  // Before any thread: the workers read FOID_LOG_FORMAT, and setenv is safe only now.
+  foid::server::Logger::Process().Configure("foidd", foid::server::ParseLogFormat(log_format));
+  setenv("FOID_LOG_FORMAT", log_format.c_str(), /*overwrite=*/1);
+  if (!log_file.empty()) {
+    try {
+      foid::server::OpenLogFile(log_file);
+    } catch (const std::exception& error) {
+      Log(LogLevel::kError, "cannot_start", std::string("cannot start: ") + error.what(),
+          {{"error", error.what()}});
+      return kExitCannotStart;
+    }
   }
   if (*domain_option) options.domain_id = domain;
   options.admission.exact_units_by_samples = runs_per_unit_option->count() == 0;
@@ -109,7 +138,7 @@ int main(int argc, char** argv) {
     try {
       foid::server::CheckDaemonId(options.daemon_id);
     } catch (const std::exception& error) {
-      std::cerr << "foidd: " << error.what() << "\n";
+      Log(LogLevel::kError, "invalid_command_line", error.what(), {{"error", error.what()}});
       return 2;
     }
   }
@@ -123,14 +152,15 @@ int main(int argc, char** argv) {
   sigemptyset(&stop_signals);
   sigaddset(&stop_signals, SIGTERM);
   sigaddset(&stop_signals, SIGINT);
-  sigaddset(&stop_signals, SIGHUP);
+  sigaddset(&stop_signals, SIGHUP);  // not a stop: reopens the log file
   pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
   std::signal(SIGPIPE, SIG_IGN);
 
   // The last resort: an exception that escapes a thread ends the process with a message and
   // the fatal exit code instead of "terminate called without an active exception".
   std::set_terminate([] {
-    std::cerr << "foidd: fatal: " << CurrentExceptionText() << "\n";
+    const std::string what = CurrentExceptionText();
+    Log(LogLevel::kError, "fatal", "fatal: " + what, {{"error", what}});
     std::_Exit(kExitFatal);
   });
 
@@ -138,24 +168,47 @@ int main(int argc, char** argv) {
   try {
     daemon.emplace(options);
   } catch (const foid::store::StoreError& error) {
-    std::cerr << "foidd: cannot start: " << error.what() << "\n";
+    Log(LogLevel::kError, "cannot_start", std::string("cannot start: ") + error.what(),
+        {{"error", error.what()}});
     return error.fault() == foid::store::StoreFault::kDamaged ? kExitDamagedDatabase
                                                               : kExitCannotStart;
   } catch (...) {
-    std::cerr << "foidd: cannot start: " << CurrentExceptionText() << "\n";
+    const std::string what = CurrentExceptionText();
+    Log(LogLevel::kError, "cannot_start", "cannot start: " + what, {{"error", what}});
     return kExitCannotStart;
   }
-  std::thread signal_waiter([&daemon, stop_signals] {
-    int received = 0;
-    sigwait(&stop_signals, &received);
-    std::cerr << "foidd: " << strsignal(received) << ", stopping\n";
-    daemon->Stop();
+  // The store is open and DDS is up: what systemd's Type=notify waits for.
+  foid::server::ServiceNotifier notifier;
+  notifier.Ready();
+  std::thread signal_waiter([&daemon, &notifier, &log_file, stop_signals] {
+    for (;;) {
+      int received = 0;
+      sigwait(&stop_signals, &received);
+      if (received == SIGHUP) {
+        if (log_file.empty()) continue;
+        try {
+          foid::server::OpenLogFile(log_file);
+          Log(LogLevel::kInfo, "log_reopened", "reopened the log file " + log_file,
+              {{"path", log_file}});
+        } catch (const std::exception& error) {
+          // The old file (fd 2) stays in use: nothing is lost but the rotation.
+          Log(LogLevel::kError, "log_reopen_failed", error.what(), {{"path", log_file}});
+        }
+        continue;
+      }
+      Log(LogLevel::kInfo, "stopping", std::string(strsignal(received)) + ", stopping",
+          {{"signal", strsignal(received)}});
+      notifier.Stopping();
+      daemon->Stop();
+      return;
+    }
   });
   int code = 0;
   try {
-    daemon->Serve();
+    daemon->Serve([&notifier] { notifier.Heartbeat(); });
   } catch (...) {
-    std::cerr << "foidd: fatal: " << CurrentExceptionText() << "\n";
+    const std::string what = CurrentExceptionText();
+    Log(LogLevel::kError, "fatal", "fatal: " + what, {{"error", what}});
     code = kExitFatal;
   }
   if (code != 0) {
@@ -167,7 +220,8 @@ int main(int argc, char** argv) {
   try {
     daemon.reset();  // stops the scheduler and closes the store
   } catch (...) {
-    std::cerr << "foidd: fatal while stopping: " << CurrentExceptionText() << "\n";
+    const std::string what = CurrentExceptionText();
+    Log(LogLevel::kError, "fatal", "fatal while stopping: " + what, {{"error", what}});
     return kExitFatal;
   }
   return code;

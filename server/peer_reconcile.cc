@@ -1,6 +1,5 @@
 #include "server/peer_reconcile.h"
 
-#include <iostream>
 #include <map>
 #include <tuple>
 #include <vector>
@@ -8,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "proto/uuid.h"
+#include "server/log/logger.h"
 #include "server/store/job_state.h"
 
 namespace foid::server {
@@ -41,8 +41,9 @@ json PeerCopies(transport::RequestClient& client, const std::string& peer,
     const auto reply = client.Call(transport::RandomUuid(), "find_requests", body.dump(),
                                    std::chrono::seconds(5), std::chrono::milliseconds(500), peer);
     if (!reply || reply->status != transport::ReplyStatus::kOk) {
-      std::cerr << "foidd: peer " << peer << " did not answer find_requests; its copies, if "
-                << "any, are not known\n";
+      Log(LogLevel::kWarning, "peer_unanswered",
+          "peer " + peer + " did not answer find_requests; its copies, if any, are not known",
+          {{"peer", peer}});
       return json::array();
     }
     const json answer = json::parse(reply->body, nullptr, /*allow_exceptions=*/false);
@@ -81,7 +82,8 @@ int SupersedeCopiesHeldByPeers(store::JobStore& store, const transport::DaemonDi
                                " on daemon " + peer.id + " (the same request id, resubmitted there)";
       store.Cancel(mine->second, json{{"field", "request_id"}, {"rule", rule}}.dump());
       store.SetMessage(mine->second, rule);
-      std::cerr << "foidd: job " << mine->second << " " << rule << "\n";
+      Log(LogLevel::kInfo, "job_superseded", "job " + mine->second + " " + rule,
+          {{"peer", peer.id}, {"peer_job", copy["job"]}}, mine->second);
       unfinished.erase(mine);
       ++superseded;
     }

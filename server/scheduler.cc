@@ -2,13 +2,13 @@
 
 #include <algorithm>
 #include <exception>
-#include <iostream>
 #include <vector>
 
 #include "core/invalid_argument.h"
 #include "core/job/experiment_units.h"
 #include "core/job/job_spec.h"
 #include "core/job/json_text.h"
+#include "server/log/logger.h"
 #include "server/store/job_state.h"
 #include "server/store/store_error.h"
 #include "server/time_format.h"
@@ -71,7 +71,9 @@ void Scheduler::Complain(const std::string& what, const std::string& message) {
   std::string& last = complaints_[what];
   if (last == message) return;
   last = message;
-  std::cerr << "foidd: scheduler: " << message << "\n";
+  // The event names the step ("finish JOB" is the step finish).
+  Log(LogLevel::kError, "scheduler_" + what.substr(0, what.find(' ')) + "_failed",
+      "scheduler: " + message);
 }
 
 void Scheduler::ReportFailure(const std::exception& error, const std::string& what,
@@ -84,8 +86,10 @@ void Scheduler::ReportFailure(const std::exception& error, const std::string& wh
   // one attempt to the next): one line for the spell, one when it ends.
   pass_hit_full_disk_ = true;
   if (disk_full_.Failed(Clock::now())) {
-    std::cerr << "foidd: scheduler: " << message
-              << "; results of units that end are kept in memory until they can be stored\n";
+    Log(LogLevel::kError, "disk_full",
+        "scheduler: " + message +
+            "; results of units that end are kept in memory until they can be stored",
+        {{"during", what}});
   }
 }
 
@@ -178,8 +182,10 @@ void Scheduler::Stop() {
   try {
     store_.RequeueInterrupted();
   } catch (const std::exception& error) {
-    std::cerr << "foidd: could not re-queue running jobs at shutdown: " << error.what()
-              << " (they are re-queued at the next start)\n";
+    Log(LogLevel::kError, "requeue_failed",
+        std::string("could not re-queue running jobs at shutdown: ") + error.what() +
+            " (they are re-queued at the next start)",
+        {{"error", error.what()}});
   }
 }
 
@@ -213,9 +219,11 @@ void Scheduler::Run() {
     WritePass(failures);
     if (pass_hit_full_disk_) continue;
     if (const std::optional<Clock::duration> lasted = disk_full_.Ended(Clock::now())) {
-      std::cerr << "foidd: scheduler: the job database takes writes again, after "
-                << FormatSeconds(std::chrono::duration<double>(*lasted).count())
-                << " s of a full disk\n";
+      const double seconds = std::chrono::duration<double>(*lasted).count();
+      Log(LogLevel::kInfo, "disk_full_ended",
+          "scheduler: the job database takes writes again, after " + FormatSeconds(seconds) +
+              " s of a full disk",
+          {{"lasted_s", seconds}});
     }
   }
 }

@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <iostream>
 
 #include "core/job/json_text.h"
 #include "proto/result_paging.h"
 #include "proto/uuid.h"
+#include "server/log/logger.h"
 #include "server/spread_plan.h"
 #include "server/store/job_state.h"
 #include "server/store/unix_time.h"
@@ -82,7 +82,8 @@ void SpreadCoordinator::Run() {
       Round();
     } catch (const std::exception& error) {
       // A store or DDS hiccup: the parts stay recorded, and the next round tries again.
-      std::cerr << "foidd: spread: " << error.what() << " (retried)\n";
+      Log(LogLevel::kWarning, "spread_round_failed",
+          std::string("spread: ") + error.what() + " (retried)", {{"error", error.what()}});
     }
   }
 }
@@ -128,9 +129,11 @@ void SpreadCoordinator::CancelStaleCopies(const std::vector<store::PartRecord>& 
         Ask(part, "cancel", {{"job", part.peer_job}});
     if (!reply) continue;  // asked again next round
     // Cancelled now, finished already, or gone with the peer's database: nothing left to do.
-    std::cerr << "foidd: job " << part.job_id << ": the copy of part " << part.index
-              << " on daemon " << part.daemon << " (job " << part.peer_job
-              << ") is cancelled; the part ran here\n";
+    Log(LogLevel::kInfo, "part_copy_cancelled",
+        "job " + part.job_id + ": the copy of part " + std::to_string(part.index) +
+            " on daemon " + part.daemon + " (job " + part.peer_job +
+            ") is cancelled; the part ran here",
+        {{"part", part.index}, {"peer", part.daemon}, {"peer_job", part.peer_job}}, part.job_id);
     store_.SetPartPeerJob(part.job_id, part.index, "");
   }
 }
@@ -280,7 +283,8 @@ void SpreadCoordinator::TakeBack(const store::PartRecord& part, const std::strin
                            std::to_string(part.first_unit) + "-" +
                            std::to_string(part.first_unit + part.unit_count - 1) +
                            ") runs here: " + why;
-  std::cerr << "foidd: job " << part.job_id << ": " << line << "\n";
+  Log(LogLevel::kWarning, "part_taken_back", "job " + part.job_id + ": " + line,
+      {{"part", part.index}, {"peer", part.daemon}, {"reason", why}}, part.job_id);
   part_status_[{part.job_id, part.index}] = "taken back";
   scheduler_.Notify();
 }

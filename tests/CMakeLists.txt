@@ -121,6 +121,8 @@ target_compile_definitions(foid_daemon_harness PUBLIC
   FOID_CYCLONEDDS_LOOPBACK_XML="${CMAKE_CURRENT_SOURCE_DIR}/cyclonedds-loopback.xml")
 add_dependencies(foid_daemon_harness foidd foid-worker foid foid_request_flooder)
 foid_add_test_directory(server foid_daemon_harness)
+target_compile_definitions(systemd_unit_test PRIVATE
+  FOID_SYSTEMD_UNIT="${PROJECT_SOURCE_DIR}/deploy/systemd/foidd.service")
 target_link_libraries(foid_daemon_harness PUBLIC foid_test_support)  # the harness's waits
 # The daemon's parts (admission, views, time formats) and the client's, without DDS.
 foid_add_test_directory(server_parts foid_server)

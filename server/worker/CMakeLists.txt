@@ -9,7 +9,7 @@ target_link_libraries(foid_worker_pool PUBLIC Threads::Threads foid_core_errors)
 
 find_package(BLAS REQUIRED)
 add_library(foid_worker_loop worker_loop.cc memory_limit.cc)
-target_link_libraries(foid_worker_loop PUBLIC foid_worker_pool foid_job PRIVATE BLAS::BLAS)
+target_link_libraries(foid_worker_loop PUBLIC foid_worker_pool foid_job foid_log PRIVATE BLAS::BLAS)
 
 add_executable(foid-worker worker_main.cc)
 target_link_libraries(foid-worker PRIVATE foid_worker_loop)

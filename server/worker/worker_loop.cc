@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <exception>
-#include <iostream>
 #include <optional>
 
 #include <nlohmann/json.hpp>
@@ -12,6 +11,7 @@
 #include "core/job/experiment_units.h"
 #include "core/job/job_spec.h"
 #include "core/job/json_text.h"
+#include "server/log/logger.h"
 #include "server/worker/frame.h"
 #include "server/worker/memory_limit.h"
 
@@ -74,7 +74,7 @@ int RunWorkerLoop(int in_fd, int out_fd) {
     }
     return 0;
   } catch (const std::exception& error) {
-    std::cerr << "foid-worker: " << error.what() << '\n';
+    Log(LogLevel::kError, "frame_stream_broken", error.what(), {{"error", error.what()}});
     return 1;
   }
 }

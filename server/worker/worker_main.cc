@@ -9,19 +9,29 @@
 #include <fcntl.h>
 
 #include <cstdlib>
-#include <iostream>
 #include <string>
 
 #include "core/job/heap_retention.h"
+#include "server/log/logger.h"
 #include "server/worker/memory_limit.h"
 #include "server/worker/worker_loop.h"
 
 int main(int argc, char** argv) {
+  using foid::server::Log;
+  using foid::server::LogLevel;
+  // foidd passes its --log-format on (docs/service.md "Logs"); the worker's fd 2 is foidd's.
+  const char* log_format = std::getenv("FOID_LOG_FORMAT");
+  foid::server::Logger::Process().Configure(
+      "foid-worker", log_format != nullptr && std::string(log_format) == "json"
+                         ? foid::server::LogFormat::kJson
+                         : foid::server::LogFormat::kText);
+  if (const char* daemon = std::getenv("FOID_DAEMON_ID"))
+    foid::server::Logger::Process().SetDaemonId(daemon);
   constexpr int kTaskFd = 3;
   constexpr int kResultFd = 4;
   if (fcntl(kTaskFd, F_GETFD) < 0 || fcntl(kResultFd, F_GETFD) < 0) {
-    std::cerr << "foid-worker: run by foidd only (it reads tasks on fd 3, writes results on "
-                 "fd 4)\n";
+    Log(LogLevel::kError, "not_started_by_foidd",
+        "run by foidd only (it reads tasks on fd 3, writes results on fd 4)");
     return 2;
   }
   std::size_t memory_limit_mib = 0;
@@ -29,11 +39,12 @@ int main(int argc, char** argv) {
     char* end = nullptr;
     memory_limit_mib = std::strtoull(argv[2], &end, 10);
     if (end == argv[2] || *end != '\0') {
-      std::cerr << "foid-worker: --memory-limit-mib must be a whole number of MiB\n";
+      Log(LogLevel::kError, "invalid_command_line",
+          "--memory-limit-mib must be a whole number of MiB", {{"value", argv[2]}});
       return 2;
     }
   } else if (argc != 1) {
-    std::cerr << "foid-worker: usage: foid-worker [--memory-limit-mib M]\n";
+    Log(LogLevel::kError, "invalid_command_line", "usage: foid-worker [--memory-limit-mib M]");
     return 2;
   }
   foid::RetainFreedHeapMemory();  // job units' runs reuse their buffers (heap_retention.h)
@@ -42,7 +53,8 @@ int main(int argc, char** argv) {
   if (memory_limit_mib > 0) {
     if (const std::string problem = foid::server::ApplyMemoryLimit(memory_limit_mib);
         !problem.empty()) {
-      std::cerr << "foid-worker: " << problem << "\n";
+      Log(LogLevel::kError, "memory_limit_failed", problem,
+          {{"memory_limit_mib", memory_limit_mib}});
       return 3;
     }
   }
