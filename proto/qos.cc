@@ -39,6 +39,12 @@ Qos JobEventQos(int32_t depth) {
 }  // namespace
 
 Qos RequestWriterQos() { return RequestReplyWriterQos(); }
+
+Qos ControlWriterQos() {
+  Qos qos = RequestWriterQos();
+  dds_qset_transport_priority(qos.get(), -1);
+  return qos;
+}
 Qos RequestReaderQos() { return RequestReplyQos(kMaxQueuedRequests); }
 
 Qos ReplyWriterQos(int32_t depth) {

@@ -24,6 +24,12 @@ inline constexpr dds_duration_t kMaxBlockingTime = DDS_SECS(1);
 // Requests: reliable, KEEP_ALL, VOLATILE, on a keyless topic (proto/foid.idl).
 Qos RequestWriterQos();
 Qos RequestReaderQos();
+// Submit and cancel (kControlTopic): a request's writer with transport priority -1, below
+// Cyclone's Internal/SynchronousDeliveryPriorityThreshold (0 by default). The daemon's Cyclone
+// then delivers them through its delivery queue's thread (dq.user) rather than on the receive
+// thread, so reassembling and copying a 16 MiB submit there never holds up the health request
+// that arrives behind it (bench/results.md "A large submit beside health").
+Qos ControlWriterQos();
 
 // Replies: reliable, VOLATILE, on a keyless topic, so every client's reader sees every reply
 // (each keeps its own by client_id). A reliable writer keeps each reply until every matched

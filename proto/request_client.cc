@@ -38,9 +38,11 @@ RequestChannel OpenChannel(EntityHandle participant, const char* topic_name, boo
   RequestChannel channel;
   try {
     channel.topic = CreateTopic(participant, foid_wire_Request_desc, topic_name);
-    channel.writer = DdsEntity(CheckDds(
-        dds_create_writer(participant, channel.topic.get(), RequestWriterQos().get(), nullptr),
-        std::string("dds_create_writer(") + topic_name + ")"));
+    const Qos qos =
+        std::string(topic_name) == kControlTopic ? ControlWriterQos() : RequestWriterQos();
+    channel.writer = DdsEntity(
+        CheckDds(dds_create_writer(participant, channel.topic.get(), qos.get(), nullptr),
+                 std::string("dds_create_writer(") + topic_name + ")"));
   } catch (const DdsError& error) {
     if (!may_be_denied || error.return_code() != DDS_RETCODE_NOT_ALLOWED_BY_SECURITY) throw;
     return RequestChannel{};
