@@ -37,6 +37,7 @@
 #include "proto/participant.h"
 #include "proto/request_client.h"
 #include "tests/server/daemon_harness.h"
+#include "tests/support/wait_until.h"
 
 namespace {
 
@@ -161,11 +162,15 @@ int main(int argc, char** argv) {
   const std::string ready_path = (daemon.folder() / "health_ready.txt").string();
   FILE* health_loop = popen((command + " > " + ready_path).c_str(), "w");
   if (!health_loop) return 1;
-  for (int i = 0; i < 300; ++i) {
-    std::ifstream ready(ready_path);
+  const bool ready = foid::test_support::WaitUntil(Clock::now() + std::chrono::seconds(30), [&] {
+    std::ifstream file(ready_path);
     std::string word;
-    if (ready >> word && word == "ready") break;
-    std::this_thread::sleep_for(milliseconds(100));
+    return file >> word && word == "ready";
+  });
+  if (!ready) {
+    std::cerr << "foid_admission_bench: the health loop did not find foidd\n";
+    pclose(health_loop);
+    return 1;
   }
   const Clock::time_point alone_start = Clock::now();
   std::this_thread::sleep_for(milliseconds(1000));  // health alone
