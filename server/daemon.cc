@@ -188,7 +188,8 @@ struct Daemon::Parts {
                     [this] { return scheduler.workers(); },
                     [this] { return scheduler.busy_workers(); },
                     [this] { return spread.LivePeers(); }});
-    std::cerr << "foidd: HTTP (metrics and dashboard) on " << front->url() << "\n";
+    Log(LogLevel::kInfo, "http_serving", "HTTP (metrics and dashboard) on " + front->url(),
+        {{"url", front->url()}});
     return front;
   }
 

@@ -160,7 +160,7 @@ int main(int argc, char** argv) {
       throw std::invalid_argument("--http-token: needs --http HOST:PORT");
     if (!options.http.listen.empty()) foid::server::CheckHttpOptions(options.http);
   } catch (const std::exception& error) {
-    std::cerr << "foidd: " << error.what() << "\n";
+    Log(LogLevel::kError, "invalid_command_line", error.what(), {{"error", error.what()}});
     return 2;
   }
   if (options.worker_executable.empty())
