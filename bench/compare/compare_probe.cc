@@ -93,8 +93,8 @@ foid::DesignObjective ParseObjective(const std::string& name) {
   if (name == "A") return foid::DesignObjective::kAOptimal;
   if (name == "D") return foid::DesignObjective::kDOptimal;
   if (name == "E") return foid::DesignObjective::kEOptimal;
-  if (name == "min-power") return foid::DesignObjective::kMinPower;
-  throw std::invalid_argument("objective must be A, D, E or min-power (got " + name + ")");
+  if (name == "min-power" || name.rfind("robust", 0) == 0) return foid::DesignObjective::kMinPower;
+  throw std::invalid_argument("objective must be A, D, E, min-power or robustK (got " + name + ")");
 }
 
 json Entries(const std::vector<foid::SdpEntry>& entries) {
@@ -104,11 +104,23 @@ json Entries(const std::vector<foid::SdpEntry>& entries) {
 }
 
 int Design(int m, const std::string& objective_name, const std::string& sdp_path) {
-  const foid::DiscreteOeModel model = PaperModel(1.0);
+  // robustK: the least-costly design of examples/design_robust_alpha_0.9.json with K
+  // scenarios, α evenly over [0.85, 0.95] (K ≥ 2).
+  const bool robust = objective_name.rfind("robust", 0) == 0;
+  const int scenarios = robust ? std::stoi(objective_name.substr(6)) : 0;
+  if (robust && scenarios < 2) throw std::invalid_argument("robustK needs K >= 2");
+  const foid::DiscreteOeModel model = PaperModel(robust ? 0.9 : 1.0);
   const std::vector<int> free{0, 1};
   foid::InputDesignProblem problem;
   problem.objective = ParseObjective(objective_name);
   problem.samples = 500;
+  for (int i = 0; i < scenarios; ++i) {
+    const foid::DiscreteOeModel scenario_model = PaperModel(0.85 + 0.1 * i / (scenarios - 1));
+    problem.scenarios.push_back(
+        {foid::ComputeFisherInformationBasis(scenario_model, free, 0.1, m),
+         foid::ApplicationHessian(scenario_model, free,
+                                  foid::ApplicationCriterion::kRelativeFrequencyError)});
+  }
   if (problem.objective == foid::DesignObjective::kMinPower) {
     problem.application = foid::ApplicationRequirement{
         100.0, 0.95,
@@ -135,15 +147,20 @@ int Design(int m, const std::string& objective_name, const std::string& sdp_path
 
   json report{{"m", m}, {"objective", objective_name}, {"constraints", sdp.rhs.size()},
               {"block_sizes", sdp.block_sizes}, {"basis", basis_time}, {"build", build_time}};
-  for (const bool csdp : {false, true}) {
-    const auto solver = csdp ? foid::MakeCsdpSolver() : foid::MakeDsdpSolver();
+  // "csdp_unreduced": CSDP given every constraint on the Gram block (SdpSolverOptions::
+  // reduce_block_coupling off), beside the default, in the same run.
+  for (const char* backend : {"dsdp", "csdp", "csdp_unreduced"}) {
+    const std::string name = backend;
+    foid::SdpSolverOptions options;
+    options.reduce_block_coupling = name != "csdp_unreduced";
+    const auto solver = name == "dsdp" ? foid::MakeDsdpSolver(options) : foid::MakeCsdpSolver(options);
     foid::SdpSolution solution;
     json solve_time = Time([&] { solution = solver->Solve(sdp); });
     solve_time["status"] = foid::ToString(solution.status);
     solve_time["optimum"] = solution.primal_objective;
     solve_time["dual_optimum"] = solution.dual_objective;
     solve_time["iterations"] = solution.iterations;
-    report[csdp ? "csdp" : "dsdp"] = solve_time;
+    report[name] = solve_time;
   }
   foid::InputDesign design;
   json design_time = Time([&] { design = foid::DesignInput(basis, problem); });
@@ -227,7 +244,7 @@ int main(int argc, char** argv) {
     std::cerr << "foid_compare_probe: " << error.what() << "\n";
     return 2;
   }
-  std::cerr << "usage: foid_compare_probe design M A|D|E|min-power SDP_OUT.json\n"
+  std::cerr << "usage: foid_compare_probe design M A|D|E|min-power|robustK SDP_OUT.json\n"
                "       foid_compare_probe run exact|cvode|arkode [SAMPLES]\n";
   return 2;
 }

@@ -35,18 +35,25 @@ def ms(seconds):
 def design_section(rows):
     lines = ["### Design SDP: foid against cvxopt on the identical program", "",
              "The paper's α = 1 model, b free, λ0 = 0.1; δ = 1 (A, D, E) or the application set "
-             "(min-power, γ = 100, 95 %, N = 500). foid_compare_probe writes foid's SDP; cvxopt "
+             "(min-power, γ = 100, 95 %, N = 500); robust16: that min-power design for the α = 0.9 "
+             "model robust over 16 scenarios α ∈ [0.85, 0.95] (examples/design_robust_alpha_0.9.json "
+             "with 16 scenarios). foid_compare_probe writes foid's SDP; cvxopt "
              "(`solvers.sdp`, abstol 1e-10, reltol 1e-9, feastol 1e-9) solves that same program. "
              "CPU time per solve; *design* is foid's DesignInput end to end (default path: CSDP, "
-             "one attempt when it is accepted; FIM basis excluded: it is listed apart).", "",
+             "one attempt when it is accepted; FIM basis excluded: it is listed apart); *CSDP, every "
+             "row on the Gram block* is CSDP given the program as built "
+             "(`reduce_block_coupling` off: core/sdp/coupling_reduction.h), in the same run.", "",
              "| objective | m | constraints | basis | SDP build | foid design (CSDP, the default) | DSDP solve "
-             "| CSDP solve | cvxopt | cvxopt / foid design | cvxopt / CSDP | optimum rel. diff. |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "| CSDP solve | CSDP, every row on the Gram block | cvxopt | cvxopt / foid design "
+             "| cvxopt / CSDP | optimum rel. diff. |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     table = []
     for r in rows:
         f, c = r["foid"], r["cvxopt"]
         optimum = f["dsdp"]["optimum"]
-        diff = max(abs(f[k]["optimum"] - c["optimum"]) for k in ("dsdp", "csdp")) / max(
+        unreduced = f.get("csdp_unreduced")
+        diff = max(abs(f[k]["optimum"] - c["optimum"])
+                   for k in ("dsdp", "csdp", "csdp_unreduced") if k in f) / max(
             abs(c["optimum"]), 1e-300)
         design_ratio = c["cpu_s"] / f["design"]["cpu_s"]
         csdp_ratio = c["cpu_s"] / f["csdp"]["cpu_s"]
@@ -56,7 +63,8 @@ def design_section(rows):
             f"| {ms(f['build']['cpu_s'])} | {ms(f['design']['cpu_s'])} "
             f"| {ms(f['dsdp']['cpu_s'])} ({f['dsdp']['iterations']} it.) "
             f"| {ms(f['csdp']['cpu_s'])} ({f['csdp']['iterations']} it.) "
-            f"| {ms(c['cpu_s'])} ({c['iterations']} it., {c['status']}) "
+            + (f"| {ms(unreduced['cpu_s'])} ({unreduced['iterations']} it.) " if unreduced else "| — ")
+            + f"| {ms(c['cpu_s'])} ({c['iterations']} it., {c['status']}) "
             f"| {design_ratio:.2f}× | {csdp_ratio:.2f}× | {diff:.1e} |")
     return lines, table
 

@@ -17,7 +17,8 @@
 # - design: foid_compare_probe builds foid's design SDP and writes it out; sdp_cvxopt.py gives
 #   cvxopt that very program (foid's dual is cvxopt's primal), so both solve the same SDP and
 #   the optimum must agree to 1e-6 relative. foid's times: DesignInput end to end (default
-#   backend, CSDP) and the bare solve of each backend.
+#   backend, CSDP) and the bare solve of each backend; robust16 is the min-power design robust
+#   over 16 scenarios (the repeated-design case: 51 constraints on the Gram block).
 # - Table 1: the α = 0.9 experiment (3 designs, 3 × 100 Monte-Carlo runs), `foid run` as a whole
 #   process, exact recursion and CVODE, against table1_numpy.py (spectral factor, lfilter,
 #   least_squares on foid's designs) as a whole process (interpreter start and imports included).
@@ -71,7 +72,7 @@ echo "{\"kind\": \"machine\", \"cores\": $(nproc), \"load_start\": \"$(cut -d' '
      "\"date\": \"$(date -u +%Y-%m-%dT%H:%M:%SZ)\", \"quick\": $quick}" > "$results"
 
 if ((quick)); then sizes=(10 20); objectives=(A); repeats=1; else
-  sizes=(10 20 40 80 160); objectives=(A D E min-power); repeats=3; fi
+  sizes=(10 20 40 80 160); objectives=(A D E min-power robust16); repeats=3; fi
 
 echo "design SDP: foid vs cvxopt on the identical program" >&2
 for objective in "${objectives[@]}"; do

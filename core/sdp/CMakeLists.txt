@@ -8,7 +8,7 @@ find_library(CSDP_LIBRARY sdp REQUIRED)
 find_package(LAPACK REQUIRED)
 find_package(BLAS REQUIRED)
 
-add_library(foid_sdp semidefinite_program.cc dsdp_solver.cc csdp_solver.cc)
+add_library(foid_sdp semidefinite_program.cc coupling_reduction.cc dsdp_solver.cc csdp_solver.cc)
 # Vendor headers stay private: the public headers name no DSDP or CSDP type.
 target_include_directories(foid_sdp SYSTEM PRIVATE ${DSDP_INCLUDE_DIR} ${CSDP_INCLUDE_DIR})
 # CSDP's index.h switches its index macros to 64-bit arithmetic under BIT64; the Debian

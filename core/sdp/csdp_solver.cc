@@ -13,6 +13,7 @@
 #include <csdp/declarations.h>
 
 #include "core/invalid_argument.h"
+#include "core/sdp/coupling_reduction.h"
 
 namespace foid {
 namespace {
@@ -51,6 +52,34 @@ int IsSparse(int constraints, int entries, int block_size, bool diagonal) {
   const double size = block_size;
   const bool dense = k * k * nnz * nnz > 0.125 * k * size * size * size && entries > 5;
   return diagonal || !dense ? 1 : 0;
+}
+
+// The flops of one Schur complement by CSDP's op_o, as its own cost model has them: a
+// constraint block it handles as dense costs two products with the block (4 n³); sparse
+// blocks cost the product of their entry counts, pair by pair (Σ nnz)². Entry counts are
+// taken before merging, an upper bound.
+double EstimatedSchurWork(const SemidefiniteProgram& problem) {
+  const int k = static_cast<int>(problem.constraints.size());
+  const std::size_t blocks = problem.block_sizes.size();
+  std::vector<double> dense_work(blocks, 0.0);
+  std::vector<double> sparse_entries(blocks, 0.0);
+  std::vector<int> count(blocks, 0);
+  for (const std::vector<SdpEntry>& constraint : problem.constraints) {
+    std::fill(count.begin(), count.end(), 0);
+    for (const SdpEntry& entry : constraint) ++count[static_cast<std::size_t>(entry.block)];
+    for (std::size_t b = 0; b < blocks; ++b) {
+      if (count[b] == 0) continue;
+      const double size = problem.block_sizes[b];
+      if (IsSparse(k, count[b], problem.block_sizes[b], problem.diagonal_blocks[b]) != 0) {
+        sparse_entries[b] += count[b];
+      } else {
+        dense_work[b] += 4.0 * size * size * size;
+      }
+    }
+  }
+  double work = 0.0;
+  for (std::size_t b = 0; b < blocks; ++b) work += dense_work[b] + sparse_entries[b] * sparse_entries[b];
+  return work;
 }
 
 void BuildProblem(const SemidefiniteProgram& problem, CsdpProblem& csdp) {
@@ -342,14 +371,26 @@ SdpSolution CsdpSolver::DoSolve(const SemidefiniteProgram& problem) const {
   // The one clock in core/: solve time is a diagnostic the report must carry, and it never
   // feeds back into the numerics. Setup is included; it is part of the backend's cost.
   const auto start = std::chrono::steady_clock::now();
+  // Scenario constraints beyond the Gram block's rank cost a Schur product each and add
+  // nothing (coupling_reduction.h); CSDP solves the equivalent program with fewer, when its
+  // cost model says that is cheaper: the rotation mixes the small blocks' entries of every
+  // rotated constraint, which on a small Gram block costs more than it saves.
+  CouplingReduction reduction = options_.reduce_block_coupling
+                                    ? ReduceBlockCoupling(problem)
+                                    : CouplingReduction{problem, {}, {}, -1, 0, 0};
+  if (reduction.rotation.size() != 0 &&
+      EstimatedSchurWork(reduction.program) >= EstimatedSchurWork(problem)) {
+    reduction = CouplingReduction{problem, {}, {}, -1, 0, 0};
+  }
   CsdpProblem csdp;
-  BuildProblem(problem, csdp);
+  BuildProblem(reduction.program, csdp);
   SdpSolution solution;
   const int code = RunSdp(csdp, options_, solution.iterations);
   solution.status = MapReturnCode(code);
   solution.message = "CSDP: " + std::string(ReturnCodeName(code)) + " (return code " +
                      std::to_string(code) + ")";
   ReadPoint(csdp, solution);
+  solution.y = reduction.OriginalDual(solution.y);
   solution.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return solution;

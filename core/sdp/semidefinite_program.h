@@ -80,6 +80,10 @@ struct SdpSolverOptions {
   /// multiplies the initial infeasibility variable r0 it would choose by it. 1 = the
   /// backend's own start.
   double initial_point_scale = 1.0;
+  /// CSDP: solve the equivalent program in which only as many constraints touch the largest
+  /// dense block as its constraint entries have rank (coupling_reduction.h). The point and the
+  /// optimum are those of the program given; DSDP ignores it.
+  bool reduce_block_coupling = true;
 };
 
 /// Throws InvalidArgument ("solver.gap_tolerance", "solver.feasibility_tolerance",
