@@ -3,9 +3,10 @@
 # against what its runs cost in one process:
 #
 #   bash bench/big_experiment.sh [--build DIR] [--workers W] [--runs R] [--samples N]
-#                                [--methods "cvode exact"] [--out FILE]
+#                                [--methods "cvode exact"] [--runs-per-unit U] [--out FILE]
 #     defaults: build, 2 workers, R = 10^4 runs, N = 10^4 samples, CVODE then exact; --runs
-#     applies to every method, METHOD:R in --methods (e.g. "cvode:500 exact") to one.
+#     applies to every method, METHOD:R in --methods (e.g. "cvode:500 exact") to one;
+#     --runs-per-unit is passed to foidd (default: foidd's own unit sizing).
 #
 # Per method: a fresh foidd (W workers, fresh database, loopback DDS domain of its own) runs
 # the paper's α = 0.9 experiment (A-optimal, δ = 170, m = 20, one power bound) with R runs of
@@ -28,6 +29,7 @@ runs=10000
 samples=10000
 methods="cvode exact"
 out=/dev/stdout
+unit_option=()
 while (($#)); do
   case $1 in
     --build) build_dir=$(cd "$2" && pwd); shift ;;
@@ -36,6 +38,7 @@ while (($#)); do
     --samples) samples=$2; shift ;;
     --methods) methods=$2; shift ;;
     --out) out=$2; shift ;;
+    --runs-per-unit) unit_option=(--runs-per-unit "$2"); shift ;;
     *) echo "big_experiment.sh: unknown option $1 (--build, --workers, --runs, --samples," \
             "--methods, --out)" >&2; exit 2 ;;
   esac
@@ -74,7 +77,7 @@ hwm_kib() { awk '/VmHWM/ { print $2 }' "/proc/$1/status" 2> /dev/null || echo 0;
 cpu_s() { awk -v hz="$(getconf CLK_TCK)" '{ sub(/^.*\) /, ""); printf "%.2f", ($12 + $13) / hz }' "/proc/$1/stat" 2> /dev/null || echo 0; }
 
 {
-  echo "bench/big_experiment.sh: $(date -u +%Y-%m-%dT%H:%M:%SZ), $(nproc) cores, $workers workers," \
+  echo "bench/big_experiment.sh: $(date -u +%Y-%m-%dT%H:%M:%SZ), $(nproc) cores, $workers workers${unit_option[*]:+, foidd ${unit_option[*]}}," \
        "N = $samples samples, load average at the start $(load)"
   echo
   echo "| method | R | one run in-process (CPU, load) | ideal R × run / $workers | $workers × \`foid run\` of R / $workers side by side (wall) | submit → done (wall ± 1 s, load at the end) | wall overhead against the side-by-side processes | CPU of foidd + workers (against R × one run) | foidd job time | units | foidd peak RSS | busier worker peak RSS | result size | fetch (\`foid result --json\`) |"
@@ -105,7 +108,7 @@ for entry in $methods; do
   domain=$((150 + RANDOM % 50))
   rm -f "$scratch/foid.sqlite"*
   "$foidd" --db "$scratch/foid.sqlite" --domain "$domain" --workers "$workers" \
-    > "$scratch/foidd.log" 2>&1 < /dev/null &
+    "${unit_option[@]}" > "$scratch/foidd.log" 2>&1 < /dev/null &
   daemon=$!
   spec "$method" "$job_runs" > "$scratch/big.json"
   t0=$(now)

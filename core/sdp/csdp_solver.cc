@@ -54,6 +54,9 @@ int IsSparse(int constraints, int entries, int block_size, bool diagonal) {
   return diagonal || !dense ? 1 : 0;
 }
 
+// A reduced program must promise at most this share of the given one's Schur work.
+constexpr double kRequiredSchurSaving = 0.75;
+
 // The flops of one Schur complement by CSDP's op_o, as its own cost model has them: a
 // constraint block it handles as dense costs two products with the block (4 n³); sparse
 // blocks cost the product of their entry counts, pair by pair (Σ nnz)². Entry counts are
@@ -373,13 +376,16 @@ SdpSolution CsdpSolver::DoSolve(const SemidefiniteProgram& problem) const {
   const auto start = std::chrono::steady_clock::now();
   // Scenario constraints beyond the Gram block's rank cost a Schur product each and add
   // nothing (coupling_reduction.h); CSDP solves the equivalent program with fewer, when its
-  // cost model says that is cheaper: the rotation mixes the small blocks' entries of every
-  // rotated constraint, which on a small Gram block costs more than it saves.
+  // cost model says that saves at least a quarter: the rotation mixes the small blocks'
+  // entries of every rotated constraint, which on a small Gram block costs more than it
+  // saves, and one row fewer of four (the nominal designs, whose b0 and b1 gradients are
+  // shifts of one another) saved nothing measurable and cost E two iterations at m = 160
+  // (bench/results.md, Design SDP).
   CouplingReduction reduction = options_.reduce_block_coupling
                                     ? ReduceBlockCoupling(problem)
                                     : CouplingReduction{problem, {}, {}, -1, 0, 0};
   if (reduction.rotation.size() != 0 &&
-      EstimatedSchurWork(reduction.program) >= EstimatedSchurWork(problem)) {
+      EstimatedSchurWork(reduction.program) > kRequiredSchurSaving * EstimatedSchurWork(problem)) {
     reduction = CouplingReduction{problem, {}, {}, -1, 0, 0};
   }
   CsdpProblem csdp;
