@@ -1,7 +1,6 @@
 #include "core/sdp/coupling_reduction.h"
 
 #include <algorithm>
-#include <cmath>
 #include <cstddef>
 #include <map>
 #include <utility>
@@ -14,7 +13,8 @@ int LargestDenseBlock(const SemidefiniteProgram& problem) {
   int largest = -1;
   for (std::size_t j = 0; j < problem.block_sizes.size(); ++j) {
     if (problem.diagonal_blocks[j]) continue;
-    if (largest < 0 || problem.block_sizes[j] > problem.block_sizes[static_cast<std::size_t>(largest)]) {
+    if (largest < 0 ||
+        problem.block_sizes[j] > problem.block_sizes[static_cast<std::size_t>(largest)]) {
       largest = static_cast<int>(j);
     }
   }
@@ -37,7 +37,8 @@ EntryKey KeyOf(const SdpEntry& entry) {
 }  // namespace
 
 Eigen::VectorXd CouplingReduction::OriginalDual(const Eigen::VectorXd& reduced_dual) const {
-  if (rotation.size() == 0 || reduced_dual.size() != static_cast<Eigen::Index>(program.rhs.size())) {
+  if (rotation.size() == 0 ||
+      reduced_dual.size() != static_cast<Eigen::Index>(program.rhs.size())) {
     return reduced_dual;
   }
   Eigen::VectorXd rotated_part(static_cast<Eigen::Index>(rotated.size()));
@@ -76,8 +77,10 @@ CouplingReduction ReduceBlockCoupling(const SemidefiniteProgram& problem,
   };
   Eigen::MatrixXd entries_t = Eigen::MatrixXd::Zero(positions, coupled);
   for (Eigen::Index j = 0; j < coupled; ++j) {
-    for (const SdpEntry& entry : problem.constraints[static_cast<std::size_t>(reduction.rotated[j])]) {
-      if (entry.block == reduction.block) entries_t(position(entry.row, entry.column), j) += entry.value;
+    const auto original = static_cast<std::size_t>(reduction.rotated[j]);
+    for (const SdpEntry& entry : problem.constraints[original]) {
+      if (entry.block != reduction.block) continue;
+      entries_t(position(entry.row, entry.column), j) += entry.value;
     }
   }
   // Column-pivoted Householder QR of W: Qᵀ W = R P with rows r … |J| of R below the
@@ -114,7 +117,8 @@ CouplingReduction ReduceBlockCoupling(const SemidefiniteProgram& problem,
     index = static_cast<Eigen::Index>(outside_keys.size());
     outside_keys.push_back(key);
   }
-  Eigen::MatrixXd outside = Eigen::MatrixXd::Zero(coupled, static_cast<Eigen::Index>(outside_keys.size()));
+  Eigen::MatrixXd outside =
+      Eigen::MatrixXd::Zero(coupled, static_cast<Eigen::Index>(outside_keys.size()));
   Eigen::VectorXd rhs(coupled);
   for (Eigen::Index j = 0; j < coupled; ++j) {
     const auto original = static_cast<std::size_t>(reduction.rotated[j]);

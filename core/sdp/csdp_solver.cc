@@ -81,7 +81,9 @@ double EstimatedSchurWork(const SemidefiniteProgram& problem) {
     }
   }
   double work = 0.0;
-  for (std::size_t b = 0; b < blocks; ++b) work += dense_work[b] + sparse_entries[b] * sparse_entries[b];
+  for (std::size_t b = 0; b < blocks; ++b) {
+    work += dense_work[b] + sparse_entries[b] * sparse_entries[b];
+  }
   return work;
 }
 

@@ -21,6 +21,9 @@ namespace foid {
 /// per-iteration hook user_exit() (defined in this backend), so SdpSolution::iterations is
 /// CSDP's own count. options.initial_point_scale multiplies initsoln's X0 and Z0.
 /// On kPrimalInfeasible, y is CSDP's Farkas certificate (bᵀy = 1, −Σ y_i A_i ⪰ 0).
+/// Unless options.reduce_block_coupling is off, CSDP is given the equivalent program of
+/// ReduceBlockCoupling (coupling_reduction.h) when CSDP's own Schur cost model puts it at most
+/// 3/4 of the given one's; y is mapped back, so the point reported is the given program's.
 ///
 /// Throws InvalidArgument unless options.gap_tolerance is finite and > 0 and
 /// options.max_iterations > 0.
