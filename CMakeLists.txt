@@ -48,6 +48,8 @@ find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(CycloneDDS REQUIRED)
 find_package(SQLite3 REQUIRED)
+# Stored result documents are zstd frames (server/store/document_codec.h); Debian libzstd-dev.
+find_package(zstd REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(proto)

@@ -25,6 +25,7 @@ packages=(
   libboost-dev                # header-only Boost.Math (core/design, core/experiment, client)
   libmatio-dev                # `foid export --format mat` writes MATLAB v5 files
   libfftw3-dev                # the multisine and binary signals' DFTs (core/simulation)
+  libzstd-dev                 # stored result documents are zstd frames (server/store)
 )
 # The test suite, benchmarks and fuzzers, the tools the tests run, and lld.
 test_packages=(

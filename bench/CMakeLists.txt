@@ -1,7 +1,8 @@
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cc)
 # The admission, finished-jobs and security benches are plain programs of their own (below), not
 # Google Benchmarks.
-list(FILTER bench_sources EXCLUDE REGEX "/(admission|finished_jobs|security|flood|crowd)_bench\\.cc$")
+list(FILTER bench_sources EXCLUDE REGEX
+  "/(admission|finished_jobs|security|flood|crowd|store_size)_bench\\.cc$")
 foreach(source IN LISTS bench_sources)
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
@@ -25,6 +26,11 @@ add_dependencies(foid_service_bench foidd foid-worker foid)
 
 # The job store's hot calls on a real file (fsync per commit).
 target_link_libraries(store_bench PRIVATE foid_store)
+
+# foid_store_size_bench: the database's size after 10^5 small finished jobs, stored through the
+# JobStore calls foidd makes (a plain main: the number is a size, not a time).
+add_executable(foid_store_size_bench store_size_bench.cc)
+target_link_libraries(foid_store_size_bench PRIVATE foid_server foid_store foid_job CLI11::CLI11)
 
 # Starting a foid-worker, as the pool does after every crash, time limit or cancellation.
 target_link_libraries(worker_bench PRIVATE foid_worker_pool)

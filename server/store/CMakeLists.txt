@@ -1,8 +1,10 @@
 # The SQLite job store of foidd: connection, statement and transaction RAII, the schema and its
-# migrations, the job/unit store and the one-daemon-per-database lock.
+# migrations, the job/unit store, the compressed documents and the one-daemon-per-database lock.
 add_library(foid_store
   database_check.cc
   database_lock.cc
+  document_codec.cc
+  document_dictionary.cc
   document_pieces.cc
   job_filter.cc
   job_parts.cc
@@ -18,4 +20,5 @@ add_library(foid_store
   transaction.cc
 )
 target_include_directories(foid_store PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(foid_store PUBLIC SQLite::SQLite3 foid_core_errors)
+target_link_libraries(foid_store PUBLIC SQLite::SQLite3 foid_core_errors
+                                PRIVATE zstd::libzstd_shared)

@@ -13,9 +13,12 @@ namespace foid::store {
 // document_pieces (schema v2) as BLOB pieces of at most kStoredPieceBytes, never as one row
 // value: a 10^7-sample simulation is ~700 MB of JSON, near SQLite's 1e9-byte value limit and
 // far beyond what one row should hold. The concatenation of a document's pieces, in piece
-// order, is its text.
+// order, is its text. Since schema v6 each piece is stored compressed (document_codec.h,
+// PieceEncoding) with its text's length beside it; pieces are cut from the text, not from the
+// compressed bytes, so byte offset B of the text is still in piece B / kStoredPieceBytes and a
+// range is read by decompressing only the pieces it covers.
 
-/// The largest piece of a stored document (1 MiB). Every piece but the last has this size,
+/// The largest piece of a stored document's text (1 MiB). Every piece but the last has this size,
 /// so byte offset B is in piece B / kStoredPieceBytes.
 inline constexpr std::size_t kStoredPieceBytes = std::size_t{1} << 20;
 
@@ -30,7 +33,7 @@ void WriteDocument(SqliteDatabase& database, std::string_view job_id, int docume
 /// The whole document; "" if it has no pieces.
 std::string ReadDocument(SqliteDatabase& database, std::string_view job_id, int document);
 
-/// The document's length in bytes (0 if it has none).
+/// The length in bytes of the document's text (0 if it has none); reads no piece.
 std::int64_t DocumentBytes(SqliteDatabase& database, std::string_view job_id, int document);
 
 /// Bytes [offset, offset + max_bytes) of the document, shorter at its end; "" past it.

@@ -370,6 +370,11 @@ void JobStore::FinishInTransaction(const std::string& job_id, JobState final_sta
       .Bind(":job_id", job_id);
   finish.Run();
   WriteDocument(database_, job_id, kJobResultDocument, result_json);
+  // The units' outputs were assembled into the result (or are moot for a failed or cancelled
+  // job) and nothing reads them again: they would double what a finished job stores.
+  Statement drop_outputs(database_, R"sql(
+      DELETE FROM document_pieces WHERE job_id = :job_id AND document <> :result)sql");
+  drop_outputs.Bind(":job_id", job_id).Bind(":result", kJobResultDocument).Run();
   Statement cancel_units(database_, R"sql(
       UPDATE job_units SET state = :cancelled
       WHERE job_id = :job_id AND state IN (:queued, :running))sql");

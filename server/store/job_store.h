@@ -98,13 +98,14 @@ class JobStore {
   /// running is left alone. Throws std::invalid_argument for an unknown unit.
   void RequeueUnit(const std::string& job_id, int index);
 
-  /// The job's units by index, with payloads and results.
+  /// The job's units by index, with payloads and results (a finished job's units have none:
+  /// Finish removes their outputs).
   std::vector<UnitRecord> Units(const std::string& job_id);
 
   /// Terminal transition to `final_state` (done, failed or cancelled; anything else throws
   /// std::invalid_argument): sets result/error (empty = none), finished_at, progress 1 if done,
-  /// and cancels the job's unfinished units. Returns false and changes nothing if the job was
-  /// already terminal. Throws std::invalid_argument for an unknown job.
+  /// cancels the job's unfinished units and removes its units' outputs. Returns false and
+  /// changes nothing if the job was already terminal. Throws std::invalid_argument for an unknown job.
   bool Finish(const std::string& job_id, JobState final_state, const std::string& result_json,
               const std::string& error_json);
 

@@ -3,6 +3,7 @@
 #include <array>
 #include <string>
 
+#include "server/store/document_codec.h"
 #include "server/store/document_pieces.h"
 #include "server/store/sqlite_statement.h"
 #include "server/store/store_error.h"
@@ -161,9 +162,35 @@ CREATE TRIGGER jobs_count_delete AFTER DELETE ON jobs BEGIN
 END;
 )sql";
 
-constexpr std::array<std::string_view, 5> kMigrations = {kCreateStore, kDocumentPieces,
-                                                         kJobParts, kDaemonIdentity,
-                                                         kJobStateCounts};
+// Version 5 → 6: compressed documents (document_codec.h). Each piece gets its encoding
+// (PieceEncoding: 0 the text itself, 1 a zstd frame) and its text's length, placed before the
+// bytes so that a document's length is summed without reading its overflow pages; the table is
+// rebuilt for that order, its pieces copied as they are (encoding 0). The outputs of the units of
+// finished jobs are not copied: a job's result is assembled from them once, when its last unit
+// is done, and nothing reads them after (JobStore::Finish now removes them).
+static_assert(static_cast<int>(PieceEncoding::kText) == 0 &&
+                  static_cast<int>(PieceEncoding::kZstd) == 1,
+              "the migration below stores these encodings");
+constexpr std::string_view kCompressedDocuments = R"sql(
+CREATE TABLE document_pieces_v6 (
+  job_id     TEXT NOT NULL REFERENCES jobs (id),
+  document   INTEGER NOT NULL CHECK (document >= -1),  -- -1 the job's result, k >= 0 unit k's output
+  piece      INTEGER NOT NULL CHECK (piece >= 0),      -- 0, 1, ...: concatenated in this order
+  encoding   INTEGER NOT NULL CHECK (encoding IN (0, 1)),  -- 0 the text, 1 zstd (PieceEncoding)
+  text_bytes INTEGER NOT NULL CHECK (text_bytes BETWEEN 1 AND 1048576),  -- the text's length
+  bytes      BLOB NOT NULL,                            -- the piece as encoded
+  PRIMARY KEY (job_id, document, piece)
+);
+INSERT INTO document_pieces_v6 (job_id, document, piece, encoding, text_bytes, bytes)
+  SELECT job_id, document, piece, 0, length(bytes), bytes FROM document_pieces
+  WHERE document = -1 OR job_id IN (SELECT id FROM jobs WHERE state IN (0, 1));
+DROP TABLE document_pieces;
+ALTER TABLE document_pieces_v6 RENAME TO document_pieces;
+)sql";
+
+constexpr std::array<std::string_view, 6> kMigrations = {kCreateStore,     kDocumentPieces,
+                                                         kJobParts,        kDaemonIdentity,
+                                                         kJobStateCounts,  kCompressedDocuments};
 
 int ReadPragmaInt(SqliteDatabase& database, std::string_view pragma) {
   Statement statement(database, "PRAGMA " + std::string(pragma));
@@ -205,7 +232,26 @@ int CurrentSchemaVersion() { return static_cast<int>(kMigrations.size()); }
 
 int SchemaVersion(SqliteDatabase& database) { return ReadPragmaInt(database, "user_version"); }
 
-void MigrateSchema(SqliteDatabase& database) { ApplyMigrations(database, Migrations()); }
+void MigrateSchema(SqliteDatabase& database) {
+  RequireFoidDatabase(database);
+  // A new file takes the auto_vacuum mode before its first table (docs/service.md
+  // "Retention").
+  if (SchemaVersion(database) == 0 && !HasSchemaObjects(database)) {
+    database.Execute("PRAGMA auto_vacuum = INCREMENTAL");
+  }
+  ApplyMigrations(database, Migrations());
+  RequireIncrementalVacuum(database);
+}
+
+void RequireIncrementalVacuum(SqliteDatabase& database) {
+  // auto_vacuum keeps, for every page, where it may move to, so that PRAGMA
+  // incremental_vacuum can hand free pages back to the file system (JobStore::Prune). A file
+  // that has tables takes the mode only by being rebuilt.
+  constexpr int kIncremental = 2;
+  if (ReadPragmaInt(database, "auto_vacuum") == kIncremental) return;
+  database.Execute("PRAGMA auto_vacuum = INCREMENTAL");
+  database.Execute("VACUUM");
+}
 
 void ApplyMigrations(SqliteDatabase& database, std::span<const std::string_view> migrations) {
   const int target = static_cast<int>(migrations.size());

@@ -31,6 +31,12 @@ void RequireFoidDatabase(SqliteDatabase& database);
 /// foidd, and StoreError for a file that is not a foid job database.
 void MigrateSchema(SqliteDatabase& database);
 
+/// Puts the file in PRAGMA auto_vacuum = INCREMENTAL (the space that pruning frees can then be
+/// handed back). A file created before schema v6 is rebuilt once for it with VACUUM, which
+/// needs as much free disk as the file takes and runs outside any transaction. MigrateSchema
+/// calls it after the migrations (a new file gets the mode before its first table instead).
+void RequireIncrementalVacuum(SqliteDatabase& database);
+
 /// MigrateSchema with an explicit history, so that tests can exercise several steps. Each step
 /// runs in its own IMMEDIATE transaction together with the user_version bump: a step that fails
 /// leaves the database at the version before it. The version is read again inside each

@@ -36,7 +36,7 @@ TEST(Schema, FreshDatabaseIsAtTheCurrentVersion) {
   const std::string path = directory.File("jobs.sqlite");
   JobStore::Open(path);
   SqliteDatabase database = SqliteDatabase::Open(path);
-  EXPECT_EQ(CurrentSchemaVersion(), 5);
+  EXPECT_EQ(CurrentSchemaVersion(), 6);
   EXPECT_EQ(SchemaVersion(database), CurrentSchemaVersion());
   EXPECT_EQ(PragmaInt(database, "application_id"), kApplicationId);
   EXPECT_EQ(SchemaObjects(database),
@@ -55,11 +55,11 @@ TEST(Schema, MigratesVersionZeroToTheCurrentVersion) {
   SqliteDatabase database = SqliteDatabase::Open(directory.File("jobs.sqlite"));
   ASSERT_EQ(SchemaVersion(database), 0);
   MigrateSchema(database);
-  EXPECT_EQ(SchemaVersion(database), 5);
+  EXPECT_EQ(SchemaVersion(database), 6);
   EXPECT_EQ(SchemaObjects(database).size(), 16u);
   // A second run finds nothing to do.
   MigrateSchema(database);
-  EXPECT_EQ(SchemaVersion(database), 5);
+  EXPECT_EQ(SchemaVersion(database), 6);
 }
 
 TEST(Schema, RefusesADatabaseFromANewerFoidd) {
@@ -71,7 +71,7 @@ TEST(Schema, RefusesADatabaseFromANewerFoidd) {
     JobStore::Open(path);
     FAIL() << "opened a version 7 database";
   } catch (const StoreError& error) {
-    EXPECT_STREQ(error.what(), "database schema version 7 is newer than this foidd (5)");
+    EXPECT_STREQ(error.what(), "database schema version 7 is newer than this foidd (6)");
   }
   // Refusing changed nothing.
   SqliteDatabase database = SqliteDatabase::Open(path);
@@ -192,15 +192,17 @@ TEST(SchemaVersionTwo, MovesResultsIntoPiecesByteForByte) {
   ASSERT_TRUE(done.has_value());
   EXPECT_EQ(done->result_json, long_result);
   EXPECT_EQ(store.ResultBytes("00000000000000aa"), static_cast<std::int64_t>(long_result.size()));
+  // The done job's unit outputs moved too, and the 5 → 6 step then dropped them (nothing
+  // reads a finished job's outputs); the unit rows stay.
   const std::vector<UnitRecord> units = store.Units("00000000000000aa");
   ASSERT_EQ(units.size(), 2u);
-  EXPECT_EQ(units[0].result_json, long_result);
-  EXPECT_EQ(units[1].result_json, R"({"unit":1})");
+  EXPECT_EQ(units[0].result_json, "");
+  EXPECT_EQ(units[1].result_json, "");
   EXPECT_EQ(store.Find("00000000000000bb")->result_json, "");
   EXPECT_EQ(store.Units("00000000000000bb")[0].result_json, "");
 
   SqliteDatabase database = SqliteDatabase::Open(path);
-  EXPECT_EQ(SchemaVersion(database), 5);  // and on to 3 (job_parts), 4 (daemon_identity), 5
+  EXPECT_EQ(SchemaVersion(database), 6);  // and on to 3 (job_parts), 4 (daemon_identity), 5, 6
   // 2 MiB + 1000 bytes and more: three pieces, the first two exactly one piece long.
   Statement pieces(database, R"sql(
       SELECT count(*), min(length(bytes)), max(length(bytes)) FROM document_pieces
@@ -233,7 +235,7 @@ TEST(SchemaVersionTwo, AMigratedJobStillRunsToItsEnd) {
   }
   ASSERT_TRUE(store.Finish("00000000000000bb", JobState::kDone, R"({"all":2})", ""));
   EXPECT_EQ(store.Find("00000000000000bb")->result_json, R"({"all":2})");
-  EXPECT_EQ(store.Units("00000000000000bb")[1].result_json, R"({"u":1})");
+  EXPECT_EQ(store.Units("00000000000000bb")[1].result_json, "");  // Finish removes outputs
 }
 
 // The 4 → 5 step counts the jobs a file already holds (one done, one queued here), and the

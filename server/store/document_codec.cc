@@ -1,0 +1,76 @@
+#include "server/store/document_codec.h"
+
+#include <zstd.h>
+
+#include <new>
+
+#include "server/store/store_error.h"
+
+namespace foid::store {
+namespace {
+
+// Level 1: zstd's fastest regular level is also the smallest here on number-heavy JSON (a
+// 10^5-sample simulation's 10.4 MB: 2.84 MB at level 1, 3.26 MB at level 3, 2.55 MB at 19 at
+// twenty times the time), and a 10^7-sample result is ~690 MB to compress inside its commit.
+constexpr int kCompressionLevel = 1;
+
+template <typename Pointer>
+Pointer Require(Pointer created) {
+  if (created == nullptr) throw std::bad_alloc();
+  return created;
+}
+
+}  // namespace
+
+void PieceCodec::Free::operator()(ZSTD_CCtx_s* context) const { ZSTD_freeCCtx(context); }
+void PieceCodec::Free::operator()(ZSTD_DCtx_s* context) const { ZSTD_freeDCtx(context); }
+void PieceCodec::Free::operator()(ZSTD_CDict_s* dictionary) const { ZSTD_freeCDict(dictionary); }
+void PieceCodec::Free::operator()(ZSTD_DDict_s* dictionary) const { ZSTD_freeDDict(dictionary); }
+
+PieceCodec::PieceCodec()
+    : compressor_(Require(ZSTD_createCCtx())),
+      decompressor_(Require(ZSTD_createDCtx())),
+      compression_dictionary_(Require(ZSTD_createCDict(
+          kDocumentDictionary.data(), kDocumentDictionary.size(), kCompressionLevel))),
+      decompression_dictionary_(Require(ZSTD_createDDict(
+          kDocumentDictionary.data(), kDocumentDictionary.size()))) {}
+
+PieceCodec::~PieceCodec() = default;
+
+PieceEncoding PieceCodec::Encode(std::string_view text, std::string& bytes) {
+  bytes.resize(ZSTD_compressBound(text.size()));
+  const std::size_t size =
+      ZSTD_compress_usingCDict(compressor_.get(), bytes.data(), bytes.size(), text.data(),
+                               text.size(), compression_dictionary_.get());
+  if (ZSTD_isError(size) || size >= text.size()) {
+    bytes.assign(text);
+    return PieceEncoding::kText;
+  }
+  bytes.resize(size);
+  return PieceEncoding::kZstd;
+}
+
+void PieceCodec::AppendDecoded(PieceEncoding encoding, std::string_view bytes,
+                               std::size_t text_bytes, std::string& text) {
+  if (encoding == PieceEncoding::kText) {
+    if (bytes.size() != text_bytes) {
+      throw StoreError("stored piece holds " + std::to_string(bytes.size()) +
+                       " bytes of text, its row says " + std::to_string(text_bytes));
+    }
+    text.append(bytes);
+    return;
+  }
+  const std::size_t start = text.size();
+  text.resize(start + text_bytes);
+  const std::size_t size =
+      ZSTD_decompress_usingDDict(decompressor_.get(), text.data() + start, text_bytes,
+                                 bytes.data(), bytes.size(), decompression_dictionary_.get());
+  if (ZSTD_isError(size) || size != text_bytes) {
+    text.resize(start);
+    throw StoreError(std::string("stored piece does not decompress to its ") +
+                     std::to_string(text_bytes) + " bytes" +
+                     (ZSTD_isError(size) ? std::string(": ") + ZSTD_getErrorName(size) : ""));
+  }
+}
+
+}  // namespace foid::store
