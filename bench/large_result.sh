@@ -42,8 +42,11 @@ rss_kib=$(awk '/VmHWM/ {print $2}' "/proc/$daemon/status")
 strip() { sed -e '/^  "job": /d' -e '/^  "timing": {/,/^  },\?$/d' "$1"; }
 if cmp -s <(strip "$folder/served.json") <(strip "$folder/local.json"); then same=yes; else same=no; fi
 bytes=$(stat -c %s "$folder/served.json")
-stored=$(python3 -c "import sqlite3,sys; print(sqlite3.connect(sys.argv[1]).execute('SELECT sum(length(bytes)) FROM document_pieces WHERE document = -1').fetchone()[0])" "$folder/foid.sqlite")
-printf 'samples %s: submit+run+wait %.1f s, foid result %.1f s (%d bytes stored, fetched in about %d pages of <= 4 MiB; %d bytes printed), foid run %.1f s; foidd peak RSS %d MiB; identical apart from job/timing: %s\n' \
-  "$samples" "$(echo "$t1 - $t0" | bc)" "$(echo "$t2 - $t1" | bc)" "$stored" \
+# The result's text and what the database holds for it (zstd frames, docs/service.md "Storage"),
+# and the database file with its WAL.
+read -r stored compressed < <(python3 -c "import sqlite3,sys; print(*sqlite3.connect(sys.argv[1]).execute('SELECT sum(text_bytes), sum(length(bytes)) FROM document_pieces WHERE document = -1').fetchone())" "$folder/foid.sqlite")
+database=$(cat "$folder/foid.sqlite" "$folder/foid.sqlite-wal" 2>/dev/null | wc -c)
+printf 'samples %s: submit+run+wait %.1f s, foid result %.1f s (%d bytes of text, stored in %d; database %d bytes with its WAL; fetched in about %d pages of <= 4 MiB; %d bytes printed), foid run %.1f s; foidd peak RSS %d MiB; identical apart from job/timing: %s\n' \
+  "$samples" "$(echo "$t1 - $t0" | bc)" "$(echo "$t2 - $t1" | bc)" "$stored" "$compressed" "$database" \
   "$(( stored / (3 << 20) + 1 ))" "$bytes" "$(echo "$t3 - $t2" | bc)" "$(( rss_kib / 1024 ))" "$same"
 [ "$same" = yes ]

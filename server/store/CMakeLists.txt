@@ -8,6 +8,7 @@ add_library(foid_store
   document_pieces.cc
   job_filter.cc
   job_parts.cc
+  job_prune.cc
   daemon_identity.cc
   job_rows.cc
   job_state.cc

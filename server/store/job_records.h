@@ -82,6 +82,21 @@ struct UnitRecord {
   int attempts = 0;         // times a worker claimed it
 };
 
+/// Which finished jobs JobStore::Prune removes: every condition given must hold.
+struct PruneFilter {
+  double finished_before = 0;      ///< unix seconds: finished strictly before this
+  std::optional<JobState> state{};  ///< done, failed or cancelled; unset: any of them
+  std::string kind{};              ///< "" any kind
+  int limit = 1000;                ///< at most this many in one call (one transaction)
+};
+
+/// A job JobStore::Prune removed (or, in a dry run, would remove).
+struct PrunedJob {
+  std::string id, kind;
+  JobState state = JobState::kDone;
+  double finished_at = 0;
+};
+
 /// Jobs per state, over the whole database.
 struct StateCounts {
   int queued = 0, running = 0, done = 0, failed = 0, cancelled = 0;

@@ -135,6 +135,13 @@ class JobStore {
   /// CompleteUnit) or 4 (cancelled with its parent). A part no longer placed is left alone.
   void ClosePart(const std::string& job_id, int index, int state);
 
+  /// Removes up to filter.limit finished jobs (done, failed or cancelled) that match `filter`,
+  /// oldest finished first, with their units, parts and documents, in one transaction, then
+  /// gives the freed pages back to the file system (PRAGMA incremental_vacuum). A queued or
+  /// running job is never removed. With `dry_run` nothing changes. Returns the jobs (to be)
+  /// removed. Throws std::invalid_argument for a non-terminal filter.state or a limit < 1.
+  std::vector<PrunedJob> Prune(const PruneFilter& filter, bool dry_run);
+
   /// Replaces the job's progress line. Throws std::invalid_argument for an unknown job.
   void SetMessage(const std::string& job_id, const std::string& message);
 

@@ -1,0 +1,109 @@
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "server/store/job_store.h"
+#include "server/store/sqlite_statement.h"
+#include "tests/store/store_test_support.h"
+
+namespace foid::store {
+namespace {
+
+using testing::DesignJob;
+using testing::TempDirectory;
+
+// Jobs in every state; the finished ones with finished_at set to chosen ages (unix seconds).
+class JobPruneTest : public ::testing::Test {
+ protected:
+  JobPruneTest() : path_(directory_.File("jobs.sqlite")), store_(JobStore::Open(path_)) {
+    done_old_ = Finished("done-old", JobState::kDone, 100);
+    failed_old_ = Finished("failed-old", JobState::kFailed, 200);
+    cancelled_old_ = Finished("cancelled-old", JobState::kCancelled, 300);
+    done_new_ = Finished("done-new", JobState::kDone, 5000);
+    running_ = store_.Submit(DesignJob("running")).job.id;
+    store_.ClaimNextUnit();
+    queued_ = store_.Submit(DesignJob("queued")).job.id;
+    SetFinishedAt(queued_, 1);  // whatever a row says, a queued or running job stays
+    SetFinishedAt(running_, 1);
+  }
+
+  std::string Finished(const std::string& request_id, JobState state, double finished_at) {
+    const std::string id = store_.Submit(DesignJob(request_id)).job.id;
+    store_.Finish(id, state, R"({"result":")" + request_id + R"("})", "");
+    SetFinishedAt(id, finished_at);
+    return id;
+  }
+
+  void SetFinishedAt(const std::string& id, double finished_at) {
+    SqliteDatabase database = SqliteDatabase::Open(path_);
+    Statement update(database, "UPDATE jobs SET finished_at = :at WHERE id = :id");
+    update.Bind(":at", finished_at).Bind(":id", id).Run();
+  }
+
+  static std::vector<std::string> Ids(const std::vector<PrunedJob>& jobs) {
+    std::vector<std::string> ids;
+    for (const PrunedJob& job : jobs) ids.push_back(job.id);
+    return ids;
+  }
+
+  int Rows(const std::string& table) {
+    SqliteDatabase database = SqliteDatabase::Open(path_);
+    Statement count(database, "SELECT count(*) FROM " + table);
+    count.Step();
+    return count.ColumnInt(0);
+  }
+
+  TempDirectory directory_;
+  std::string path_;
+  JobStore store_;
+  std::string done_old_, failed_old_, cancelled_old_, done_new_, queued_, running_;
+};
+
+TEST_F(JobPruneTest, ADryRunListsTheOldFinishedJobsOldestFirstAndRemovesNothing) {
+  const std::vector<PrunedJob> listed = store_.Prune({.finished_before = 1000}, true);
+  EXPECT_EQ(Ids(listed), (std::vector<std::string>{done_old_, failed_old_, cancelled_old_}));
+  EXPECT_EQ(listed[1].state, JobState::kFailed);
+  EXPECT_EQ(listed[1].finished_at, 200);
+  EXPECT_EQ(Rows("jobs"), 6);
+}
+
+TEST_F(JobPruneTest, RemovesTheJobWithItsUnitsAndDocumentsAndNeverAnUnfinishedOne) {
+  EXPECT_EQ(Ids(store_.Prune({.finished_before = 1e12}, false)),
+            (std::vector<std::string>{done_old_, failed_old_, cancelled_old_, done_new_}));
+  EXPECT_FALSE(store_.FindStatus(done_old_).has_value());
+  EXPECT_EQ(store_.FindStatus(queued_)->state, JobState::kQueued);
+  EXPECT_EQ(store_.FindStatus(running_)->state, JobState::kRunning);
+  EXPECT_EQ(Rows("jobs"), 2);
+  EXPECT_EQ(Rows("job_units"), 2);
+  EXPECT_EQ(Rows("document_pieces"), 0);
+  const StateCounts counts = store_.Counts();  // the triggers followed the deletes
+  EXPECT_EQ(counts.queued + counts.running, 2);
+  EXPECT_EQ(counts.done + counts.failed + counts.cancelled, 0);
+  SqliteDatabase database = SqliteDatabase::Open(path_);
+  Statement free_pages(database, "PRAGMA freelist_count");
+  free_pages.Step();
+  EXPECT_EQ(free_pages.ColumnInt(0), 0);  // handed back by incremental_vacuum
+}
+
+TEST_F(JobPruneTest, FiltersByStateKindAndLimit) {
+  EXPECT_EQ(Ids(store_.Prune({.finished_before = 1e12, .state = JobState::kFailed}, true)),
+            std::vector<std::string>{failed_old_});
+  EXPECT_TRUE(store_.Prune({.finished_before = 1e12, .kind = "simulate"}, true).empty());
+  EXPECT_EQ(store_.Prune({.finished_before = 1e12, .kind = "design"}, true).size(), 4u);
+  EXPECT_EQ(Ids(store_.Prune({.finished_before = 1e12, .limit = 2}, false)),
+            (std::vector<std::string>{done_old_, failed_old_}));
+  EXPECT_EQ(Rows("jobs"), 4);
+}
+
+TEST_F(JobPruneTest, RefusesAnUnfinishedStateNamingTheField) {
+  try {
+    store_.Prune({.finished_before = 1e12, .state = JobState::kRunning}, true);
+    FAIL() << "a running-state filter was accepted";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_STREQ(error.what(), "state: must be done, failed or cancelled (got running)");
+  }
+}
+
+}  // namespace
+}  // namespace foid::store
