@@ -27,17 +27,16 @@ void PieceCodec::Free::operator()(ZSTD_DCtx_s* context) const { ZSTD_freeDCtx(co
 void PieceCodec::Free::operator()(ZSTD_CDict_s* dictionary) const { ZSTD_freeCDict(dictionary); }
 void PieceCodec::Free::operator()(ZSTD_DDict_s* dictionary) const { ZSTD_freeDDict(dictionary); }
 
-PieceCodec::PieceCodec()
-    : compressor_(Require(ZSTD_createCCtx())),
-      decompressor_(Require(ZSTD_createDCtx())),
-      compression_dictionary_(Require(ZSTD_createCDict(
-          kDocumentDictionary.data(), kDocumentDictionary.size(), kCompressionLevel))),
-      decompression_dictionary_(Require(ZSTD_createDDict(
-          kDocumentDictionary.data(), kDocumentDictionary.size()))) {}
+PieceCodec::PieceCodec() = default;
 
 PieceCodec::~PieceCodec() = default;
 
 PieceEncoding PieceCodec::Encode(std::string_view text, std::string& bytes) {
+  if (!compressor_) {
+    compressor_.reset(Require(ZSTD_createCCtx()));
+    compression_dictionary_.reset(Require(ZSTD_createCDict(
+        kDocumentDictionary.data(), kDocumentDictionary.size(), kCompressionLevel)));
+  }
   bytes.resize(ZSTD_compressBound(text.size()));
   const std::size_t size =
       ZSTD_compress_usingCDict(compressor_.get(), bytes.data(), bytes.size(), text.data(),
@@ -50,6 +49,25 @@ PieceEncoding PieceCodec::Encode(std::string_view text, std::string& bytes) {
   return PieceEncoding::kZstd;
 }
 
+void PieceCodec::RequireDecompressor() {
+  if (decompressor_) return;
+  decompressor_.reset(Require(ZSTD_createDCtx()));
+  decompression_dictionary_.reset(
+      Require(ZSTD_createDDict(kDocumentDictionary.data(), kDocumentDictionary.size())));
+}
+
+std::string PieceCodec::DecodeFrame(std::string_view bytes, std::size_t max_bytes) {
+  const unsigned long long size = ZSTD_getFrameContentSize(bytes.data(), bytes.size());
+  if (size == ZSTD_CONTENTSIZE_ERROR || size == ZSTD_CONTENTSIZE_UNKNOWN || size > max_bytes) {
+    throw StoreError("stored frame of " + std::to_string(bytes.size()) +
+                     " bytes does not record a text length of at most " +
+                     std::to_string(max_bytes));
+  }
+  std::string text;
+  AppendDecoded(PieceEncoding::kZstd, bytes, static_cast<std::size_t>(size), text);
+  return text;
+}
+
 void PieceCodec::AppendDecoded(PieceEncoding encoding, std::string_view bytes,
                                std::size_t text_bytes, std::string& text) {
   if (encoding == PieceEncoding::kText) {
@@ -60,6 +78,7 @@ void PieceCodec::AppendDecoded(PieceEncoding encoding, std::string_view bytes,
     text.append(bytes);
     return;
   }
+  RequireDecompressor();
   const std::size_t start = text.size();
   text.resize(start + text_bytes);
   const std::size_t size =

@@ -26,8 +26,9 @@ enum class PieceEncoding : int {
 /// result is stored in ~0.8 KB instead of ~1.3 KB with no dictionary. Frozen: never edited.
 extern const std::string_view kDocumentDictionary;
 
-/// Compresses and decompresses pieces of stored documents (document_pieces.h). Its zstd
-/// contexts are reused across the pieces of a document; one codec per thread.
+/// Compresses and decompresses pieces of stored documents (document_pieces.h) and stored specs.
+/// Its zstd contexts are made on first use and reused across the pieces of a document; one
+/// codec per thread.
 class PieceCodec {
  public:
   PieceCodec();
@@ -37,6 +38,10 @@ class PieceCodec {
 
   /// The stored form of `text` in `bytes`: kZstd, or kText when the frame would not be smaller.
   PieceEncoding Encode(std::string_view text, std::string& bytes);
+
+  /// The text of one zstd frame that Encode made, whose length the frame itself records (a
+  /// spec stored in jobs.spec). StoreError for a damaged frame or one longer than `max_bytes`.
+  std::string DecodeFrame(std::string_view bytes, std::size_t max_bytes);
 
   /// Appends the text of a stored piece to `text`. `text_bytes` is its stored length; a frame
   /// that does not decompress to exactly that many bytes throws StoreError (a damaged row).
@@ -50,6 +55,8 @@ class PieceCodec {
     void operator()(ZSTD_CDict_s* dictionary) const;
     void operator()(ZSTD_DDict_s* dictionary) const;
   };
+
+  void RequireDecompressor();
 
   std::unique_ptr<ZSTD_CCtx_s, Free> compressor_;
   std::unique_ptr<ZSTD_DCtx_s, Free> decompressor_;

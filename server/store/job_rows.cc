@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "server/store/document_codec.h"
 #include "server/store/store_error.h"
 
 namespace foid::store {
@@ -22,6 +23,22 @@ JobState StoredState(const Statement& row, int column) {
   const std::optional<JobState> state = JobStateFromStoredValue(value);
   if (!state) throw StoreError("stored state " + std::to_string(value) + " is not a JobState");
   return *state;
+}
+
+std::string StoredSpec(const Statement& row, int column) {
+  if (!row.ColumnIsBlob(column)) return row.ColumnText(column);
+  std::string frame;
+  row.AppendColumnBytes(column, frame);
+  return PieceCodec().DecodeFrame(frame, kMaxStoredSpecBytes);
+}
+
+void BindSpec(Statement& statement, std::string_view name, std::string_view spec_json) {
+  std::string frame;
+  if (PieceCodec().Encode(spec_json, frame) == PieceEncoding::kZstd) {
+    statement.BindBlob(name, frame);
+  } else {
+    statement.Bind(name, spec_json);
+  }
 }
 
 JobRecord RecordFromRow(const Statement& row, bool with_documents) {
@@ -46,7 +63,7 @@ JobRecord RecordFromRow(const Statement& row, bool with_documents) {
   job.units_done = row.ColumnInt(17);
   job.error_json = row.ColumnText(18);
   // result_json lives in document_pieces: the store reads it separately.
-  if (with_documents) job.spec_json = row.ColumnText(19);
+  if (with_documents) job.spec_json = StoredSpec(row, 19);
   return job;
 }
 

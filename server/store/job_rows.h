@@ -1,7 +1,9 @@
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 
 #include "server/store/job_records.h"
@@ -16,6 +18,16 @@ std::string JobColumns(bool with_documents);
 
 /// The job in the current row of a statement that selected JobColumns(with_documents).
 JobRecord RecordFromRow(const Statement& row, bool with_documents);
+
+/// The largest spec text a stored frame may expand to: SQLite's own limit on a value.
+inline constexpr std::size_t kMaxStoredSpecBytes = 1'000'000'000;
+
+/// jobs.spec of the current row: TEXT as submitted, or (schema v6) a BLOB holding one zstd
+/// frame of it (document_codec.h). StoreError for a damaged frame.
+std::string StoredSpec(const Statement& row, int column);
+
+/// Binds the spec as jobs.spec stores it: a zstd frame when that is smaller, else the text.
+void BindSpec(Statement& statement, std::string_view name, std::string_view spec_json);
 
 /// A `state` column's value; StoreError if it is no JobState.
 JobState StoredState(const Statement& row, int column);

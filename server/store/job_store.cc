@@ -92,8 +92,8 @@ SubmitOutcome JobStore::Submit(const NewJob& job) {
       .Bind(":power_bound_min", power_low)
       .Bind(":power_bound_max", power_high)
       .Bind(":time_limit_s", job.time_limit_s)
-      .Bind(":units_total", static_cast<std::int64_t>(job.units.size()))
-      .Bind(":spec", job.spec_json);
+      .Bind(":units_total", static_cast<std::int64_t>(job.units.size()));
+  BindSpec(insert_job, ":spec", job.spec_json);
   insert_job.Run();
 
   // A unit a peer runs is running here from the start: never claimed by this daemon's workers.

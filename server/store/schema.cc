@@ -167,7 +167,9 @@ END;
 // bytes so that a document's length is summed without reading its overflow pages; the table is
 // rebuilt for that order, its pieces copied as they are (encoding 0). The outputs of the units of
 // finished jobs are not copied: a job's result is assembled from them once, when its last unit
-// is done, and nothing reads them after (JobStore::Finish now removes them).
+// is done, and nothing reads them after (JobStore::Finish now removes them). From this version
+// jobs.spec, too, may hold a BLOB, one zstd frame of the spec's text (job_rows.h, StoredSpec);
+// a TEXT value is the text itself, as every row before.
 static_assert(static_cast<int>(PieceEncoding::kText) == 0 &&
                   static_cast<int>(PieceEncoding::kZstd) == 1,
               "the migration below stores these encodings");

@@ -130,6 +130,10 @@ double Statement::ColumnDouble(int column) const {
   return sqlite3_column_double(statement_.get(), column);
 }
 
+bool Statement::ColumnIsBlob(int column) const {
+  return sqlite3_column_type(statement_.get(), column) == SQLITE_BLOB;
+}
+
 std::string Statement::ColumnText(int column) const {
   const unsigned char* text = sqlite3_column_text(statement_.get(), column);
   if (text == nullptr) return {};

@@ -52,6 +52,8 @@ class Statement {
 
   // Columns of the current row, numbered from 0.
   bool ColumnIsNull(int column) const;
+  /// True when the value is stored as a BLOB (whatever the column's declared type).
+  bool ColumnIsBlob(int column) const;
   std::int64_t ColumnInt64(int column) const;
   int ColumnInt(int column) const;
   double ColumnDouble(int column) const;

@@ -123,6 +123,28 @@ TEST(SchemaVersionSix, AMigratedJobFinishesWithACompressedResult) {
   EXPECT_LT(pieces.ColumnInt64(1), pieces.ColumnInt64(2) / 2);
 }
 
+// A spec is stored as one zstd frame (a BLOB in jobs.spec) when that is smaller; the TEXT specs
+// of older rows read as they are.
+TEST(SchemaVersionSix, SpecsAreStoredCompressedAndOldOnesStillRead) {
+  TempDirectory directory;
+  const std::string path = directory.File("v5.sqlite");
+  WriteVersionFiveFile(path, R"({"r":0})");
+  JobStore store = JobStore::Open(path);
+  EXPECT_EQ(store.Find(kDone)->spec_json, "{}");
+  NewJob job{.request_id = "r3", .kind = "simulate", .units = {"{}"}};
+  job.spec_json = R"({"input":{"power":1000.0,"seed":11,"type":"white"},"kind":"simulate",)"
+                  R"("model_ora":{"band":[0.1,100.0],"pairs":1},"noise_seed":7,"samples":20})";
+  const std::string id = store.Submit(job).job.id;
+  EXPECT_EQ(store.Find(id)->spec_json, job.spec_json);
+  EXPECT_EQ(store.FindByRequestId("r3")->spec_json, job.spec_json);
+  SqliteDatabase database = SqliteDatabase::Open(path);
+  Statement spec(database, "SELECT typeof(spec), length(spec) FROM jobs WHERE id = :id");
+  spec.Bind(":id", id);
+  ASSERT_TRUE(spec.Step());
+  EXPECT_EQ(spec.ColumnText(0), "blob");
+  EXPECT_LT(spec.ColumnInt(1), static_cast<int>(job.spec_json.size()) / 2);
+}
+
 TEST(PieceCodec, RoundTripsTextAndKeepsWhatDoesNotShrink) {
   PieceCodec codec;
   std::string bytes, text;
