@@ -1,6 +1,7 @@
 # The SQLite job store of foidd: connection, statement and transaction RAII, the schema and its
 # migrations, the job/unit store, the compressed documents and the one-daemon-per-database lock.
 add_library(foid_store
+  database_backup.cc
   database_check.cc
   database_lock.cc
   document_codec.cc
@@ -8,7 +9,7 @@ add_library(foid_store
   document_pieces.cc
   job_filter.cc
   job_parts.cc
-  job_prune.cc
+  job_upkeep.cc
   daemon_identity.cc
   job_rows.cc
   job_state.cc

@@ -142,6 +142,10 @@ class JobStore {
   /// removed. Throws std::invalid_argument for a non-terminal filter.state or a limit < 1.
   std::vector<PrunedJob> Prune(const PruneFilter& filter, bool dry_run);
 
+  /// A consistent copy of the whole database in the new file `destination` (database_backup.h:
+  /// its checks, and the errors it throws).
+  void Backup(const std::string& destination);
+
   /// Replaces the job's progress line. Throws std::invalid_argument for an unknown job.
   void SetMessage(const std::string& job_id, const std::string& message);
 

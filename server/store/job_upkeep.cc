@@ -1,8 +1,9 @@
-// JobStore's pruning of finished jobs (docs/service.md "Retention"): their rows, units, parts
-// and documents go in one transaction per batch, and the freed pages go back to the file
-// system (auto_vacuum = INCREMENTAL, schema.h).
+// JobStore's upkeep of the file (docs/service.md "Retention and backup"): pruning finished jobs
+// (their rows, units, parts and documents in one transaction per batch, the freed pages handed
+// back to the file system: auto_vacuum = INCREMENTAL, schema.h) and online backups.
 #include <string>
 
+#include "server/store/database_backup.h"
 #include "server/store/job_rows.h"
 #include "server/store/job_store.h"
 #include "server/store/sqlite_statement.h"
@@ -59,5 +60,7 @@ std::vector<PrunedJob> JobStore::Prune(const PruneFilter& filter, bool dry_run) 
   database_.Execute("PRAGMA incremental_vacuum");
   return jobs;
 }
+
+void JobStore::Backup(const std::string& destination) { BackupDatabase(database_, destination); }
 
 }  // namespace foid::store

@@ -14,9 +14,9 @@ using testing::DesignJob;
 using testing::TempDirectory;
 
 // Jobs in every state; the finished ones with finished_at set to chosen ages (unix seconds).
-class JobPruneTest : public ::testing::Test {
+class JobUpkeepTest : public ::testing::Test {
  protected:
-  JobPruneTest() : path_(directory_.File("jobs.sqlite")), store_(JobStore::Open(path_)) {
+  JobUpkeepTest() : path_(directory_.File("jobs.sqlite")), store_(JobStore::Open(path_)) {
     done_old_ = Finished("done-old", JobState::kDone, 100);
     failed_old_ = Finished("failed-old", JobState::kFailed, 200);
     cancelled_old_ = Finished("cancelled-old", JobState::kCancelled, 300);
@@ -60,7 +60,7 @@ class JobPruneTest : public ::testing::Test {
   std::string done_old_, failed_old_, cancelled_old_, done_new_, queued_, running_;
 };
 
-TEST_F(JobPruneTest, ADryRunListsTheOldFinishedJobsOldestFirstAndRemovesNothing) {
+TEST_F(JobUpkeepTest, ADryRunListsTheOldFinishedJobsOldestFirstAndRemovesNothing) {
   const std::vector<PrunedJob> listed = store_.Prune({.finished_before = 1000}, true);
   EXPECT_EQ(Ids(listed), (std::vector<std::string>{done_old_, failed_old_, cancelled_old_}));
   EXPECT_EQ(listed[1].state, JobState::kFailed);
@@ -68,7 +68,7 @@ TEST_F(JobPruneTest, ADryRunListsTheOldFinishedJobsOldestFirstAndRemovesNothing)
   EXPECT_EQ(Rows("jobs"), 6);
 }
 
-TEST_F(JobPruneTest, RemovesTheJobWithItsUnitsAndDocumentsAndNeverAnUnfinishedOne) {
+TEST_F(JobUpkeepTest, RemovesTheJobWithItsUnitsAndDocumentsAndNeverAnUnfinishedOne) {
   EXPECT_EQ(Ids(store_.Prune({.finished_before = 1e12}, false)),
             (std::vector<std::string>{done_old_, failed_old_, cancelled_old_, done_new_}));
   EXPECT_FALSE(store_.FindStatus(done_old_).has_value());
@@ -86,7 +86,7 @@ TEST_F(JobPruneTest, RemovesTheJobWithItsUnitsAndDocumentsAndNeverAnUnfinishedOn
   EXPECT_EQ(free_pages.ColumnInt(0), 0);  // handed back by incremental_vacuum
 }
 
-TEST_F(JobPruneTest, FiltersByStateKindAndLimit) {
+TEST_F(JobUpkeepTest, FiltersByStateKindAndLimit) {
   EXPECT_EQ(Ids(store_.Prune({.finished_before = 1e12, .state = JobState::kFailed}, true)),
             std::vector<std::string>{failed_old_});
   EXPECT_TRUE(store_.Prune({.finished_before = 1e12, .kind = "simulate"}, true).empty());
@@ -96,13 +96,39 @@ TEST_F(JobPruneTest, FiltersByStateKindAndLimit) {
   EXPECT_EQ(Rows("jobs"), 4);
 }
 
-TEST_F(JobPruneTest, RefusesAnUnfinishedStateNamingTheField) {
+TEST_F(JobUpkeepTest, RefusesAnUnfinishedStateNamingTheField) {
   try {
     store_.Prune({.finished_before = 1e12, .state = JobState::kRunning}, true);
     FAIL() << "a running-state filter was accepted";
   } catch (const std::invalid_argument& error) {
     EXPECT_STREQ(error.what(), "state: must be done, failed or cancelled (got running)");
   }
+}
+
+TEST_F(JobUpkeepTest, ABackupOpensAsTheSameStore) {
+  const std::string copy = directory_.File("copy.sqlite");
+  store_.Backup(copy);
+  JobStore restored = JobStore::Open(copy);
+  EXPECT_EQ(restored.Find(done_old_)->result_json, store_.Find(done_old_)->result_json);
+  EXPECT_EQ(restored.Find(done_old_)->spec_json, store_.Find(done_old_)->spec_json);
+  EXPECT_EQ(restored.FindStatus(running_)->state, JobState::kRunning);
+  EXPECT_EQ(restored.Counts().done, 2);
+}
+
+TEST_F(JobUpkeepTest, ABackupRefusesARelativeExistingOrHomelessFile) {
+  const auto rule = [&](const std::string& path) -> std::string {
+    try {
+      store_.Backup(path);
+    } catch (const std::invalid_argument& error) {
+      return error.what();
+    }
+    return "accepted";
+  };
+  EXPECT_EQ(rule("copy.sqlite"),
+            "file: must be an absolute path on the daemon's machine (got \"copy.sqlite\")");
+  EXPECT_EQ(rule(path_), "file: must not exist (got \"" + path_ + "\")");
+  const std::string homeless = directory_.File("no-such-folder/copy.sqlite");
+  EXPECT_EQ(rule(homeless), "file: must be in an existing directory (got \"" + homeless + "\")");
 }
 
 }  // namespace
