@@ -28,9 +28,10 @@ inline constexpr std::size_t kMaxAnnouncedPeers = 1024;
 
 // Plain C++ copies of foid.idl's types. DDS strings are NUL-terminated, so writing a field
 // that contains a NUL byte is refused (std::invalid_argument) rather than silently cut.
-// True for the methods carried on kControlTopic.
+// True for the methods carried on kControlTopic: those that change what the daemon holds
+// (under DDS Security only a submitter may publish there).
 inline bool IsControlMethod(std::string_view method) {
-  return method == "submit" || method == "cancel";
+  return method == "submit" || method == "cancel" || method == "prune" || method == "backup";
 }
 
 struct RequestMessage {

@@ -146,4 +146,47 @@ JobQuery ReadQueryBody(const json& body) {
   return query;
 }
 
+PruneRequest ReadPruneBody(const json& body) {
+  constexpr double kMaximumDays = 36500;  // a century: beyond it every job is younger
+  RequireObject(body, "body");
+  JsonObjectReader reader(body, "");
+  PruneRequest request;
+  request.older_than_days = reader.Number("older_than_days");
+  Require(request.older_than_days >= 0 && request.older_than_days <= kMaximumDays,
+          "older_than_days", "must be from 0 to 36500 days (got " +
+                                 std::to_string(request.older_than_days) + ")");
+  if (const std::optional<std::string> name = reader.OptionalString("status")) {
+    const std::optional<store::JobState> state = store::JobStateFromString(*name);
+    Require(state && store::IsTerminal(*state), "status",
+            "must be done, failed or cancelled: a queued or running job is never pruned (got \"" +
+                *name + "\")");
+    request.filter.state = state;
+  }
+  request.filter.kind = ReadKind(reader).value_or("");
+  if (reader.Has("dry_run")) {
+    const json& value = reader.Value("dry_run");
+    Require(value.is_boolean(), "dry_run", "must be true or false");
+    request.dry_run = value.get<bool>();
+  }
+  if (const std::optional<std::int64_t> limit = reader.OptionalInteger("limit")) {
+    Require(*limit >= 1 && *limit <= kMaximumPageSize, "limit",
+            "must be from 1 to 1000 (got " + std::to_string(*limit) + ")");
+    request.filter.limit = static_cast<int>(*limit);
+  }
+  reader.Finish();
+  return request;
+}
+
+std::string ReadBackupBody(const json& body) {
+  RequireObject(body, "body");
+  JsonObjectReader reader(body, "");
+  std::string file = reader.String("file");
+  reader.Finish();
+  Require(file.size() <= 4096, "file",
+          "must be at most 4096 bytes (got " + std::to_string(file.size()) + ")");
+  Require(!file.empty() && file.front() == '/', "file",
+          "must be an absolute path on the daemon's machine (got \"" + file + "\")");
+  return file;
+}
+
 }  // namespace foid::server

@@ -8,6 +8,7 @@
 
 #include "proto/wire_messages.h"
 #include "server/store/job_filter.h"
+#include "server/store/job_records.h"
 
 namespace foid::server {
 
@@ -44,5 +45,19 @@ JobQuery ReadListBody(const nlohmann::json& body);
 /// The body of query: list's fields and alpha, alpha_min/max, objective, power_bound_min/max,
 /// created_after/before (UTC text or unix seconds) and include_results.
 JobQuery ReadQueryBody(const nlohmann::json& body);
+
+/// The body of prune: {older_than_days, status?, kind?, dry_run?, limit?}. older_than_days
+/// (0 to 36500, required) selects jobs finished at least that many days ago; status only done,
+/// failed or cancelled (a queued or running job is never pruned); dry_run defaults to true;
+/// limit (1 to 1000, default 1000) bounds the jobs one call removes and its reply lists.
+struct PruneRequest {
+  double older_than_days = 0;
+  store::PruneFilter filter;  // finished_before left 0: the handler sets it from its clock
+  bool dry_run = true;
+};
+PruneRequest ReadPruneBody(const nlohmann::json& body);
+
+/// The body of backup: {"file": "<absolute path on the daemon's machine>"}.
+std::string ReadBackupBody(const nlohmann::json& body);
 
 }  // namespace foid::server

@@ -43,7 +43,8 @@ RequestHandlers::RequestHandlers(store::JobStore& store, Scheduler& scheduler,
       handlers_{{"submit", &RequestHandlers::Submit}, {"status", &RequestHandlers::Status},
                 {"result", &RequestHandlers::Result}, {"list", &RequestHandlers::List},
                 {"query", &RequestHandlers::Query},   {"cancel", &RequestHandlers::Cancel},
-                {"health", &RequestHandlers::Health},
+                {"health", &RequestHandlers::Health}, {"prune", &RequestHandlers::Prune},
+                {"backup", &RequestHandlers::Backup},
                 {"find_requests", &RequestHandlers::FindRequests}},
       submit_store_(&store_) {
   if (!send_later) return;
@@ -65,8 +66,9 @@ std::optional<transport::ReplyMessage> RequestHandlers::Handle(
   if (transport::IsControlMethod(request.method) && !request.on_control_topic) {
     // Under DDS Security only the permissions of a submitter allow publishing on the control
     // topic; a viewer writing a submit on the request topic must not get around them.
-    const std::string rule = std::string("submit and cancel are accepted only on the ") +
-                             transport::kControlTopic + " topic";
+    const std::string rule =
+        std::string("submit, cancel, prune and backup are accepted only on the ") +
+        transport::kControlTopic + " topic";
     return transport::ReplyMessage{request.request_id, request.client_id,
                                    ReplyStatus::kNotPermitted, "method: " + rule,
                                    DumpJson(ErrorDocument("method", rule)), /*daemon=*/""};
@@ -101,7 +103,8 @@ transport::ReplyMessage RequestHandlers::Answer(const transport::RequestMessage&
   try {
     const auto handler = handlers_.find(request.method);
     Require(handler != handlers_.end(), "method",
-            "must be submit, status, result, list, query, cancel, health or find_requests "
+            "must be submit, status, result, list, query, cancel, health, prune, backup or "
+            "find_requests "
             "(got \"" +
                 request.method + "\")");
     if (request.method == "submit") {

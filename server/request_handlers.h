@@ -79,6 +79,11 @@ class RequestHandlers {
   Outcome Query(const transport::RequestMessage& request, const nlohmann::json& body);
   Outcome Cancel(const transport::RequestMessage& request, const nlohmann::json& body);
   Outcome Health(const transport::RequestMessage& request, const nlohmann::json& body);
+  /// Removes finished jobs by age, state and kind, or lists them (a dry run; request_decoder.h,
+  /// ReadPruneBody). server/maintenance_handlers.cc.
+  Outcome Prune(const transport::RequestMessage& request, const nlohmann::json& body);
+  /// Copies the database into a new file on this machine (store/database_backup.h).
+  Outcome Backup(const transport::RequestMessage& request, const nlohmann::json& body);
   /// {"request_ids": [...]} → {"jobs": [{"request_id", "job", "state"}]}: which of these
   /// requests this daemon holds (a restarting peer asks, server/peer_reconcile.h).
   Outcome FindRequests(const transport::RequestMessage& request, const nlohmann::json& body);

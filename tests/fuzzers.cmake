@@ -23,6 +23,7 @@ set(foid_fuzz_parser_sources
   core/identification/data_preprocessing.cc
   core/model/polynomial.cc core/model/continuous_model.cc core/model/zero_order_hold.cc
   core/model/discrete_oe_model.cc)
+# request_decoder.cc reads every method's body, prune's and backup's included.
 set(foid_fuzz_decoder_sources
   server/request_decoder.cc server/time_format.cc server/store/job_state.cc)
 list(TRANSFORM foid_fuzz_parser_sources PREPEND ${PROJECT_SOURCE_DIR}/)

@@ -369,12 +369,15 @@ void JobStore::FinishInTransaction(const std::string& job_id, JobState final_sta
       .Bind(":done", State(JobState::kDone))
       .Bind(":job_id", job_id);
   finish.Run();
-  WriteDocument(database_, job_id, kJobResultDocument, result_json);
   // The units' outputs were assembled into the result (or are moot for a failed or cancelled
-  // job) and nothing reads them again: they would double what a finished job stores.
+  // job) and nothing reads them again: they would double what a finished job stores. Removed
+  // before the result is written, so that the result takes the space they leave on the last
+  // page of document_pieces (written after, it left a hole there at every page split: 1027
+  // bytes of pages per 745-byte result, foid_store_size_bench).
   Statement drop_outputs(database_, R"sql(
       DELETE FROM document_pieces WHERE job_id = :job_id AND document <> :result)sql");
   drop_outputs.Bind(":job_id", job_id).Bind(":result", kJobResultDocument).Run();
+  WriteDocument(database_, job_id, kJobResultDocument, result_json);
   Statement cancel_units(database_, R"sql(
       UPDATE job_units SET state = :cancelled
       WHERE job_id = :job_id AND state IN (:queued, :running))sql");

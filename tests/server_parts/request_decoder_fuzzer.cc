@@ -19,10 +19,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   request.body.assign(reinterpret_cast<const char*>(data) + 1, size - 1);
   try {
     const nlohmann::json body = foid::server::DecodeRequestBody(request);
-    switch (data[0] % 4) {
+    switch (data[0] % 6) {
       case 0: (void)foid::ParseJobSpec(body); break;  // submit's admission check
       case 1: (void)foid::server::ReadJobId(body); break;  // status, result, cancel
       case 2: (void)foid::server::ReadListBody(body); break;
+      case 3: (void)foid::server::ReadPruneBody(body); break;
+      case 4: (void)foid::server::ReadBackupBody(body); break;
       default: (void)foid::server::ReadQueryBody(body); break;
     }
   } catch (const foid::InvalidArgument& error) {
