@@ -3,7 +3,7 @@ pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 find_package(Boost 1.74 REQUIRED)  # header-only Boost.Math (the χ² quantile of the ellipses)
 
 add_library(foid_client_lib csv_data.cc spec_file.cc text_report.cc signal_report.cc parameter_names.cc counted_noun.cc identified_model.cc robust_report.cc min_power_report.cc advice_report.cc progress_bar.cc query_filter.cc
-  client_participant.cc daemon_merge.cc result_fetch.cc result_source.cc service_commands.cc
+  client_participant.cc daemon_merge.cc maintenance_commands.cc result_fetch.cc result_source.cc service_commands.cc
   service_connection.cc service_report.cc
   export/export_data.cc export/csv_export.cc export/json_export.cc export/mat_export.cc
   export/matio_library.cc

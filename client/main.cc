@@ -1,11 +1,11 @@
 // foid — the command-line client. `model`, `run` and `advise` work in-process; the service commands
-// (submit, status, wait, result, list, query, cancel, health) talk to foidd over Cyclone DDS;
-// `export` reads a result file or fetches a job's result from foidd.
+// (submit, status, wait, result, list, query, cancel, health, prune, backup) talk to foidd over
+// Cyclone DDS; `export` reads a result file or fetches a job's result from foidd.
 // All translate the command line and print JSON (--json) or a readable report.
 //
 // Exit codes (client/exit_codes.h): 0 success, 1 the job ran but failed or was cancelled,
 // 2 invalid input (command line, spec, data), 3 internal error, 4 no such job, 5 no daemon
-// answered, 6 the job has not finished, 7 not permitted (a viewer's submit or cancel).
+// answered, 6 the job has not finished, 7 not permitted (a viewer's submit, cancel, prune or backup).
 
 #include <dlfcn.h>
 
@@ -193,6 +193,23 @@ void AddServiceCommands(CLI::App& app, foid::client::ServiceCommandOptions& o,
   query->add_option("--objective", o.objective, "min-power, A, D or E");
   query->add_flag("--results", o.include_results, "include each job's result (headline in text)");
   AddServiceCommand(app, commands, "health", "Show the daemon's state: workers, jobs, uptime", HealthCommand);
+  CLI::App* prune = AddServiceCommand(
+      app, commands, "prune", "Remove finished jobs by age, state and kind (a dry run unless --yes)",
+      PruneCommand);
+  prune->add_option("--older-than", o.older_than_days, "DAYS since the job finished (0 to 36500)")
+      ->required()
+      ->check(CLI::Range(0.0, 36500.0));
+  prune->add_option("--state", o.status, "done, failed or cancelled (queued and running jobs are never pruned)")
+      ->check(CLI::IsMember({"done", "failed", "cancelled"}));
+  prune->add_option("--kind", o.kind, "simulate, identify, design, experiment or advise");
+  prune->add_flag("--yes", o.yes, "remove them (without it: list what would be removed)");
+  CLI::App* backup = AddServiceCommand(
+      app, commands, "backup",
+      "Have foidd copy its database, consistently while it runs, into a new file on its machine",
+      BackupCommand);
+  backup->add_option("FILE", o.backup_file, "absolute path on foidd's machine; must not exist")->required();
+  for (CLI::App* sub : {prune, backup})
+    sub->add_option("--daemon", o.connection.daemon, "the daemon to ask, when several are live");
   CLI::App* export_command = AddServiceCommand(
       app, commands, "export",
       "Write a result's input, spectrum, estimates and models for MATLAB or Python", ExportCommand);

@@ -27,6 +27,10 @@ struct ServiceCommandOptions {
   int offset = 0;
   bool include_results = false;
   bool include_parts = false;  ///< list, query: the parts of spread experiments too
+  // prune, backup (client/maintenance_commands.cc)
+  double older_than_days = 0;  ///< prune --older-than DAYS
+  bool yes = false;            ///< prune --yes: remove (else a dry run)
+  std::string backup_file;     ///< backup FILE, a path on the daemon's machine
   // export
   std::string format;     ///< csv, json or mat
   std::string out_path;   ///< the file (json, mat) or directory (csv) to write
@@ -46,5 +50,7 @@ int ListCommand(const ServiceCommandOptions& options);
 int QueryCommand(const ServiceCommandOptions& options);
 int CancelCommand(const ServiceCommandOptions& options);
 int HealthCommand(const ServiceCommandOptions& options);
+int PruneCommand(const ServiceCommandOptions& options);
+int BackupCommand(const ServiceCommandOptions& options);
 
 }  // namespace foid::client

@@ -59,6 +59,16 @@ std::vector<std::string> ServiceConnection::LiveIds() const {
   return ids;
 }
 
+std::string ServiceConnection::MaintenanceTarget() {
+  if (!options_.daemon.empty()) return SubmitTarget();  // checks that it is live
+  const std::vector<transport::DaemonAnnouncementMessage> live = directory_.Live();
+  if (live.size() <= 1) return live.empty() ? "" : live.front().id;
+  std::string names;
+  for (const auto& daemon : live) names += (names.empty() ? "" : ", ") + daemon.id;
+  throw InvalidArgument("--daemon", "must name the daemon whose database this is for when several "
+                                    "are live (live: " + names + ")");
+}
+
 std::string ServiceConnection::SubmitTarget() {
   const std::vector<transport::DaemonAnnouncementMessage> live = directory_.Live();
   if (!options_.daemon.empty()) {
@@ -205,6 +215,7 @@ ServiceReply ServiceConnection::CallWithText(const std::string& method, const st
   if (method == "status" || method == "result" || method == "cancel")
     return CallAboutJob(method, body, id);
   if (method == "list" || method == "query") return CallForPage(method, body, id);
+  if (method == "prune" || method == "backup") return CallOne(MaintenanceTarget(), method, body, id);
   if (method == "health") {
     const DaemonReply merged = MergeHealth(ForMerge(CallEach(method, body, id)));
     return ServiceReply{merged.status, merged.body, ""};

@@ -24,7 +24,8 @@ struct ConnectionOptions {
   /// Non-empty: a DDS Security identity folder (`foid security init|add-client`).
   std::string security_folder;
   /// submit: the id of the daemon to submit to (`foid submit --daemon`); empty: the least
-  /// loaded live daemon.
+  /// loaded live daemon. prune, backup: the daemon whose database they act on; empty: the
+  /// only live one.
   std::string daemon;
 };
 
@@ -67,6 +68,8 @@ class ServiceConnection {
  private:
   void EnsureService();
   std::string SubmitTarget();
+  // prune and backup act on one daemon's database: --daemon's, or the only live one.
+  std::string MaintenanceTarget();
   std::vector<std::string> LiveIds() const;
   ServiceReply CallOne(const std::string& target, const std::string& method,
                        const std::string& body, const std::string& request_id);

@@ -14,6 +14,7 @@
 #include "server/fair_request_queue.h"
 #include "server/peer_reconcile.h"
 #include "server/request_handlers.h"
+#include "server/retention_sweep.h"
 #include "server/scheduler.h"
 #include "server/spread_coordinator.h"
 #include "server/spread_plan.h"
@@ -94,7 +95,8 @@ struct Daemon::Parts {
         handlers(store, scheduler, options.admission,
                  DaemonIdentity{id, options.database_path, host, options.domain_id.value_or(0), started},
                  [this](const transport::JobEventMessage& event) { Publish(event); },
-                 [this](const transport::ReplyMessage& reply) { server.SendReply(reply); }) {
+                 [this](const transport::ReplyMessage& reply) { server.SendReply(reply); }),
+        retention(options.retain_days) {
     handlers.SetPartPlanner([this](std::size_t unit_count) {
       return PlanParts(unit_count, scheduler.workers(), spread.LivePeers());
     });
@@ -174,6 +176,7 @@ struct Daemon::Parts {
   transport::DaemonAnnouncementMessage announced;
   std::chrono::steady_clock::time_point last_announced{};
   FairRequestQueue fair_queue;  // requests taken from DDS, waiting for their sender's turn
+  RetentionSweep retention;     // --retain, on the request front's connection
 };
 
 Daemon::Daemon(DaemonOptions options) : parts_(std::make_unique<Parts>(options)) {
@@ -217,6 +220,7 @@ void Daemon::Serve() {
       ServeOne(std::move(*request));
     }
     parts_->Announce(/*force=*/false);
+    parts_->retention.Run(parts_->store, std::chrono::steady_clock::now(), std::cerr);
   }
   try {
     parts_->announcer.Withdraw();  // clients stop choosing this daemon at once

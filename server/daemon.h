@@ -31,6 +31,9 @@ struct DaemonOptions {
   std::size_t worker_memory_limit_mib = 4096;  ///< RLIMIT_AS per worker; 0 = none.
   /// --runs-per-unit (exact_units_by_samples false once it is given) and --default-time-limit.
   AdmissionPolicy admission;
+  /// --retain DAYS: finished jobs older than this are pruned (server/retention_sweep.h); 0 keeps
+  /// every job.
+  double retain_days = 0;
 };
 
 /// The daemon, assembled: takes the database lock, opens and migrates the store, re-queues the

@@ -94,6 +94,10 @@ int main(int argc, char** argv) {
                      "simulated samples")
           ->check(CLI::Range(1, 1000000))
           ->capture_default_str();
+  app.add_option("--retain", options.retain_days,
+                 "days a finished job is kept: older ones are pruned every 10 minutes (0: keep all)")
+      ->check(CLI::Range(0.0, 36500.0))
+      ->capture_default_str();
   app.add_option("--default-time-limit", options.admission.default_time_limit_s,
                  "time limit in s for jobs without limits.time_s, 0 for none")
       ->check(CLI::Range(0.0, 604800.0))

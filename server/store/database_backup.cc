@@ -6,17 +6,18 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
-#include <stdexcept>
 
 #include <sqlite3.h>
 
+#include "core/invalid_argument.h"
 #include "server/store/store_error.h"
 
 namespace foid::store {
 namespace {
 
+// foid::InvalidArgument (a std::invalid_argument): the request handler replies with its field.
 void RequireFile(bool condition, const std::string& rule, const std::string& path) {
-  if (!condition) throw std::invalid_argument("file: " + rule + " (got \"" + path + "\")");
+  if (!condition) throw InvalidArgument("file", rule + " (got \"" + path + "\")");
 }
 
 // Creates the file, refusing one that exists (O_EXCL: also against a file that appears
@@ -26,8 +27,8 @@ void CreateExclusively(const std::string& path) {
   if (descriptor < 0) {
     const int error = errno;
     RequireFile(error != EEXIST, "must not exist", path);
-    throw std::invalid_argument("file: cannot be created: " + std::string(std::strerror(error)) +
-                                " (got \"" + path + "\")");
+    throw InvalidArgument("file", "cannot be created: " + std::string(std::strerror(error)) +
+                                      " (got \"" + path + "\")");
   }
   close(descriptor);
 }

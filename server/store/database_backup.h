@@ -12,7 +12,7 @@ namespace foid::store {
 /// writing). The file is created exclusively (mode 0600; an existing file is never
 /// overwritten) and removed again if the copy fails.
 ///
-/// Throws std::invalid_argument "file: <rule>" unless `destination` is an absolute path to a
+/// Throws InvalidArgument (field "file", a std::invalid_argument) unless `destination` is an absolute path to a
 /// file that does not exist in an existing directory, and StoreError if the copy fails.
 void BackupDatabase(SqliteDatabase& source, const std::string& destination);
 

@@ -1,0 +1,31 @@
+#pragma once
+
+#include <chrono>
+#include <iosfwd>
+
+#include "server/store/job_store.h"
+
+namespace foid::server {
+
+/// `foidd --retain DAYS` (docs/service.md "Retention and backup"): finished jobs older than
+/// DAYS are pruned from the request loop, a batch of at most kBatchJobs (one transaction) at a
+/// time so that no request waits behind a long delete. A sweep runs at start and then every
+/// kInterval; a full batch is followed by the next one at the loop's next turn.
+class RetentionSweep {
+ public:
+  using Clock = std::chrono::steady_clock;
+  static constexpr std::chrono::minutes kInterval{10};
+  static constexpr int kBatchJobs = 200;
+
+  /// `retain_days` 0: keep every job (Run does nothing).
+  explicit RetentionSweep(double retain_days) : retain_days_(retain_days) {}
+
+  /// Prunes a batch if one is due; reports what it removed, or why it could not, on `log`.
+  void Run(store::JobStore& store, Clock::time_point now, std::ostream& log);
+
+ private:
+  double retain_days_;
+  Clock::time_point next_{};
+};
+
+}  // namespace foid::server
