@@ -26,7 +26,11 @@ std::optional<transport::ReplyMessage> RecentReplies::Find(const std::string& re
 }
 
 void RecentReplies::Remember(const transport::ReplyMessage& reply) {
-  if (reply.status != transport::ReplyStatus::kInvalidRequest || capacity_ == 0) return;
+  if (reply.status == transport::ReplyStatus::kInvalidRequest) RememberAnyStatus(reply);
+}
+
+void RecentReplies::RememberAnyStatus(const transport::ReplyMessage& reply) {
+  if (capacity_ == 0) return;
   std::lock_guard lock(mutex_);
   const Clock::time_point now = now_();
   Expire(now);

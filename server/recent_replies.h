@@ -36,6 +36,9 @@ class RecentReplies {
                                               const std::string& client_id);
   /// Remembers an invalid-request reply (any other status is ignored).
   void Remember(const transport::ReplyMessage& reply);
+  /// Remembers the reply whatever its status: for requests that must not run twice (a
+  /// resent prune would remove the next batch unreported, a resent backup find its own file).
+  void RememberAnyStatus(const transport::ReplyMessage& reply);
 
  private:
   struct Entry {

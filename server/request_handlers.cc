@@ -89,6 +89,16 @@ std::optional<transport::ReplyMessage> RequestHandlers::Handle(
     admission_->Enqueue(std::move(request));
     return std::nullopt;
   }
+  if (request.method == "prune" || request.method == "backup") {
+    // A batch or a copy can outlast the client's 1 s resend interval: the resend must get
+    // this reply, not run again.
+    if (std::optional<transport::ReplyMessage> earlier =
+            recent_upkeep_.Find(request.request_id, request.client_id))
+      return earlier;
+    transport::ReplyMessage reply = Answer(request, store_);
+    recent_upkeep_.RememberAnyStatus(reply);
+    return reply;
+  }
   transport::ReplyMessage reply = Answer(request, store_);
   recent_errors_.Remember(reply);
   return reply;

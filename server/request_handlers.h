@@ -97,6 +97,7 @@ class RequestHandlers {
   PartPlanner plan_parts_;
   PeerView peer_view_;
   RecentReplies recent_errors_;
+  RecentReplies recent_upkeep_{16};  // prune's and backup's replies: a resend gets the first
   std::optional<store::JobStore> admission_store_;  // the admission thread's connection
   store::JobStore* submit_store_;                    // admission_store_ if set, else &store_
   std::unique_ptr<AdmissionQueue> admission_;        // last: its thread uses the members above

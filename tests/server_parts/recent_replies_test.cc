@@ -33,6 +33,14 @@ TEST(RecentReplies, KeepsOnlyInvalidRequestReplies) {
   }
 }
 
+TEST(RecentReplies, RememberAnyStatusKeepsASuccessToo) {
+  RecentReplies recent;
+  recent.RememberAnyStatus({"r", "c", ReplyStatus::kOk, "", R"({"jobs":[]})"});
+  const auto found = recent.Find("r", "c");
+  ASSERT_TRUE(found.has_value());
+  EXPECT_EQ(found->body, R"({"jobs":[]})");
+}
+
 TEST(RecentReplies, ForgetsTheOldestBeyondItsCapacity) {
   RecentReplies recent(/*capacity=*/2);
   recent.Remember(Refusal("r1"));
