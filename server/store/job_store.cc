@@ -399,7 +399,20 @@ bool JobStore::Finish(const std::string& job_id, JobState final_state,
   if (IsTerminal(*state)) return false;
   FinishInTransaction(job_id, final_state, result_json, error_json);
   transaction.Commit();
+  ReleaseFreePages();
   return true;
+}
+
+void JobStore::ReleaseFreePages() {
+  // The outputs Finish removed leave their pages free. A few are kept for the next jobs'
+  // documents (the freelist is reused before the file grows); beyond that, a large job's
+  // outputs (a 10^7-sample simulation's run to ~130 MB of frames) go back to the file system.
+  constexpr int kFreePagesKept = 2048;  // 8 MiB of 4 KiB pages
+  Statement free_pages(database_, "PRAGMA freelist_count");
+  free_pages.Step();
+  const int excess = free_pages.ColumnInt(0) - kFreePagesKept;
+  free_pages.Step();  // runs the pragma to its end
+  if (excess > 0) database_.Execute("PRAGMA incremental_vacuum(" + std::to_string(excess) + ")");
 }
 
 std::optional<JobState> JobStore::Cancel(const std::string& job_id, const std::string& error_json) {
@@ -409,6 +422,7 @@ std::optional<JobState> JobStore::Cancel(const std::string& job_id, const std::s
   FinishInTransaction(job_id, JobState::kCancelled, "",
                       error_json.empty() ? std::string(kCancelledByRequest) : error_json);
   transaction.Commit();
+  ReleaseFreePages();
   return JobState::kCancelled;
 }
 

@@ -158,6 +158,8 @@ class JobStore {
   std::string UnusedJobId();
   // Inside Submit's transaction: job.parts' rows, marking the units they cover in `remote`.
   void InsertParts(const std::string& job_id, const NewJob& job, std::vector<bool>& remote);
+  // After a commit that freed pages: hands those beyond a reserve back to the file system.
+  void ReleaseFreePages();
   void FinishInTransaction(const std::string& job_id, JobState final_state,
                            const std::string& result_json, const std::string& error_json);
 

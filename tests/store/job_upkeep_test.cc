@@ -1,3 +1,4 @@
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -103,6 +104,27 @@ TEST_F(JobUpkeepTest, RefusesAnUnfinishedStateNamingTheField) {
   } catch (const std::invalid_argument& error) {
     EXPECT_STREQ(error.what(), "state: must be done, failed or cancelled (got running)");
   }
+}
+
+// A large unit output is removed when its job finishes; its pages beyond a reserve of 2048
+// go back to the file system at once, not only at the next prune.
+TEST_F(JobUpkeepTest, FinishingHandsBackTheFreedPagesBeyondAReserve) {
+  const std::optional<UnitRecord> unit = store_.ClaimNextUnit();  // `queued_`'s
+  ASSERT_TRUE(unit.has_value());
+  const std::string id = unit->job_id;
+  std::string output = "[";
+  std::uint64_t state = 88172645463325252ull;  // xorshift64: digits zstd cannot squeeze much
+  while (output.size() < (std::size_t{24} << 20)) {
+    state ^= state << 13, state ^= state >> 7, state ^= state << 17;
+    output += std::to_string(state % 1000000007) + ",";
+  }
+  output += "0]";
+  ASSERT_TRUE(store_.CompleteUnit(id, 0, output));
+  ASSERT_TRUE(store_.Finish(id, JobState::kDone, R"({"small":true})", ""));
+  SqliteDatabase database = SqliteDatabase::Open(path_);
+  Statement free_pages(database, "PRAGMA freelist_count");
+  free_pages.Step();
+  EXPECT_LE(free_pages.ColumnInt(0), 2048);
 }
 
 TEST_F(JobUpkeepTest, ABackupOpensAsTheSameStore) {
