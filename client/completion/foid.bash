@@ -14,6 +14,8 @@ _foid_command_options() {
     list)   echo "--kind --status --limit --offset --parts" ;;
     query)  echo "--kind --status --limit --offset --parts --where --objective --results" ;;
     export) echo "--format --out" ;;
+    prune)  echo "--older-than --state --kind --yes --daemon" ;;
+    backup) echo "--daemon" ;;
     plot)   echo "--what --out --parameters --bound" ;;
     report) echo "--out" ;;
     realize) echo "--type --amplitude --offset --period --lead-in --seed --fill --bound --out" ;;
@@ -26,7 +28,7 @@ _foid() {
   cur="${COMP_WORDS[COMP_CWORD]}"
   prev=""
   ((COMP_CWORD > 0)) && prev="${COMP_WORDS[COMP_CWORD - 1]}"
-  local commands="model run advise submit status wait result cancel list query health export plot report realize security help"
+  local commands="model run advise submit status wait result cancel list query health prune backup export plot report realize security help"
   local global="--json --domain --timeout --security --help --version"
 
   case "$prev" in
@@ -34,12 +36,13 @@ _foid() {
     --what) COMPREPLY=($(compgen -W "spectrum signal ellipses mape power bode step" -- "$cur")); return 0 ;;
     --kind) COMPREPLY=($(compgen -W "simulate identify design experiment advise" -- "$cur")); return 0 ;;
     --status) COMPREPLY=($(compgen -W "queued running done failed cancelled" -- "$cur")); return 0 ;;
+    --state) COMPREPLY=($(compgen -W "done failed cancelled" -- "$cur")); return 0 ;;
     --objective) COMPREPLY=($(compgen -W "min-power A D E" -- "$cur")); return 0 ;;
     --role) COMPREPLY=($(compgen -W "submitter viewer" -- "$cur")); return 0 ;;
     --type) COMPREPLY=($(compgen -W "multisine binary gaussian" -- "$cur")); return 0 ;;
     --out|--data|--data-out) COMPREPLY=($(compgen -f -- "$cur")); return 0 ;;
     --security) COMPREPLY=($(compgen -d -- "$cur")); return 0 ;;
-    --domain|--timeout|--max-wait|--request-id|--daemon|--limit|--offset|--where|--parameters|--bound|--columns|--amplitude|--period|--lead-in|--seed) return 0 ;;
+    --domain|--timeout|--older-than|--max-wait|--request-id|--daemon|--limit|--offset|--where|--parameters|--bound|--columns|--amplitude|--period|--lead-in|--seed) return 0 ;;
   esac
 
   # The command is the first word that is not an option or an option's value.
