@@ -96,9 +96,11 @@ TEST(DaemonFaults, AJobWhoseRowCannotBeWrittenDoesNotStopTheStart) {
   {
     // As if foidd had died after the last unit of each and before its result: both must be
     // finished at the next start, and one of them cannot be (a trigger refuses its update).
+    // Finish removed the unit's output; the result's pieces stand in for it (its job and
+    // timing are replaced when the result is assembled again).
     store::SqliteDatabase database = store::SqliteDatabase::Open(daemon.database());
     database.Execute("UPDATE jobs SET state = 1, finished_at = NULL; "
-                     "DELETE FROM document_pieces WHERE document = -1; "
+                     "UPDATE document_pieces SET document = 0 WHERE document = -1; "
                      "CREATE TRIGGER refuse BEFORE UPDATE ON jobs WHEN OLD.id = '" + stuck +
                      "' BEGIN SELECT RAISE(ABORT, 'refused by the test'); END;");
   }

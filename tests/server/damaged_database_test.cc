@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include "server/store/database_check.h"
+#include "server/store/job_rows.h"
 #include "server/store/job_store.h"
 #include "server/store/sqlite_database.h"
 #include "server/store/sqlite_statement.h"
@@ -64,7 +65,7 @@ std::vector<StoredJob> StoredJobs(const std::string& database) {
                           "WHERE job_id = jobs.id) FROM jobs ORDER BY seq");
   std::vector<StoredJob> jobs;
   while (select.Step())
-    jobs.push_back({select.ColumnText(0), select.ColumnText(1), select.ColumnInt(2),
+    jobs.push_back({select.ColumnText(0), store::StoredSpec(select, 1), select.ColumnInt(2),
                     select.ColumnInt(3)});
   return jobs;
 }
