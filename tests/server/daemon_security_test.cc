@@ -97,6 +97,9 @@ TEST_F(DaemonSecurity, AViewerReadsEverythingButIsRefusedSubmitAndCancelWithExit
   EXPECT_EQ(submit.exit_code, kExitNotPermitted) << submit.out;
   EXPECT_EQ(json::parse(submit.out, nullptr, false)["error"]["field"], "permissions");
   EXPECT_EQ(As("viewer", {"cancel", job}).exit_code, kExitNotPermitted);
+  // prune and backup change what the daemon holds: control methods, a submitter's only.
+  EXPECT_EQ(As("viewer", {"prune", "--older-than", "0", "--yes"}).exit_code, kExitNotPermitted);
+  EXPECT_EQ(As("viewer", {"backup", "/tmp/never-written.sqlite"}).exit_code, kExitNotPermitted);
   EXPECT_EQ(StoredJobs("viewer"), 1);  // only the submitter's job
   // The job the viewer tried to cancel is untouched.
   const ProgramRun status = As("viewer", {"status", job, "--json"});
