@@ -27,6 +27,7 @@ packages=(
   libfftw3-dev                # the multisine and binary signals' DFTs (core/simulation)
   libcpp-httplib-dev          # foidd --http: /metrics and the dashboard (server/http; links libcpp-httplib.so)
   libsystemd-dev              # foidd's sd_notify: READY, WATCHDOG, STOPPING (deploy/systemd)
+  libzstd-dev                 # stored result documents are zstd frames (server/store)
 )
 # The test suite, benchmarks and fuzzers, the tools the tests run, and lld.
 test_packages=(

@@ -17,6 +17,7 @@
 #include "server/metrics/service_metrics.h"
 #include "server/peer_reconcile.h"
 #include "server/request_handlers.h"
+#include "server/retention_sweep.h"
 #include "server/scheduler.h"
 #include "server/spread_coordinator.h"
 #include "server/spread_plan.h"
@@ -113,6 +114,7 @@ struct Daemon::Parts {
                    server.SendReply(reply);
                    metrics.RequestAnswered(reply);
                  }),
+        retention(options.retain_days),
         http(StartHttp(options)) {
     handlers.SetPartPlanner([this](std::size_t unit_count) {
       return PlanParts(unit_count, scheduler.workers(), spread.LivePeers());
@@ -211,6 +213,7 @@ struct Daemon::Parts {
   transport::DaemonAnnouncementMessage announced;
   std::chrono::steady_clock::time_point last_announced{};
   FairRequestQueue fair_queue;  // requests taken from DDS, waiting for their sender's turn
+  RetentionSweep retention;     // --retain, on the request front's connection
   std::unique_ptr<HttpFront> http;  // last: its threads read the parts above
 };
 
@@ -264,6 +267,7 @@ void Daemon::Serve(const std::function<void()>& each_turn) {
       ServeOne(std::move(*request));
     }
     parts_->Announce(/*force=*/false);
+    parts_->retention.Run(parts_->store, std::chrono::steady_clock::now(), std::cerr);
     if (each_turn) each_turn();
   }
   try {

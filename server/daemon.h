@@ -35,6 +35,9 @@ struct DaemonOptions {
   AdmissionPolicy admission;
   /// --http, --http-token: off unless http.listen is set (server/http/http_front.h).
   HttpOptions http;
+  /// --retain DAYS: finished jobs older than this are pruned (server/retention_sweep.h); 0 keeps
+  /// every job.
+  double retain_days = 0;
 };
 
 /// The daemon, assembled: takes the database lock, opens and migrates the store, re-queues the

@@ -43,7 +43,8 @@ RequestHandlers::RequestHandlers(store::JobStore& store, Scheduler& scheduler,
       handlers_{{"submit", &RequestHandlers::Submit}, {"status", &RequestHandlers::Status},
                 {"result", &RequestHandlers::Result}, {"list", &RequestHandlers::List},
                 {"query", &RequestHandlers::Query},   {"cancel", &RequestHandlers::Cancel},
-                {"health", &RequestHandlers::Health},
+                {"health", &RequestHandlers::Health}, {"prune", &RequestHandlers::Prune},
+                {"backup", &RequestHandlers::Backup},
                 {"find_requests", &RequestHandlers::FindRequests}},
       submit_store_(&store_) {
   if (!send_later) return;
@@ -65,8 +66,9 @@ std::optional<transport::ReplyMessage> RequestHandlers::Handle(
   if (transport::IsControlMethod(request.method) && !request.on_control_topic) {
     // Under DDS Security only the permissions of a submitter allow publishing on the control
     // topic; a viewer writing a submit on the request topic must not get around them.
-    const std::string rule = std::string("submit and cancel are accepted only on the ") +
-                             transport::kControlTopic + " topic";
+    const std::string rule =
+        std::string("submit, cancel, prune and backup are accepted only on the ") +
+        transport::kControlTopic + " topic";
     return transport::ReplyMessage{request.request_id, request.client_id,
                                    ReplyStatus::kNotPermitted, "method: " + rule,
                                    DumpJson(ErrorDocument("method", rule)), /*daemon=*/""};
@@ -87,6 +89,16 @@ std::optional<transport::ReplyMessage> RequestHandlers::Handle(
     admission_->Enqueue(std::move(request));
     return std::nullopt;
   }
+  if (request.method == "prune" || request.method == "backup") {
+    // A batch or a copy can outlast the client's 1 s resend interval: the resend must get
+    // this reply, not run again.
+    if (std::optional<transport::ReplyMessage> earlier =
+            recent_upkeep_.Find(request.request_id, request.client_id))
+      return earlier;
+    transport::ReplyMessage reply = Answer(request, store_);
+    recent_upkeep_.RememberAnyStatus(reply);
+    return reply;
+  }
   transport::ReplyMessage reply = Answer(request, store_);
   recent_errors_.Remember(reply);
   return reply;
@@ -101,7 +113,8 @@ transport::ReplyMessage RequestHandlers::Answer(const transport::RequestMessage&
   try {
     const auto handler = handlers_.find(request.method);
     Require(handler != handlers_.end(), "method",
-            "must be submit, status, result, list, query, cancel, health or find_requests "
+            "must be submit, status, result, list, query, cancel, health, prune, backup or "
+            "find_requests "
             "(got \"" +
                 request.method + "\")");
     if (request.method == "submit") {

@@ -79,6 +79,11 @@ class RequestHandlers {
   Outcome Query(const transport::RequestMessage& request, const nlohmann::json& body);
   Outcome Cancel(const transport::RequestMessage& request, const nlohmann::json& body);
   Outcome Health(const transport::RequestMessage& request, const nlohmann::json& body);
+  /// Removes finished jobs by age, state and kind, or lists them (a dry run; request_decoder.h,
+  /// ReadPruneBody). server/maintenance_handlers.cc.
+  Outcome Prune(const transport::RequestMessage& request, const nlohmann::json& body);
+  /// Copies the database into a new file on this machine (store/database_backup.h).
+  Outcome Backup(const transport::RequestMessage& request, const nlohmann::json& body);
   /// {"request_ids": [...]} → {"jobs": [{"request_id", "job", "state"}]}: which of these
   /// requests this daemon holds (a restarting peer asks, server/peer_reconcile.h).
   Outcome FindRequests(const transport::RequestMessage& request, const nlohmann::json& body);
@@ -92,6 +97,7 @@ class RequestHandlers {
   PartPlanner plan_parts_;
   PeerView peer_view_;
   RecentReplies recent_errors_;
+  RecentReplies recent_upkeep_{16};  // prune's and backup's replies: a resend gets the first
   std::optional<store::JobStore> admission_store_;  // the admission thread's connection
   store::JobStore* submit_store_;                    // admission_store_ if set, else &store_
   std::unique_ptr<AdmissionQueue> admission_;        // last: its thread uses the members above

@@ -102,8 +102,8 @@ SubmitOutcome JobStore::Submit(const NewJob& job) {
       .Bind(":power_bound_min", power_low)
       .Bind(":power_bound_max", power_high)
       .Bind(":time_limit_s", job.time_limit_s)
-      .Bind(":units_total", static_cast<std::int64_t>(job.units.size()))
-      .Bind(":spec", job.spec_json);
+      .Bind(":units_total", static_cast<std::int64_t>(job.units.size()));
+  BindSpec(insert_job, ":spec", job.spec_json);
   insert_job.Run();
 
   // A unit a peer runs is running here from the start: never claimed by this daemon's workers.
@@ -379,6 +379,14 @@ void JobStore::FinishInTransaction(const std::string& job_id, JobState final_sta
       .Bind(":done", State(JobState::kDone))
       .Bind(":job_id", job_id);
   finish.Run();
+  // The units' outputs were assembled into the result (or are moot for a failed or cancelled
+  // job) and nothing reads them again: they would double what a finished job stores. Removed
+  // before the result is written, so that the result takes the space they leave on the last
+  // page of document_pieces (written after, it left a hole there at every page split: 1027
+  // bytes of pages per 745-byte result, foid_store_size_bench).
+  Statement drop_outputs(database_, R"sql(
+      DELETE FROM document_pieces WHERE job_id = :job_id AND document <> :result)sql");
+  drop_outputs.Bind(":job_id", job_id).Bind(":result", kJobResultDocument).Run();
   WriteDocument(database_, job_id, kJobResultDocument, result_json);
   Statement cancel_units(database_, R"sql(
       UPDATE job_units SET state = :cancelled
@@ -401,7 +409,20 @@ bool JobStore::Finish(const std::string& job_id, JobState final_state,
   if (IsTerminal(*state)) return false;
   FinishInTransaction(job_id, final_state, result_json, error_json);
   transaction.Commit();
+  ReleaseFreePages();
   return true;
+}
+
+void JobStore::ReleaseFreePages() {
+  // The outputs Finish removed leave their pages free. A few are kept for the next jobs'
+  // documents (the freelist is reused before the file grows); beyond that, a large job's
+  // outputs (a 10^7-sample simulation's run to ~130 MB of frames) go back to the file system.
+  constexpr int kFreePagesKept = 2048;  // 8 MiB of 4 KiB pages
+  Statement free_pages(database_, "PRAGMA freelist_count");
+  free_pages.Step();
+  const int excess = free_pages.ColumnInt(0) - kFreePagesKept;
+  free_pages.Step();  // runs the pragma to its end
+  if (excess > 0) database_.Execute("PRAGMA incremental_vacuum(" + std::to_string(excess) + ")");
 }
 
 std::optional<JobState> JobStore::Cancel(const std::string& job_id, const std::string& error_json) {
@@ -411,6 +432,7 @@ std::optional<JobState> JobStore::Cancel(const std::string& job_id, const std::s
   FinishInTransaction(job_id, JobState::kCancelled, "",
                       error_json.empty() ? std::string(kCancelledByRequest) : error_json);
   transaction.Commit();
+  ReleaseFreePages();
   return JobState::kCancelled;
 }
 

@@ -102,13 +102,14 @@ class JobStore {
   /// running is left alone. Throws std::invalid_argument for an unknown unit.
   void RequeueUnit(const std::string& job_id, int index);
 
-  /// The job's units by index, with payloads and results.
+  /// The job's units by index, with payloads and results (a finished job's units have none:
+  /// Finish removes their outputs).
   std::vector<UnitRecord> Units(const std::string& job_id);
 
   /// Terminal transition to `final_state` (done, failed or cancelled; anything else throws
   /// std::invalid_argument): sets result/error (empty = none), finished_at, progress 1 if done,
-  /// and cancels the job's unfinished units. Returns false and changes nothing if the job was
-  /// already terminal. Throws std::invalid_argument for an unknown job.
+  /// cancels the job's unfinished units and removes its units' outputs. Returns false and
+  /// changes nothing if the job was already terminal. Throws std::invalid_argument for an unknown job.
   bool Finish(const std::string& job_id, JobState final_state, const std::string& result_json,
               const std::string& error_json);
 
@@ -138,6 +139,17 @@ class JobStore {
   /// CompleteUnit) or 4 (cancelled with its parent). A part no longer placed is left alone.
   void ClosePart(const std::string& job_id, int index, int state);
 
+  /// Removes up to filter.limit finished jobs (done, failed or cancelled) that match `filter`,
+  /// oldest finished first, with their units, parts and documents, in one transaction, then
+  /// gives the freed pages back to the file system (PRAGMA incremental_vacuum). A queued or
+  /// running job is never removed. With `dry_run` nothing changes. Returns the jobs (to be)
+  /// removed. Throws std::invalid_argument for a non-terminal filter.state or a limit < 1.
+  std::vector<PrunedJob> Prune(const PruneFilter& filter, bool dry_run);
+
+  /// A consistent copy of the whole database in the new file `destination` (database_backup.h:
+  /// its checks, and the errors it throws).
+  void Backup(const std::string& destination);
+
   /// Replaces the job's progress line. Throws std::invalid_argument for an unknown job.
   void SetMessage(const std::string& job_id, const std::string& message);
 
@@ -150,6 +162,8 @@ class JobStore {
   std::string UnusedJobId();
   // Inside Submit's transaction: job.parts' rows, marking the units they cover in `remote`.
   void InsertParts(const std::string& job_id, const NewJob& job, std::vector<bool>& remote);
+  // After a commit that freed pages: hands those beyond a reserve back to the file system.
+  void ReleaseFreePages();
   void FinishInTransaction(const std::string& job_id, JobState final_state,
                            const std::string& result_json, const std::string& error_json);
 
