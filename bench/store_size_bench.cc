@@ -70,7 +70,7 @@ StoredJob ComputeJob(int seed) {
     outputs.push_back(foid::RunJobUnit(spec, foid::JobUnitFromJson(json::parse(payload))));
     stored.unit_outputs.push_back(outputs.back().dump());
   }
-  stored.result = foid::MergeJobUnits(spec, outputs);
+  stored.result = foid::ToJson(foid::MergeJobUnits(spec, outputs));
   return stored;
 }
 

@@ -267,7 +267,7 @@ void Daemon::Serve(const std::function<void()>& each_turn) {
       ServeOne(std::move(*request));
     }
     parts_->Announce(/*force=*/false);
-    parts_->retention.Run(parts_->store, std::chrono::steady_clock::now(), std::cerr);
+    parts_->retention.Run(parts_->store, std::chrono::steady_clock::now());
     if (each_turn) each_turn();
   }
   try {

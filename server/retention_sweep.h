@@ -1,7 +1,7 @@
 #pragma once
 
 #include <chrono>
-#include <iosfwd>
+#include <cstddef>
 
 #include "server/store/job_store.h"
 
@@ -20,8 +20,9 @@ class RetentionSweep {
   /// `retain_days` 0: keep every job (Run does nothing).
   explicit RetentionSweep(double retain_days) : retain_days_(retain_days) {}
 
-  /// Prunes a batch if one is due; reports what it removed, or why it could not, on `log`.
-  void Run(store::JobStore& store, Clock::time_point now, std::ostream& log);
+  /// Prunes a batch if one is due and logs (server/log/logger.h) what it removed, or why it
+  /// could not. Returns the number of jobs removed.
+  std::size_t Run(store::JobStore& store, Clock::time_point now);
 
  private:
   double retain_days_;

@@ -37,27 +37,23 @@ TEST_F(RetentionSweepTest, PrunesJobsOlderThanTheRetentionOncePerInterval) {
   const std::string old_job = FinishedDaysAgo("old", 8);
   const std::string recent = FinishedDaysAgo("recent", 6);
   RetentionSweep sweep(7);
-  std::ostringstream log;
   const auto start = RetentionSweep::Clock::now();
-  sweep.Run(store_, start, log);
+  EXPECT_EQ(sweep.Run(store_, start), 1u);
   EXPECT_FALSE(store_.FindStatus(old_job).has_value());
   EXPECT_TRUE(store_.FindStatus(recent).has_value());
-  EXPECT_EQ(log.str(), "foidd: pruned 1 job finished more than 7 days ago (--retain)\n");
 
   const std::string older = FinishedDaysAgo("older", 9);
-  sweep.Run(store_, start + RetentionSweep::kInterval / 2, log);  // not due yet
+  EXPECT_EQ(sweep.Run(store_, start + RetentionSweep::kInterval / 2), 0u);  // not due yet
   EXPECT_TRUE(store_.FindStatus(older).has_value());
-  sweep.Run(store_, start + RetentionSweep::kInterval, log);
+  EXPECT_EQ(sweep.Run(store_, start + RetentionSweep::kInterval), 1u);
   EXPECT_FALSE(store_.FindStatus(older).has_value());
 }
 
 TEST_F(RetentionSweepTest, ZeroDaysKeepsEveryJob) {
   const std::string old_job = FinishedDaysAgo("old", 1000);
   RetentionSweep sweep(0);
-  std::ostringstream log;
-  sweep.Run(store_, RetentionSweep::Clock::now(), log);
+  EXPECT_EQ(sweep.Run(store_, RetentionSweep::Clock::now()), 0u);
   EXPECT_TRUE(store_.FindStatus(old_job).has_value());
-  EXPECT_EQ(log.str(), "");
 }
 
 }  // namespace
