@@ -170,7 +170,7 @@ TEST(DaemonHttp, HostileRequestsGet4xxAndFoiddKeepsAnswering) {
       {"GET with a body", "GET /metrics HTTP/1.1\r\n" + host + "Content-Length: 5\r\n\r\nhello", 413},
       {"GET chunked", "GET /metrics HTTP/1.1\r\n" + host + "Transfer-Encoding: chunked\r\n\r\n5\r\nhello\r\n0\r\n\r\n", 413},
       {"a malformed request line", "BLAH\r\n\r\n", 400},
-      {"a TLS hello", std::string("\x16\x03\x01\x02\x00\x01\x00\x01\xfc\x03\x03\r\n\r\n", 17), 400},
+      {"a TLS hello", std::string("\x16\x03\x01\x02\x00\x01\x00\x01\xfc\x03\x03\r\n\r\n", 15), 400},
   };
   for (const Case& test : cases) {
     SCOPED_TRACE(test.name);
