@@ -65,8 +65,7 @@ ExportData ExportDataFromResult(const json& document) {
   Require(job.result.has_value(), "result.result",
           std::string("the job has no result (status ") + ToString(job.status) + ")");
   const KindResult& kind_result = *job.result;
-  const result::Model& model =
-      std::visit([](const auto& kind) -> const result::Model& { return kind.model; }, kind_result);
+  const result::Model& model = ModelOf(kind_result);
   data.sampling_period_s = model.oe.ts;
   data.oe_b = model.oe.b;
   data.oe_f = model.oe.f;

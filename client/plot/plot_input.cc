@@ -35,13 +35,6 @@ DesignRow RowOf(const result::ExperimentRow& row) {
   return out;
 }
 
-const result::Model& ModelOf(const KindResult& result) {
-  return std::visit([](const auto& kind) -> const result::Model& { return kind.model; }, result);
-}
-const result::Setup& SetupOf(const KindResult& result) {
-  return std::visit([](const auto& kind) -> const result::Setup& { return kind.setup; }, result);
-}
-
 }  // namespace
 
 std::string PlotInput::ParameterName(int index) const {

@@ -30,6 +30,14 @@ const char* ToString(JobStatus status) {
   FOID_UNREACHABLE("a JobStatus outside the enum");
 }
 
+const result::Model& ModelOf(const KindResult& result) {
+  return std::visit([](const auto& kind) -> const result::Model& { return kind.model; }, result);
+}
+
+const result::Setup& SetupOf(const KindResult& result) {
+  return std::visit([](const auto& kind) -> const result::Setup& { return kind.setup; }, result);
+}
+
 KindResult EmptyKindResult(JobKind kind) {
   switch (kind) {
     case JobKind::kSimulate: return SimulateResult{};

@@ -52,6 +52,10 @@ nlohmann::json ToJson(const JobResult& job);
 /// the contract (path from the document root, e.g. "result.spectrum.c[3]").
 JobResult JobResultFromJson(const nlohmann::json& document);
 
+/// The model and the setup every kind's result carries.
+const result::Model& ModelOf(const KindResult& result);
+const result::Setup& SetupOf(const KindResult& result);
+
 /// A job that ran in this process: done unless `error`, with `result` (of `kind`).
 JobResult FinishedJob(JobKind kind, std::optional<JobError> error, KindResult result);
 

@@ -91,6 +91,8 @@ TEST(DaemonHttp, MetricsAreWellFormedAndFollowRealJobs) {
   EXPECT_EQ(after.Value("foid_unit_duration_seconds_count", {{"outcome", "completed"}}), 1.0);
   EXPECT_GE(ValueOr0(after, "foid_requests_total", {{"method", "submit"}, {"status", "ok"}}), 1.0);
   EXPECT_GE(ValueOr0(after, "foid_requests_total", {{"method", "status"}, {"status", "ok"}}), 1.0);
+  // A histogram's _count is how many requests it observed, not a time: latencies are measured
+  // in bench/http_bench.sh and bench/results.md, never asserted.
   EXPECT_GE(ValueOr0(after, "foid_request_duration_seconds_count", {{"method", "submit"}}), 1.0);
   const double database_bytes = after.Value("foid_database_size_bytes").value_or(-1);
   EXPECT_GT(database_bytes, 0);
