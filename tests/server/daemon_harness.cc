@@ -1,10 +1,14 @@
 #include "tests/server/daemon_harness.h"
 
 #include <fcntl.h>
+#include <poll.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -32,11 +36,31 @@ std::vector<char*> Argv(std::vector<std::string>& arguments) {
   return argv;
 }
 
+// Every thread's stack of process `pid`, by gdb in batch mode (gdb may be missing: then it says
+// so instead).
+std::string ThreadBacktraces(int pid) {
+  const std::string command = "gdb -p " + std::to_string(pid) +
+                              " -batch -nx -ex 'thread apply all bt' 2>&1";
+  std::string traces = "\n--- threads of process " + std::to_string(pid) + " ---\n";
+  FILE* gdb = popen(command.c_str(), "r");
+  if (gdb == nullptr) return traces + "(could not run gdb)\n";
+  char line[4096];
+  while (std::fgets(line, sizeof line, gdb) != nullptr) traces += line;
+  pclose(gdb);
+  return traces;
+}
+
 }  // namespace
 
 std::uint32_t UseLoopbackDomain() { return transport::test_support::UseLoopbackDomain(); }
 
 ProgramRun RunProgram(const std::vector<std::string>& arguments) {
+  return RunProgram(arguments, std::nullopt, {});
+}
+
+ProgramRun RunProgram(const std::vector<std::string>& arguments,
+                      std::optional<std::chrono::milliseconds> time_limit,
+                      const std::vector<int>& trace_also) {
   int pipe_fds[2];
   if (pipe(pipe_fds) != 0) throw std::runtime_error("pipe failed");
   std::vector<std::string> copy = arguments;
@@ -51,9 +75,32 @@ ProgramRun RunProgram(const std::vector<std::string>& arguments) {
   }
   close(pipe_fds[1]);
   ProgramRun run;
+  const auto started = std::chrono::steady_clock::now();
   char buffer[65536];
-  ssize_t got = 0;
-  while ((got = read(pipe_fds[0], buffer, sizeof buffer)) > 0) run.out.append(buffer, got);
+  for (;;) {
+    int wait_ms = -1;  // no limit: until it closes its output
+    if (time_limit) {
+      const auto left = *time_limit - std::chrono::duration_cast<std::chrono::milliseconds>(
+                                          std::chrono::steady_clock::now() - started);
+      wait_ms = static_cast<int>(std::clamp<long long>(left.count(), 0, 1000));
+    }
+    pollfd readable{pipe_fds[0], POLLIN, 0};
+    const int ready = poll(&readable, 1, wait_ms);
+    if (ready < 0 && errno == EINTR) continue;
+    if (ready == 0) {
+      if (std::chrono::steady_clock::now() - started < *time_limit) continue;
+      // Over its limit: what every thread of it (and of the processes it talks to) is doing
+      // says why, where a bare timeout would say nothing.
+      run.timed_out = true;
+      run.out += ThreadBacktraces(pid);
+      for (const int traced : trace_also) run.out += ThreadBacktraces(traced);
+      kill(pid, SIGKILL);
+      break;
+    }
+    const ssize_t got = read(pipe_fds[0], buffer, sizeof buffer);
+    if (got <= 0) break;
+    run.out.append(buffer, static_cast<std::size_t>(got));
+  }
   close(pipe_fds[0]);
   int status = 0;
   waitpid(pid, &status, 0);

@@ -28,8 +28,15 @@ std::uint32_t UseLoopbackDomain();
 struct ProgramRun {
   int exit_code = -1;
   std::string out;
+  bool timed_out = false;  ///< killed at its time limit; `out` ends with the threads' stacks
 };
 ProgramRun RunProgram(const std::vector<std::string>& arguments);
+/// As above, but a program still running after `time_limit` is killed (SIGKILL) once gdb has
+/// printed the stacks of its threads and of the processes `trace_also` into `out`: a test that
+/// would hang fails and says where.
+ProgramRun RunProgram(const std::vector<std::string>& arguments,
+                      std::optional<std::chrono::milliseconds> time_limit,
+                      const std::vector<int>& trace_also);
 
 /// The `foid` client against the test domain.
 ProgramRun RunClient(std::vector<std::string> arguments, std::uint32_t domain);

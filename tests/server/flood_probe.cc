@@ -13,6 +13,10 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// Beyond its stay: its match (at most 20 s) and its burst (well under a second on an idle
+// machine, a few seconds on a loaded one).
+constexpr std::chrono::seconds kFlooderSlack{90};
+
 std::vector<std::string> FlooderArguments(const DaemonProcess& daemon,
                                           const FloodSettings& settings) {
   std::vector<std::string> arguments = {
@@ -63,8 +67,12 @@ FloodObservation ObserveFlood(DaemonProcess& daemon, const FloodSettings& settin
   const std::string log_before = daemon.Log();
   std::atomic<bool> flooding{true};
   ProgramRun flooder_run;
+  // The flooder matches within 20 s, writes its burst and stays: far longer means a stall,
+  // reported with its and foidd's stacks instead of a test that hangs until CTest kills it.
+  const auto time_limit = std::chrono::milliseconds(
+      static_cast<long long>((settings.stay_seconds + kFlooderSlack.count()) * 1000));
   std::thread flooder([&] {
-    flooder_run = RunProgram(FlooderArguments(daemon, settings));
+    flooder_run = RunProgram(FlooderArguments(daemon, settings), time_limit, {daemon.pid()});
     flooding = false;
   });
   const auto period = std::chrono::microseconds(
@@ -82,6 +90,11 @@ FloodObservation ObserveFlood(DaemonProcess& daemon, const FloodSettings& settin
     std::this_thread::sleep_until(std::max(next, Clock::now()));
   }
   flooder.join();
+  if (flooder_run.timed_out)
+    throw std::runtime_error("foid_request_flooder still ran after " +
+                             std::to_string(time_limit.count()) + " ms; its threads and foidd's:" +
+                             flooder_run.out + "\nfoidd's log:\n" +
+                             daemon.Log().substr(log_before.size()));
   if (flooder_run.exit_code != 0)
     throw std::runtime_error("foid_request_flooder failed (exit " +
                              std::to_string(flooder_run.exit_code) + "): " + flooder_run.out);
