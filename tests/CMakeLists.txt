@@ -17,8 +17,11 @@ function(foid_add_test_directory directory library)
     # One OpenBLAS thread, as the workers and the Docker build run: on these small problems
     # threaded OpenBLAS spins (perf: ~30 % of the design sweep's samples in sched_yield), and
     # on a loaded 2-core machine the sweep hit its 300 s timeout with it (130 s with one).
+    # FOID_TEST_STALL_REPORT_S: a daemon test still running 30 s before its timeout prints
+    # its processes' stacks and aborts (tests/server/daemon_harness.cc).
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-                         PROPERTIES TIMEOUT 300 ENVIRONMENT OPENBLAS_NUM_THREADS=1)
+                         PROPERTIES TIMEOUT 300
+                         ENVIRONMENT "OPENBLAS_NUM_THREADS=1;FOID_TEST_STALL_REPORT_S=270")
   endforeach()
 endfunction()
 

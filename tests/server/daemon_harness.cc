@@ -11,8 +11,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 #include "proto/uuid.h"
 #include "tests/proto/loopback_domain.h"
@@ -49,6 +51,41 @@ std::string ThreadBacktraces(int pid) {
   pclose(gdb);
   return traces;
 }
+
+// CTest kills a test at its TIMEOUT and shows nothing of why. Shortly before (at
+// FOID_TEST_STALL_REPORT_S seconds, which tests/CMakeLists.txt sets for every test; benches
+// leave it unset), this prints the stacks of the test process's threads and of its children
+// (foidd, the workers, a flooder) to stderr, then aborts, so that a stalled daemon test fails
+// and says where it waited.
+void ReportStall(std::chrono::seconds after) {
+  const std::string self = std::to_string(getpid());
+  // Into a file, not a pipe: gdb stops this process's threads, the reader of a pipe included.
+  const std::string file = "/tmp/foid-test-stall-" + self + ".txt";
+  const std::string children = "$(ps -o pid= --ppid " + self + ")";
+  const std::string command = "for p in " + self + " " + children +
+                              "; do echo \"--- threads of process $p ---\"; gdb -p $p -batch -nx "
+                              "-ex 'thread apply all bt' 2>&1; done > " + file;
+  std::fprintf(stderr, "\nThis test still runs after %lld s; the stacks of its processes:\n",
+               static_cast<long long>(after.count()));
+  if (std::system(command.c_str()) == 0) {
+    std::ifstream traces(file);
+    std::cerr << traces.rdbuf() << std::flush;
+  }
+  std::remove(file.c_str());
+  std::abort();
+}
+
+const bool stall_reporter_started = [] {
+  const char* setting = std::getenv("FOID_TEST_STALL_REPORT_S");
+  if (setting == nullptr) return false;
+  const std::chrono::seconds after(std::atoll(setting));
+  if (after.count() <= 0) return false;
+  std::thread([after] {
+    std::this_thread::sleep_for(after);
+    ReportStall(after);
+  }).detach();
+  return true;
+}();
 
 }  // namespace
 
