@@ -19,8 +19,12 @@ bash .ci/build.sh build -DCMAKE_BUILD_TYPE=RelWithDebInfo "${line_tables[@]}" -D
   -DFOID_BUILD_BENCHMARKS=ON
 ctest --test-dir build --output-on-failure -j "$(nproc)"
 
-bash .ci/build.sh build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo "${line_tables[@]}" -DFOID_SANITIZE=ON -DFOID_BUILD_TESTS=ON \
-  -DFOID_BUILD_BENCHMARKS=OFF
+# The sanitizer build at -O1, as the AddressSanitizer documentation advises for usable stack
+# traces: core/design/fisher_information.cc compiled in 49-51 s at -O1 against 78-79 s at -O2
+# (ASan + UBSan, side by side on one loaded machine), the largest part of CI's time.
+sanitize_line_tables=("-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG")
+bash .ci/build.sh build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo "${sanitize_line_tables[@]}" -DFOID_SANITIZE=ON \
+  -DFOID_BUILD_TESTS=ON -DFOID_BUILD_BENCHMARKS=OFF
 # The large-result test at a size that still spans several frames and pages (ASan is slow).
 FOID_LARGE_RESULT_SAMPLES=300000 \
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
