@@ -4,7 +4,7 @@ find_package(Boost 1.74 REQUIRED)  # header-only Boost.Math (the χ² quantile o
 
 # The figures and the HTML page of a result document: gnuplot as a child process, no DDS, no
 # SQLite, no command line. `foid plot`/`foid report` and foidd's dashboard (server/http) link it.
-add_library(foid_report parameter_names.cc counted_noun.cc identified_model.cc
+add_library(foid_report parameter_names.cc counted_noun.cc number_text.cc identified_model.cc
   plot/gnuplot_script.cc plot/plot_input.cc plot/figures.cc plot/spectrum_figure.cc
   plot/signal_figure.cc plot/ellipses_figure.cc plot/accuracy_figures.cc plot/model_figures.cc
   plot/estimate_uncertainty.cc report/html_report.cc report/figure_captions.cc)

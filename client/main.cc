@@ -96,9 +96,8 @@ int RunJobInProcess(const Options& options, bool advise) {
     const foid::result::Simulation& simulation = std::get<foid::SimulateResult>(*result.result).simulation;
     foid::client::WriteInputOutputCsv(options.data_out, simulation.t, simulation.u, simulation.y);
   }
-  const json document = foid::ToJson(result);
-  if (options.json_output) std::cout << document.dump(2) << "\n";
-  else foid::client::PrintJobResult(document, std::cout);
+  if (options.json_output) std::cout << foid::ToJson(result).dump(2) << "\n";
+  else foid::client::PrintJobResult(result, std::cout);
   return result.Done() ? 0 : kExitJobFailed;
 }
 

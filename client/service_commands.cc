@@ -63,7 +63,7 @@ int PrintResult(const ServiceCommandOptions& options, ServiceConnection& connect
   // Where it ran: the daemon holding the job (several may serve, docs/service.md "Several daemons").
   if (reply.body.is_object() && !reply.daemon.empty()) reply.body["daemon"] = reply.daemon;
   if (options.json_output) std::cout << reply.body.dump(2) << "\n";
-  else PrintJobResult(reply.body, std::cout);
+  else PrintJobResult(JobResultFromJson(reply.body), std::cout);
   return reply.status == ReplyStatus::kOk ? kExitSuccess : kExitJobFailed;  // the daemon maps done to kOk
 }
 

@@ -43,8 +43,8 @@ int Plot(const PlotCli& cli) {
 
 int Report(const PlotCli& cli) {
   Require(cli.sources.size() == 1, "RESULT", "report takes one result file or job id");
-  const json document = LoadResultDocument(cli.sources.front(), cli.connection);
-  const std::string html = HtmlReport(document, ReadPlotInput(document));
+  const JobResult job = JobResultFromJson(LoadResultDocument(cli.sources.front(), cli.connection));
+  const std::string html = HtmlReport(job, ReadPlotInput(job));
   WriteTextFile(cli.out, html);
   if (cli.json_output)
     std::cout << json{{"out", cli.out}, {"bytes", html.size()}}.dump(2) << "\n";

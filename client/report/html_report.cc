@@ -2,6 +2,9 @@
 
 #include <cstdio>
 #include <fstream>
+#include <optional>
+#include <variant>
+#include <vector>
 
 #include "client/counted_noun.h"
 #include "client/plot/figures.h"
@@ -11,14 +14,11 @@
 namespace foid::client {
 namespace {
 
-using nlohmann::json;
-
 std::string Cell(const std::string& text) { return "<td>" + EscapeHtml(text) + "</td>"; }
 std::string Head(const std::string& text) { return "<th>" + EscapeHtml(text) + "</th>"; }
 
-std::string NumberOr(const json& value, const std::string& unit = "") {
-  if (!value.is_number()) return "—";
-  return FormatNumber(value.get<double>()) + unit;
+std::string NumberOr(const std::optional<double>& value, const std::string& unit = "") {
+  return value ? FormatNumber(*value) + unit : "—";
 }
 
 std::string Percent(double share) { return FormatNumber(100.0 * share) + " %"; }
@@ -39,7 +39,7 @@ std::string Vector(const std::vector<double>& values) {
 // The setup lines that mean something for the job's kind: γ and the confidence of ε_SI
 // belong to a design, the noise variance λ₀ to the jobs that simulate (an identify job
 // estimates it instead, see EstimateTable).
-std::string SetupTable(const json& document, const PlotInput& input) {
+std::string SetupTable(const JobResult& job, const PlotInput& input) {
   const JobSpec& s = input.setup;
   std::string free;
   for (int index : input.free) free += (free.empty() ? "" : ", ") + input.ParameterName(index);
@@ -48,20 +48,20 @@ std::string SetupTable(const json& document, const PlotInput& input) {
            FormatNumber(o.band_high_rad_s) + "] rad/s" +
            (o.method == OraMethod::kRefinedOustaloup ? " (refined)" : "");
   };
-  const json& setup = document.value("result", json::object()).value("setup", json::object());
+  const result::Setup& setup = SetupOf(*job.result);
   const bool designs = input.kind == "design" || input.kind == "experiment";
   const bool simulates = input.kind != "identify";
   std::vector<std::pair<std::string, std::string>> lines{
-      {"job", document.value("job", json()).is_string() ? document["job"].get<std::string>() : "(in-process)"},
+      {"job", job.job.value_or("(in-process)")},
       {"kind", input.kind},
-      {"status", document.value("status", "")},
+      {"status", ToString(job.status)},
       {"plant", PlantLabel(input)},
       {"model ORA", ora(s.model_ora)}};
   if (simulates) lines.push_back({"simulated plant ORA", ora(s.plant_ora)});
   lines.push_back({"sampling time Ts", FormatNumber(s.sampling_period_s) + " s"});
   lines.push_back({"samples N", std::to_string(input.samples)});
   if (simulates)
-    lines.push_back({"noise variance λ₀", NumberOr(setup.value("noise_variance", json()), " (output units²)")});
+    lines.push_back({"noise variance λ₀", NumberOr(setup.noise_variance, " (output units²)")});
   if (designs) {
     lines.push_back({"γ (allowed degradation 1/γ)", FormatNumber(input.gamma)});
     lines.push_back({"confidence of ε_SI", Percent(input.confidence)});
@@ -109,54 +109,74 @@ std::string EstimateTable(const PlotInput& input) {
          "</p>\n";
 }
 
-std::string ResultTable(const json& result, const PlotInput& input) {
+// One line of the result and solver tables: a design job's design, or an experiment's row
+// (whose design may have failed, leaving only its error).
+struct TableRow {
+  std::string design_label;  // "design", or the row's "δ = …"
+  const DesignResult* design = nullptr;
+  const result::RowStatistics* statistics = nullptr;
+};
+
+std::vector<TableRow> TableRows(const KindResult& result) {
+  std::vector<TableRow> rows;
+  if (const auto* experiment = std::get_if<ExperimentResult>(&result)) {
+    for (const result::ExperimentRow& row : experiment->monte_carlo.table)
+      rows.push_back({"δ = " + NumberOr(row.power_bound), row.design ? &*row.design : nullptr,
+                      row.statistics ? &*row.statistics : nullptr});
+  } else if (const auto* design = std::get_if<DesignJobResult>(&result)) {
+    rows.push_back({"design", &design->design, nullptr});
+  }
+  return rows;
+}
+
+std::string ResultTable(const KindResult& result, const PlotInput& input) {
   std::string header = "<tr>" + Head("δ (input units²)");
   for (int index : input.free) header += Head("MAPE " + input.ParameterName(index));
   header += Head("inside Θapp") + Head("ε_SI ⊂ Θapp (margin)") + Head("mean sample power (input units²)") +
             Head("max u(t)² (input units²)") + Head("failed runs") + "</tr>\n";
-  const json table = result.contains("monte_carlo") ? result["monte_carlo"].value("table", json::array())
-                                                    : json::array({result});
+  const std::vector<TableRow> table = TableRows(result);
   std::string rows;
   for (std::size_t b = 0; b < table.size(); ++b) {
-    const json& row = table[b];
-    const json& design = row.contains("design") ? row["design"] : row;
+    const TableRow& row = table[b];
     const DesignRow& parsed = input.rows.at(b);
     rows += "<tr>" + Cell(BoundLabel(parsed));
     for (std::size_t k = 0; k < input.free.size(); ++k)
       rows += Cell(k < parsed.mape_percent.size() ? Mape(parsed.mape_percent[k]) : "—");
-    const json application = design.value("application", json());
     rows += Cell(parsed.inside_share ? Percent(*parsed.inside_share) : "—");
-    rows += Cell(application.is_object()
-                     ? std::string(application.value("satisfied", false) ? "yes" : "no") + " (" +
-                           NumberOr(application.value("margin", json())) + ")"
-                     : "—");
-    rows += Cell(NumberOr(row.value("mean_sample_power", design.value("spectrum", json::object()).value("power", json()))));
+    const result::Application* application =
+        row.design && row.design->application ? &*row.design->application : nullptr;
+    rows += Cell(application ? std::string(application->check.satisfied ? "yes" : "no") + " (" +
+                                   FormatNumber(application->check.margin) + ")"
+                             : "—");
+    // The power the runs played, or (a design alone) the spectrum's.
+    rows += Cell(NumberOr(row.statistics ? std::optional(row.statistics->mean_sample_power)
+                          : row.design   ? std::optional(row.design->spectrum.power)
+                                         : std::nullopt));
     rows += Cell(parsed.max_instantaneous_power ? FormatNumber(*parsed.max_instantaneous_power) : "—");
-    rows += Cell(NumberOr(row.value("failed_runs", json()))) + "</tr>\n";
+    rows += Cell(row.statistics ? std::to_string(row.statistics->failed_runs) : "—") + "</tr>\n";
     if (!parsed.error.empty())
       rows += "<tr><td colspan=\"99\" class=\"error\">" + EscapeHtml(parsed.error) + "</td></tr>\n";
   }
   return "<h2>Results</h2>\n<table>\n" + header + rows + "</table>\n";
 }
 
-std::string SolverTable(const json& result) {
-  const json table = result.contains("monte_carlo") ? result["monte_carlo"].value("table", json::array())
-                                                    : json::array({result});
+std::string SolverTable(const KindResult& result) {
   std::string rows;
-  for (const json& row : table) {
-    const json& design = row.contains("design") ? row["design"] : row;
-    const json solver = design.value("solver", json::object());
-    const std::string bound = row.contains("power_bound") ? "δ = " + NumberOr(row["power_bound"]) : "design";
-    for (const json& attempt : solver.value("attempts", json::array()))
-      rows += "<tr>" + Cell(bound) + Cell(attempt.value("name", "")) + Cell(attempt.value("variant", "")) +
-              Cell(attempt.value("status", "")) + Cell(NumberOr(attempt.value("iterations", json()))) +
-              Cell(NumberOr(attempt.value("seconds", json()), " s")) + Cell(attempt.value("message", "")) +
-              "</tr>\n";
-    rows += "<tr class=\"total\">" + Cell(bound) + Cell(solver.value("name", "")) + Cell("outcome") +
-            Cell(solver.value("status", "")) + Cell(NumberOr(solver.value("iterations", json()))) +
-            Cell(NumberOr(solver.value("seconds", json()), " s")) +
-            Cell("condition number " + NumberOr(design.value("condition_number", json())) + "; objective " +
-                 NumberOr(design.value("objective", json::object()).value("value", json()))) +
+  for (const TableRow& row : TableRows(result)) {
+    const result::Solver solver = row.design ? row.design->solver : result::Solver{};
+    for (const result::SolverAttempt& attempt : solver.attempts)
+      rows += "<tr>" + Cell(row.design_label) + Cell(attempt.name) + Cell(attempt.variant) +
+              Cell(ToString(attempt.status)) + Cell(std::to_string(attempt.iterations)) +
+              Cell(FormatNumber(attempt.seconds) + " s") + Cell(attempt.message) + "</tr>\n";
+    const std::optional<double> condition_number =
+        row.design ? row.design->condition_number : std::nullopt;
+    const std::optional<double> objective = row.design ? row.design->objective.value : std::nullopt;
+    rows += "<tr class=\"total\">" + Cell(row.design_label) + Cell(solver.name) + Cell("outcome") +
+            Cell(row.design ? ToString(solver.status) : "") +
+            Cell(row.design ? std::to_string(solver.iterations) : "—") +
+            Cell(row.design ? FormatNumber(solver.seconds) + " s" : "—") +
+            Cell("condition number " + NumberOr(condition_number) + "; objective " +
+                 NumberOr(objective)) +
             "</tr>\n";
   }
   return "<h2>Solver diagnostics</h2>\n<table>\n<tr>" + Head("design") + Head("solver") + Head("step") +
@@ -216,20 +236,18 @@ std::string EscapeHtml(const std::string& text) {
   return out;
 }
 
-std::string HtmlReport(const json& document, const PlotInput& input) {
-  const json& result = document.contains("result") ? document["result"] : document;
+std::string HtmlReport(const JobResult& job, const PlotInput& input) {
   const std::string title = "foid report: " + input.kind + ", " + PlantLabel(input);
   std::string html = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" +
                      EscapeHtml(title) + "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n<h1>" +
                      EscapeHtml(title) + "</h1>\n";
-  if (document.contains("error") && document["error"].is_object())
-    html += "<p class=\"error\">" + EscapeHtml(document["error"].value("field", "") + ": " +
-                                               document["error"].value("rule", "")) + "</p>\n";
-  html += SetupTable(document, input);
+  if (job.error)
+    html += "<p class=\"error\">" + EscapeHtml(job.error->field + ": " + job.error->rule) + "</p>\n";
+  html += SetupTable(job, input);
   if (input.identified) html += EstimateTable(input);
-  if (!input.rows.empty()) html += ResultTable(result, input);
+  if (!input.rows.empty()) html += ResultTable(*job.result, input);
   html += Figures(input);
-  if (!input.rows.empty()) html += SolverTable(result);
+  if (!input.rows.empty()) html += SolverTable(*job.result);
   return html + "</body>\n</html>\n";
 }
 

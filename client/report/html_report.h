@@ -2,9 +2,8 @@
 
 #include <string>
 
-#include <nlohmann/json.hpp>
-
 #include "client/plot/plot_input.h"
+#include "core/job/job_result.h"
 
 namespace foid::client {
 
@@ -12,7 +11,8 @@ namespace foid::client {
 /// (per power bound: MAPE, share inside Θapp, powers; or the design's numbers), every figure
 /// that applies as inline SVG (gnuplot), and the solver diagnostics. No external files, no
 /// scripts: it opens offline in any browser.
-std::string HtmlReport(const nlohmann::json& document, const PlotInput& input);
+/// `input` is ReadPlotInput(job).
+std::string HtmlReport(const JobResult& job, const PlotInput& input);
 
 /// `text` with &, <, >, " and ' escaped for HTML.
 std::string EscapeHtml(const std::string& text);

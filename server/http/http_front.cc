@@ -275,8 +275,8 @@ struct HttpFront::Impl {
           const std::optional<store::JobRecord> full = store.Find(job_id);
           if (full) result = full->result_json;
         }
-        const json document = json::parse(result);
-        return client::HtmlReport(document, client::ReadPlotInput(document));
+        const JobResult job = JobResultFromJson(json::parse(result));
+        return client::HtmlReport(job, client::ReadPlotInput(job));
       });
       response.set_header("Content-Security-Policy", std::string(ReportPolicy()));
       response.set_content(html, "text/html; charset=utf-8");

@@ -23,7 +23,7 @@ using nlohmann::json;
 
 std::vector<std::string> Lines(const json& result) {
   std::ostringstream text;
-  PrintJobResult(result, text);
+  PrintJobResult(JobResultFromJson(result), text);
   std::vector<std::string> lines;
   std::istringstream in(text.str());
   for (std::string line; std::getline(in, line);) lines.push_back(line);

@@ -220,7 +220,8 @@ void DaemonProcess::Start(const std::vector<std::string>& extra_arguments) {
   }
   const bool answered =
       test_support::WaitUntil(std::chrono::steady_clock::now() + std::chrono::seconds(30), [&] {
-        if (!Running()) throw std::runtime_error("foidd exited at start-up: " + Log());
+        if (!Running())
+          throw std::runtime_error("foidd exited at start-up (" + last_exit_ + "): " + Log());
         return healthy_ ? healthy_() : Call("health", "{}", std::chrono::seconds(2)).status == 0;
       });
   if (answered) return;
@@ -252,6 +253,8 @@ bool DaemonProcess::Running() {
   int status = 0;
   if (waitpid(pid_, &status, WNOHANG) == pid_) {
     pid_ = -1;
+    last_exit_ = WIFEXITED(status) ? "exit code " + std::to_string(WEXITSTATUS(status))
+                                   : "signal " + std::to_string(WTERMSIG(status));
     return false;
   }
   return true;

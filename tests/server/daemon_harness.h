@@ -111,6 +111,7 @@ class DaemonProcess {
   std::uint32_t domain_;
   test_support::TempDirectory folder_{"foidd-test"};  // removed after foidd is stopped
   pid_t pid_ = -1;
+  std::string last_exit_;  ///< how foidd last ended, as Running() saw it ("exit code 1")
   std::string security_folder_;
   std::function<std::vector<std::string>(std::vector<std::string>)> launcher_;
   std::function<bool()> healthy_;

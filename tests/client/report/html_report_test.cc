@@ -58,7 +58,8 @@ class HtmlReportTest : public ::testing::Test {
     if (!test_support::HaveProgram("gnuplot")) return testing::SkipOrFailWithoutGnuplot();
     ASSERT_EQ(SmallExperimentResult()["status"], "done");
     // One page for all the tests: it takes seven gnuplot runs.
-    static const std::string html = HtmlReport(SmallExperimentResult(), ReadPlotInput(SmallExperimentResult()));
+    static const JobResult job = JobResultFromJson(SmallExperimentResult());
+    static const std::string html = HtmlReport(job, ReadPlotInput(job));
     html_ = html;
   }
   std::string html_;
@@ -88,7 +89,8 @@ TEST(HtmlReport, IdentifyPageShowsTheEstimateAndNoDesignSetup) {
   if (!test_support::HaveProgram("gnuplot")) return testing::SkipOrFailWithoutGnuplot();
   const nlohmann::json& document = testing::SmallFractionalIdentificationResult();
   ASSERT_EQ(document["status"], "done");
-  const std::string html = HtmlReport(document, ReadPlotInput(document));
+  const JobResult job = JobResultFromJson(document);
+  const std::string html = HtmlReport(job, ReadPlotInput(job));
   const nlohmann::json& estimate = document["result"]["estimate"];
   EXPECT_EQ(Count(html, "<h2>Identified model</h2>"), 1);
   for (int i = 0; i < 2; ++i) {
