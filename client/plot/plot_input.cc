@@ -6,6 +6,7 @@
 #include "core/invalid_argument.h"
 #include "core/job/job_spec.h"
 #include "core/job/json_archive.h"
+#include "core/job/result_parts.h"
 
 namespace foid::client {
 namespace {
@@ -70,7 +71,7 @@ PlotInput ReadPlotInput(const JobResult& job) {
   // The spec-form setup is parsed as a spec's model section, so that the plot's models are
   // the ones the spec rules define (the same ORA, ZOH and OE conversion the job used).
   input.setup = ParseModelSpec(ToJson(setup));
-  input.model = BuildPlantModel(input.setup.plant, input.setup.model_ora, input.setup.sampling_period_s);
+  input.model = PlantModelOf(model);  // the model the job used, as it reported it
   input.samples = static_cast<long>(setup.samples);
   input.gamma = setup.design->gamma;
   input.confidence = setup.design->confidence;

@@ -30,7 +30,7 @@ struct DesignRow {
 };
 
 /// What the figures read from a result: its rows, θ0, the free set, the application
-/// Hessian, and the models rebuilt from result.setup (core/job/job_runner.h AddJobModel).
+/// Hessian, the model the job reported (result.model) and the setup it ran with.
 struct PlotInput {
   std::string kind;                          ///< design or experiment (or simulate, identify)
   std::vector<DesignRow> rows;
@@ -39,7 +39,7 @@ struct PlotInput {
   int numerator_terms = 0;                   ///< b's in θ = [b…, f_1…]
   Eigen::MatrixXd application_hessian;       ///< V''app over the free parameters; may be empty
   JobSpec setup;                             ///< plant, model_ora, plant_ora, Ts
-  PlantModel model;                          ///< the ORA model, ZOH, OE at Ts
+  PlantModel model;                          ///< result.model: the ORA model, ZOH, OE at Ts
   long samples = 0;                          ///< N
   double gamma = 100.0, confidence = 0.95;
   std::uint64_t signal_seed = 1;

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
+#include "core/invalid_argument.h"
 #include "core/simulation/input_realization.h"
 
 namespace foid {
@@ -41,6 +43,41 @@ result::Model ModelResult(const PlantModel& model, const std::vector<int>& free)
                             StateSpaceResult(model.continuous.state_space)};
   realization.state_space = StateSpaceResult(model.discrete);
   out.realization = std::move(realization);
+  return out;
+}
+
+namespace {
+
+StateSpace StateSpaceOf(const result::StateSpace& system, double sampling_period_s,
+                        const std::string& field) {
+  const Eigen::Index n = system.a.rows();
+  Require(system.a.cols() == n, field + ".a", "must be square");
+  Require(system.b.rows() == n && system.b.cols() == 1, field + ".b",
+          "must be one column of " + std::to_string(n) + " rows (a's size)");
+  Require(system.c.rows() == 1 && system.c.cols() == n, field + ".c",
+          "must be one row of " + std::to_string(n) + " columns (a's size)");
+  StateSpace out;
+  out.a = system.a;
+  out.b = system.b.col(0);
+  out.c = system.c.row(0);
+  out.d = system.d;
+  out.sampling_period_s = sampling_period_s;
+  return out;
+}
+
+}  // namespace
+
+PlantModel PlantModelOf(const result::Model& model) {
+  Require(model.realization.has_value(), "result.model.continuous",
+          "is missing: a structure-only identification has no plant model");
+  const result::ModelRealization& realization = *model.realization;
+  PlantModel out;
+  out.continuous.state_space =
+      StateSpaceOf(realization.continuous.state_space, 0.0, "result.model.continuous.state_space");
+  out.continuous.numerator = realization.continuous.num;
+  out.continuous.denominator = realization.continuous.den;
+  out.discrete = StateSpaceOf(realization.state_space, model.oe.ts, "result.model.state_space");
+  out.oe = {model.oe.b, model.oe.f, model.oe.nk, model.oe.ts};
   return out;
 }
 

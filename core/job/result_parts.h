@@ -27,6 +27,13 @@ result::StateSpace StateSpaceResult(const StateSpace& system);
 /// and ZOH state space behind it (so that `foid export` hands them on without the spec).
 result::Model ModelResult(const PlantModel& model, const std::vector<int>& free);
 
+/// The inverse of ModelResult for a reader: the model a result reports, as core's types, so
+/// that a figure draws the model the job used instead of building it again from the setup.
+/// Poles and zeros are not part of the result and stay empty. Throws InvalidArgument naming
+/// the field if `model` has no realization (a structure-only identification) or a state
+/// space of the wrong shape.
+PlantModel PlantModelOf(const result::Model& model);
+
 /// result.setup: the spec's model section and the numbers a plot of the result needs (the
 /// plant, N, γ, the signal seed). Bounded: no data, no signal.
 result::Setup SetupResult(const JobSpec& spec);
