@@ -10,6 +10,7 @@
 
 #include "server/worker/frame.h"
 #include "server/worker/worker_process.h"
+#include "core/invalid_argument.h"
 #include "core/invariant.h"
 
 namespace foid::server {
@@ -43,11 +44,11 @@ TaskOutcomeKind OutcomeKind(TaskEnd end) {
 WorkerPool::WorkerPool(WorkerPoolOptions options, std::function<void(TaskOutcome)> on_outcome)
     : on_outcome_(std::move(on_outcome)) {
   if (options.workers < 1)
-    throw std::invalid_argument("workers: must be ≥ 1, got " + std::to_string(options.workers));
+    throw InvalidArgument("workers", "must be ≥ 1 (got " + std::to_string(options.workers) + ")");
   if (options.worker_executable.empty() || access(options.worker_executable.c_str(), X_OK) != 0)
-    throw std::invalid_argument("worker_executable: must be an executable file, got \"" +
-                                options.worker_executable + "\"");
-  if (!on_outcome_) throw std::invalid_argument("on_outcome: must be callable");
+    throw InvalidArgument("worker_executable",
+                          "must be an executable file (got \"" + options.worker_executable + "\")");
+  Require(static_cast<bool>(on_outcome_), "on_outcome", "must be callable");
   for (int i = 0; i < options.workers; ++i) {
     slots_.push_back(std::make_unique<Slot>(
         WorkerProcessOptions{options.worker_executable, options.memory_limit_mib}));
@@ -118,15 +119,15 @@ bool WorkerPool::WaitForIdleSlot(std::chrono::milliseconds timeout) {
 
 void WorkerPool::Start(WorkerTask task) {
   if (task.payload_json.size() > kMaxMessageBytes)
-    throw std::invalid_argument("payload_json: " + std::to_string(task.payload_json.size()) +
-                                " bytes exceed the message maximum");
+    throw InvalidArgument("payload_json", std::to_string(task.payload_json.size()) +
+                                              " bytes exceed the message maximum");
   {
     std::lock_guard lock(mutex_);
-    if (stopping_) throw std::logic_error("WorkerPool::Start after Shutdown");
+    Require(!stopping_, "WorkerPool::Start", "must not be called after Shutdown");
     Slot* slot = FindIdleSlot();
     if (slot == nullptr)
-      throw std::logic_error("WorkerPool::Start: all " + std::to_string(slots_.size()) +
-                             " slots are busy");
+      throw InvalidArgument("WorkerPool::Start", "needs an idle slot (all " +
+                                                     std::to_string(slots_.size()) + " are busy)");
     slot->job_id = task.job_id;
     slot->assigned = std::move(task);
   }
@@ -161,7 +162,8 @@ void WorkerPool::Shutdown() {
   std::lock_guard shutdown_lock(shutdown_mutex_);
   for (const std::unique_ptr<Slot>& slot : slots_) {
     if (slot->thread.get_id() == std::this_thread::get_id())
-      throw std::logic_error("WorkerPool::Shutdown from on_outcome would join its own thread");
+      throw InvalidArgument("WorkerPool::Shutdown",
+                            "must not be called from on_outcome (it would join its own thread)");
   }
   {
     std::lock_guard lock(mutex_);

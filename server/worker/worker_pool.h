@@ -60,7 +60,7 @@ class WorkerPool {
   /// once after Shutdown.
   bool WaitForIdleSlot(std::chrono::milliseconds timeout);
 
-  /// Hands `task` to an idle slot. Throws std::logic_error if none is idle or the pool is
+  /// Hands `task` to an idle slot. Throws InvalidArgument if none is idle or the pool is
   /// shut down, std::invalid_argument if the payload exceeds the message maximum.
   void Start(WorkerTask task);
 

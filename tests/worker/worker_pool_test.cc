@@ -18,6 +18,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "core/invalid_argument.h"
 #include "tests/support/wait_until.h"
 #include "tests/worker/process_probe.h"
 #include "tests/worker/worker_tasks.h"
@@ -149,7 +150,7 @@ TEST(WorkerPool, TwoWorkersRunTwoTasksAtOnce) {
   WorkerPool single(Options(1), outcomes.Sink());
   single.Start(Task("long", LongTask()));
   EXPECT_FALSE(single.WaitForIdleSlot(std::chrono::milliseconds(0)));
-  EXPECT_THROW(single.Start(Task("design", DesignTask())), std::logic_error);
+  EXPECT_THROW(single.Start(Task("design", DesignTask())), InvalidArgument);
 }
 
 TEST(WorkerPool, SlotIsIdleWhenItsOutcomeArrives) {
@@ -205,7 +206,7 @@ TEST(WorkerPool, CancelJobKillsOnlyThatJobsUnits) {
   pool.Start(Task("keep-me", keep));
   EXPECT_EQ(pool.busy(), 2);
   EXPECT_FALSE(pool.WaitForIdleSlot(std::chrono::milliseconds(0)));
-  EXPECT_THROW(pool.Start(Task("no-room", DesignTask())), std::logic_error);
+  EXPECT_THROW(pool.Start(Task("no-room", DesignTask())), InvalidArgument);
   WaitUntilEveryWorkerHasATask(idle_reads, keep.size());  // the cancel kills a running task
   pool.CancelJob("cancel-me");
   pool.CancelJob("no-such-job");
@@ -275,7 +276,7 @@ TEST(WorkerPool, ShutdownKillsRunningTasksAndLeavesNoZombie) {
     pool.Shutdown();
     EXPECT_TRUE(pool.worker_pids().empty());
     EXPECT_FALSE(pool.WaitForIdleSlot(std::chrono::milliseconds(0)));
-    EXPECT_THROW(pool.Start(Task("late", DesignTask())), std::logic_error);
+    EXPECT_THROW(pool.Start(Task("late", DesignTask())), InvalidArgument);
     pool.Shutdown();  // idempotent; the destructor calls it a third time
   }
   for (const pid_t pid : pids) EXPECT_TRUE(ProcessIsGone(pid)) << pid;
@@ -299,12 +300,23 @@ TEST(WorkerPool, IdlePoolShutsDownAndReaps) {
   EXPECT_TRUE(testing::HasNoChildren());
 }
 
-TEST(WorkerPool, RejectsBadOptions) {
+// The field an InvalidArgument of `make` names, or "(none)" if it throws nothing.
+template <class Make>
+std::string RejectedField(Make make) {
+  try {
+    make();
+  } catch (const InvalidArgument& error) {
+    return error.field();
+  }
+  return "(none)";
+}
+
+TEST(WorkerPool, RejectsBadOptionsByField) {
   Outcomes outcomes;
-  EXPECT_THROW(WorkerPool(Options(0), outcomes.Sink()), std::invalid_argument);
-  EXPECT_THROW(WorkerPool({2, "/nonexistent/foid-worker", 0}, outcomes.Sink()),
-               std::invalid_argument);
-  EXPECT_THROW(WorkerPool(Options(1), nullptr), std::invalid_argument);
+  EXPECT_EQ(RejectedField([&] { WorkerPool(Options(0), outcomes.Sink()); }), "workers");
+  EXPECT_EQ(RejectedField([&] { WorkerPool({2, "/nonexistent/foid-worker", 0}, outcomes.Sink()); }),
+            "worker_executable");
+  EXPECT_EQ(RejectedField([&] { WorkerPool(Options(1), nullptr); }), "on_outcome");
 }
 
 }  // namespace
