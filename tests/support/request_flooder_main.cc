@@ -1,6 +1,7 @@
 // foid_request_flooder — a hostile participant on foid's DDS domain, for the flood tests and
-// bench/flood_bench.cc: it writes a burst of requests as fast as DDS takes them, then reads its
-// replies slowly or never, as a program that is not `foid` may.
+// bench/flood_bench.cc: it writes a burst of requests as fast as DDS takes them (taking the
+// replies that arrive meanwhile, see Flood), then reads its replies slowly or never, as a
+// program that is not `foid` may.
 //
 // Its reply reader is KEEP_ALL with a small max_samples, so that once it holds that many
 // unread replies it refuses more and acknowledges nothing further: the reliable writer of a
@@ -15,6 +16,7 @@
 
 #include <dds/dds.h>
 
+#include <atomic>
 #include <chrono>
 #include <cstdlib>
 #include <cstdint>
@@ -100,6 +102,20 @@ nlohmann::json Flood(const foid::transport::Participant& participant, const Floo
   std::string any_daemon;
   int written = 0, failed = 0, replies_read = 0;
   const Clock::time_point burst_start = Clock::now();
+  // Cyclone delivers a reply on the receive thread that also handles foidd's
+  // acknowledgements of these writes, and a full KEEP_ALL reader holds that thread (it retries
+  // the delivery): a flooder that read nothing during its burst would block its own writes for
+  // good once foidd's first `reply_queue` replies arrived (seen: the flooder in dds_write, its
+  // recvUC thread in dds_sleepfor, for minutes). So a thread empties the reader while the
+  // burst lasts; the flooder reads slowly, or never, only after it.
+  std::atomic<bool> bursting{true};
+  std::atomic<int> replies_taken_in_burst{0};
+  std::thread drain([&] {
+    while (bursting.load()) {
+      if (TakeOneReply(reader)) ++replies_taken_in_burst;
+      else std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }
+  });
   for (int i = 0; i < options.requests; ++i) {
     std::string request_id = "flood-" + std::to_string(i);
     if (options.distinct_clients) client_id = "flooder-" + std::to_string(i);
@@ -112,6 +128,8 @@ nlohmann::json Flood(const foid::transport::Participant& participant, const Floo
   }
   const double burst_ms =
       std::chrono::duration<double, std::milli>(Clock::now() - burst_start).count();
+  bursting = false;
+  drain.join();
 
   const Clock::time_point leave_at =
       Clock::now() + std::chrono::milliseconds(static_cast<long long>(options.stay_seconds * 1000));
@@ -126,6 +144,7 @@ nlohmann::json Flood(const foid::transport::Participant& participant, const Floo
   }
   return {{"written", written},
           {"failed_writes", failed},
+          {"replies_taken_in_burst", replies_taken_in_burst.load()},
           {"replies_read", replies_read},
           {"burst_ms", burst_ms}};
 }
