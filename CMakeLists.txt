@@ -13,6 +13,20 @@ option(FOID_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer
 option(FOID_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FOID_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(FOID_BUILD_FUZZERS "Build the libFuzzer targets (clang; tests/run_fuzzers.sh)" OFF)
+# The Python package `foid` (python/, docs/python.md). On with the tests, so CI runs its pytest
+# suite; off under the sanitizers (an ASan extension module needs libasan preloaded into the
+# interpreter) and in the fuzz build.
+if(FOID_BUILD_TESTS AND NOT FOID_SANITIZE AND NOT FOID_BUILD_FUZZERS)
+  set(foid_python_default ON)
+else()
+  set(foid_python_default OFF)
+endif()
+option(FOID_BUILD_PYTHON "Build the Python package foid (pybind11; docs/python.md)" ${foid_python_default})
+if(FOID_BUILD_PYTHON)
+  # The extension module is a shared object that links the static stages: their code must be
+  # position-independent (-fPIC, not the executables' default -fPIE).
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 # Most of the 124 executables (109 of them tests) are test programs linked against the same
@@ -55,6 +69,9 @@ add_subdirectory(core)
 add_subdirectory(proto)
 add_subdirectory(server)
 add_subdirectory(client)
+if(FOID_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(FOID_BUILD_TESTS)
   enable_testing()

@@ -34,6 +34,10 @@ test_packages=(
   lld  # links the test programs in a third of GNU ld's time (CMakeLists.txt, FOID_USE_LLD)
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-scipy python3-numpy # the export tests read them back with scipy.io.loadmat
+  # The Python package (python/, docs/python.md; built with the tests): pybind11 and the
+  # headers of Debian's python3, and its pytest suite, with matplotlib for the Table 1 example
+  # and mypy's stubtest for the type stubs.
+  python3-dev pybind11-dev python3-pytest python3-matplotlib mypy
   openssl  # `foid security` writes the project CA and identities with the openssl command
   clang libclang-rt-14-dev  # the libFuzzer targets (tests/run_fuzzers.sh)
   # SUNDIALS' CMake config asks for OpenMP; under clang that is LLVM's runtime, which a fresh

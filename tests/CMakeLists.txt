@@ -150,3 +150,17 @@ target_link_libraries(daemon_security_test PRIVATE foid_wire)
 # The hostile-input corpus, through the real foid and foidd (tests/hostile/cases.json).
 foid_add_test_directory(hostile foid_daemon_harness)
 target_compile_definitions(hostile_input_test PRIVATE FOID_HOSTILE="${CMAKE_CURRENT_SOURCE_DIR}/hostile")
+
+# The Python package (python/, docs/python.md): its pytest suite, one CTest test per file so
+# that CTest runs them in parallel, each with the package of this build tree on PYTHONPATH and
+# the built programs it compares against or starts (a real foidd on a loopback domain).
+if(FOID_BUILD_PYTHON)
+  file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(test_file IN LISTS python_tests)
+    get_filename_component(name ${test_file} NAME_WE)
+    add_test(NAME python_${name}
+             COMMAND ${FOID_PYTHON3} -m pytest -q -p no:cacheprovider ${test_file})
+    set_tests_properties(python_${name} PROPERTIES TIMEOUT 300 ENVIRONMENT
+      "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;OPENBLAS_NUM_THREADS=1;FOID_CLI=$<TARGET_FILE:foid>;FOIDD=$<TARGET_FILE:foidd>;FOID_WORKER=$<TARGET_FILE:foid-worker>;FOID_EXAMPLES=${PROJECT_SOURCE_DIR}/examples;FOID_HOSTILE=${CMAKE_CURRENT_SOURCE_DIR}/hostile;FOID_CYCLONEDDS_LOOPBACK_XML=${CMAKE_CURRENT_SOURCE_DIR}/cyclonedds-loopback.xml;FOID_SOURCE_DIR=${PROJECT_SOURCE_DIR};FOID_BINARY_DIR=${PROJECT_BINARY_DIR}")
+  endforeach()
+endif()

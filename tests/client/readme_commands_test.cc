@@ -90,6 +90,9 @@ constexpr SkippedBlock kSkippedBlocks[] = {
      "tests/server/daemon_jobs_test.cc submits the same examples to a real foidd"},
     {"docker compose", "needs Docker and starts foidd in a container"},
     {"ip netns add", "needs root (network namespaces) and foidd; RemoteHosts.* runs the same"},
+    {"bash .ci/install_dependencies.sh && cmake", "installs packages as root and the Python package "
+     "into dist-packages (docs/python.md); python_test_install installs it the same way into a "
+     "DESTDIR and imports it from there"},
 };
 
 const SkippedBlock* FindSkipped(const std::string& block) {

@@ -1,0 +1,44 @@
+#pragma once
+
+// foid's C++ errors as the exceptions of foid.errors, mapped as the CLI maps them to exit
+// codes (client/main.cc, client/exit_codes.h): an InvalidArgument is SpecError, no daemon is
+// NoDaemon, a role that forbids the call is NotPermitted, a failed job is JobFailed, and a
+// reply of foidd by its status.
+
+#include <exception>
+#include <string>
+
+#include <nlohmann/json.hpp>
+#include <pybind11/pybind11.h>
+
+#include "client/service_connection.h"
+
+namespace foid::python {
+
+/// Sets the Python error `kind` (a class of foid.errors) with field and rule, and throws
+/// pybind11::error_already_set. Needs the GIL.
+[[noreturn]] void ThrowFoidError(const char* kind, const std::string& field, const std::string& rule);
+
+/// JobFailed for a result document whose status is not "done": its error, status and the
+/// document itself (numpy arrays and all).
+[[noreturn]] void ThrowJobFailed(const nlohmann::json& result);
+
+/// The error of a reply whose status is not kOk (kJobFailed carries a result: JobFailed).
+[[noreturn]] void ThrowForReply(const client::ServiceReply& reply);
+
+/// The exception in flight (std::current_exception) as a foid.errors exception; a Python
+/// error already set (error_already_set) and std::bad_alloc pass through unchanged.
+[[noreturn]] void RethrowAsPython(std::exception_ptr error);
+
+/// Runs `call`, translating what it throws by RethrowAsPython. Needs the GIL when it returns
+/// or throws; `call` may release it.
+template <class Call>
+decltype(auto) Translated(Call&& call) {
+  try {
+    return call();
+  } catch (...) {
+    RethrowAsPython(std::current_exception());
+  }
+}
+
+}  // namespace foid::python
