@@ -82,8 +82,8 @@ json SpecDocument(const py::object& spec, const py::object& u, const py::object&
   json document = IsPath(spec) ? client::LoadSpecFile(py::str(spec).cast<std::string>())
                                : JsonFromPython(spec);
   if (u.is_none() && y.is_none() && t.is_none()) return document;
-  Require(!u.is_none() && !y.is_none(), u.is_none() ? "u" : "y",
-          "is required with " + std::string(u.is_none() ? "y" : "u") + " (an identify job's data)");
+  for (const auto& [name, array] : {std::pair{"u", &u}, std::pair{"y", &y}})
+    Require(!array->is_none(), name, "is required when any of u, y and t is given (an identify job's data)");
   Require(document.is_object(), "(document)", "must be a JSON object");
   Require(!document.contains("data"), "data",
           "give the data either in the spec or as u and y, not both");

@@ -28,7 +28,7 @@ spec -- a dict in the JSON contract of ``foid run`` (docs/job-spec.md), or the p
       model_ora       {"band": [w_b, w_h] rad/s, "pairs": N, "method": "oustaloup"|"refined"}
       plant_ora       the same for the simulated plant (simulate, experiment, advise)
       sampling_time   Ts in s (default 0.05); samples: N (default 500)
-      noise_variance  output noise variance (default 0)
+      noise_variance  variance of the white output noise, (output units)^2 (default 0)
       input           simulate: {"samples": [...]} or {"type": "white"|"prbs"|"step"|
                       "multisine"|"binary", "power": P, "seed": S, ...}
       simulation      {"method": "cvode"|"arkode"|"exact", "relative_tolerance", ...}

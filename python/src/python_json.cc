@@ -122,7 +122,6 @@ json Convert(py::handle value, const std::string& path, int depth) {
   }
   if (py::isinstance<py::array>(value)) {
     const py::array array = py::reinterpret_borrow<py::array>(value);
-    if (array.ndim() > 0) container();
     Require(depth + array.ndim() <= kMaximumJsonDepth, "(document)",
             "must nest at most " + std::to_string(kMaximumJsonDepth) + " arrays and objects");
     return NumpyArray(array, path);

@@ -66,6 +66,17 @@ def test_a_spec_file_runs_as_foid_run_runs_it(tmp_path):
     assert without_times(foid.run(path)) == without_times(foid_run_json(design_spec(), tmp_path))
 
 
+def test_a_job_that_fails_raises_job_failed_with_foid_runs_document(tmp_path):
+    spec = design_spec()
+    spec["design"]["power_bound"] = 0.5  # below the least-costly power of the application set
+    with pytest.raises(foid.JobFailed) as failed:
+        foid.run(spec)
+    assert failed.value.field == "design.power_bound" and "least-costly power" in failed.value.rule
+    assert failed.value.error == {"field": failed.value.field, "rule": failed.value.rule}
+    assert failed.value.status == "failed" and failed.value.exit_code == 1
+    assert without_times(failed.value.result) == without_times(foid_run_json(spec, tmp_path))
+
+
 def test_model_is_foid_model(tmp_path):
     _, out = cli("model", os.path.join(EXAMPLES, "paper_model_alpha_0.9.json"), "--json")
     assert plain(foid.model(example("paper_model_alpha_0.9.json"))) == json.loads(out)
