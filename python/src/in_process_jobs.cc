@@ -50,9 +50,13 @@ void BetweenBlocks(const py::object& progress, double done_fraction) {
 
 JobResult RunInBlocks(const JobSpec& spec, const std::string& spec_key, const py::object& progress) {
   // Blocks as foidd would plan them for one worker: one run each, or for the cheap exact
-  // recursion enough runs for ≈ 25 ms of work (kExactUnitSamples), so checking between them
-  // costs nothing measurable.
-  const std::vector<JobUnit> units = PlanJobUnits(spec, RunsPerUnitByCost(spec, 1));
+  // recursion enough runs for ≈ 25 ms of work (kExactUnitSamples). A block's JSON output and
+  // the merge cost ≈ 0.5 ms each: 8 % of Table 1's CPU time (bench/results.md, "foid from
+  // Python"), the price of a Ctrl-C answered within one run. A part of a spread job
+  // (placement.part) runs whole, as `foid run` ignores placement.
+  const std::vector<JobUnit> units = spec.placement.part
+                                         ? std::vector<JobUnit>{JobUnit{}}
+                                         : PlanJobUnits(spec, RunsPerUnitByCost(spec, 1));
   if (units.size() == 1) {
     JobResult result = [&] {
       py::gil_scoped_release release;

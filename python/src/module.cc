@@ -18,7 +18,8 @@ using namespace pybind11::literals;
 
 namespace {
 
-constexpr const char* kRunDoc = R"doc(Run a job in this process, as ``foid run spec.json --json`` does, and return its result.
+constexpr const char* kRunDoc = R"doc(Run a job in this process, as ``foid run spec.json --json``
+does, and return its result.
 
 spec -- a dict in the JSON contract of ``foid run`` (docs/job-spec.md), or the path of a spec
     file. Arrays may be lists or numpy arrays. It holds:
@@ -53,14 +54,14 @@ for a job that ran and failed. The GIL is released while the job runs; Ctrl-C ra
 KeyboardInterrupt between two blocks of Monte-Carlo runs of an experiment.
 )doc";
 
-constexpr const char* kModelDoc = R"doc(The models of a spec's plant, as ``foid model spec.json --json``: {"model": {"continuous":
-{num, den, poles, zeros, states}, "discrete": {b, f, nk, ts, dc_gain}}}. Only plant,
+constexpr const char* kModelDoc = R"doc(The models of a spec's plant, as ``foid model spec.json --json``:
+{"model": {"continuous": {num, den, poles, zeros, states}, "discrete": {b, f, nk, ts, dc_gain}}}. Only plant,
 model_ora and sampling_time are read (other fields of a job spec are accepted). spec is a dict
 or a spec file's path; raises SpecError.
 )doc";
 
-constexpr const char* kClientDoc = R"doc(A connection to the foid service (foidd over Cyclone DDS), as the ``foid`` service commands
-make it: domain is the DDS domain id (None: CYCLONEDDS_URI's, else 0), security a DDS Security
+constexpr const char* kClientDoc = R"doc(A connection to the foid service (foidd over Cyclone DDS),
+as the ``foid`` service commands make it: domain is the DDS domain id (None: CYCLONEDDS_URI's, else 0), security a DDS Security
 identity folder (``foid security init|add-client``), timeout the seconds to find foidd and
 for each call, daemon the id of the daemon to submit to (None: the least loaded live one).
 Cyclone DDS reads CYCLONEDDS_URI when the first client is made. One Client may be shared by
@@ -139,5 +140,7 @@ PYBIND11_MODULE(_foid, module) {
       .def("close", &ServiceClient::Close, "Leave the DDS domain; later calls raise.")
       .def("__enter__", [](py::object self) { return self; })
       .def("__exit__", [](ServiceClient& client, const py::args&) { client.Close(); })
-      .def("__repr__", [](ServiceClient& client) { return "<foid.Client on " + client.Description() + ">"; });
+      .def("__repr__", [](ServiceClient& client) {
+        return "<foid.Client on " + client.Description() + ">";
+      });
 }

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 #include <pybind11/numpy.h>
@@ -127,13 +128,18 @@ json Convert(py::handle value, const std::string& path, int depth) {
     return NumpyArray(array, path);
   }
   // numpy scalars (np.float32, np.int64, np.bool_) and other numbers: by what they convert to.
-  if (py::hasattr(value, "dtype") && py::hasattr(value, "item")) return Convert(value.attr("item")(), path, depth);
-  if (PyIndex_Check(value.ptr())) return IntegerFromPython(py::reinterpret_steal<py::object>(PyNumber_Index(value.ptr())), path);
-  if (PyFloat_Check(value.ptr()) || py::hasattr(value, "__float__"))
+  if (py::hasattr(value, "dtype") && py::hasattr(value, "item"))
+    return Convert(value.attr("item")(), path, depth);
+  if (PyIndex_Check(value.ptr())) {
+    const py::object index = py::reinterpret_steal<py::object>(PyNumber_Index(value.ptr()));
+    if (!index) throw py::error_already_set();  // its __index__ raised
+    return IntegerFromPython(index, path);
+  }
+  if (py::hasattr(value, "__float__"))
     return FiniteNumber(py::float_(py::reinterpret_borrow<py::object>(value)).cast<double>(), path);
   throw InvalidArgument(path.empty() ? "(document)" : path,
-                        "must be a JSON value: a dict, list, numpy array, str, number, bool or None (got " +
-                            py::str(value.get_type().attr("__name__")).cast<std::string>() + ")");
+                        "must be a JSON value: a dict, list, numpy array, str, number, bool or "
+                        "None (got " + py::str(value.get_type().attr("__name__")).cast<std::string>() + ")");
 }
 
 // The shape of an array whose leaves are all numbers, all at the same depth and at equal

@@ -149,7 +149,8 @@ py::object ServiceClient::Wait(const std::string& job, const py::object& progres
                                     : Clock::time_point::max();
     std::string state, message;
     double fraction = -1;
-    const auto report = [&](double new_fraction, const std::string& new_state, const std::string& new_message) {
+    const auto report = [&](double new_fraction, const std::string& new_state,
+                            const std::string& new_message) {
       const bool changed = new_fraction != fraction || new_state != state || new_message != message;
       fraction = new_fraction;
       state = new_state;

@@ -7,7 +7,8 @@ import numpy
 import pytest
 
 import foid
-from conftest import DOMAIN, claim_loopback_domain, example, foid_run_json, small_experiment, without_times
+from conftest import (DOMAIN, claim_loopback_domain, example, foid_run_json, small_experiment,
+                      without_times)
 
 
 def test_health_answers(daemon):
@@ -50,22 +51,20 @@ def test_list_and_query_find_the_job(daemon):
     assert daemon.client.status(job)["state"] == "done"
 
 
+class StopWaiting(Exception):
+    """Raised by a progress callback: the wait ends there, the job goes on."""
+
+
 def test_cancel_ends_a_running_job(daemon):
     spec = small_experiment(runs=2000, method="cvode")  # minutes unless cancelled
     job = daemon.client.submit(spec)
-    started = threading.Event()
 
-    def on_progress(fraction, state, message):
+    def stop_once_running(fraction, state, message):
         if state == "running":
-            started.set()
             raise StopWaiting()
 
-    class StopWaiting(Exception):
-        pass
-
     with pytest.raises(StopWaiting):
-        daemon.client.wait(job, progress=on_progress)
-    assert started.is_set()
+        daemon.client.wait(job, progress=stop_once_running)
     assert daemon.client.cancel(job)["cancelled"] is True
     with pytest.raises(foid.JobFailed) as failed:
         daemon.client.wait(job)
