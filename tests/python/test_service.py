@@ -65,6 +65,11 @@ def test_cancel_ends_a_running_job(daemon):
 
     with pytest.raises(StopWaiting):
         daemon.client.wait(job, progress=stop_once_running)
+    with pytest.raises(foid.NotFinished) as unfinished:
+        daemon.client.result(job)
+    assert unfinished.value.exit_code == 6
+    with pytest.raises(foid.NotFinished):
+        daemon.client.wait(job, max_wait=0.01)
     assert daemon.client.cancel(job)["cancelled"] is True
     with pytest.raises(foid.JobFailed) as failed:
         daemon.client.wait(job)
