@@ -64,7 +64,9 @@ ServiceClient::ServiceClient(std::optional<int> domain, std::optional<std::strin
                              double timeout_s, std::optional<std::string> daemon) {
   Translated([&] {
     const client::ConnectionOptions options = Options(domain, security, timeout_s, daemon);
-    py::gil_scoped_release release;
+    // With the GIL held: the participant is made with CYCLONEDDS_URI set for the call and
+    // restored after it (client/client_participant.h), and two threads making a Client each
+    // must not interleave those setenv calls.
     connection_ = std::make_shared<client::ServiceConnection>(options);
   });
 }
