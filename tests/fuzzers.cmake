@@ -4,6 +4,7 @@
 # graph): the short CI setting then builds in about a minute.
 set(foid_fuzz_parser_sources
   core/invalid_argument.cc core/invariant.cc core/job/json_text.cc core/job/json_reader.cc core/job/job_spec.cc
+  core/job/spec_enums.cc
   core/job/design_section.cc core/job/identify_section.cc core/job/job_work_bounds.cc
   core/job/advise_section.cc
   core/job/min_power_section.cc

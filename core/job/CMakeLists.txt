@@ -1,6 +1,6 @@
 # Stage 4, the job layer: the JSON contract (parse + validate) and the in-process runner
 # shared by the CLI and the daemon. The numerics stay in the stages below; this adds JSON.
-add_library(foid_job json_reader.cc json_archive.cc job_result.cc result_parts.cc json_text.cc nearest_name.cc data_section.cc identify_data.cc job_spec.cc job_work_bounds.cc
+add_library(foid_job json_reader.cc json_archive.cc job_result.cc result_parts.cc json_text.cc nearest_name.cc data_section.cc identify_data.cc job_spec.cc spec_enums.cc job_work_bounds.cc
   design_section.cc
   min_power_section.cc
   placement_section.cc

@@ -6,6 +6,7 @@
 #include "core/job/min_power_section.h"
 #include "core/job/robust_section.h"
 #include "core/job/signal_section.h"
+#include "core/job/spec_enums.h"
 
 namespace foid {
 
@@ -51,9 +52,7 @@ void ReadDesignSection(JsonObjectReader design, JobSpec& spec) {
   }
   design.Accept("signal");
   if (auto solver = design.OptionalString("solver")) {
-    Require(*solver == "dsdp" || *solver == "csdp", "design.solver",
-            "must be \"dsdp\" or \"csdp\" (got \"" + *solver + "\")");
-    out.solver = *solver == "csdp" ? SdpBackend::kCsdp : SdpBackend::kDsdp;
+    out.solver = RequireEnumName<SdpBackend>(*solver, "design.solver");
   }
   if (design.Has("application")) {
     JsonObjectReader application = design.Object("application");
@@ -71,16 +70,9 @@ void ReadDesignSection(JsonObjectReader design, JobSpec& spec) {
     Require(out.constrain_application || out.objective != DesignObjective::kMinPower,
             "design.application.mode",
             "a min-power design needs the application set as a constraint");
-    const std::string criterion =
-        application.OptionalString("criterion").value_or("relative-frequency-error");
-    Require(criterion == "relative-frequency-error" || criterion == "frequency-error" ||
-                criterion == "hessian",
-            "design.application.criterion",
-            "must be \"relative-frequency-error\", \"frequency-error\" or \"hessian\" (got \"" +
-                criterion + "\")");
-    out.criterion = criterion == "hessian"           ? DesignCriterion::kHessian
-                    : criterion == "frequency-error" ? DesignCriterion::kFrequencyError
-                                                     : DesignCriterion::kRelativeFrequencyError;
+    if (auto criterion = application.OptionalString("criterion")) {
+      out.criterion = RequireEnumName<DesignCriterion>(*criterion, "design.application.criterion");
+    }
     if (out.criterion == DesignCriterion::kHessian) {
       const nlohmann::json& rows = application.Value("hessian");
       Require(rows.is_array() && !rows.empty(), "design.application.hessian",

@@ -10,6 +10,7 @@
 #include "core/job/job_work_bounds.h"
 #include "core/job/json_reader.h"
 #include "core/job/signal_section.h"
+#include "core/job/spec_enums.h"
 #include "core/simulation/input_realization.h"
 
 namespace foid {
@@ -143,13 +144,8 @@ void ReadFree(JsonObjectReader model, JobSpec& spec) {
   if (model.Has("free")) {
     const nlohmann::json& free = model.Value("free");
     if (free.is_string()) {
-      const std::string name = free.get<std::string>();
-      Require(name == "all" || name == "numerator" || name == "denominator", "model.free",
-              "must be \"all\", \"numerator\", \"denominator\" or a list of θ indices (got \"" +
-                  name + "\")");
-      spec.free_set = name == "all"         ? FreeSet::kAll
-                      : name == "numerator" ? FreeSet::kNumerator
-                                            : FreeSet::kDenominator;
+      spec.free_set =
+          RequireEnumName<FreeSet>(free.get<std::string>(), "model.free", "a list of θ indices");
     } else {
       Require(free.is_array() && !free.empty(), "model.free",
               "must be \"all\", \"numerator\", \"denominator\" or a non-empty list of θ indices");
