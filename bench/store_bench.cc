@@ -51,7 +51,7 @@ void BM_Submit(benchmark::State& state) {
   TemporaryDatabase database;
   JobStore store = JobStore::Open(database.path());
   long serial = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(store.Submit(DesignJob(serial++)));
+  for (auto _ : state) benchmark::DoNotOptimize(store.jobs().Submit(DesignJob(serial++)));
 }
 BENCHMARK(BM_Submit)->Unit(benchmark::kMillisecond);
 
@@ -62,11 +62,11 @@ void BM_ClaimCompleteFinish(benchmark::State& state) {
   long serial = 0;
   for (auto _ : state) {
     state.PauseTiming();
-    store.Submit(DesignJob(serial++));
+    store.jobs().Submit(DesignJob(serial++));
     state.ResumeTiming();
-    const auto unit = store.ClaimNextUnit();
-    store.CompleteUnit(unit->job_id, unit->index, R"({"kind":"design","status":"done"})");
-    store.Finish(unit->job_id, JobState::kDone, R"({"status":"done"})", "");
+    const auto unit = store.units().ClaimNext();
+    store.units().Complete(unit->job_id, unit->index, R"({"kind":"design","status":"done"})");
+    store.jobs().Finish(unit->job_id, JobState::kDone, R"({"status":"done"})", "");
   }
 }
 BENCHMARK(BM_ClaimCompleteFinish)->Unit(benchmark::kMillisecond);
@@ -75,10 +75,10 @@ void BM_FindAndList(benchmark::State& state) {
   TemporaryDatabase database;
   JobStore store = JobStore::Open(database.path());
   std::string last;
-  for (long serial = 0; serial < 1000; ++serial) last = store.Submit(DesignJob(serial)).job.id;
+  for (long serial = 0; serial < 1000; ++serial) last = store.jobs().Submit(DesignJob(serial)).job.id;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(store.Find(last));
-    benchmark::DoNotOptimize(store.Query({.kind = "design"}));
+    benchmark::DoNotOptimize(store.jobs().Find(last));
+    benchmark::DoNotOptimize(store.jobs().Query({.kind = "design"}));
   }
 }
 BENCHMARK(BM_FindAndList)->Unit(benchmark::kMicrosecond);

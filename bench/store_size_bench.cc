@@ -5,8 +5,8 @@
 // (AdmitJob), the unit's output and the job's result as the worker and the scheduler produce
 // them (RunJobUnit, MergeJobUnits, the job id and timing added). kDistinctJobs of them are
 // computed with their own noise and input seeds and stored in turn, through the JobStore
-// calls the daemon makes (Submit, ClaimNextUnit, CompleteUnit, Finish), without DDS or
-// workers, so that 10^5 jobs take minutes. The database (one SQLite file, its WAL
+// calls the daemon makes (jobs().Submit, units().ClaimNext, units().Complete, jobs().Finish),
+// without DDS or workers, so that 10^5 jobs take minutes. The database (one SQLite file, its WAL
 // checkpointed away when the store closes) is measured after the last job, and every N/10
 // jobs on the way.
 //
@@ -126,16 +126,16 @@ int main(int argc, char** argv) {
       StoredJob& source = distinct[static_cast<std::size_t>(serial % kDistinctJobs)];
       source.job.request_id = UuidLike(serial, 'a');
       source.job.client_id = UuidLike(serial % 8, 'c');
-      const std::string id = store.Submit(source.job).job.id;
+      const std::string id = store.jobs().Submit(source.job).job.id;
       for (const std::string& output : source.unit_outputs) {
-        const auto unit = store.ClaimNextUnit();
-        store.CompleteUnit(unit->job_id, unit->index, output);
+        const auto unit = store.units().ClaimNext();
+        store.units().Complete(unit->job_id, unit->index, output);
       }
       json result = source.result;
       result["job"] = id;
       result["timing"] = {{"seconds", 0.013667345046997}, {"queued_seconds", 0.018421173095703},
                           {"units", source.unit_outputs.size()}};
-      store.Finish(id, foid::store::JobState::kDone, result.dump(), "");
+      store.jobs().Finish(id, foid::store::JobState::kDone, result.dump(), "");
       if ((serial + 1) % std::max(1L, jobs / 10) == 0 && serial + 1 < jobs) {
         samples.push_back({{"jobs", serial + 1}, {"megabytes", DatabaseMegabytes(path)}});
         if (!as_json)

@@ -31,9 +31,9 @@ namespace {
 
 // Jobs a crash left running go back to the queue; one whose row cannot be written is left
 // as it is (and named), so that it cannot keep the daemon from starting.
-int RequeueAtStart(store::JobStore& store) {
+int RequeueAtStart(store::StoredJobs jobs) {
   std::vector<std::string> refused;
-  const int requeued = store.RequeueInterrupted(&refused);
+  const int requeued = jobs.RequeueInterrupted(&refused);
   for (const std::string& job : refused)
     Log(LogLevel::kError, "requeue_failed", "could not re-queue the interrupted job " + job, {},
         job);
@@ -52,10 +52,10 @@ store::JobStore OpenCheckedStore(const std::string& database_path) {
 // Every log line names it from here on, the workers' too (FOID_DAEMON_ID, set before the
 // participant's threads and the workers start: setenv is safe only while no thread reads the
 // environment).
-std::string ChosenId(const DaemonOptions& options, store::JobStore& store) {
+std::string ChosenId(const DaemonOptions& options, store::StoredDaemonId stored) {
   std::string id = options.daemon_id;
   if (id.empty())
-    id = store.AdoptDaemonId(DefaultDaemonId(options.database_path));
+    id = stored.Adopt(DefaultDaemonId(options.database_path));
   else
     CheckDaemonId(id);
   Logger::Process().SetDaemonId(id);
@@ -91,8 +91,8 @@ struct Daemon::Parts {
                             static_cast<long long>(options.peer_discovery_s * 1000))),
         lock(options.database_path),
         store(OpenCheckedStore(options.database_path)),
-        id(ChosenId(options, store)),
-        requeued(RequeueAtStart(store)),
+        id(ChosenId(options, store.daemon_id())),
+        requeued(RequeueAtStart(store.jobs())),
         participant(options.domain_id, options.security_folder),
         server(participant, id),
         announcer(participant),
@@ -156,7 +156,7 @@ struct Daemon::Parts {
     const auto now = std::chrono::steady_clock::now();
     if (!force && now - last_announced < kAnnounceInterval) return;
     last_announced = now;
-    const store::StateCounts counts = store.Counts();
+    const store::StateCounts counts = store.jobs().Counts();
     transport::DaemonAnnouncementMessage announcement{
         id, host, scheduler.workers(), counts.queued, counts.running, FOID_VERSION, started,
         SettledPeerView(now)};
@@ -234,7 +234,7 @@ Daemon::Daemon(DaemonOptions options) : parts_(std::make_unique<Parts>(options))
   parts_->Announce(/*force=*/true);
   // Before anything runs: a copy of a request that a peer already holds is superseded.
   const int superseded = SupersedeCopiesHeldByPeers(
-      parts_->store, parts_->directory, parts_->participant, PeerSelf{parts_->id, parts_->started},
+      parts_->store.jobs(), parts_->directory, parts_->participant, PeerSelf{parts_->id, parts_->started},
       std::chrono::milliseconds(static_cast<long long>(options.peer_discovery_s * 1000)));
   if (superseded > 0) {
     Log(LogLevel::kInfo, "jobs_superseded",
@@ -267,7 +267,7 @@ void Daemon::Serve(const std::function<void()>& each_turn) {
       ServeOne(std::move(*request));
     }
     parts_->Announce(/*force=*/false);
-    parts_->retention.Run(parts_->store, std::chrono::steady_clock::now());
+    parts_->retention.Run(parts_->store.jobs(), std::chrono::steady_clock::now());
     if (each_turn) each_turn();
   }
   try {

@@ -22,7 +22,7 @@ RequestHandlers::Outcome RequestHandlers::Prune(const transport::RequestMessage&
                                                 const json& body) {
   PruneRequest request = ReadPruneBody(body);
   request.filter.finished_before = store::UnixNow() - request.older_than_days * kSecondsPerDay;
-  const std::vector<store::PrunedJob> pruned = store_.Prune(request.filter, request.dry_run);
+  const std::vector<store::PrunedJob> pruned = store_.jobs().Prune(request.filter, request.dry_run);
   json jobs = json::array();
   for (const store::PrunedJob& job : pruned) {
     jobs.push_back({{"job", job.id},

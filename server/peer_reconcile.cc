@@ -16,13 +16,13 @@ namespace {
 using nlohmann::json;
 
 // request id → job id of this daemon's jobs that have not ended.
-std::map<std::string, std::string> UnfinishedRequests(store::JobStore& store) {
+std::map<std::string, std::string> UnfinishedRequests(store::StoredJobs jobs) {
   std::map<std::string, std::string> unfinished;
   for (const store::JobState state : {store::JobState::kQueued, store::JobState::kRunning}) {
     store::JobFilter filter;
     filter.state = state;
-    filter.limit = store.Count(filter);
-    for (const store::JobRecord& job : store.Query(filter))
+    filter.limit = jobs.Count(filter);
+    for (const store::JobRecord& job : jobs.Query(filter))
       if (!job.request_id.empty()) unfinished[job.request_id] = job.id;
   }
   return unfinished;
@@ -55,10 +55,10 @@ json PeerCopies(transport::RequestClient& client, const std::string& peer,
 
 }  // namespace
 
-int SupersedeCopiesHeldByPeers(store::JobStore& store, const transport::DaemonDirectory& directory,
+int SupersedeCopiesHeldByPeers(store::StoredJobs jobs, const transport::DaemonDirectory& directory,
                                const transport::Participant& participant, const PeerSelf& self,
                                std::chrono::milliseconds discovery) {
-  std::map<std::string, std::string> unfinished = UnfinishedRequests(store);
+  std::map<std::string, std::string> unfinished = UnfinishedRequests(jobs);
   if (unfinished.empty()) return 0;
   transport::RequestClient client(participant, transport::RandomUuid());
   // Settled once no new daemon matched for the whole window (this daemon's own announcement
@@ -80,8 +80,8 @@ int SupersedeCopiesHeldByPeers(store::JobStore& store, const transport::DaemonDi
       if (mine == unfinished.end()) continue;
       const std::string rule = "superseded by job " + copy["job"].get<std::string>() +
                                " on daemon " + peer.id + " (the same request id, resubmitted there)";
-      store.Cancel(mine->second, json{{"field", "request_id"}, {"rule", rule}}.dump());
-      store.SetMessage(mine->second, rule);
+      jobs.Cancel(mine->second, json{{"field", "request_id"}, {"rule", rule}}.dump());
+      jobs.SetMessage(mine->second, rule);
       Log(LogLevel::kInfo, "job_superseded", "job " + mine->second + " " + rule,
           {{"peer", peer.id}, {"peer_job", copy["job"]}}, mine->second);
       unfinished.erase(mine);

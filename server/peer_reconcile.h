@@ -5,7 +5,7 @@
 
 #include "proto/daemon_presence.h"
 #include "proto/request_client.h"
-#include "server/store/job_store.h"
+#include "server/store/stored_jobs.h"
 
 namespace foid::server {
 
@@ -27,7 +27,7 @@ struct PeerSelf {
 /// every job is seeded). Returns the number of copies superseded; never throws for a peer's
 /// failure. Its request client lives only for the call: a daemon holding a reply reader would
 /// receive every reply to every client (a reader's filter runs where it reads).
-int SupersedeCopiesHeldByPeers(store::JobStore& store, const transport::DaemonDirectory& directory,
+int SupersedeCopiesHeldByPeers(store::StoredJobs jobs, const transport::DaemonDirectory& directory,
                                const transport::Participant& participant, const PeerSelf& self,
                                std::chrono::milliseconds discovery);
 

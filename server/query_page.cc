@@ -23,19 +23,19 @@ json JobPage(const std::vector<store::JobRecord>& jobs, int total, const store::
   return {{"jobs", rows}, {"total", total}, {"limit", filter.limit}, {"offset", filter.offset}};
 }
 
-json JobPageWithResults(store::JobStore& store, const std::vector<store::JobRecord>& jobs,
+json JobPageWithResults(store::StoredDocuments documents, const std::vector<store::JobRecord>& jobs,
                         int total, const store::JobFilter& filter) {
   json page = JobPage(jobs, total, filter);
   std::size_t used = page.dump().size() + kResultOverheadBytes * jobs.size();
   for (json& row : page["jobs"]) {
     const std::string job_id = row["job"].get<std::string>();
-    const auto stored_bytes = static_cast<std::size_t>(store.ResultBytes(job_id));
+    const auto stored_bytes = static_cast<std::size_t>(documents.ResultBytes(job_id));
     row["result"] = nullptr;
     if (stored_bytes == 0) continue;  // failed or cancelled before any result
     // The stored document holds the row's result and a little more, so a document that does
     // not fit is not even read; one that does is measured as it will be sent.
     if (used + stored_bytes <= kMaxResultReplyBytes) {
-      json document = json::parse(store.ReadResultRange(job_id, 0, stored_bytes));
+      json document = json::parse(documents.ReadResultRange(job_id, 0, stored_bytes));
       json result = document.contains("result") ? std::move(document["result"]) : json(nullptr);
       const std::size_t bytes = result.dump().size();
       if (used + bytes <= kMaxResultReplyBytes) {

@@ -6,7 +6,7 @@
 
 #include "server/store/job_filter.h"
 #include "server/store/job_records.h"
-#include "server/store/job_store.h"
+#include "server/store/stored_documents.h"
 
 namespace foid::server {
 
@@ -24,8 +24,8 @@ namespace foid::server {
 nlohmann::json JobPage(const std::vector<store::JobRecord>& jobs, int total,
                        const store::JobFilter& filter);
 
-/// The page with results, each read from `store` only if it fits the reply's bound.
-nlohmann::json JobPageWithResults(store::JobStore& store,
+/// The page with results, each read from `documents` only if it fits the reply's bound.
+nlohmann::json JobPageWithResults(store::StoredDocuments documents,
                                   const std::vector<store::JobRecord>& jobs, int total,
                                   const store::JobFilter& filter);
 

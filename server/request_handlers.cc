@@ -79,7 +79,7 @@ std::optional<transport::ReplyMessage> RequestHandlers::Handle(
   if (admission_ && request.method == "submit" && !request.request_id.empty()) {
     try {
       // A resend of an admitted submit: answered here, in one indexed lookup.
-      if (store_.FindByRequestId(request.request_id, /*with_documents=*/false))
+      if (store_.jobs().FindByRequestId(request.request_id, /*with_documents=*/false))
         return Answer(request, store_);
     } catch (const std::exception&) {
       // The admission thread answers it, with the store's own error if it persists.
@@ -122,7 +122,7 @@ transport::ReplyMessage RequestHandlers::Answer(const transport::RequestMessage&
       // the store before its body is read: its outcome is fixed, and reading a large spec
       // again would only hold up the requests behind it.
       const std::optional<store::JobRecord> original =
-          store.FindByRequestId(request.request_id, /*with_documents=*/false);
+          store.jobs().FindByRequestId(request.request_id, /*with_documents=*/false);
       if (original) outcome = {ReplyStatus::kOk, SubmitReply(*original, true)};
     }
     if (outcome.body.is_null()) {
@@ -163,7 +163,7 @@ json ResolveDataFrom(store::JobStore& store, const json& submitted) {
   Require(submitted["data_from"].is_string(), "data_from", "must be the id of a simulate job");
   Require(!submitted.contains("data"), "data_from", "give data or data_from, not both");
   const std::string source_id = submitted["data_from"].get<std::string>();
-  const std::optional<store::JobRecord> source = store.Find(source_id);
+  const std::optional<store::JobRecord> source = store.jobs().Find(source_id);
   Require(source.has_value(), "data_from", "no job has the id " + source_id);
   Require(source->kind == "simulate" && source->state == store::JobState::kDone, "data_from",
           "must name a simulate job that is done (" + source_id + " is " +
@@ -191,7 +191,7 @@ RequestHandlers::Outcome RequestHandlers::Submit(const transport::RequestMessage
   const json* placement = body.contains("placement") ? &body["placement"] : nullptr;
   if (plan_parts_ && placement && placement->value("spread", false))
     job.parts = plan_parts_(job.units.size());
-  const store::SubmitOutcome submitted = store.Submit(job);
+  const store::SubmitOutcome submitted = store.jobs().Submit(job);
   // Acknowledged only now: Submit returns after the commit (synchronous=FULL).
   if (!submitted.duplicate) {
     publish_event_({submitted.job.id, "queued", 0.0, ""});
@@ -203,7 +203,7 @@ RequestHandlers::Outcome RequestHandlers::Submit(const transport::RequestMessage
 RequestHandlers::Outcome RequestHandlers::Status(const transport::RequestMessage&,
                                                  const json& body) {
   const std::string job_id = ReadJobId(body);
-  const std::optional<store::JobRecord> job = store_.FindStatus(job_id);
+  const std::optional<store::JobRecord> job = store_.jobs().FindStatus(job_id);
   if (!job) return {ReplyStatus::kNotFound, ErrorDocument("job", "no job has the id " + job_id)};
   return {ReplyStatus::kOk, JobStatusJson(*job)};
 }
@@ -211,7 +211,7 @@ RequestHandlers::Outcome RequestHandlers::Status(const transport::RequestMessage
 RequestHandlers::Outcome RequestHandlers::Result(const transport::RequestMessage&,
                                                  const json& body) {
   const auto [job_id, offset] = ReadResultBody(body);
-  const std::optional<store::JobRecord> job = store_.FindStatus(job_id);
+  const std::optional<store::JobRecord> job = store_.jobs().FindStatus(job_id);
   if (!job) return {ReplyStatus::kNotFound, ErrorDocument("job", "no job has the id " + job_id)};
   if (!store::IsTerminal(job->state)) {
     json pending = ErrorDocument("job", std::string("has not finished (it is ") +
@@ -220,31 +220,31 @@ RequestHandlers::Outcome RequestHandlers::Result(const transport::RequestMessage
     return {ReplyStatus::kUnavailable, pending};
   }
   return {job->state == store::JobState::kDone ? ReplyStatus::kOk : ReplyStatus::kJobFailed,
-          ResultReplyBody(store_, *job, offset)};
+          ResultReplyBody(store_.documents(), *job, offset)};
 }
 
 RequestHandlers::Outcome RequestHandlers::List(const transport::RequestMessage&,
                                                const json& body) {
   const JobQuery query = ReadListBody(body);
   return {ReplyStatus::kOk,
-          JobPage(store_.Query(query.filter), store_.Count(query.filter), query.filter)};
+          JobPage(store_.jobs().Query(query.filter), store_.jobs().Count(query.filter), query.filter)};
 }
 
 RequestHandlers::Outcome RequestHandlers::Query(const transport::RequestMessage&,
                                                 const json& body) {
   const JobQuery query = ReadQueryBody(body);
-  const std::vector<store::JobRecord> jobs = store_.Query(query.filter);
-  const int total = store_.Count(query.filter);
+  const std::vector<store::JobRecord> jobs = store_.jobs().Query(query.filter);
+  const int total = store_.jobs().Count(query.filter);
   if (!query.include_results) return {ReplyStatus::kOk, JobPage(jobs, total, query.filter)};
-  return {ReplyStatus::kOk, JobPageWithResults(store_, jobs, total, query.filter)};
+  return {ReplyStatus::kOk, JobPageWithResults(store_.documents(), jobs, total, query.filter)};
 }
 
 RequestHandlers::Outcome RequestHandlers::Cancel(const transport::RequestMessage&,
                                                  const json& body) {
   const std::string job_id = ReadJobId(body);
-  const std::optional<store::JobRecord> before = store_.FindStatus(job_id);
+  const std::optional<store::JobRecord> before = store_.jobs().FindStatus(job_id);
   if (!before) return {ReplyStatus::kNotFound, ErrorDocument("job", "no job has the id " + job_id)};
-  const std::optional<store::JobState> after = store_.Cancel(job_id);
+  const std::optional<store::JobState> after = store_.jobs().Cancel(job_id);
   const bool cancelled_now = !store::IsTerminal(before->state) && after == store::JobState::kCancelled;
   if (cancelled_now) {
     scheduler_.CancelJob(job_id);
@@ -258,7 +258,7 @@ RequestHandlers::Outcome RequestHandlers::Cancel(const transport::RequestMessage
 
 RequestHandlers::Outcome RequestHandlers::Health(const transport::RequestMessage&,
                                                  const json&) {
-  const store::StateCounts counts = store_.Counts();
+  const store::StateCounts counts = store_.jobs().Counts();
   const double now = UnixNow();
   return {ReplyStatus::kOk,
           {{"daemon",
@@ -294,7 +294,7 @@ RequestHandlers::Outcome RequestHandlers::FindRequests(const transport::RequestM
     Require(id.is_string() && !id.get<std::string>().empty(), "request_ids",
             "must hold non-empty strings");
     if (const std::optional<store::JobRecord> job =
-            store_.FindByRequestId(id.get<std::string>(), /*with_documents=*/false))
+            store_.jobs().FindByRequestId(id.get<std::string>(), /*with_documents=*/false))
       jobs.push_back({{"request_id", job->request_id},
                       {"job", job->id},
                       {"state", store::ToString(job->state)}});

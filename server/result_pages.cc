@@ -39,16 +39,16 @@ json Page(const std::string& job_id, std::int64_t offset, std::int64_t total, st
 
 }  // namespace
 
-json ResultReplyBody(store::JobStore& store, const store::JobRecord& job,
+json ResultReplyBody(store::StoredDocuments documents, const store::JobRecord& job,
                      std::optional<std::int64_t> offset) {
-  const std::int64_t total = store.ResultBytes(job.id);
+  const std::int64_t total = documents.ResultBytes(job.id);
   if (total == 0) {
     // No stored document (cancelled, or failed before any unit ran): a small one from the record.
     Require(offset.value_or(0) == 0, "offset", "must be 0: this result is one page");
     return JobResultJson(job);
   }
   if (!offset && static_cast<std::size_t>(total) <= kResultPageTextBytes) {
-    const json document = json::parse(store.ReadResultRange(job.id, 0, kResultPageTextBytes));
+    const json document = json::parse(documents.ReadResultRange(job.id, 0, kResultPageTextBytes));
     if (document.dump().size() <= kMaxResultReplyBytes) return document;
   }
   const std::int64_t start = offset.value_or(0);
@@ -56,7 +56,7 @@ json ResultReplyBody(store::JobStore& store, const store::JobRecord& job,
           "must be from 0 to the result's " + std::to_string(total) + " bytes (got " +
               std::to_string(start) + ")");
   for (std::size_t length = kResultPageTextBytes;; length /= 2) {
-    std::string text = store.ReadResultRange(job.id, start, length);
+    std::string text = documents.ReadResultRange(job.id, start, length);
     Require(text.empty() || !IsContinuationByte(text.front()), "offset",
             "must be the next_offset of an earlier page (it falls inside a UTF-8 character)");
     if (start + static_cast<std::int64_t>(text.size()) < total) text.resize(WholeCharacters(text));

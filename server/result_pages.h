@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "server/store/job_records.h"
-#include "server/store/job_store.h"
+#include "server/store/stored_documents.h"
 
 namespace foid::server {
 
@@ -30,7 +30,7 @@ inline constexpr std::size_t kResultPageTextBytes = std::size_t{3} << 20;
 /// it fits in one reply, else its first page. With `offset`: the page that starts there.
 /// Throws InvalidArgument (field "offset") for an offset outside [0, bytes] or inside a
 /// UTF-8 character.
-nlohmann::json ResultReplyBody(store::JobStore& store, const store::JobRecord& job,
+nlohmann::json ResultReplyBody(store::StoredDocuments documents, const store::JobRecord& job,
                                std::optional<std::int64_t> offset);
 
 }  // namespace foid::server

@@ -8,12 +8,12 @@
 
 namespace foid::server {
 
-std::size_t RetentionSweep::Run(store::JobStore& store, Clock::time_point now) {
+std::size_t RetentionSweep::Run(store::StoredJobs jobs, Clock::time_point now) {
   if (retain_days_ <= 0 || now < next_) return 0;
   next_ = now + kInterval;
   try {
     const std::vector<store::PrunedJob> pruned =
-        store.Prune({.finished_before = store::UnixNow() - retain_days_ * 86400,
+        jobs.Prune({.finished_before = store::UnixNow() - retain_days_ * 86400,
                      .limit = kBatchJobs},
                     /*dry_run=*/false);
     if (pruned.empty()) return 0;

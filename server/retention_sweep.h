@@ -3,7 +3,7 @@
 #include <chrono>
 #include <cstddef>
 
-#include "server/store/job_store.h"
+#include "server/store/stored_jobs.h"
 
 namespace foid::server {
 
@@ -22,7 +22,7 @@ class RetentionSweep {
 
   /// Prunes a batch if one is due and logs (server/log/logger.h) what it removed, or why it
   /// could not. Returns the number of jobs removed.
-  std::size_t Run(store::JobStore& store, Clock::time_point now);
+  std::size_t Run(store::StoredJobs jobs, Clock::time_point now);
 
  private:
   double retain_days_;

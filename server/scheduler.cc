@@ -59,7 +59,7 @@ void Scheduler::Start() {
   // Finishing them is retried by the scheduler thread until it succeeds: one job whose row
   // cannot be written (a corrupt or locked file) must not keep the daemon from starting.
   try {
-    for (const std::string& job_id : store_.JobsAwaitingFinish()) awaiting_finish_.insert(job_id);
+    for (const std::string& job_id : store_.jobs().AwaitingFinish()) awaiting_finish_.insert(job_id);
   } catch (const std::exception& error) {
     Complain("start", std::string("could not list the jobs awaiting their result: ") +
                           error.what() + " (they are finished at the next start)");
@@ -132,7 +132,7 @@ void Scheduler::RecordOutcomes() {
 void Scheduler::RequeueStranded() {
   for (auto unit = stranded_.begin(); unit != stranded_.end();) {
     try {
-      store_.RequeueUnit(unit->first, unit->second);
+      store_.units().Requeue(unit->first, unit->second);
       unit = stranded_.erase(unit);
     } catch (const std::exception& error) {
       ReportFailure(error, "requeue",
@@ -183,7 +183,7 @@ void Scheduler::Stop() {
   // The killed units go back to the queue now rather than at the next start, so that the
   // database tells the truth while no daemon runs.
   try {
-    store_.RequeueInterrupted();
+    store_.jobs().RequeueInterrupted();
   } catch (const std::exception& error) {
     Log(LogLevel::kError, "requeue_failed",
         std::string("could not re-queue running jobs at shutdown: ") + error.what() +
@@ -234,7 +234,7 @@ void Scheduler::Run() {
 void Scheduler::WritePass(const std::vector<std::pair<std::string, JobError>>& failures) {
   for (const auto& [job_id, error] : failures) {
     try {
-      const std::optional<store::JobRecord> job = store_.FindStatus(job_id);
+      const std::optional<store::JobRecord> job = store_.jobs().FindStatus(job_id);
       if (job && !store::IsTerminal(job->state)) Fail(job_id, error);
     } catch (const std::exception& failure) {
       // Its asker (the spread coordinator) asks again while the job has not ended.
@@ -256,7 +256,7 @@ void Scheduler::WritePass(const std::vector<std::pair<std::string, JobError>>& f
 
 void Scheduler::DispatchQueuedUnits() {
   while (pool_.WaitForIdleSlot(std::chrono::milliseconds(0))) {
-    const std::optional<store::UnitRecord> unit = store_.ClaimNextUnit();
+    const std::optional<store::UnitRecord> unit = store_.units().ClaimNext();
     if (!unit) return;
     try {
       Dispatch(*unit);
@@ -288,7 +288,7 @@ Clock::time_point Scheduler::DeadlineOf(const store::JobRecord& job) {
 }
 
 void Scheduler::Dispatch(const store::UnitRecord& unit) {
-  const std::optional<store::JobRecord> job = store_.Find(unit.job_id);
+  const std::optional<store::JobRecord> job = store_.jobs().Find(unit.job_id);
   if (!job) return;  // cannot happen: units reference their job
   WorkerTask task;
   task.job_id = unit.job_id;
@@ -312,7 +312,7 @@ void Scheduler::Handle(const TaskOutcome& outcome) {
       HandleWorkerResult(outcome);
       break;
     case TaskOutcomeKind::kTimedOut: {
-      const std::optional<store::JobRecord> job = store_.FindStatus(job_id);
+      const std::optional<store::JobRecord> job = store_.jobs().FindStatus(job_id);
       Fail(job_id, TimeLimitError(job ? job->time_limit_s : 0));
       break;
     }
@@ -341,11 +341,11 @@ void Scheduler::HandleWorkerResult(const TaskOutcome& outcome) {
     Fail(job_id, error);
     return;
   }
-  store_.CompleteUnit(job_id, outcome.task.unit_index, frame.at("output").dump());
-  // Asked of the store rather than taken from CompleteUnit's answer: if the result could not
+  store_.units().Complete(job_id, outcome.task.unit_index, frame.at("output").dump());
+  // Asked of the store rather than taken from units().Complete's answer: if the result could not
   // be assembled or written last time, this outcome is being recorded again, and the unit is
   // done already.
-  const std::optional<store::JobRecord> job = store_.FindStatus(job_id);
+  const std::optional<store::JobRecord> job = store_.jobs().FindStatus(job_id);
   if (job && !store::IsTerminal(job->state) && job->units_done == job->units_total) {
     FinishFromUnits(job_id);
   } else {
@@ -356,7 +356,7 @@ void Scheduler::HandleWorkerResult(const TaskOutcome& outcome) {
 void Scheduler::HandleCrash(const TaskOutcome& outcome) {
   const std::string& job_id = outcome.task.job_id;
   int attempts = 0;
-  for (const store::UnitRecord& unit : store_.Units(job_id))
+  for (const store::UnitRecord& unit : store_.units().OfJob(job_id))
     if (unit.index == outcome.task.unit_index) attempts = unit.attempts;
   if (attempts >= options_.max_unit_attempts) {
     Fail(job_id, JobError("worker", "the worker died " + std::to_string(attempts) +
@@ -365,13 +365,13 @@ void Scheduler::HandleCrash(const TaskOutcome& outcome) {
                                      outcome.detail + ")"));
     return;
   }
-  store_.RequeueUnit(job_id, outcome.task.unit_index);
-  store_.SetMessage(job_id, "a worker died (" + outcome.detail + "); the unit is retried");
+  store_.units().Requeue(job_id, outcome.task.unit_index);
+  store_.jobs().SetMessage(job_id, "a worker died (" + outcome.detail + "); the unit is retried");
   Publish(job_id);
 }
 
 void Scheduler::FinishFromUnits(const std::string& job_id) {
-  const std::optional<store::JobRecord> job = store_.Find(job_id);
+  const std::optional<store::JobRecord> job = store_.jobs().Find(job_id);
   if (!job || store::IsTerminal(job->state) || job->units_done < job->units_total) return;
   const double finished_at = UnixNow();
   const double started_at = job->started_at.value_or(finished_at);
@@ -379,7 +379,7 @@ void Scheduler::FinishFromUnits(const std::string& job_id) {
   std::string result_text, error_text;
   try {
     std::vector<json> outputs;
-    for (const store::UnitRecord& unit : store_.Units(job_id))
+    for (const store::UnitRecord& unit : store_.units().OfJob(job_id))
       outputs.push_back(json::parse(unit.result_json));
     const JobSpec spec = ParseJobSpec(json::parse(job->spec_json));
     if (spec.placement.part) {
@@ -400,14 +400,14 @@ void Scheduler::FinishFromUnits(const std::string& job_id) {
          JobError("daemon", std::string("could not assemble the result: ") + error.what()));
     return;
   }
-  store_.Finish(job_id, state, result_text, error_text);
+  store_.jobs().Finish(job_id, state, result_text, error_text);
   first_dispatch_.erase(job_id);
   Publish(job_id);
 }
 
 void Scheduler::Fail(const std::string& job_id, const JobError& error) {
   pool_.CancelJob(job_id);  // its other units, if any are running
-  const std::optional<store::JobRecord> job = store_.FindStatus(job_id);
+  const std::optional<store::JobRecord> job = store_.jobs().FindStatus(job_id);
   if (!job) return;
   JobResult result;
   result.job = job_id;
@@ -416,13 +416,13 @@ void Scheduler::Fail(const std::string& job_id, const JobError& error) {
   result.kind = *kind;
   result.status = JobStatus::kFailed;
   result.error = error;
-  store_.Finish(job_id, store::JobState::kFailed, ToJson(result).dump(), ToJson(error).dump());
+  store_.jobs().Finish(job_id, store::JobState::kFailed, ToJson(result).dump(), ToJson(error).dump());
   first_dispatch_.erase(job_id);
   Publish(job_id);
 }
 
 void Scheduler::Publish(const std::string& job_id) {
-  const std::optional<store::JobRecord> job = store_.FindStatus(job_id);
+  const std::optional<store::JobRecord> job = store_.jobs().FindStatus(job_id);
   if (!job || !events_) return;
   std::string message = job->message;
   if (message.empty() && job->state == store::JobState::kRunning) {

@@ -101,8 +101,8 @@ void SpreadCoordinator::Round() {
     std::lock_guard lock(mutex_);
     live_peers_ = std::move(peers);
   }
-  const std::vector<store::PartRecord> parts = store_.PlacedParts();
-  const std::vector<store::PartRecord> stale = store_.StaleParts();
+  const std::vector<store::PartRecord> parts = store_.parts().Placed();
+  const std::vector<store::PartRecord> stale = store_.parts().Stale();
   if (parts.empty() && stale.empty()) {
     client_.reset();
     part_status_.clear();
@@ -134,23 +134,23 @@ void SpreadCoordinator::CancelStaleCopies(const std::vector<store::PartRecord>& 
             " on daemon " + part.daemon + " (job " + part.peer_job +
             ") is cancelled; the part ran here",
         {{"part", part.index}, {"peer", part.daemon}, {"peer_job", part.peer_job}}, part.job_id);
-    store_.SetPartPeerJob(part.job_id, part.index, "");
+    store_.parts().SetPeerJob(part.job_id, part.index, "");
   }
 }
 
 void SpreadCoordinator::Drive(const store::PartRecord& part, const std::vector<std::string>& live) {
-  const std::optional<store::JobRecord> parent = store_.FindStatus(part.job_id);
+  const std::optional<store::JobRecord> parent = store_.jobs().FindStatus(part.job_id);
   if (!parent) return;
   const bool alive = std::find(live.begin(), live.end(), part.daemon) != live.end();
   if (store::IsTerminal(parent->state)) {
     // Cancelled or failed here: the peer's copy would only hold its workers. Cancelled there
     // now, or (its peer away) kept as a stale copy to cancel when the peer returns.
     if (part.peer_job.empty()) {
-      store_.ClosePart(part.job_id, part.index, 4);
+      store_.parts().Close(part.job_id, part.index, store::PartState::kCancelled);
     } else if (!alive) {
-      store_.TakeBackPart(part.job_id, part.index);  // its units ended with the parent
+      store_.parts().TakeBack(part.job_id, part.index);  // its units ended with the parent
     } else if (Ask(part, "cancel", {{"job", part.peer_job}})) {
-      store_.ClosePart(part.job_id, part.index, 4);
+      store_.parts().Close(part.job_id, part.index, store::PartState::kCancelled);
     }
     return;
   }
@@ -182,10 +182,10 @@ std::optional<transport::ReplyMessage> SpreadCoordinator::Ask(const store::PartR
 }
 
 void SpreadCoordinator::Submit(const store::PartRecord& part) {
-  const std::optional<store::JobRecord> parent = store_.Find(part.job_id);
+  const std::optional<store::JobRecord> parent = store_.jobs().Find(part.job_id);
   if (!parent) return;
   json units = json::array();
-  for (const store::UnitRecord& unit : store_.Units(part.job_id))
+  for (const store::UnitRecord& unit : store_.units().OfJob(part.job_id))
     if (unit.index >= part.first_unit && unit.index < part.first_unit + part.unit_count)
       units.push_back(json::parse(unit.payload_json));
   json spec = json::parse(parent->spec_json);
@@ -207,7 +207,7 @@ void SpreadCoordinator::Submit(const store::PartRecord& part) {
     TakeBack(part, "daemon " + part.daemon + " refused it (" + reply->error + ")");
     return;
   }
-  store_.SetPartPeerJob(part.job_id, part.index, Member(body, "job").get<std::string>());
+  store_.parts().SetPeerJob(part.job_id, part.index, Member(body, "job").get<std::string>());
   part_status_[{part.job_id, part.index}] = "queued";
 }
 
@@ -261,7 +261,7 @@ void SpreadCoordinator::Record(const store::PartRecord& part, const json& result
                       outputs_sent.is_array() &&
                       outputs_sent.size() == static_cast<std::size_t>(part.unit_count);
   if (!shaped) return TakeBack(part, "its result from daemon " + part.daemon + " is malformed");
-  const std::vector<store::UnitRecord> units = store_.Units(part.job_id);
+  const std::vector<store::UnitRecord> units = store_.units().OfJob(part.job_id);
   // Each output must be of the unit it stands for (RunExperimentBound names its block).
   for (int i = 0; i < part.unit_count; ++i) {
     const json payload = json::parse(units.at(std::size_t(part.first_unit + i)).payload_json);
@@ -272,13 +272,13 @@ void SpreadCoordinator::Record(const store::PartRecord& part, const json& result
   }
   std::vector<std::string> outputs;
   for (const json& output : outputs_sent) outputs.push_back(DumpJson(output));
-  const bool last = store_.CompletePart(part.job_id, part.index, outputs);
+  const bool last = store_.parts().Complete(part.job_id, part.index, outputs);
   part_status_[{part.job_id, part.index}] = "done";
   if (last) scheduler_.FinishJob(part.job_id);
 }
 
 void SpreadCoordinator::TakeBack(const store::PartRecord& part, const std::string& why) {
-  store_.TakeBackPart(part.job_id, part.index);
+  store_.parts().TakeBack(part.job_id, part.index);
   const std::string line = "part " + std::to_string(part.index) + " (units " +
                            std::to_string(part.first_unit) + "-" +
                            std::to_string(part.first_unit + part.unit_count - 1) +
@@ -294,28 +294,28 @@ void SpreadCoordinator::ReportProgress(const std::vector<store::PartRecord>& pla
   for (const auto& [job_id, message] : messages_) parents[job_id] = false;
   for (const store::PartRecord& part : placed) parents[part.job_id] = true;
   for (const auto& [job_id, has_placed] : parents) {
-    const std::optional<store::JobRecord> job = store_.FindStatus(job_id);
+    const std::optional<store::JobRecord> job = store_.jobs().FindStatus(job_id);
     if (!job || store::IsTerminal(job->state) || !has_placed) {
       // Its parts are over: the scheduler's own "N of M units done" line takes over again.
-      if (job && !store::IsTerminal(job->state)) store_.SetMessage(job_id, "");
+      if (job && !store::IsTerminal(job->state)) store_.jobs().SetMessage(job_id, "");
       messages_.erase(job_id);
       continue;
     }
     std::string message = std::to_string(job->units_done) + " of " +
                           std::to_string(job->units_total) + " units done";
-    for (const store::PartRecord& part : store_.Parts(job_id)) {
+    for (const store::PartRecord& part : store_.parts().OfJob(job_id)) {
       const auto status = part_status_.find({job_id, part.index});
-      const std::string state = part.state == 2   ? "done"
-                                : part.state == 3 ? "taken back, runs here"
-                                : part.state == 4 ? "cancelled"
-                                : status != part_status_.end() ? status->second
-                                                               : "placed";
+      const std::string state =
+          part.state == store::PartState::kTakenBack ? "taken back, runs here"
+          : part.state != store::PartState::kPlaced  ? store::ToString(part.state)
+          : status != part_status_.end()             ? status->second
+                                                     : "placed";
       message += "; part " + std::to_string(part.index) + " on " + part.daemon + ": " + state;
     }
     std::string& last = messages_[job_id];
     if (message == last) continue;
     last = message;
-    store_.SetMessage(job_id, message);
+    store_.jobs().SetMessage(job_id, message);
     if (events_) events_({job_id, store::ToString(job->state), job->progress, message});
   }
 }

@@ -24,7 +24,7 @@ namespace foid::server {
 /// placed part to its end, over the same request-reply as the client: it submits the part to
 /// its peer (request id PartRequestId, so a resend never makes a second copy), polls its
 /// status, fetches its result page by page, and records the outputs as the parent's units
-/// (CompleteUnit), so the scheduler merges them with MergeJobUnits like local ones. A part
+/// (StoredUnits::Complete), so the scheduler merges them with MergeJobUnits like local ones. A part
 /// whose peer is not alive (its lease lapsed, or it withdrew) or that the peer refused, failed
 /// or lost is taken back and run by this daemon's workers; its copy there is cancelled when
 /// that peer is alive again, and is never read. A parent that ends (cancelled, failed)

@@ -185,12 +185,12 @@ struct HttpFront::Impl {
     {
       std::lock_guard lock(store_mutex);
       for (const std::string& job_id : ended) {
-        const std::optional<store::JobRecord> job = store.FindStatus(job_id);
+        const std::optional<store::JobRecord> job = store.jobs().FindStatus(job_id);
         if (job && job->started_at && job->finished_at)
           sources.metrics->JobDuration(store::ToString(job->state),
                                        *job->finished_at - *job->started_at);
       }
-      gauges.jobs = store.Counts();
+      gauges.jobs = store.jobs().Counts();
     }
     gauges.workers = sources.workers();
     gauges.busy_workers = sources.busy_workers();
@@ -205,7 +205,7 @@ struct HttpFront::Impl {
     store::StateCounts counts;
     {
       std::lock_guard lock(store_mutex);
-      counts = store.Counts();
+      counts = store.jobs().Counts();
     }
     json peers = json::array();
     for (const transport::DaemonAnnouncementMessage& peer : sources.peers())
@@ -249,20 +249,20 @@ struct HttpFront::Impl {
     }
     std::lock_guard lock(store_mutex);
     json rows = json::array();
-    for (const store::JobRecord& job : store.Query(filter)) rows.push_back(JobRow(job));
-    return {{"jobs", rows}, {"total", store.Count(filter)}, {"counts", CountsJson(store.Counts())}};
+    for (const store::JobRecord& job : store.jobs().Query(filter)) rows.push_back(JobRow(job));
+    return {{"jobs", rows}, {"total", store.jobs().Count(filter)}, {"counts", CountsJson(store.jobs().Counts())}};
   }
 
   void Report(const std::string& job_id, httplib::Response& response) {
     std::optional<store::JobRecord> job;
     {
       std::lock_guard lock(store_mutex);
-      job = store.FindStatus(job_id);
+      job = store.jobs().FindStatus(job_id);
       if (!job) return Refuse(response, 404, "no job has the id " + job_id);
       if (job->state != store::JobState::kDone)
         return Refuse(response, 409, "job " + job_id + " is " + store::ToString(job->state) +
                                          ": only a job that is done has a report");
-      if (store.ResultBytes(job_id) > kMaxReportResultBytes)
+      if (store.documents().ResultBytes(job_id) > kMaxReportResultBytes)
         return Refuse(response, 413, "the result of job " + job_id +
                                          " is too large to draw here: run `foid report " +
                                          job_id + " --out FILE` on a client");
@@ -272,7 +272,7 @@ struct HttpFront::Impl {
         std::string result;
         {
           std::lock_guard lock(store_mutex);
-          const std::optional<store::JobRecord> full = store.Find(job_id);
+          const std::optional<store::JobRecord> full = store.jobs().Find(job_id);
           if (full) result = full->result_json;
         }
         const json document = json::parse(result);

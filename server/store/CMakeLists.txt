@@ -1,5 +1,6 @@
 # The SQLite job store of foidd: connection, statement and transaction RAII, the schema and its
-# migrations, the job/unit store, the compressed documents and the one-daemon-per-database lock.
+# migrations, the job store and its parts (jobs, units, documents, parts, daemon id), the
+# compressed documents and the one-daemon-per-database lock.
 add_library(foid_store
   database_backup.cc
   database_check.cc
@@ -8,17 +9,22 @@ add_library(foid_store
   document_dictionary.cc
   document_pieces.cc
   job_filter.cc
-  job_parts.cc
-  job_upkeep.cc
-  daemon_identity.cc
+  job_prune.cc
   job_rows.cc
   job_state.cc
   job_store.cc
+  part_rows.cc
+  part_state.cc
   schema.cc
-  sqlite_failure.cc
   sqlite_database.cc
+  sqlite_failure.cc
   sqlite_statement.cc
   statement_cache.cc
+  stored_daemon_id.cc
+  stored_documents.cc
+  stored_jobs.cc
+  stored_parts.cc
+  stored_units.cc
   transaction.cc
 )
 target_include_directories(foid_store PUBLIC ${PROJECT_SOURCE_DIR})

@@ -9,7 +9,7 @@
 
 namespace foid::store {
 
-/// Which jobs JobStore::Query and Count return. Every field is optional; the set ones are
+/// Which jobs StoredJobs::Query and Count return. Every field is optional; the set ones are
 /// AND-combined. Results are newest first: created_at descending, later submission first on
 /// equal times. (The empty braces let GCC 12 accept designated initializers such as
 /// JobFilter{.kind = "design", .limit = 50} under -Wextra.)

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "server/store/job_state.h"
+#include "server/store/part_state.h"
 
 namespace foid::store {
 
@@ -46,14 +47,14 @@ struct PartRecord {
   int index = 0;
   int first_unit = 0, unit_count = 1;
   std::string daemon, peer_job;  // peer_job empty until the peer accepted the part
-  int state = 0;                 // 0 placed, 2 done, 3 taken back, 4 cancelled
+  PartState state = PartState::kPlaced;
 };
 
 /// A job as stored.
 struct JobRecord {
   std::string id, request_id, client_id, kind;
   JobState state = JobState::kQueued;
-  // result/error are empty until set. JobStore::Query leaves spec_json and result_json empty
+  // result/error are empty until set. StoredJobs::Query leaves spec_json and result_json empty
   // unless JobFilter::include_documents is set.
   std::string spec_json, result_json, error_json, message;
   double progress = 0;    // units_done / units_total while running; 1 when done
@@ -82,7 +83,7 @@ struct UnitRecord {
   int attempts = 0;         // times a worker claimed it
 };
 
-/// Which finished jobs JobStore::Prune removes: every condition given must hold.
+/// Which finished jobs StoredJobs::Prune removes: every condition given must hold.
 struct PruneFilter {
   double finished_before = 0;      ///< unix seconds: finished strictly before this
   std::optional<JobState> state{};  ///< done, failed or cancelled; unset: any of them
@@ -90,7 +91,7 @@ struct PruneFilter {
   int limit = 1000;                ///< at most this many in one call (one transaction)
 };
 
-/// A job JobStore::Prune removed (or, in a dry run, would remove).
+/// A job StoredJobs::Prune removed (or, in a dry run, would remove).
 struct PrunedJob {
   std::string id, kind;
   JobState state = JobState::kDone;

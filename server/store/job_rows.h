@@ -10,8 +10,11 @@
 #include "server/store/job_state.h"
 #include "server/store/sqlite_statement.h"
 
-// How jobs map to rows of the `jobs` table (schema.cc): internal to JobStore.
+// How jobs map to rows of the `jobs` table (schema.cc): internal to the store.
 namespace foid::store {
+
+/// The number a `state` column stores for `state` (JobState's fixed values).
+inline int StoredValue(JobState state) { return static_cast<int>(state); }
 
 /// The columns RecordFromRow reads, in its order; spec and result last, only when asked for.
 std::string JobColumns(bool with_documents);

@@ -42,6 +42,8 @@ std::optional<JobState> JobStateFromStoredValue(int value) {
   return std::nullopt;
 }
 
+std::string JobStateSql(JobState state) { return std::to_string(static_cast<int>(state)); }
+
 bool IsTerminal(JobState state) {
   return state == JobState::kDone || state == JobState::kFailed || state == JobState::kCancelled;
 }

@@ -128,7 +128,7 @@ CREATE INDEX job_parts_placed ON job_parts (job_id) WHERE state = 0;
 // host name and the database path, so a daemon in a new container (a new host name) on the
 // same volume answered for its jobs under another id (docker/test.sh caught it: the result
 // read back after the restart named another daemon). The file is the daemon: its first id
-// stays with it (JobStore::AdoptDaemonId).
+// stays with it (StoredDaemonId::Adopt).
 constexpr std::string_view kDaemonIdentity = R"sql(
 CREATE TABLE daemon_identity (
   singleton INTEGER PRIMARY KEY CHECK (singleton = 0),
@@ -136,7 +136,7 @@ CREATE TABLE daemon_identity (
 );
 )sql";
 
-// Version 4 → 5: the number of jobs in each state, kept by triggers. JobStore::Counts (every
+// Version 4 → 5: the number of jobs in each state, kept by triggers. StoredJobs::Counts (every
 // health request, and the daemon's announcement of its load every 0.25 s) ran a GROUP BY over
 // every job ever accepted: 41-49 ms at 10^6 jobs, measured with the sqlite3 shell on this
 // index, growing with the history. The triggers follow every write to jobs.state, whatever
@@ -167,7 +167,7 @@ END;
 // bytes so that a document's length is summed without reading its overflow pages; the table is
 // rebuilt for that order, its pieces copied as they are (encoding 0). The outputs of the units of
 // finished jobs are not copied: a job's result is assembled from them once, when its last unit
-// is done, and nothing reads them after (JobStore::Finish now removes them). From this version
+// is done, and nothing reads them after (StoredJobs::Finish now removes them). From this version
 // jobs.spec, too, may hold a BLOB, one zstd frame of the spec's text (job_rows.h, StoredSpec);
 // a TEXT value is the text itself, as every row before.
 static_assert(static_cast<int>(PieceEncoding::kText) == 0 &&
@@ -247,7 +247,7 @@ void MigrateSchema(SqliteDatabase& database) {
 
 void RequireIncrementalVacuum(SqliteDatabase& database) {
   // auto_vacuum keeps, for every page, where it may move to, so that PRAGMA
-  // incremental_vacuum can hand free pages back to the file system (JobStore::Prune). A file
+  // incremental_vacuum can hand free pages back to the file system (StoredJobs::Prune). A file
   // that has tables takes the mode only by being rebuilt.
   constexpr int kIncremental = 2;
   if (ReadPragmaInt(database, "auto_vacuum") == kIncremental) return;

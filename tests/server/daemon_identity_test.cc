@@ -22,7 +22,7 @@ TEST(DaemonIdentity, AFreshDatabaseKeepsTheDefaultIdOfItsFirstStart) {
   const std::string first = HealthId(daemon);
   ASSERT_EQ(daemon.Stop(), 0);
   // What the first start stored is what any later start adopts.
-  EXPECT_EQ(store::JobStore::Open(daemon.database()).AdoptDaemonId("another-00000000"), first);
+  EXPECT_EQ(store::JobStore::Open(daemon.database()).daemon_id().Adopt("another-00000000"), first);
   daemon.Start();
   EXPECT_EQ(HealthId(daemon), first);
 }
@@ -30,7 +30,7 @@ TEST(DaemonIdentity, AFreshDatabaseKeepsTheDefaultIdOfItsFirstStart) {
 TEST(DaemonIdentity, ADaemonAnswersUnderTheIdItsDatabaseKeepsNotItsHostName) {
   DaemonProcess daemon;
   // As if the database had been made by a daemon on another host (another container).
-  ASSERT_EQ(store::JobStore::Open(daemon.database()).AdoptDaemonId("elsewhere-0123abcd"),
+  ASSERT_EQ(store::JobStore::Open(daemon.database()).daemon_id().Adopt("elsewhere-0123abcd"),
             "elsewhere-0123abcd");
   daemon.Start();
   EXPECT_EQ(HealthId(daemon), "elsewhere-0123abcd");

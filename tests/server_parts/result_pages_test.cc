@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "core/invalid_argument.h"
+#include "server/store/job_store.h"
 #include "tests/store/store_test_support.h"
 
 namespace foid::server {
@@ -20,11 +21,11 @@ class ResultPagesTest : public ::testing::Test {
   // A finished job whose result is `document`.
   store::JobRecord FinishedJob(const std::string& document) {
     const std::string request_id = "r" + std::to_string(++jobs_);
-    const std::string id = store_.Submit(store::testing::DesignJob(request_id)).job.id;
-    store_.ClaimNextUnit();
-    store_.CompleteUnit(id, 0, "{}");
-    store_.Finish(id, store::JobState::kDone, document, "");
-    return *store_.FindStatus(id);
+    const std::string id = store_.jobs().Submit(store::testing::DesignJob(request_id)).job.id;
+    store_.units().ClaimNext();
+    store_.units().Complete(id, 0, "{}");
+    store_.jobs().Finish(id, store::JobState::kDone, document, "");
+    return *store_.jobs().FindStatus(id);
   }
 
   store::testing::TempDirectory directory_;
@@ -49,7 +50,7 @@ TEST_F(ResultPagesTest, PagesEndOnCharactersStayUnderTheBoundAndReassembleExactl
   int pages = 0;
   while (true) {
     const json body =
-        ResultReplyBody(store_, job, pages == 0 ? std::nullopt : std::optional(offset));
+        ResultReplyBody(store_.documents(), job, pages == 0 ? std::nullopt : std::optional(offset));
     ASSERT_TRUE(body.contains("page")) << "a 7 MiB result must be paged";
     EXPECT_LE(body.dump().size(), kMaxResultReplyBytes);  // dump() also proves valid UTF-8
     const json& page = body["page"];
@@ -67,10 +68,10 @@ TEST_F(ResultPagesTest, PagesEndOnCharactersStayUnderTheBoundAndReassembleExactl
 
 TEST_F(ResultPagesTest, ASmallResultIsTheDocumentItself) {
   const store::JobRecord job = FinishedJob(R"({"status":"done","result":{"x":1}})");
-  EXPECT_EQ(ResultReplyBody(store_, job, std::nullopt),
+  EXPECT_EQ(ResultReplyBody(store_.documents(), job, std::nullopt),
             json::parse(R"({"status":"done","result":{"x":1}})"));
   // Asked for by offset, it is one page.
-  const json page = ResultReplyBody(store_, job, 0)["page"];
+  const json page = ResultReplyBody(store_.documents(), job, 0)["page"];
   EXPECT_EQ(page["next_offset"], page["bytes"]);
 }
 
@@ -79,7 +80,7 @@ TEST_F(ResultPagesTest, AnOffsetInsideACharacterOrPastTheEndNamesTheField) {
   const std::int64_t inside = static_cast<std::int64_t>(std::string(R"({"a":")").size()) + 1;
   for (const std::int64_t offset : {inside, std::int64_t{-1}, std::int64_t{1000}}) {
     try {
-      ResultReplyBody(store_, job, offset);
+      ResultReplyBody(store_.documents(), job, offset);
       FAIL() << "offset " << offset << " was accepted";
     } catch (const InvalidArgument& error) {
       EXPECT_EQ(error.field(), "offset");

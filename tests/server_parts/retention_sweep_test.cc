@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "server/store/job_store.h"
 #include "server/store/sqlite_statement.h"
 #include "tests/store/store_test_support.h"
 
@@ -19,8 +20,8 @@ class RetentionSweepTest : public ::testing::Test {
 
   // A done job finished `days` ago.
   std::string FinishedDaysAgo(const std::string& request_id, double days) {
-    const std::string id = store_.Submit(store::testing::DesignJob(request_id)).job.id;
-    store_.Finish(id, JobState::kDone, "{}", "");
+    const std::string id = store_.jobs().Submit(store::testing::DesignJob(request_id)).job.id;
+    store_.jobs().Finish(id, JobState::kDone, "{}", "");
     store::SqliteDatabase database = store::SqliteDatabase::Open(path_);
     store::Statement update(database,
                             "UPDATE jobs SET finished_at = finished_at - :age WHERE id = :id");
@@ -38,22 +39,22 @@ TEST_F(RetentionSweepTest, PrunesJobsOlderThanTheRetentionOncePerInterval) {
   const std::string recent = FinishedDaysAgo("recent", 6);
   RetentionSweep sweep(7);
   const auto start = RetentionSweep::Clock::now();
-  EXPECT_EQ(sweep.Run(store_, start), 1u);
-  EXPECT_FALSE(store_.FindStatus(old_job).has_value());
-  EXPECT_TRUE(store_.FindStatus(recent).has_value());
+  EXPECT_EQ(sweep.Run(store_.jobs(), start), 1u);
+  EXPECT_FALSE(store_.jobs().FindStatus(old_job).has_value());
+  EXPECT_TRUE(store_.jobs().FindStatus(recent).has_value());
 
   const std::string older = FinishedDaysAgo("older", 9);
-  EXPECT_EQ(sweep.Run(store_, start + RetentionSweep::kInterval / 2), 0u);  // not due yet
-  EXPECT_TRUE(store_.FindStatus(older).has_value());
-  EXPECT_EQ(sweep.Run(store_, start + RetentionSweep::kInterval), 1u);
-  EXPECT_FALSE(store_.FindStatus(older).has_value());
+  EXPECT_EQ(sweep.Run(store_.jobs(), start + RetentionSweep::kInterval / 2), 0u);  // not due yet
+  EXPECT_TRUE(store_.jobs().FindStatus(older).has_value());
+  EXPECT_EQ(sweep.Run(store_.jobs(), start + RetentionSweep::kInterval), 1u);
+  EXPECT_FALSE(store_.jobs().FindStatus(older).has_value());
 }
 
 TEST_F(RetentionSweepTest, ZeroDaysKeepsEveryJob) {
   const std::string old_job = FinishedDaysAgo("old", 1000);
   RetentionSweep sweep(0);
-  EXPECT_EQ(sweep.Run(store_, RetentionSweep::Clock::now()), 0u);
-  EXPECT_TRUE(store_.FindStatus(old_job).has_value());
+  EXPECT_EQ(sweep.Run(store_.jobs(), RetentionSweep::Clock::now()), 0u);
+  EXPECT_TRUE(store_.jobs().FindStatus(old_job).has_value());
 }
 
 }  // namespace

@@ -27,7 +27,7 @@ using testing::TempDirectory;
 // A closed store with a few jobs: its WAL checkpointed into the file and removed.
 void WriteStore(const std::string& path, int jobs) {
   JobStore store = JobStore::Open(path);
-  for (int job = 0; job < jobs; ++job) store.Submit(DesignJob("job-" + std::to_string(job), 2));
+  for (int job = 0; job < jobs; ++job) store.jobs().Submit(DesignJob("job-" + std::to_string(job), 2));
 }
 
 StoreError CheckError(const std::string& path) {

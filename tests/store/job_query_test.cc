@@ -1,4 +1,4 @@
-// JobStore::Query and Count with every filter, and the query plans behind them.
+// StoredJobs::Query and Count with every filter, and the query plans behind them.
 #include <cmath>
 #include <iostream>
 #include <map>
@@ -45,26 +45,26 @@ class JobQueryTest : public ::testing::Test {
       job.objective = fixture.objective;
       job.power_bound_min = fixture.power_min;
       job.power_bound_max = fixture.power_max;
-      const JobRecord stored = store_.Submit(job).job;
+      const JobRecord stored = store_.jobs().Submit(job).job;
       ids_[fixture.name] = stored.id;
       names_[stored.id] = fixture.name;
       created_at_[fixture.name] = stored.created_at;
     }
     // j1 done, j2 running, j3 failed; the rest queued.
-    store_.ClaimNextUnit();
-    store_.ClaimNextUnit();
-    store_.CompleteUnit(ids_["j1"], 0, "{}");
-    store_.Finish(ids_["j1"], JobState::kDone, R"({"result":1})", "");
-    store_.Finish(ids_["j3"], JobState::kFailed, "", R"({"field":"f","rule":"r"})");
+    store_.units().ClaimNext();
+    store_.units().ClaimNext();
+    store_.units().Complete(ids_["j1"], 0, "{}");
+    store_.jobs().Finish(ids_["j1"], JobState::kDone, R"({"result":1})", "");
+    store_.jobs().Finish(ids_["j3"], JobState::kFailed, "", R"({"field":"f","rule":"r"})");
   }
 
   // The names of the jobs Query returns, checking on the way that Count agrees.
   std::vector<std::string> Names(JobFilter filter) {
     std::vector<std::string> names;
-    for (const JobRecord& job : store_.Query(filter)) names.push_back(names_[job.id]);
+    for (const JobRecord& job : store_.jobs().Query(filter)) names.push_back(names_[job.id]);
     filter.limit = 1000;
     filter.offset = 0;
-    EXPECT_EQ(store_.Count(filter), static_cast<int>(store_.Query(filter).size()));
+    EXPECT_EQ(store_.jobs().Count(filter), static_cast<int>(store_.jobs().Query(filter).size()));
     return names;
   }
 
@@ -85,7 +85,7 @@ TEST_F(JobQueryTest, NewestFirstWithPaging) {
   EXPECT_EQ(Names(page), (Names_{"j2", "j1"}));
   page.offset = 6;
   EXPECT_EQ(Names(page), Names_{});
-  EXPECT_EQ(store_.Count(page), 6);  // ignores limit and offset
+  EXPECT_EQ(store_.jobs().Count(page), 6);  // ignores limit and offset
   EXPECT_EQ(Names({.limit = 0}), Names_{});
 }
 
@@ -136,41 +136,41 @@ TEST_F(JobQueryTest, CombinesFiltersWithAnd) {
 }
 
 TEST_F(JobQueryTest, DocumentsOnlyWhenAskedFor) {
-  const std::vector<JobRecord> summaries = store_.Query({.state = JobState::kDone});
+  const std::vector<JobRecord> summaries = store_.jobs().Query({.state = JobState::kDone});
   ASSERT_EQ(summaries.size(), 1u);
   EXPECT_EQ(summaries[0].spec_json, "");
   EXPECT_EQ(summaries[0].result_json, "");
   EXPECT_EQ(summaries[0].request_id, "j1");
   EXPECT_EQ(summaries[0].progress, 1.0);
   const std::vector<JobRecord> full =
-      store_.Query({.state = JobState::kDone, .include_documents = true});
+      store_.jobs().Query({.state = JobState::kDone, .include_documents = true});
   EXPECT_EQ(full[0].spec_json, DesignJob("j1").spec_json);
   EXPECT_EQ(full[0].result_json, R"({"result":1})");
   // Errors are small and always included.
-  EXPECT_EQ(store_.Query({.state = JobState::kFailed})[0].error_json,
+  EXPECT_EQ(store_.jobs().Query({.state = JobState::kFailed})[0].error_json,
             R"({"field":"f","rule":"r"})");
 }
 
 TEST_F(JobQueryTest, PartsOfSpreadExperimentsOnlyWhenAskedFor) {
   NewJob part = DesignJob("part:d1:0123456789abcdef:0");
   part.kind = "experiment";
-  const JobRecord stored = store_.Submit(part).job;
+  const JobRecord stored = store_.jobs().Submit(part).job;
   names_[stored.id] = "part";
   EXPECT_EQ(Names({}), (Names_{"part", "j6", "j5", "j4", "j3", "j2", "j1"}));
   EXPECT_EQ(Names({.include_parts = false}), (Names_{"j6", "j5", "j4", "j3", "j2", "j1"}));
   EXPECT_EQ(Names({.kind = "experiment", .include_parts = false}), (Names_{"j3"}));
   // A request id that merely contains the prefix, or spells it in capitals, is no part's.
   for (const char* id : {"xpart:1", "PART:d1:j:0"}) {
-    const JobRecord other = store_.Submit(DesignJob(id)).job;
+    const JobRecord other = store_.jobs().Submit(DesignJob(id)).job;
     names_[other.id] = id;
   }
   EXPECT_EQ(Names({.include_parts = false, .limit = 2}), (Names_{"PART:d1:j:0", "xpart:1"}));
 }
 
 TEST_F(JobQueryTest, RejectsBadPaging) {
-  EXPECT_THROW(store_.Query({.limit = -1}), std::invalid_argument);
-  EXPECT_THROW(store_.Query({.offset = -1}), std::invalid_argument);
-  EXPECT_THROW(store_.Count({.alpha_min = std::nan("")}), std::invalid_argument);
+  EXPECT_THROW(store_.jobs().Query({.limit = -1}), std::invalid_argument);
+  EXPECT_THROW(store_.jobs().Query({.offset = -1}), std::invalid_argument);
+  EXPECT_THROW(store_.jobs().Count({.alpha_min = std::nan("")}), std::invalid_argument);
 }
 
 // The plans that the indices exist for. Printed for the record; the assertions pin the parts

@@ -48,13 +48,13 @@ TEST(JobStoreConcurrency, TwoConnectionsSubmitConcurrently) {
     JobStore store = JobStore::Open(path);
     for (int job = 0; job < kJobsPerThread; ++job) {
       const SubmitOutcome outcome =
-          store.Submit(DesignJob("t" + std::to_string(thread) + "-" + std::to_string(job), 2));
+          store.jobs().Submit(DesignJob("t" + std::to_string(thread) + "-" + std::to_string(job), 2));
       EXPECT_FALSE(outcome.duplicate);
       ids[thread].push_back(outcome.job.id);
     }
   }));
   JobStore store = JobStore::Open(path);
-  EXPECT_EQ(store.Count({}), 2 * kJobsPerThread);
+  EXPECT_EQ(store.jobs().Count({}), 2 * kJobsPerThread);
   std::set<std::string> unique(ids[0].begin(), ids[0].end());
   unique.insert(ids[1].begin(), ids[1].end());
   EXPECT_EQ(unique.size(), 2u * kJobsPerThread);
@@ -69,14 +69,14 @@ TEST(JobStoreConcurrency, ARequestIdRaceStoresOneJob) {
   ASSERT_NO_THROW(OnTwoThreads([&](int thread) {
     JobStore store = JobStore::Open(path);
     for (int request = 0; request < kRequests; ++request) {
-      outcomes[thread].push_back(store.Submit(DesignJob("same-" + std::to_string(request))));
+      outcomes[thread].push_back(store.jobs().Submit(DesignJob("same-" + std::to_string(request))));
     }
   }));
   for (int request = 0; request < kRequests; ++request) {
     EXPECT_EQ(outcomes[0][request].job.id, outcomes[1][request].job.id);
     EXPECT_NE(outcomes[0][request].duplicate, outcomes[1][request].duplicate);
   }
-  EXPECT_EQ(JobStore::Open(path).Count({}), kRequests);
+  EXPECT_EQ(JobStore::Open(path).jobs().Count({}), kRequests);
 }
 
 // Two schedulers claiming from one queue: every unit is handed out exactly once.
@@ -85,17 +85,17 @@ TEST(JobStoreConcurrency, EveryUnitIsClaimedOnce) {
   const std::string path = directory.File("jobs.sqlite");
   {
     JobStore store = JobStore::Open(path);
-    for (int job = 0; job < 20; ++job) store.Submit(DesignJob("job-" + std::to_string(job), 3));
+    for (int job = 0; job < 20; ++job) store.jobs().Submit(DesignJob("job-" + std::to_string(job), 3));
   }
   std::vector<std::pair<std::string, int>> claimed[2];
   int last_units[2] = {0, 0};
   ASSERT_NO_THROW(OnTwoThreads([&](int thread) {
     JobStore store = JobStore::Open(path);
-    while (const std::optional<UnitRecord> unit = store.ClaimNextUnit()) {
+    while (const std::optional<UnitRecord> unit = store.units().ClaimNext()) {
       claimed[thread].emplace_back(unit->job_id, unit->index);
-      if (store.CompleteUnit(unit->job_id, unit->index, "{}")) {
+      if (store.units().Complete(unit->job_id, unit->index, "{}")) {
         ++last_units[thread];
-        store.Finish(unit->job_id, JobState::kDone, "{}", "");
+        store.jobs().Finish(unit->job_id, JobState::kDone, "{}", "");
       }
     }
   }));
@@ -104,7 +104,7 @@ TEST(JobStoreConcurrency, EveryUnitIsClaimedOnce) {
   EXPECT_EQ(claimed[0].size() + claimed[1].size(), 60u);
   EXPECT_EQ(unique.size(), 60u);
   EXPECT_EQ(last_units[0] + last_units[1], 20);  // one "last unit" per job
-  EXPECT_EQ(JobStore::Open(path).Counts().done, 20);
+  EXPECT_EQ(JobStore::Open(path).jobs().Counts().done, 20);
 }
 
 // A process that is killed the moment Submit returns has still stored the job.
@@ -113,7 +113,7 @@ TEST(JobStoreConcurrency, ASubmittedJobSurvivesItsProcess) {
   const std::string path = directory.File("jobs.sqlite");
   ForkedChild child([&](auto report) {
     JobStore store = JobStore::Open(path);
-    report(store.Submit(DesignJob("durable", 2)).job.id);
+    report(store.jobs().Submit(DesignJob("durable", 2)).job.id);
     raise(SIGKILL);
     return 1;
   });
@@ -122,10 +122,10 @@ TEST(JobStoreConcurrency, ASubmittedJobSurvivesItsProcess) {
   const int status = child.Wait();
   ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
   JobStore fresh = JobStore::Open(path);
-  const std::optional<JobRecord> job = fresh.Find(id);
+  const std::optional<JobRecord> job = fresh.jobs().Find(id);
   ASSERT_TRUE(job.has_value());
   EXPECT_EQ(job->request_id, "durable");
-  EXPECT_EQ(fresh.Units(id).size(), 2u);
+  EXPECT_EQ(fresh.units().OfJob(id).size(), 2u);
 }
 
 TEST(JobStoreConcurrency, AnotherConnectionSeesASubmitAtOnce) {
@@ -133,10 +133,10 @@ TEST(JobStoreConcurrency, AnotherConnectionSeesASubmitAtOnce) {
   const std::string path = directory.File("jobs.sqlite");
   JobStore writer = JobStore::Open(path);
   JobStore reader = JobStore::Open(path);
-  const std::string id = writer.Submit(DesignJob("seen")).job.id;
-  ASSERT_TRUE(reader.Find(id).has_value());
-  EXPECT_EQ(reader.ClaimNextUnit()->job_id, id);
-  EXPECT_EQ(writer.Find(id)->state, JobState::kRunning);
+  const std::string id = writer.jobs().Submit(DesignJob("seen")).job.id;
+  ASSERT_TRUE(reader.jobs().Find(id).has_value());
+  EXPECT_EQ(reader.units().ClaimNext()->job_id, id);
+  EXPECT_EQ(writer.jobs().Find(id)->state, JobState::kRunning);
 }
 
 }  // namespace

@@ -31,7 +31,7 @@ std::optional<StoreError> SubmitUntilRefused(JobStore& store, std::vector<std::s
   for (int attempt = 0; attempt < attempts; ++attempt) {
     const std::string request = "fill-" + std::to_string(accepted.size());
     try {
-      store.Submit(DesignJob(request, 3));
+      store.jobs().Submit(DesignJob(request, 3));
       accepted.push_back(request);
     } catch (const StoreError& error) {
       return error;
@@ -43,10 +43,10 @@ std::optional<StoreError> SubmitUntilRefused(JobStore& store, std::vector<std::s
 // Every acknowledged job is there whole: its row and all its units.
 void ExpectWhole(JobStore& store, const std::vector<std::string>& accepted) {
   for (const std::string& request : accepted) {
-    const std::optional<JobRecord> job = store.FindByRequestId(request);
+    const std::optional<JobRecord> job = store.jobs().FindByRequestId(request);
     ASSERT_TRUE(job.has_value()) << request;
     EXPECT_EQ(job->spec_json, DesignJob(request, 3).spec_json);
-    EXPECT_EQ(store.Units(job->id).size(), 3u) << request;
+    EXPECT_EQ(store.units().OfJob(job->id).size(), 3u) << request;
   }
 }
 
@@ -78,12 +78,12 @@ TEST_F(JobStoreDiskFull, SubmitIsRefusedNamingTheCauseAndSucceedsOnceSpaceIsFree
   EXPECT_NE(message.find(" free on its file system; nothing is written until space is freed"), std::string::npos) << message;
   // Reads go on while the disk is full.
   ExpectWhole(store, accepted);
-  EXPECT_EQ(store.Counts().queued, static_cast<int>(accepted.size()));
-  EXPECT_FALSE(store.FindByRequestId("fill-" + std::to_string(accepted.size())).has_value());
+  EXPECT_EQ(store.jobs().Counts().queued, static_cast<int>(accepted.size()));
+  EXPECT_FALSE(store.jobs().FindByRequestId("fill-" + std::to_string(accepted.size())).has_value());
 
   std::filesystem::remove(ballast);
   const std::string retried = "fill-" + std::to_string(accepted.size());
-  EXPECT_FALSE(store.Submit(DesignJob(retried, 3)).duplicate);
+  EXPECT_FALSE(store.jobs().Submit(DesignJob(retried, 3)).duplicate);
   accepted.push_back(retried);
   ExpectWhole(store, accepted);
   EXPECT_NO_THROW(CheckDatabaseAtStart(path));
@@ -92,27 +92,27 @@ TEST_F(JobStoreDiskFull, SubmitIsRefusedNamingTheCauseAndSucceedsOnceSpaceIsFree
 TEST_F(JobStoreDiskFull, AUnitResultThatCannotBeStoredLeavesTheUnitRunningUntilItCan) {
   const std::string path = disk_.File("jobs.sqlite");
   JobStore store = JobStore::Open(path);
-  const SubmitOutcome job = store.Submit(DesignJob("job", 1));
-  const std::optional<UnitRecord> unit = store.ClaimNextUnit();
+  const SubmitOutcome job = store.jobs().Submit(DesignJob("job", 1));
+  const std::optional<UnitRecord> unit = store.units().ClaimNext();
   ASSERT_TRUE(unit.has_value());
   const std::string ballast = disk_.File("ballast");
   ASSERT_GT(test_support::FillToTheEdge(ballast), 0);
   // A result larger than any free page the file may still hold.
   const std::string output = R"({"result":")" + std::string(256 << 10, 'r') + R"("})";
   try {
-    store.CompleteUnit(job.job.id, 0, output);
+    store.units().Complete(job.job.id, 0, output);
     FAIL() << "the full disk took a 256 KiB result";
   } catch (const StoreError& error) {
     EXPECT_EQ(error.fault(), StoreFault::kDiskFull) << error.what();
   }
-  std::optional<JobRecord> status = store.FindStatus(job.job.id);
+  std::optional<JobRecord> status = store.jobs().FindStatus(job.job.id);
   ASSERT_TRUE(status.has_value());
   EXPECT_EQ(status->state, JobState::kRunning);
   EXPECT_EQ(status->units_done, 0);
 
   std::filesystem::remove(ballast);
-  EXPECT_TRUE(store.CompleteUnit(job.job.id, 0, output));
-  EXPECT_EQ(store.Units(job.job.id).at(0).result_json, output);
+  EXPECT_TRUE(store.units().Complete(job.job.id, 0, output));
+  EXPECT_EQ(store.units().OfJob(job.job.id).at(0).result_json, output);
 }
 
 }  // namespace

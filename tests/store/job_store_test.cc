@@ -22,9 +22,9 @@ class JobStoreTest : public ::testing::Test {
   JobStoreTest() : path_(directory_.File("jobs.sqlite")), store_(JobStore::Open(path_)) {}
 
   std::string SubmitDesign(const std::string& request_id, int units = 1) {
-    return store_.Submit(DesignJob(request_id, units)).job.id;
+    return store_.jobs().Submit(DesignJob(request_id, units)).job.id;
   }
-  JobState StateOf(const std::string& job_id) { return store_.Find(job_id)->state; }
+  JobState StateOf(const std::string& job_id) { return store_.jobs().Find(job_id)->state; }
 
   TempDirectory directory_;
   std::string path_;
@@ -32,9 +32,20 @@ class JobStoreTest : public ::testing::Test {
 };
 
 TEST_F(JobStoreTest, TheFirstAdoptedDaemonIdIsKeptForGoodAndOnDisk) {
-  EXPECT_EQ(store_.AdoptDaemonId("host-a-00000001"), "host-a-00000001");
-  EXPECT_EQ(store_.AdoptDaemonId("host-b-00000002"), "host-a-00000001");
-  EXPECT_EQ(JobStore::Open(path_).AdoptDaemonId("host-c-00000003"), "host-a-00000001");
+  EXPECT_EQ(store_.daemon_id().Adopt("host-a-00000001"), "host-a-00000001");
+  EXPECT_EQ(store_.daemon_id().Adopt("host-b-00000002"), "host-a-00000001");
+  EXPECT_EQ(JobStore::Open(path_).daemon_id().Adopt("host-c-00000003"), "host-a-00000001");
+}
+
+// A part handed out before its JobStore moved still reads and writes the same connection
+// (the scheduler and the HTTP front keep theirs in members that move).
+TEST_F(JobStoreTest, APartOutlivesAMoveOfItsStore) {
+  StoredJobs jobs = store_.jobs();
+  const std::string id = jobs.Submit(DesignJob("before", 2)).job.id;
+  JobStore moved = std::move(store_);
+  EXPECT_EQ(jobs.Find(id)->units_total, 2);
+  EXPECT_EQ(jobs.Submit(DesignJob("after")).duplicate, false);
+  EXPECT_EQ(moved.jobs().Count({}), 2);
 }
 
 TEST_F(JobStoreTest, SubmitThenFindRoundTrips) {
@@ -43,13 +54,13 @@ TEST_F(JobStoreTest, SubmitThenFindRoundTrips) {
   job.power_bound_min = 1.0;
   job.power_bound_max = 170.0;
   job.objective = "min-power";
-  const SubmitOutcome outcome = store_.Submit(job);
+  const SubmitOutcome outcome = store_.jobs().Submit(job);
   EXPECT_FALSE(outcome.duplicate);
   const JobRecord& submitted = outcome.job;
   EXPECT_EQ(submitted.id.size(), 16u);
   EXPECT_EQ(submitted.id.find_first_not_of("0123456789abcdef"), std::string::npos) << submitted.id;
 
-  const std::optional<JobRecord> found = store_.Find(submitted.id);
+  const std::optional<JobRecord> found = store_.jobs().Find(submitted.id);
   ASSERT_TRUE(found.has_value());
   EXPECT_EQ(found->id, submitted.id);
   EXPECT_EQ(found->request_id, "request-1");
@@ -76,7 +87,7 @@ TEST_F(JobStoreTest, SubmitThenFindRoundTrips) {
   EXPECT_EQ(found->units_total, 2);
   EXPECT_EQ(found->units_done, 0);
 
-  const std::vector<UnitRecord> units = store_.Units(submitted.id);
+  const std::vector<UnitRecord> units = store_.units().OfJob(submitted.id);
   ASSERT_EQ(units.size(), 2u);
   for (int index = 0; index < 2; ++index) {
     EXPECT_EQ(units[index].job_id, submitted.id);
@@ -86,7 +97,7 @@ TEST_F(JobStoreTest, SubmitThenFindRoundTrips) {
     EXPECT_EQ(units[index].result_json, "");
     EXPECT_EQ(units[index].attempts, 0);
   }
-  EXPECT_EQ(store_.Find("0123456789abcdef"), std::nullopt);
+  EXPECT_EQ(store_.jobs().Find("0123456789abcdef"), std::nullopt);
 }
 
 TEST_F(JobStoreTest, JobsWithoutOptionalFieldsStoreNulls) {
@@ -96,7 +107,7 @@ TEST_F(JobStoreTest, JobsWithoutOptionalFieldsStoreNulls) {
   job.objective = "";
   job.power_bound_min.reset();
   job.power_bound_max.reset();
-  const JobRecord stored = *store_.Find(store_.Submit(job).job.id);
+  const JobRecord stored = *store_.jobs().Find(store_.jobs().Submit(job).job.id);
   EXPECT_EQ(stored.alpha, std::nullopt);
   EXPECT_EQ(stored.objective, "");
   EXPECT_EQ(stored.power_bound_min, std::nullopt);
@@ -107,127 +118,49 @@ TEST_F(JobStoreTest, ASinglePowerBoundIsStoredAsARange) {
   NewJob job = DesignJob("request-1");
   job.power_bound_min.reset();
   job.power_bound_max = 500.0;
-  const JobRecord stored = store_.Submit(job).job;
+  const JobRecord stored = store_.jobs().Submit(job).job;
   EXPECT_EQ(stored.power_bound_min, 500.0);
   EXPECT_EQ(stored.power_bound_max, 500.0);
 }
 
 TEST_F(JobStoreTest, DuplicateRequestIdReturnsTheOriginal) {
-  const JobRecord original = store_.Submit(DesignJob("request-1", 2)).job;
+  const JobRecord original = store_.jobs().Submit(DesignJob("request-1", 2)).job;
   NewJob again = DesignJob("request-1", 5);
   again.spec_json = R"({"kind":"design","other":true})";
-  const SubmitOutcome outcome = store_.Submit(again);
+  const SubmitOutcome outcome = store_.jobs().Submit(again);
   EXPECT_TRUE(outcome.duplicate);
   EXPECT_EQ(outcome.job.id, original.id);
   EXPECT_EQ(outcome.job.spec_json, original.spec_json);
   EXPECT_EQ(outcome.job.units_total, 2);
-  EXPECT_EQ(store_.Count({}), 1);
-  EXPECT_EQ(store_.Units(original.id).size(), 2u);
+  EXPECT_EQ(store_.jobs().Count({}), 1);
+  EXPECT_EQ(store_.units().OfJob(original.id).size(), 2u);
   // Still a duplicate after the original has run.
-  store_.Finish(original.id, JobState::kDone, R"({"ok":1})", "");
-  EXPECT_TRUE(store_.Submit(again).duplicate);
+  store_.jobs().Finish(original.id, JobState::kDone, R"({"ok":1})", "");
+  EXPECT_TRUE(store_.jobs().Submit(again).duplicate);
 }
 
 TEST_F(JobStoreTest, RejectsInvalidJobsAndWritesNothing) {
   NewJob no_units = DesignJob("request-1", 0);
-  EXPECT_THROW(store_.Submit(no_units), std::invalid_argument);
-  EXPECT_THROW(store_.Submit(DesignJob("", 1)), std::invalid_argument);
+  EXPECT_THROW(store_.jobs().Submit(no_units), std::invalid_argument);
+  EXPECT_THROW(store_.jobs().Submit(DesignJob("", 1)), std::invalid_argument);
   NewJob reversed = DesignJob("request-2");
   reversed.power_bound_min = 10.0;
   reversed.power_bound_max = 1.0;
-  EXPECT_THROW(store_.Submit(reversed), std::invalid_argument);
+  EXPECT_THROW(store_.jobs().Submit(reversed), std::invalid_argument);
   NewJob not_a_number = DesignJob("request-3");
   not_a_number.alpha = std::nan("");
-  EXPECT_THROW(store_.Submit(not_a_number), std::invalid_argument);
+  EXPECT_THROW(store_.jobs().Submit(not_a_number), std::invalid_argument);
   NewJob negative_limit = DesignJob("request-4");
   negative_limit.time_limit_s = -1;
-  EXPECT_THROW(store_.Submit(negative_limit), std::invalid_argument);
-  EXPECT_EQ(store_.Count({}), 0);
-}
-
-TEST_F(JobStoreTest, ClaimsFifoAcrossJobsAndUnits) {
-  const std::string a = SubmitDesign("a", 2);
-  const std::string b = SubmitDesign("b", 1);
-  const std::string c = SubmitDesign("c", 2);
-  const std::vector<std::pair<std::string, int>> expected = {
-      {a, 0}, {a, 1}, {b, 0}, {c, 0}, {c, 1}};
-  for (const auto& [job_id, index] : expected) {
-    const std::optional<UnitRecord> unit = store_.ClaimNextUnit();
-    ASSERT_TRUE(unit.has_value());
-    EXPECT_EQ(unit->job_id, job_id);
-    EXPECT_EQ(unit->index, index);
-    EXPECT_EQ(unit->state, JobState::kRunning);
-    EXPECT_EQ(unit->attempts, 1);
-    EXPECT_EQ(unit->payload_json, R"({"unit":)" + std::to_string(index) + "}");
-  }
-  EXPECT_EQ(store_.ClaimNextUnit(), std::nullopt);
-  for (const std::string& job_id : {a, b, c}) {
-    const JobRecord job = *store_.Find(job_id);
-    EXPECT_EQ(job.state, JobState::kRunning);
-    EXPECT_EQ(job.attempts, 1) << "one queued → running step, however many units";
-    EXPECT_TRUE(job.started_at.has_value());
-    for (const UnitRecord& unit : store_.Units(job_id)) EXPECT_EQ(unit.state, JobState::kRunning);
-  }
-}
-
-TEST_F(JobStoreTest, ARequeuedUnitGoesBeforeLaterJobs) {
-  const std::string a = SubmitDesign("a", 1);
-  const std::string b = SubmitDesign("b", 1);
-  ASSERT_EQ(store_.ClaimNextUnit()->job_id, a);
-  const double started_at = *store_.Find(a)->started_at;
-  store_.RequeueUnit(a, 0);
-  EXPECT_EQ(store_.Units(a)[0].state, JobState::kQueued);
-  EXPECT_EQ(StateOf(a), JobState::kRunning);  // the job has started; only its unit waits again
-  const UnitRecord again = *store_.ClaimNextUnit();
-  EXPECT_EQ(again.job_id, a);
-  EXPECT_EQ(again.attempts, 2);
-  EXPECT_EQ(store_.Find(a)->started_at, started_at);
-  EXPECT_EQ(store_.Find(a)->attempts, 1);
-  EXPECT_EQ(store_.ClaimNextUnit()->job_id, b);
-  // Requeueing a unit that is not running changes nothing.
-  store_.Finish(b, JobState::kFailed, "", R"({"field":"x","rule":"y"})");
-  store_.RequeueUnit(b, 0);
-  EXPECT_EQ(store_.Units(b)[0].state, JobState::kCancelled);
-  EXPECT_THROW(store_.RequeueUnit(b, 1), std::invalid_argument);
-}
-
-TEST_F(JobStoreTest, CompletingTheLastUnitReturnsTrue) {
-  const std::string job_id = SubmitDesign("a", 3);
-  for (int claim = 0; claim < 3; ++claim) store_.ClaimNextUnit();
-  EXPECT_FALSE(store_.CompleteUnit(job_id, 0, R"({"r":0})"));
-  EXPECT_NEAR(store_.Find(job_id)->progress, 1.0 / 3.0, 1e-15);
-  EXPECT_FALSE(store_.CompleteUnit(job_id, 2, R"({"r":2})"));
-  EXPECT_NEAR(store_.Find(job_id)->progress, 2.0 / 3.0, 1e-15);
-  EXPECT_TRUE(store_.CompleteUnit(job_id, 1, R"({"r":1})"));
-  const JobRecord job = *store_.Find(job_id);
-  EXPECT_EQ(job.units_done, 3);
-  EXPECT_EQ(job.progress, 1.0);
-  EXPECT_EQ(job.state, JobState::kRunning);  // until the scheduler calls Finish
-  const std::vector<UnitRecord> units = store_.Units(job_id);
-  for (int index = 0; index < 3; ++index) {
-    EXPECT_EQ(units[index].state, JobState::kDone);
-    EXPECT_EQ(units[index].result_json, R"({"r":)" + std::to_string(index) + "}");
-  }
-  // A second report of a finished unit is ignored.
-  EXPECT_FALSE(store_.CompleteUnit(job_id, 1, R"({"r":"late"})"));
-  EXPECT_EQ(store_.Units(job_id)[1].result_json, R"({"r":1})");
-  EXPECT_EQ(store_.Find(job_id)->units_done, 3);
-  EXPECT_THROW(store_.CompleteUnit(job_id, 3, "{}"), std::invalid_argument);
-  EXPECT_THROW(store_.CompleteUnit("no-such-job", 0, "{}"), std::invalid_argument);
-}
-
-TEST_F(JobStoreTest, CompleteIgnoresAUnitThatWasNotClaimed) {
-  const std::string job_id = SubmitDesign("a", 2);
-  EXPECT_FALSE(store_.CompleteUnit(job_id, 0, "{}"));
-  EXPECT_EQ(store_.Units(job_id)[0].state, JobState::kQueued);
-  EXPECT_EQ(store_.Find(job_id)->units_done, 0);
+  EXPECT_THROW(store_.jobs().Submit(negative_limit), std::invalid_argument);
+  EXPECT_EQ(store_.jobs().Count({}), 0);
 }
 
 TEST_F(JobStoreTest, FinishIsTerminalOnce) {
   const std::string job_id = SubmitDesign("a", 1);
-  store_.ClaimNextUnit();
-  EXPECT_TRUE(store_.Finish(job_id, JobState::kDone, R"({"result":1})", ""));
-  const JobRecord done = *store_.Find(job_id);
+  store_.units().ClaimNext();
+  EXPECT_TRUE(store_.jobs().Finish(job_id, JobState::kDone, R"({"result":1})", ""));
+  const JobRecord done = *store_.jobs().Find(job_id);
   EXPECT_EQ(done.state, JobState::kDone);
   EXPECT_EQ(done.result_json, R"({"result":1})");
   EXPECT_EQ(done.error_json, "");
@@ -235,36 +168,36 @@ TEST_F(JobStoreTest, FinishIsTerminalOnce) {
   ASSERT_TRUE(done.finished_at.has_value());
   EXPECT_GE(*done.finished_at, *done.started_at);
 
-  EXPECT_FALSE(store_.Finish(job_id, JobState::kFailed, "", R"({"field":"f","rule":"r"})"));
-  const JobRecord after = *store_.Find(job_id);
+  EXPECT_FALSE(store_.jobs().Finish(job_id, JobState::kFailed, "", R"({"field":"f","rule":"r"})"));
+  const JobRecord after = *store_.jobs().Find(job_id);
   EXPECT_EQ(after.state, JobState::kDone);
   EXPECT_EQ(after.result_json, done.result_json);
   EXPECT_EQ(after.error_json, "");
   EXPECT_EQ(after.finished_at, done.finished_at);
 
-  EXPECT_THROW(store_.Finish(job_id, JobState::kRunning, "", ""), std::invalid_argument);
-  EXPECT_THROW(store_.Finish("no-such-job", JobState::kDone, "", ""), std::invalid_argument);
+  EXPECT_THROW(store_.jobs().Finish(job_id, JobState::kRunning, "", ""), std::invalid_argument);
+  EXPECT_THROW(store_.jobs().Finish("no-such-job", JobState::kDone, "", ""), std::invalid_argument);
 }
 
 TEST_F(JobStoreTest, FinishCancelsTheUnfinishedUnits) {
   const std::string job_id = SubmitDesign("a", 3);
-  store_.ClaimNextUnit();
-  store_.ClaimNextUnit();
-  store_.CompleteUnit(job_id, 0, R"({"r":0})");
+  store_.units().ClaimNext();
+  store_.units().ClaimNext();
+  store_.units().Complete(job_id, 0, R"({"r":0})");
   EXPECT_TRUE(
-      store_.Finish(job_id, JobState::kFailed, "", R"({"field":"design","rule":"infeasible"})"));
-  const std::vector<UnitRecord> units = store_.Units(job_id);
+      store_.jobs().Finish(job_id, JobState::kFailed, "", R"({"field":"design","rule":"infeasible"})"));
+  const std::vector<UnitRecord> units = store_.units().OfJob(job_id);
   EXPECT_EQ(units[0].state, JobState::kDone);
   EXPECT_EQ(units[1].state, JobState::kCancelled);  // was running
   EXPECT_EQ(units[2].state, JobState::kCancelled);  // was queued
-  const JobRecord failed = *store_.Find(job_id);
+  const JobRecord failed = *store_.jobs().Find(job_id);
   EXPECT_EQ(failed.state, JobState::kFailed);
   EXPECT_EQ(failed.error_json, R"({"field":"design","rule":"infeasible"})");
   EXPECT_NEAR(failed.progress, 1.0 / 3.0, 1e-15);  // progress stays where it was
   // The worker still running unit 1 reports late: ignored.
-  EXPECT_FALSE(store_.CompleteUnit(job_id, 1, "{}"));
-  EXPECT_EQ(store_.Units(job_id)[1].state, JobState::kCancelled);
-  EXPECT_EQ(store_.ClaimNextUnit(), std::nullopt);
+  EXPECT_FALSE(store_.units().Complete(job_id, 1, "{}"));
+  EXPECT_EQ(store_.units().OfJob(job_id)[1].state, JobState::kCancelled);
+  EXPECT_EQ(store_.units().ClaimNext(), std::nullopt);
 }
 
 TEST_F(JobStoreTest, CancelQueuedRunningTerminalAndUnknown) {
@@ -272,63 +205,63 @@ TEST_F(JobStoreTest, CancelQueuedRunningTerminalAndUnknown) {
   const std::string running = SubmitDesign("running", 1);
   const std::string done = SubmitDesign("done", 1);
   // Claim queued's units first: FIFO. Then cancel a fresh one for the queued case.
-  store_.ClaimNextUnit();
-  store_.ClaimNextUnit();
-  store_.ClaimNextUnit();
-  store_.ClaimNextUnit();
-  store_.CompleteUnit(done, 0, "{}");
-  store_.Finish(done, JobState::kDone, "{}", "");
+  store_.units().ClaimNext();
+  store_.units().ClaimNext();
+  store_.units().ClaimNext();
+  store_.units().ClaimNext();
+  store_.units().Complete(done, 0, "{}");
+  store_.jobs().Finish(done, JobState::kDone, "{}", "");
   const std::string fresh = SubmitDesign("fresh", 1);
 
-  EXPECT_EQ(store_.Cancel(fresh), JobState::kCancelled);
-  EXPECT_EQ(store_.Cancel(running), JobState::kCancelled);
-  EXPECT_EQ(store_.Cancel(done), JobState::kDone);
-  EXPECT_EQ(store_.Cancel("0000000000000000"), std::nullopt);
+  EXPECT_EQ(store_.jobs().Cancel(fresh), JobState::kCancelled);
+  EXPECT_EQ(store_.jobs().Cancel(running), JobState::kCancelled);
+  EXPECT_EQ(store_.jobs().Cancel(done), JobState::kDone);
+  EXPECT_EQ(store_.jobs().Cancel("0000000000000000"), std::nullopt);
 
-  const JobRecord cancelled = *store_.Find(running);
+  const JobRecord cancelled = *store_.jobs().Find(running);
   EXPECT_EQ(cancelled.state, JobState::kCancelled);
   EXPECT_EQ(cancelled.error_json, R"({"field":"job","rule":"cancelled by request"})");
   EXPECT_TRUE(cancelled.finished_at.has_value());
-  EXPECT_EQ(store_.Units(running)[0].state, JobState::kCancelled);
-  EXPECT_EQ(store_.Units(fresh)[0].state, JobState::kCancelled);
-  EXPECT_EQ(store_.Find(done)->error_json, "");
+  EXPECT_EQ(store_.units().OfJob(running)[0].state, JobState::kCancelled);
+  EXPECT_EQ(store_.units().OfJob(fresh)[0].state, JobState::kCancelled);
+  EXPECT_EQ(store_.jobs().Find(done)->error_json, "");
   // Cancelling twice is harmless and keeps the first outcome.
   const double finished_at = *cancelled.finished_at;
-  EXPECT_EQ(store_.Cancel(running), JobState::kCancelled);
-  EXPECT_EQ(store_.Find(running)->finished_at, finished_at);
+  EXPECT_EQ(store_.jobs().Cancel(running), JobState::kCancelled);
+  EXPECT_EQ(store_.jobs().Find(running)->finished_at, finished_at);
   EXPECT_EQ(StateOf(queued), JobState::kRunning);
 }
 
 TEST_F(JobStoreTest, RequeueInterruptedAfterReopening) {
   const std::string first = SubmitDesign("first", 2);
   const std::string second = SubmitDesign("second", 1);
-  store_.ClaimNextUnit();  // first/0
-  store_.ClaimNextUnit();  // first/1
-  store_.CompleteUnit(first, 1, R"({"r":1})");
-  const double started_at = *store_.Find(first)->started_at;
+  store_.units().ClaimNext();  // first/0
+  store_.units().ClaimNext();  // first/1
+  store_.units().Complete(first, 1, R"({"r":1})");
+  const double started_at = *store_.jobs().Find(first)->started_at;
   store_ = JobStore::Open(directory_.File("unrelated.sqlite"));  // drops the connection, no Finish
 
   JobStore reopened = JobStore::Open(path_);
-  EXPECT_EQ(reopened.Find(first)->state, JobState::kRunning);  // what the dead daemon left
-  EXPECT_EQ(reopened.RequeueInterrupted(), 1);
-  const JobRecord requeued = *reopened.Find(first);
+  EXPECT_EQ(reopened.jobs().Find(first)->state, JobState::kRunning);  // what the dead daemon left
+  EXPECT_EQ(reopened.jobs().RequeueInterrupted(), 1);
+  const JobRecord requeued = *reopened.jobs().Find(first);
   EXPECT_EQ(requeued.state, JobState::kQueued);
   EXPECT_EQ(requeued.units_done, 1);
-  const std::vector<UnitRecord> units = reopened.Units(first);
+  const std::vector<UnitRecord> units = reopened.units().OfJob(first);
   EXPECT_EQ(units[0].state, JobState::kQueued);
   EXPECT_EQ(units[0].attempts, 1);
   EXPECT_EQ(units[1].state, JobState::kDone);  // finished work is kept
-  EXPECT_EQ(reopened.Find(second)->state, JobState::kQueued);
+  EXPECT_EQ(reopened.jobs().Find(second)->state, JobState::kQueued);
 
-  const UnitRecord again = *reopened.ClaimNextUnit();
+  const UnitRecord again = *reopened.units().ClaimNext();
   EXPECT_EQ(again.job_id, first);
   EXPECT_EQ(again.index, 0);
   EXPECT_EQ(again.attempts, 2);
-  const JobRecord restarted = *reopened.Find(first);
+  const JobRecord restarted = *reopened.jobs().Find(first);
   EXPECT_EQ(restarted.attempts, 2);
   EXPECT_EQ(restarted.started_at, started_at);
-  EXPECT_TRUE(reopened.CompleteUnit(first, 0, R"({"r":0})"));
-  EXPECT_EQ(reopened.RequeueInterrupted(), 1);  // first is running again
+  EXPECT_TRUE(reopened.units().Complete(first, 0, R"({"r":0})"));
+  EXPECT_EQ(reopened.jobs().RequeueInterrupted(), 1);  // first is running again
 }
 
 // A real crash: a child process claims a unit and is killed with SIGKILL mid-job.
@@ -336,53 +269,53 @@ TEST_F(JobStoreTest, RequeueInterruptedAfterAKilledProcess) {
   const std::string job_id = SubmitDesign("a", 1);
   ForkedChild child([&](auto) {
     JobStore own = JobStore::Open(path_);
-    own.ClaimNextUnit();
+    own.units().ClaimNext();
     raise(SIGKILL);
     return 1;
   });
   const int status = child.Wait();
   ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
   JobStore reopened = JobStore::Open(path_);
-  EXPECT_EQ(reopened.Find(job_id)->state, JobState::kRunning);
-  EXPECT_EQ(reopened.RequeueInterrupted(), 1);
-  EXPECT_EQ(reopened.ClaimNextUnit()->attempts, 2);
+  EXPECT_EQ(reopened.jobs().Find(job_id)->state, JobState::kRunning);
+  EXPECT_EQ(reopened.jobs().RequeueInterrupted(), 1);
+  EXPECT_EQ(reopened.units().ClaimNext()->attempts, 2);
 }
 
 TEST_F(JobStoreTest, RequeueInterruptedSkipsAJobWhoseRowRefusesTheUpdate) {
   const std::string refusing = SubmitDesign("refusing", 1);
   const std::string other = SubmitDesign("other", 1);
-  store_.ClaimNextUnit();
-  store_.ClaimNextUnit();
+  store_.units().ClaimNext();
+  store_.units().ClaimNext();
   SqliteDatabase::Open(path_).Execute(
       "CREATE TRIGGER refuse BEFORE UPDATE ON jobs WHEN OLD.id = '" + refusing +
       "' BEGIN SELECT RAISE(ABORT, 'refused'); END;");
-  EXPECT_THROW(store_.RequeueInterrupted(), StoreError);  // all or nothing without `refused`
+  EXPECT_THROW(store_.jobs().RequeueInterrupted(), StoreError);  // all or nothing without `refused`
   std::vector<std::string> refused;
-  EXPECT_EQ(store_.RequeueInterrupted(&refused), 1);
+  EXPECT_EQ(store_.jobs().RequeueInterrupted(&refused), 1);
   ASSERT_EQ(refused.size(), 1u);
   EXPECT_EQ(refused[0].rfind(refusing + ": ", 0), 0u) << refused[0];
   EXPECT_NE(refused[0].find("refused"), std::string::npos) << refused[0];
   EXPECT_EQ(StateOf(other), JobState::kQueued);
   EXPECT_EQ(StateOf(refusing), JobState::kRunning);
   // The refusing job's unit stayed with its job (its transaction was rolled back whole).
-  EXPECT_EQ(store_.Units(refusing)[0].state, JobState::kRunning);
-  EXPECT_EQ(store_.ClaimNextUnit()->job_id, other);
+  EXPECT_EQ(store_.units().OfJob(refusing)[0].state, JobState::kRunning);
+  EXPECT_EQ(store_.units().ClaimNext()->job_id, other);
 }
 
 TEST_F(JobStoreTest, JobsAwaitingFinishAfterACrashBeforeFinish) {
   const std::string finished = SubmitDesign("finished", 1);
   const std::string pending = SubmitDesign("pending", 1);
   const std::string waiting = SubmitDesign("waiting", 1);
-  store_.ClaimNextUnit();
-  store_.ClaimNextUnit();
-  store_.CompleteUnit(finished, 0, "{}");
-  store_.Finish(finished, JobState::kDone, "{}", "");
-  EXPECT_TRUE(store_.CompleteUnit(pending, 0, R"({"r":0})"));
+  store_.units().ClaimNext();
+  store_.units().ClaimNext();
+  store_.units().Complete(finished, 0, "{}");
+  store_.jobs().Finish(finished, JobState::kDone, "{}", "");
+  EXPECT_TRUE(store_.units().Complete(pending, 0, R"({"r":0})"));
   // The daemon dies here, before Finish(pending).
-  EXPECT_EQ(store_.RequeueInterrupted(), 1);
-  EXPECT_EQ(store_.JobsAwaitingFinish(), std::vector<std::string>{pending});
-  EXPECT_EQ(store_.ClaimNextUnit()->job_id, waiting);
-  EXPECT_EQ(store_.ClaimNextUnit(), std::nullopt);
+  EXPECT_EQ(store_.jobs().RequeueInterrupted(), 1);
+  EXPECT_EQ(store_.jobs().AwaitingFinish(), std::vector<std::string>{pending});
+  EXPECT_EQ(store_.units().ClaimNext()->job_id, waiting);
+  EXPECT_EQ(store_.units().ClaimNext(), std::nullopt);
 }
 
 TEST_F(JobStoreTest, SetMessageAndCounts) {
@@ -391,14 +324,14 @@ TEST_F(JobStoreTest, SetMessageAndCounts) {
   const std::string c = SubmitDesign("c");
   SubmitDesign("d");
   SubmitDesign("e");
-  store_.SetMessage(a, "solving design 1 of 3");
-  EXPECT_EQ(store_.Find(a)->message, "solving design 1 of 3");
-  EXPECT_THROW(store_.SetMessage("no-such-job", "x"), std::invalid_argument);
-  store_.ClaimNextUnit();  // a
-  store_.ClaimNextUnit();  // b
-  store_.Finish(b, JobState::kFailed, "", "{}");
-  store_.Cancel(c);
-  const StateCounts counts = store_.Counts();
+  store_.jobs().SetMessage(a, "solving design 1 of 3");
+  EXPECT_EQ(store_.jobs().Find(a)->message, "solving design 1 of 3");
+  EXPECT_THROW(store_.jobs().SetMessage("no-such-job", "x"), std::invalid_argument);
+  store_.units().ClaimNext();  // a
+  store_.units().ClaimNext();  // b
+  store_.jobs().Finish(b, JobState::kFailed, "", "{}");
+  store_.jobs().Cancel(c);
+  const StateCounts counts = store_.jobs().Counts();
   EXPECT_EQ(counts.queued, 2);
   EXPECT_EQ(counts.running, 1);
   EXPECT_EQ(counts.done, 0);
@@ -420,7 +353,7 @@ TEST_F(JobStoreTest, CountsEqualARecountAfterEveryKindOfChange) {
                      &recount.cancelled};
       *slot[select.ColumnInt(0)] = select.ColumnInt(1);
     }
-    const StateCounts counts = store_.Counts();
+    const StateCounts counts = store_.jobs().Counts();
     EXPECT_EQ(counts.queued, recount.queued) << after;
     EXPECT_EQ(counts.running, recount.running) << after;
     EXPECT_EQ(counts.done, recount.done) << after;
@@ -432,26 +365,26 @@ TEST_F(JobStoreTest, CountsEqualARecountAfterEveryKindOfChange) {
   for (int i = 0; i < 6; ++i) jobs.push_back(SubmitDesign("r" + std::to_string(i), 2));
   SubmitDesign("r0", 2);  // a duplicate: no new row
   expect_recount("submits");
-  const std::optional<UnitRecord> first = store_.ClaimNextUnit();
+  const std::optional<UnitRecord> first = store_.units().ClaimNext();
   ASSERT_TRUE(first.has_value());
   expect_recount("a claim");
-  store_.CompleteUnit(first->job_id, first->index, R"({"u":0})");
-  const std::optional<UnitRecord> second = store_.ClaimNextUnit();
+  store_.units().Complete(first->job_id, first->index, R"({"u":0})");
+  const std::optional<UnitRecord> second = store_.units().ClaimNext();
   ASSERT_TRUE(second.has_value());
-  store_.CompleteUnit(second->job_id, second->index, R"({"u":1})");
-  ASSERT_TRUE(store_.Finish(first->job_id, JobState::kDone, R"({"r":1})", ""));
+  store_.units().Complete(second->job_id, second->index, R"({"u":1})");
+  ASSERT_TRUE(store_.jobs().Finish(first->job_id, JobState::kDone, R"({"r":1})", ""));
   expect_recount("a finish");
-  store_.ClaimNextUnit();
-  store_.Finish(jobs[1], JobState::kFailed, "", R"({"field":"x","rule":"y"})");
-  store_.Cancel(jobs[2]);
-  store_.Cancel(jobs[2]);  // already ended: no change
+  store_.units().ClaimNext();
+  store_.jobs().Finish(jobs[1], JobState::kFailed, "", R"({"field":"x","rule":"y"})");
+  store_.jobs().Cancel(jobs[2]);
+  store_.jobs().Cancel(jobs[2]);  // already ended: no change
   expect_recount("a failure and a cancel");
-  store_.ClaimNextUnit();
-  store_.ClaimNextUnit();
-  ASSERT_GT(store_.Counts().running, 0);
-  EXPECT_GT(JobStore::Open(path_).RequeueInterrupted(), 0);  // as a restart after a crash does
+  store_.units().ClaimNext();
+  store_.units().ClaimNext();
+  ASSERT_GT(store_.jobs().Counts().running, 0);
+  EXPECT_GT(JobStore::Open(path_).jobs().RequeueInterrupted(), 0);  // as a restart after a crash does
   expect_recount("a re-queue of interrupted jobs");
-  EXPECT_EQ(store_.Counts().running, 0);
+  EXPECT_EQ(store_.jobs().Counts().running, 0);
 }
 
 }  // namespace

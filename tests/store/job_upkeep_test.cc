@@ -22,16 +22,16 @@ class JobUpkeepTest : public ::testing::Test {
     failed_old_ = Finished("failed-old", JobState::kFailed, 200);
     cancelled_old_ = Finished("cancelled-old", JobState::kCancelled, 300);
     done_new_ = Finished("done-new", JobState::kDone, 5000);
-    running_ = store_.Submit(DesignJob("running")).job.id;
-    store_.ClaimNextUnit();
-    queued_ = store_.Submit(DesignJob("queued")).job.id;
+    running_ = store_.jobs().Submit(DesignJob("running")).job.id;
+    store_.units().ClaimNext();
+    queued_ = store_.jobs().Submit(DesignJob("queued")).job.id;
     SetFinishedAt(queued_, 1);  // whatever a row says, a queued or running job stays
     SetFinishedAt(running_, 1);
   }
 
   std::string Finished(const std::string& request_id, JobState state, double finished_at) {
-    const std::string id = store_.Submit(DesignJob(request_id)).job.id;
-    store_.Finish(id, state, R"({"result":")" + request_id + R"("})", "");
+    const std::string id = store_.jobs().Submit(DesignJob(request_id)).job.id;
+    store_.jobs().Finish(id, state, R"({"result":")" + request_id + R"("})", "");
     SetFinishedAt(id, finished_at);
     return id;
   }
@@ -62,7 +62,7 @@ class JobUpkeepTest : public ::testing::Test {
 };
 
 TEST_F(JobUpkeepTest, ADryRunListsTheOldFinishedJobsOldestFirstAndRemovesNothing) {
-  const std::vector<PrunedJob> listed = store_.Prune({.finished_before = 1000}, true);
+  const std::vector<PrunedJob> listed = store_.jobs().Prune({.finished_before = 1000}, true);
   EXPECT_EQ(Ids(listed), (std::vector<std::string>{done_old_, failed_old_, cancelled_old_}));
   EXPECT_EQ(listed[1].state, JobState::kFailed);
   EXPECT_EQ(listed[1].finished_at, 200);
@@ -70,15 +70,15 @@ TEST_F(JobUpkeepTest, ADryRunListsTheOldFinishedJobsOldestFirstAndRemovesNothing
 }
 
 TEST_F(JobUpkeepTest, RemovesTheJobWithItsUnitsAndDocumentsAndNeverAnUnfinishedOne) {
-  EXPECT_EQ(Ids(store_.Prune({.finished_before = 1e12}, false)),
+  EXPECT_EQ(Ids(store_.jobs().Prune({.finished_before = 1e12}, false)),
             (std::vector<std::string>{done_old_, failed_old_, cancelled_old_, done_new_}));
-  EXPECT_FALSE(store_.FindStatus(done_old_).has_value());
-  EXPECT_EQ(store_.FindStatus(queued_)->state, JobState::kQueued);
-  EXPECT_EQ(store_.FindStatus(running_)->state, JobState::kRunning);
+  EXPECT_FALSE(store_.jobs().FindStatus(done_old_).has_value());
+  EXPECT_EQ(store_.jobs().FindStatus(queued_)->state, JobState::kQueued);
+  EXPECT_EQ(store_.jobs().FindStatus(running_)->state, JobState::kRunning);
   EXPECT_EQ(Rows("jobs"), 2);
   EXPECT_EQ(Rows("job_units"), 2);
   EXPECT_EQ(Rows("document_pieces"), 0);
-  const StateCounts counts = store_.Counts();  // the triggers followed the deletes
+  const StateCounts counts = store_.jobs().Counts();  // the triggers followed the deletes
   EXPECT_EQ(counts.queued + counts.running, 2);
   EXPECT_EQ(counts.done + counts.failed + counts.cancelled, 0);
   SqliteDatabase database = SqliteDatabase::Open(path_);
@@ -88,18 +88,18 @@ TEST_F(JobUpkeepTest, RemovesTheJobWithItsUnitsAndDocumentsAndNeverAnUnfinishedO
 }
 
 TEST_F(JobUpkeepTest, FiltersByStateKindAndLimit) {
-  EXPECT_EQ(Ids(store_.Prune({.finished_before = 1e12, .state = JobState::kFailed}, true)),
+  EXPECT_EQ(Ids(store_.jobs().Prune({.finished_before = 1e12, .state = JobState::kFailed}, true)),
             std::vector<std::string>{failed_old_});
-  EXPECT_TRUE(store_.Prune({.finished_before = 1e12, .kind = "simulate"}, true).empty());
-  EXPECT_EQ(store_.Prune({.finished_before = 1e12, .kind = "design"}, true).size(), 4u);
-  EXPECT_EQ(Ids(store_.Prune({.finished_before = 1e12, .limit = 2}, false)),
+  EXPECT_TRUE(store_.jobs().Prune({.finished_before = 1e12, .kind = "simulate"}, true).empty());
+  EXPECT_EQ(store_.jobs().Prune({.finished_before = 1e12, .kind = "design"}, true).size(), 4u);
+  EXPECT_EQ(Ids(store_.jobs().Prune({.finished_before = 1e12, .limit = 2}, false)),
             (std::vector<std::string>{done_old_, failed_old_}));
   EXPECT_EQ(Rows("jobs"), 4);
 }
 
 TEST_F(JobUpkeepTest, RefusesAnUnfinishedStateNamingTheField) {
   try {
-    store_.Prune({.finished_before = 1e12, .state = JobState::kRunning}, true);
+    store_.jobs().Prune({.finished_before = 1e12, .state = JobState::kRunning}, true);
     FAIL() << "a running-state filter was accepted";
   } catch (const std::invalid_argument& error) {
     EXPECT_STREQ(error.what(), "state: must be done, failed or cancelled (got running)");
@@ -109,7 +109,7 @@ TEST_F(JobUpkeepTest, RefusesAnUnfinishedStateNamingTheField) {
 // A large unit output is removed when its job finishes; its pages beyond a reserve of 2048
 // go back to the file system at once, not only at the next prune.
 TEST_F(JobUpkeepTest, FinishingHandsBackTheFreedPagesBeyondAReserve) {
-  const std::optional<UnitRecord> unit = store_.ClaimNextUnit();  // `queued_`'s
+  const std::optional<UnitRecord> unit = store_.units().ClaimNext();  // `queued_`'s
   ASSERT_TRUE(unit.has_value());
   const std::string id = unit->job_id;
   std::string output = "[";
@@ -119,8 +119,8 @@ TEST_F(JobUpkeepTest, FinishingHandsBackTheFreedPagesBeyondAReserve) {
     output += std::to_string(state % 1000000007) + ",";
   }
   output += "0]";
-  ASSERT_TRUE(store_.CompleteUnit(id, 0, output));
-  ASSERT_TRUE(store_.Finish(id, JobState::kDone, R"({"small":true})", ""));
+  ASSERT_TRUE(store_.units().Complete(id, 0, output));
+  ASSERT_TRUE(store_.jobs().Finish(id, JobState::kDone, R"({"small":true})", ""));
   SqliteDatabase database = SqliteDatabase::Open(path_);
   Statement free_pages(database, "PRAGMA freelist_count");
   free_pages.Step();
@@ -131,10 +131,10 @@ TEST_F(JobUpkeepTest, ABackupOpensAsTheSameStore) {
   const std::string copy = directory_.File("copy.sqlite");
   store_.Backup(copy);
   JobStore restored = JobStore::Open(copy);
-  EXPECT_EQ(restored.Find(done_old_)->result_json, store_.Find(done_old_)->result_json);
-  EXPECT_EQ(restored.Find(done_old_)->spec_json, store_.Find(done_old_)->spec_json);
-  EXPECT_EQ(restored.FindStatus(running_)->state, JobState::kRunning);
-  EXPECT_EQ(restored.Counts().done, 2);
+  EXPECT_EQ(restored.jobs().Find(done_old_)->result_json, store_.jobs().Find(done_old_)->result_json);
+  EXPECT_EQ(restored.jobs().Find(done_old_)->spec_json, store_.jobs().Find(done_old_)->spec_json);
+  EXPECT_EQ(restored.jobs().FindStatus(running_)->state, JobState::kRunning);
+  EXPECT_EQ(restored.jobs().Counts().done, 2);
 }
 
 TEST_F(JobUpkeepTest, ABackupRefusesARelativeExistingOrHomelessFile) {

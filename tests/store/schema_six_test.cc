@@ -78,12 +78,12 @@ TEST(SchemaVersionSix, ServesTheOldPlainPiecesByteForByte) {
   WriteVersionFiveFile(path, result);
 
   JobStore store = JobStore::Open(path);
-  EXPECT_EQ(store.Find(kDone)->result_json, result);
-  EXPECT_EQ(store.ResultBytes(kDone), static_cast<std::int64_t>(result.size()));
+  EXPECT_EQ(store.jobs().Find(kDone)->result_json, result);
+  EXPECT_EQ(store.documents().ResultBytes(kDone), static_cast<std::int64_t>(result.size()));
   const auto piece = static_cast<std::int64_t>(kStoredPieceBytes);
-  EXPECT_EQ(store.ReadResultRange(kDone, piece - 5, 10), result.substr(kStoredPieceBytes - 5, 10));
-  EXPECT_EQ(store.Units(kDone)[0].result_json, "");  // a finished job's output: dropped
-  EXPECT_EQ(store.Units(kRunning)[0].result_json, R"({"unit":"kept"})");
+  EXPECT_EQ(store.documents().ReadResultRange(kDone, piece - 5, 10), result.substr(kStoredPieceBytes - 5, 10));
+  EXPECT_EQ(store.units().OfJob(kDone)[0].result_json, "");  // a finished job's output: dropped
+  EXPECT_EQ(store.units().OfJob(kRunning)[0].result_json, R"({"unit":"kept"})");
 
   SqliteDatabase database = SqliteDatabase::Open(path);
   EXPECT_EQ(SchemaVersion(database), 6);
@@ -102,13 +102,13 @@ TEST(SchemaVersionSix, AMigratedJobFinishesWithACompressedResult) {
   WriteVersionFiveFile(path, R"({"r":0})");
   JobStore store = JobStore::Open(path);
   const std::string result = LongResult();
-  ASSERT_TRUE(store.CompleteUnit(kRunning, 0, R"({"unit":"new"})"));
-  ASSERT_TRUE(store.Finish(kRunning, JobState::kDone, result, ""));
-  EXPECT_EQ(store.Find(kRunning)->result_json, result);
-  EXPECT_EQ(store.ResultBytes(kRunning), static_cast<std::int64_t>(result.size()));
+  ASSERT_TRUE(store.units().Complete(kRunning, 0, R"({"unit":"new"})"));
+  ASSERT_TRUE(store.jobs().Finish(kRunning, JobState::kDone, result, ""));
+  EXPECT_EQ(store.jobs().Find(kRunning)->result_json, result);
+  EXPECT_EQ(store.documents().ResultBytes(kRunning), static_cast<std::int64_t>(result.size()));
   for (const std::int64_t offset : {std::int64_t{0}, std::int64_t(kStoredPieceBytes) - 2,
                                     std::int64_t(2 * kStoredPieceBytes) + 700}) {
-    EXPECT_EQ(store.ReadResultRange(kRunning, offset, 100),
+    EXPECT_EQ(store.documents().ReadResultRange(kRunning, offset, 100),
               result.substr(static_cast<std::size_t>(offset), 100))
         << offset;
   }
@@ -130,13 +130,13 @@ TEST(SchemaVersionSix, SpecsAreStoredCompressedAndOldOnesStillRead) {
   const std::string path = directory.File("v5.sqlite");
   WriteVersionFiveFile(path, R"({"r":0})");
   JobStore store = JobStore::Open(path);
-  EXPECT_EQ(store.Find(kDone)->spec_json, "{}");
+  EXPECT_EQ(store.jobs().Find(kDone)->spec_json, "{}");
   NewJob job{.request_id = "r3", .kind = "simulate", .units = {"{}"}};
   job.spec_json = R"({"input":{"power":1000.0,"seed":11,"type":"white"},"kind":"simulate",)"
                   R"("model_ora":{"band":[0.1,100.0],"pairs":1},"noise_seed":7,"samples":20})";
-  const std::string id = store.Submit(job).job.id;
-  EXPECT_EQ(store.Find(id)->spec_json, job.spec_json);
-  EXPECT_EQ(store.FindByRequestId("r3")->spec_json, job.spec_json);
+  const std::string id = store.jobs().Submit(job).job.id;
+  EXPECT_EQ(store.jobs().Find(id)->spec_json, job.spec_json);
+  EXPECT_EQ(store.jobs().FindByRequestId("r3")->spec_json, job.spec_json);
   SqliteDatabase database = SqliteDatabase::Open(path);
   Statement spec(database, "SELECT typeof(spec), length(spec) FROM jobs WHERE id = :id");
   spec.Bind(":id", id);

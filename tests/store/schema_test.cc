@@ -188,18 +188,18 @@ TEST(SchemaVersionTwo, MovesResultsIntoPiecesByteForByte) {
   WriteVersionOneFile(path, long_result);
 
   JobStore store = JobStore::Open(path);  // migrates 1 → 2 (and 2 → 3)
-  const std::optional<JobRecord> done = store.Find("00000000000000aa");
+  const std::optional<JobRecord> done = store.jobs().Find("00000000000000aa");
   ASSERT_TRUE(done.has_value());
   EXPECT_EQ(done->result_json, long_result);
-  EXPECT_EQ(store.ResultBytes("00000000000000aa"), static_cast<std::int64_t>(long_result.size()));
+  EXPECT_EQ(store.documents().ResultBytes("00000000000000aa"), static_cast<std::int64_t>(long_result.size()));
   // The done job's unit outputs moved too, and the 5 → 6 step then dropped them (nothing
   // reads a finished job's outputs); the unit rows stay.
-  const std::vector<UnitRecord> units = store.Units("00000000000000aa");
+  const std::vector<UnitRecord> units = store.units().OfJob("00000000000000aa");
   ASSERT_EQ(units.size(), 2u);
   EXPECT_EQ(units[0].result_json, "");
   EXPECT_EQ(units[1].result_json, "");
-  EXPECT_EQ(store.Find("00000000000000bb")->result_json, "");
-  EXPECT_EQ(store.Units("00000000000000bb")[0].result_json, "");
+  EXPECT_EQ(store.jobs().Find("00000000000000bb")->result_json, "");
+  EXPECT_EQ(store.units().OfJob("00000000000000bb")[0].result_json, "");
 
   SqliteDatabase database = SqliteDatabase::Open(path);
   EXPECT_EQ(SchemaVersion(database), 6);  // and on to 3 (job_parts), 4 (daemon_identity), 5, 6
@@ -227,15 +227,15 @@ TEST(SchemaVersionTwo, AMigratedJobStillRunsToItsEnd) {
   JobStore store = JobStore::Open(path);
   // The queued job's units are claimed and completed through the version 2 code paths.
   for (int index = 0; index < 2; ++index) {
-    const std::optional<UnitRecord> unit = store.ClaimNextUnit();
+    const std::optional<UnitRecord> unit = store.units().ClaimNext();
     ASSERT_TRUE(unit.has_value());
     EXPECT_EQ(unit->job_id, "00000000000000bb");
-    EXPECT_EQ(store.CompleteUnit(unit->job_id, unit->index, R"({"u":)" + std::to_string(index) + "}"),
+    EXPECT_EQ(store.units().Complete(unit->job_id, unit->index, R"({"u":)" + std::to_string(index) + "}"),
               index == 1);
   }
-  ASSERT_TRUE(store.Finish("00000000000000bb", JobState::kDone, R"({"all":2})", ""));
-  EXPECT_EQ(store.Find("00000000000000bb")->result_json, R"({"all":2})");
-  EXPECT_EQ(store.Units("00000000000000bb")[1].result_json, "");  // Finish removes outputs
+  ASSERT_TRUE(store.jobs().Finish("00000000000000bb", JobState::kDone, R"({"all":2})", ""));
+  EXPECT_EQ(store.jobs().Find("00000000000000bb")->result_json, R"({"all":2})");
+  EXPECT_EQ(store.units().OfJob("00000000000000bb")[1].result_json, "");  // Finish removes outputs
 }
 
 // The 4 → 5 step counts the jobs a file already holds (one done, one queued here), and the
@@ -245,17 +245,17 @@ TEST(SchemaVersionFive, CountsTheJobsAlreadyStored) {
   const std::string path = directory.File("v1.sqlite");
   WriteVersionOneFile(path, R"({"r":0})");
   JobStore store = JobStore::Open(path);
-  StateCounts counts = store.Counts();
+  StateCounts counts = store.jobs().Counts();
   EXPECT_EQ(counts.queued, 1);
   EXPECT_EQ(counts.running, 0);
   EXPECT_EQ(counts.done, 1);
   EXPECT_EQ(counts.failed + counts.cancelled, 0);
-  ASSERT_TRUE(store.ClaimNextUnit().has_value());
-  counts = store.Counts();
+  ASSERT_TRUE(store.units().ClaimNext().has_value());
+  counts = store.jobs().Counts();
   EXPECT_EQ(counts.queued, 0);
   EXPECT_EQ(counts.running, 1);
-  store.Cancel("00000000000000bb");
-  counts = store.Counts();
+  store.jobs().Cancel("00000000000000bb");
+  counts = store.jobs().Counts();
   EXPECT_EQ(counts.running, 0);
   EXPECT_EQ(counts.cancelled, 1);
   EXPECT_EQ(counts.done, 1);

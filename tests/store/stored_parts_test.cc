@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "server/store/job_store.h"
+#include "server/store/store_error.h"
 #include "tests/store/store_test_support.h"
 
 namespace foid::store {
@@ -9,19 +10,19 @@ namespace {
 using testing::DesignJob;
 using testing::TempDirectory;
 
-class JobPartsTest : public ::testing::Test {
+class StoredPartsTest : public ::testing::Test {
  protected:
-  JobPartsTest() : path_(directory_.File("jobs.sqlite")), store_(JobStore::Open(path_)) {}
+  StoredPartsTest() : path_(directory_.File("jobs.sqlite")), store_(JobStore::Open(path_)) {}
 
   // Six units: 0-1 here, 2-3 on peer "b", 4-5 on peer "c".
   std::string SubmitSpread() {
     NewJob job = DesignJob("spread-1", 6);
     job.parts = {{2, 2, "b"}, {4, 2, "c"}};
-    return store_.Submit(job).job.id;
+    return store_.jobs().Submit(job).job.id;
   }
   std::vector<JobState> UnitStates(const std::string& job_id) {
     std::vector<JobState> states;
-    for (const UnitRecord& unit : store_.Units(job_id)) states.push_back(unit.state);
+    for (const UnitRecord& unit : store_.units().OfJob(job_id)) states.push_back(unit.state);
     return states;
   }
 
@@ -32,13 +33,13 @@ class JobPartsTest : public ::testing::Test {
 
 constexpr JobState kQ = JobState::kQueued, kR = JobState::kRunning, kD = JobState::kDone;
 
-TEST_F(JobPartsTest, APeersUnitsAreNeverClaimedHere) {
+TEST_F(StoredPartsTest, APeersUnitsAreNeverClaimedHere) {
   const std::string job = SubmitSpread();
   EXPECT_EQ(UnitStates(job), (std::vector<JobState>{kQ, kQ, kR, kR, kR, kR}));
-  EXPECT_EQ(store_.ClaimNextUnit()->index, 0);
-  EXPECT_EQ(store_.ClaimNextUnit()->index, 1);
-  EXPECT_FALSE(store_.ClaimNextUnit().has_value());
-  const std::vector<PartRecord> parts = store_.PlacedParts();
+  EXPECT_EQ(store_.units().ClaimNext()->index, 0);
+  EXPECT_EQ(store_.units().ClaimNext()->index, 1);
+  EXPECT_FALSE(store_.units().ClaimNext().has_value());
+  const std::vector<PartRecord> parts = store_.parts().Placed();
   ASSERT_EQ(parts.size(), 2u);
   EXPECT_EQ(parts[1].daemon, "c");
   EXPECT_EQ(parts[1].first_unit, 4);
@@ -46,66 +47,83 @@ TEST_F(JobPartsTest, APeersUnitsAreNeverClaimedHere) {
 }
 
 // A restart (or a clean stop) re-queues what this daemon's workers ran, not what a peer runs.
-TEST_F(JobPartsTest, RequeueInterruptedLeavesPlacedPartsToTheirPeers) {
+TEST_F(StoredPartsTest, RequeueInterruptedLeavesPlacedPartsToTheirPeers) {
   const std::string job = SubmitSpread();
-  store_.ClaimNextUnit();
-  EXPECT_EQ(store_.RequeueInterrupted(), 1);
+  store_.units().ClaimNext();
+  EXPECT_EQ(store_.jobs().RequeueInterrupted(), 1);
   EXPECT_EQ(UnitStates(job), (std::vector<JobState>{kQ, kQ, kR, kR, kR, kR}));
   std::vector<std::string> refused;
-  store_.ClaimNextUnit();
-  store_.RequeueInterrupted(&refused);
+  store_.units().ClaimNext();
+  store_.jobs().RequeueInterrupted(&refused);
   EXPECT_TRUE(refused.empty());
   EXPECT_EQ(UnitStates(job), (std::vector<JobState>{kQ, kQ, kR, kR, kR, kR}));
 }
 
-TEST_F(JobPartsTest, ATakenBackPartRunsHereAndItsCopyBecomesStale) {
+TEST_F(StoredPartsTest, ATakenBackPartRunsHereAndItsCopyBecomesStale) {
   const std::string job = SubmitSpread();
-  store_.SetPartPeerJob(job, 0, "peerjob");
-  store_.CompleteUnit(job, 2, "{}");  // one unit of the part recorded before a crash
-  store_.TakeBackPart(job, 0);
+  store_.parts().SetPeerJob(job, 0, "peerjob");
+  store_.units().Complete(job, 2, "{}");  // one unit of the part recorded before a crash
+  store_.parts().TakeBack(job, 0);
   EXPECT_EQ(UnitStates(job), (std::vector<JobState>{kQ, kQ, kD, kQ, kR, kR}));
-  ASSERT_EQ(store_.StaleParts().size(), 1u);
-  EXPECT_EQ(store_.StaleParts()[0].peer_job, "peerjob");
-  EXPECT_EQ(store_.PlacedParts().size(), 1u);
-  store_.TakeBackPart(job, 0);  // not placed any more: nothing changes
-  store_.SetPartPeerJob(job, 0, "");
-  EXPECT_TRUE(store_.StaleParts().empty());
-  // Closing part 1 leaves its units as CompleteUnit left them; a closed part is not reopened.
-  store_.ClosePart(job, 1, 2);
-  store_.TakeBackPart(job, 1);
-  EXPECT_EQ(store_.Parts(job)[1].state, 2);
-  EXPECT_TRUE(store_.PlacedParts().empty());
-  EXPECT_THROW(store_.ClosePart(job, 1, 3), std::invalid_argument);
+  ASSERT_EQ(store_.parts().Stale().size(), 1u);
+  EXPECT_EQ(store_.parts().Stale()[0].peer_job, "peerjob");
+  EXPECT_EQ(store_.parts().Placed().size(), 1u);
+  store_.parts().TakeBack(job, 0);  // not placed any more: nothing changes
+  store_.parts().SetPeerJob(job, 0, "");
+  EXPECT_TRUE(store_.parts().Stale().empty());
+  // Closing part 1 leaves its units as units().Complete left them; a closed part is not reopened.
+  store_.parts().Close(job, 1, PartState::kDone);
+  store_.parts().TakeBack(job, 1);
+  EXPECT_EQ(store_.parts().OfJob(job)[1].state, PartState::kDone);
+  EXPECT_TRUE(store_.parts().Placed().empty());
+  EXPECT_THROW(store_.parts().Close(job, 1, PartState::kTakenBack), std::invalid_argument);
 }
 
 // A part's outputs arrive at once: one commit for all its units, the part closed with them.
-TEST_F(JobPartsTest, CompletePartRecordsEveryOutputAndSaysWhenTheJobIsWhole) {
+TEST_F(StoredPartsTest, CompletePartRecordsEveryOutputAndSaysWhenTheJobIsWhole) {
   const std::string job = SubmitSpread();
-  EXPECT_THROW(store_.CompletePart(job, 0, {"{}"}), std::invalid_argument);  // one of two
-  EXPECT_EQ(store_.Parts(job)[0].state, 0);  // rolled back
-  EXPECT_FALSE(store_.CompletePart(job, 0, {R"({"u":2})", R"({"u":3})"}));
-  EXPECT_EQ(store_.Units(job)[3].result_json, R"({"u":3})");
-  EXPECT_EQ(store_.Parts(job)[0].state, 2);
-  EXPECT_FALSE(store_.CompletePart(job, 0, {"{}", "{}"}));  // not placed any more
-  EXPECT_EQ(store_.Units(job)[3].result_json, R"({"u":3})");
+  EXPECT_THROW(store_.parts().Complete(job, 0, {"{}"}), std::invalid_argument);  // one of two
+  EXPECT_EQ(store_.parts().OfJob(job)[0].state, PartState::kPlaced);  // rolled back
+  EXPECT_FALSE(store_.parts().Complete(job, 0, {R"({"u":2})", R"({"u":3})"}));
+  EXPECT_EQ(store_.units().OfJob(job)[3].result_json, R"({"u":3})");
+  EXPECT_EQ(store_.parts().OfJob(job)[0].state, PartState::kDone);
+  EXPECT_FALSE(store_.parts().Complete(job, 0, {"{}", "{}"}));  // not placed any more
+  EXPECT_EQ(store_.units().OfJob(job)[3].result_json, R"({"u":3})");
   for (int i = 0; i < 2; ++i) {
-    const std::optional<UnitRecord> unit = store_.ClaimNextUnit();
-    store_.CompleteUnit(job, unit->index, "{}");
+    const std::optional<UnitRecord> unit = store_.units().ClaimNext();
+    store_.units().Complete(job, unit->index, "{}");
   }
-  EXPECT_TRUE(store_.CompletePart(job, 1, {"{}", "{}"}));
-  EXPECT_EQ(store_.Find(job)->units_done, 6);
-  EXPECT_DOUBLE_EQ(store_.Find(job)->progress, 1.0);
+  EXPECT_TRUE(store_.parts().Complete(job, 1, {"{}", "{}"}));
+  EXPECT_EQ(store_.jobs().Find(job)->units_done, 6);
+  EXPECT_DOUBLE_EQ(store_.jobs().Find(job)->progress, 1.0);
 }
 
-TEST_F(JobPartsTest, PartsMustBeDisjointRangesWithinTheJob) {
+TEST_F(StoredPartsTest, PartsMustBeDisjointRangesWithinTheJob) {
   NewJob job = DesignJob("bad", 4);
   job.parts = {{2, 3, "b"}};
-  EXPECT_THROW(store_.Submit(job), std::invalid_argument);
+  EXPECT_THROW(store_.jobs().Submit(job), std::invalid_argument);
   job.parts = {{1, 2, "b"}, {2, 1, "c"}};
-  EXPECT_THROW(store_.Submit(job), std::invalid_argument);
+  EXPECT_THROW(store_.jobs().Submit(job), std::invalid_argument);
   job.parts = {{1, 1, ""}};
-  EXPECT_THROW(store_.Submit(job), std::invalid_argument);
-  EXPECT_FALSE(store_.FindByRequestId("bad").has_value());  // nothing written
+  EXPECT_THROW(store_.jobs().Submit(job), std::invalid_argument);
+  EXPECT_FALSE(store_.jobs().FindByRequestId("bad").has_value());  // nothing written
+}
+
+// A number that is no PartState (here past the CHECK that the schema puts on the column) is
+// refused when read, naming the column, rather than handed on as a part in no known state.
+TEST_F(StoredPartsTest, AStoredStateThatIsNoPartStateIsRefused) {
+  const std::string job = SubmitSpread();
+  SqliteDatabase::Open(path_).Execute(
+      "PRAGMA ignore_check_constraints = ON;"
+      " UPDATE job_parts SET state = 1 WHERE part_index = 0;");
+  try {
+    store_.parts().OfJob(job);
+    FAIL() << "a part in state 1 was read";
+  } catch (const StoreError& error) {
+    EXPECT_NE(std::string(error.what()).find("job_parts.state"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find(" 1 "), std::string::npos) << error.what();
+  }
+  EXPECT_EQ(store_.parts().Placed().size(), 1u);  // part 1, still placed, reads as it is
 }
 
 }  // namespace

@@ -1,0 +1,53 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "server/store/job_records.h"
+#include "server/store/sqlite_database.h"
+
+namespace foid::store {
+
+/// The units of a JobStore's jobs (schema.cc, job_units): the work queue. A unit's output is
+/// kept as a document (document_pieces) until its job is finished.
+///
+/// A view of its JobStore's connection (JobStore::units()): cheap to copy, used from the
+/// connection's thread while the JobStore lives. Caller mistakes throw std::invalid_argument;
+/// SQLite failures throw StoreError.
+class StoredUnits {
+ public:
+  explicit StoredUnits(SqliteDatabase& database) : database_(&database) {}
+
+  /// Takes the next unit to run: the lowest-index queued unit of the earliest-submitted job that
+  /// has one (FIFO by submission, then unit index). The unit becomes running with attempts + 1;
+  /// its job becomes running, and on that queued → running step gets attempts + 1 and, the first
+  /// time, started_at. nullopt when nothing is queued.
+  std::optional<UnitRecord> ClaimNext();
+
+  /// Records a running unit's output. Returns true when it was the job's last unfinished unit
+  /// (the caller then assembles the result and calls StoredJobs::Finish). A unit that is no
+  /// longer running (its job was cancelled or finished meanwhile) is left as it is and false
+  /// returned. Throws std::invalid_argument for an unknown unit.
+  bool Complete(const std::string& job_id, int index, const std::string& result_json);
+
+  /// A worker died running the unit: it goes back to queued (attempts kept). A unit that is not
+  /// running is left alone. Throws std::invalid_argument for an unknown unit.
+  void Requeue(const std::string& job_id, int index);
+
+  /// The job's units by index, with payloads and results (a finished job's units have none:
+  /// StoredJobs::Finish removes their outputs).
+  std::vector<UnitRecord> OfJob(const std::string& job_id);
+
+ private:
+  void RequireUnit(const std::string& job_id, int index);
+
+  SqliteDatabase* database_;
+};
+
+/// The SELECT with which StoredUnits::ClaimNext picks its unit, so that tests can EXPLAIN QUERY
+/// PLAN it.
+std::string_view NextQueuedUnitSql();
+
+}  // namespace foid::store
