@@ -234,7 +234,8 @@ Daemon::Daemon(DaemonOptions options) : parts_(std::make_unique<Parts>(options))
   parts_->Announce(/*force=*/true);
   // Before anything runs: a copy of a request that a peer already holds is superseded.
   const int superseded = SupersedeCopiesHeldByPeers(
-      parts_->store.jobs(), parts_->directory, parts_->participant, PeerSelf{parts_->id, parts_->started},
+      parts_->store.jobs(), parts_->directory, parts_->participant,
+      PeerSelf{parts_->id, parts_->started},
       std::chrono::milliseconds(static_cast<long long>(options.peer_discovery_s * 1000)));
   if (superseded > 0) {
     Log(LogLevel::kInfo, "jobs_superseded",

@@ -9,7 +9,7 @@ std::int64_t StoredDocuments::ResultBytes(const std::string& job_id) {
 }
 
 std::string StoredDocuments::ReadResultRange(const std::string& job_id, std::int64_t offset,
-                                      std::size_t max_bytes) {
+                                             std::size_t max_bytes) {
   return ReadDocumentRange(*database_, job_id, kJobResultDocument, offset, max_bytes);
 }
 

@@ -109,9 +109,9 @@ std::optional<JobRecord> StoredJobs::FindStatus(const std::string& job_id) {
 }
 
 std::optional<JobRecord> StoredJobs::FindByRequestId(const std::string& request_id,
-                                                   bool with_documents) {
+                                                     bool with_documents) {
   Statement select(*database_, "SELECT " + JobColumns(with_documents) +
-                                  " FROM jobs WHERE request_id = :request_id");
+                                   " FROM jobs WHERE request_id = :request_id");
   select.Bind(":request_id", request_id);
   if (!select.Step()) return std::nullopt;
   return RecordFromRow(select, with_documents);
@@ -123,7 +123,9 @@ std::vector<JobRecord> StoredJobs::Query(const JobFilter& filter) {
   std::vector<JobRecord> jobs;
   while (select.Step()) jobs.push_back(RecordFromRow(select, filter.include_documents));
   if (filter.include_documents) {
-    for (JobRecord& job : jobs) job.result_json = ReadDocument(*database_, job.id, kJobResultDocument);
+    for (JobRecord& job : jobs) {
+      job.result_json = ReadDocument(*database_, job.id, kJobResultDocument);
+    }
   }
   return jobs;
 }
@@ -179,7 +181,7 @@ int StoredJobs::RequeueInterrupted(std::vector<std::string>* refused) {
     try {
       Transaction transaction(*database_);
       Statement units(*database_, "UPDATE job_units SET state = :queued"
-                                 " WHERE job_id = :job_id AND state = :running AND " +
+                                  " WHERE job_id = :job_id AND state = :running AND " +
                                      NotOnAPeerSql());
       units.Bind(":queued", State(JobState::kQueued))
           .Bind(":running", State(JobState::kRunning))
@@ -227,7 +229,8 @@ std::optional<JobState> StoredJobs::ReadState(const std::string& job_id) {
 }
 
 void StoredJobs::FinishInTransaction(const std::string& job_id, JobState final_state,
-                                   const std::string& result_json, const std::string& error_json) {
+                                     const std::string& result_json,
+                                     const std::string& error_json) {
   Statement finish(*database_, R"sql(
       UPDATE jobs SET state = :state, error = :error, finished_at = :now,
                       progress = CASE WHEN :state = :done THEN 1.0 ELSE progress END
@@ -258,7 +261,7 @@ void StoredJobs::FinishInTransaction(const std::string& job_id, JobState final_s
 }
 
 bool StoredJobs::Finish(const std::string& job_id, JobState final_state,
-                      const std::string& result_json, const std::string& error_json) {
+                        const std::string& result_json, const std::string& error_json) {
   RequireJobArgument(
       IsTerminal(final_state), "final_state",
       std::string("must be done, failed or cancelled (got ") + ToString(final_state) + ")");
@@ -284,7 +287,8 @@ void StoredJobs::ReleaseFreePages() {
   if (excess > 0) database_->Execute("PRAGMA incremental_vacuum(" + std::to_string(excess) + ")");
 }
 
-std::optional<JobState> StoredJobs::Cancel(const std::string& job_id, const std::string& error_json) {
+std::optional<JobState> StoredJobs::Cancel(const std::string& job_id,
+                                           const std::string& error_json) {
   Transaction transaction(*database_);
   const std::optional<JobState> state = ReadState(job_id);
   if (!state || IsTerminal(*state)) return state;

@@ -30,30 +30,32 @@ std::vector<PartRecord> ReadParts(Statement& select) {
 
 std::vector<PartRecord> StoredParts::Placed() {
   Statement select(*database_, "SELECT " + std::string(kPartColumns) +
-                                  " FROM job_parts p JOIN jobs j ON j.id = p.job_id"
-                                  " WHERE p.state = " + PartStateSql(PartState::kPlaced) +
-                                  " ORDER BY j.seq, p.part_index");
+                                   " FROM job_parts p JOIN jobs j ON j.id = p.job_id"
+                                   " WHERE p.state = " + PartStateSql(PartState::kPlaced) +
+                                   " ORDER BY j.seq, p.part_index");
   return ReadParts(select);
 }
 
 std::vector<PartRecord> StoredParts::Stale() {
-  Statement select(*database_, "SELECT " + std::string(kPartColumns) +
-                                  " FROM job_parts p WHERE p.state = :taken_back AND p.peer_job != ''"
-                                  " ORDER BY p.job_id, p.part_index");
+  Statement select(*database_,
+                   "SELECT " + std::string(kPartColumns) +
+                       " FROM job_parts p WHERE p.state = :taken_back AND p.peer_job != ''"
+                       " ORDER BY p.job_id, p.part_index");
   select.Bind(":taken_back", StoredValue(PartState::kTakenBack));
   return ReadParts(select);
 }
 
 std::vector<PartRecord> StoredParts::OfJob(const std::string& job_id) {
-  Statement select(*database_, "SELECT " + std::string(kPartColumns) +
-                                  " FROM job_parts p WHERE p.job_id = :job_id ORDER BY p.part_index");
+  Statement select(*database_,
+                   "SELECT " + std::string(kPartColumns) +
+                       " FROM job_parts p WHERE p.job_id = :job_id ORDER BY p.part_index");
   select.Bind(":job_id", job_id);
   return ReadParts(select);
 }
 
 void StoredParts::SetPeerJob(const std::string& job_id, int index, const std::string& peer_job) {
   Statement update(*database_, "UPDATE job_parts SET peer_job = :peer_job"
-                              " WHERE job_id = :job_id AND part_index = :part_index");
+                               " WHERE job_id = :job_id AND part_index = :part_index");
   // (An empty peer_job on a taken-back part: its peer's copy was cancelled, or never known.)
   update.Bind(":peer_job", peer_job).Bind(":job_id", job_id).Bind(":part_index", index).Run();
 }
@@ -61,10 +63,11 @@ void StoredParts::SetPeerJob(const std::string& job_id, int index, const std::st
 void StoredParts::TakeBack(const std::string& job_id, int index) {
   Transaction transaction(*database_);
   Statement part(*database_, "UPDATE job_parts SET state = :taken_back WHERE job_id = :job_id"
-                            " AND part_index = :part_index AND state = :placed"
-                            " RETURNING first_unit, unit_count");
+                             " AND part_index = :part_index AND state = :placed"
+                             " RETURNING first_unit, unit_count");
   part.Bind(":taken_back", StoredValue(PartState::kTakenBack))
-      .Bind(":placed", StoredValue(PartState::kPlaced)).Bind(":job_id", job_id)
+      .Bind(":placed", StoredValue(PartState::kPlaced))
+      .Bind(":job_id", job_id)
       .Bind(":part_index", index);
   if (!part.Step()) return;  // not placed (any more): nothing to take back
   const int first = part.ColumnInt(0), count = part.ColumnInt(1);
@@ -83,11 +86,11 @@ void StoredParts::TakeBack(const std::string& job_id, int index) {
 }
 
 bool StoredParts::Complete(const std::string& job_id, int index,
-                            const std::vector<std::string>& outputs) {
+                           const std::vector<std::string>& outputs) {
   Transaction transaction(*database_);
   Statement part(*database_, "UPDATE job_parts SET state = :done WHERE job_id = :job_id"
-                            " AND part_index = :part_index AND state = :placed"
-                            " RETURNING first_unit, unit_count");
+                             " AND part_index = :part_index AND state = :placed"
+                             " RETURNING first_unit, unit_count");
   part.Bind(":done", StoredValue(PartState::kDone))
       .Bind(":placed", StoredValue(PartState::kPlaced))
       .Bind(":job_id", job_id)
@@ -129,9 +132,12 @@ void StoredParts::Close(const std::string& job_id, int index, PartState state) {
   RequireJobArgument(state == PartState::kDone || state == PartState::kCancelled, "state",
                      std::string("must be done or cancelled (got ") + ToString(state) + ")");
   Statement update(*database_, "UPDATE job_parts SET state = :state WHERE job_id = :job_id"
-                              " AND part_index = :part_index AND state = :placed");
-  update.Bind(":state", StoredValue(state)).Bind(":placed", StoredValue(PartState::kPlaced)).Bind(":job_id", job_id)
-      .Bind(":part_index", index).Run();
+                               " AND part_index = :part_index AND state = :placed");
+  update.Bind(":state", StoredValue(state))
+      .Bind(":placed", StoredValue(PartState::kPlaced))
+      .Bind(":job_id", job_id)
+      .Bind(":part_index", index)
+      .Run();
 }
 
 }  // namespace foid::store
