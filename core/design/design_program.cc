@@ -131,6 +131,9 @@ struct Formulation {
   Eigen::MatrixXd whitened_requirement;   // κṼ, empty without an application set
   const Eigen::MatrixXd* e_reference = nullptr;  // BuildDesignProgram's
   std::vector<WhitenedApplication> scenarios = {};  // of problem.scenarios, each by its own M_0^i
+  // P̃ = L⁻¹ P L⁻ᵀ / (N σ): the prior P in the units of M̃(X), since N M(c) + P =
+  // N σ L (M̃(X) + P̃) Lᵀ. Empty without a prior (so that no term changes a number).
+  Eigen::MatrixXd whitened_prior = {};
   int m = 0;
   int n = 0;
   double sigma = 1.0;
@@ -141,12 +144,20 @@ struct Formulation {
 // so that these right-hand sides are O(1) like the power row's. CSDP measures infeasibility
 // relative to ‖b‖; with κṼ/σ ∝ N in b, its point could overspend the power bound by 1e-6
 // (relative) and gain as much in E.
+// With a prior (nominal only): S = M̃(c) + P̃ − κṼ/(Nσ), so P̃ joins the right-hand side.
 void AddApplicationBlock(const Formulation& f, const WhitenedApplication& application,
-                         SemidefiniteProgram& sdp) {
+                         const Eigen::MatrixXd& whitened_prior, SemidefiniteProgram& sdp) {
   const int s = sdp.AddBlock(static_cast<int>(application.requirement.rows()));
-  ProgramBuilder(sdp).MatrixEqual(
-      s, 0, application.whitened, f.gram, 1.0,
-      -application.requirement / (f.sigma * static_cast<double>(f.problem.samples)));
+  Eigen::MatrixXd rhs =
+      -application.requirement / (f.sigma * static_cast<double>(f.problem.samples));
+  if (whitened_prior.size() > 0) rhs += whitened_prior;
+  ProgramBuilder(sdp).MatrixEqual(s, 0, application.whitened, f.gram, 1.0, rhs);
+}
+
+// The constant the information blocks of A and D equal beyond M̃(X): P̃, or 0 without a prior.
+Eigen::MatrixXd InformationOffset(const Formulation& f) {
+  if (f.whitened_prior.size() > 0) return f.whitened_prior;
+  return Eigen::MatrixXd::Zero(f.n, f.n);
 }
 
 // The power, spectrum and application constraints (the objective-independent part).
@@ -169,8 +180,9 @@ void AddConstraints(const Formulation& f, SemidefiniteProgram& sdp) {
     }
   }
   if (f.problem.application) {
-    AddApplicationBlock(f, {f.whitened, f.whitened_requirement}, sdp);
-    for (const WhitenedApplication& scenario : f.scenarios) AddApplicationBlock(f, scenario, sdp);
+    AddApplicationBlock(f, {f.whitened, f.whitened_requirement}, f.whitened_prior, sdp);
+    for (const WhitenedApplication& scenario : f.scenarios)
+      AddApplicationBlock(f, scenario, Eigen::MatrixXd(), sdp);
   }
 }
 
@@ -183,7 +195,7 @@ void AddAOptimalObjective(const Formulation& f, SemidefiniteProgram& sdp) {
   for (int p = 0; p < n; ++p) {
     for (int q = 0; q < n; ++q) sdp.AddConstraint(Element(z, q, n + p), q_matrix(p, q));
   }
-  ProgramBuilder(sdp).MatrixEqual(z, n, f.whitened, f.gram, 1.0, Eigen::MatrixXd::Zero(n, n));
+  ProgramBuilder(sdp).MatrixEqual(z, n, f.whitened, f.gram, 1.0, InformationOffset(f));
   for (int p = 0; p < n; ++p) Append(sdp.objective, Element(z, p, p));
 }
 
@@ -191,7 +203,7 @@ void AddDOptimalObjective(const Formulation& f, SemidefiniteProgram& sdp) {
   ProgramBuilder builder(sdp);
   const int n = f.n;
   const int b = sdp.AddBlock(2 * n);
-  builder.MatrixEqual(b, 0, f.whitened, f.gram, 1.0, Eigen::MatrixXd::Zero(n, n));
+  builder.MatrixEqual(b, 0, f.whitened, f.gram, 1.0, InformationOffset(f));
   std::vector<Expression> diagonal;
   for (int p = 0; p < n; ++p) {
     for (int q = p + 1; q < n; ++q) {
@@ -232,15 +244,23 @@ double AddEOptimalObjective(const Formulation& f, SemidefiniteProgram& sdp) {
           .eigenvalues()(0);
   const Eigen::MatrixXd inverse = inverse_factor * inverse_factor.transpose();
   const Eigen::MatrixXd p_matrix = lambda_min * 0.5 * (inverse + inverse.transpose());
+  // With a prior the LMI is on M(c) + P/(Nσ): its congruence L⁻¹ (P/(Nσ)) L⁻ᵀ is the rhs.
+  Eigen::MatrixXd prior_rhs = Eigen::MatrixXd::Zero(n, n);
+  if (f.whitened_prior.size() > 0) {
+    const Eigen::MatrixXd scaled =
+        inverse_factor * f.problem.prior_information * inverse_factor.transpose() /
+        (f.sigma * static_cast<double>(f.problem.samples));
+    prior_rhs = 0.5 * (scaled + scaled.transpose());
+  }
   const int s = sdp.AddBlock(n);
   const int t = sdp.AddBlock(1, true);
   for (int p = 0; p < n; ++p) {
     for (int q = p; q < n; ++q) {
-      // S_E(p,q) + τ P(p,q) − (L⁻¹M(c)L⁻ᵀ)(p,q) = 0
+      // S_E(p,q) + τ P(p,q) − (L⁻¹M(c)L⁻ᵀ)(p,q) = prior_rhs(p,q)
       Expression row = Element(s, p, q);
       Append(row, Element(t, 0, 0), p_matrix(p, q));
       Append(row, InformationEntry(whitened, f.gram, p, q), -1.0);
-      sdp.AddConstraint(std::move(row), 0.0);
+      sdp.AddConstraint(std::move(row), prior_rhs(p, q));
     }
   }
   Append(sdp.objective, Element(t, 0, 0), -1.0);
@@ -287,6 +307,12 @@ DesignProgram BuildDesignProgram(const FisherInformationBasis& basis,
   else program.scale = std::max(f.whitened_requirement.norm(), 1e-300) / problem.samples;
   program.scale *= scale_factor;
   f.sigma = program.scale;
+  if (problem.prior_information.size() > 0) {
+    const Eigen::MatrixXd p = f.inverse_factor * problem.prior_information *
+                              f.inverse_factor.transpose() /
+                              (f.sigma * static_cast<double>(problem.samples));
+    f.whitened_prior = 0.5 * (p + p.transpose());
+  }
 
   SemidefiniteProgram& sdp = program.sdp;
   program.gram_block = sdp.AddBlock(f.m);

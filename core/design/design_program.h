@@ -1,5 +1,6 @@
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "core/design/input_design.h"
@@ -31,6 +32,10 @@ struct DesignProgram {
 ///      input at the bound) or `e_reference`, the scaled FIM M(c/σ) of a near-optimal point;
 ///   min-power: minimize tr X_g.
 /// M̃_k = L⁻¹ M_k L⁻ᵀ with L Lᵀ = M_0; Ṽ = L⁻¹ V'' L⁻ᵀ.
+/// A prior P (problem.prior_information) is a constant of every information block: with
+/// P̃ = L⁻¹ P L⁻ᵀ/(Nσ) the application block reads N(M̃(c) + P̃) ⪰ κṼ/σ, A's and D's lower
+/// blocks M̃(c) + P̃, and E's LMI is on M(c) + P/(Nσ), all in units of the scaled per-sample
+/// information (N M(c) + P = N σ L (M̃(X) + P̃) Lᵀ).
 /// σ is the natural scale (the power bound, else the spectrum bound, else ‖κṼ‖/N) times
 /// `scale_factor`; a factor ≠ 1 gives the same design in other numbers (the recovery
 /// ladder's "rescaled program": the bounds' right-hand sides become 1/scale_factor while
@@ -41,6 +46,16 @@ DesignProgram BuildDesignProgram(const FisherInformationBasis& basis,
 
 /// Internal to DesignInput (defined in input_design.cc): the caller checks of the problem.
 void ValidateDesignProblem(const FisherInformationBasis& basis, const InputDesignProblem& problem);
+
+/// Throws InvalidArgument on `field` unless `prior` is parameters × parameters, finite,
+/// symmetric and positive semidefinite (to 1e-9 relative): an information matrix.
+void RequirePriorInformation(const Eigen::MatrixXd& prior, int parameters,
+                             const std::string& field);
+
+/// M(c) + P/N, the total information per sample of the design's N samples on top of
+/// problem.prior_information P (M(c) itself without a prior).
+Eigen::MatrixXd TotalInformationPerSample(const InputDesignProblem& problem,
+                                          const Eigen::MatrixXd& fim);
 
 /// Internal to DesignInput: the design-level check of a returned point. A point reported
 /// optimal or inaccurate whose relative primal residual exceeds 1e-6 (seen with DSDP on

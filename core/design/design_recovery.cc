@@ -153,7 +153,8 @@ void Ladder::RefineE(const LadderStep& step, const DesignProgram& program,
   const double bound = -solution.dual_objective * program.e_normalization * program.scale;
   const double value = design.objective_value;
   if (!(value > 0.0) || bound - value <= kEAccuracy * value) return;
-  const Eigen::MatrixXd reference = design.fim / program.scale;
+  // The total information is what the LMI constrains (M(c) itself without a prior).
+  const Eigen::MatrixXd reference = TotalInformationPerSample(problem_, design.fim) / program.scale;
   const DesignProgram refined =
       BuildDesignProgram(basis_, problem_, step.scale_factor, &reference);
   const SdpSolution second = Attempt(step, &refined, "E re-whitened at its first point");
@@ -178,6 +179,7 @@ Verdict Ladder::CertifyByLeastCostlyPower() {
     least_costly.samples = problem_.samples;
     least_costly.application = problem_.application;
     least_costly.scenarios = problem_.scenarios;  // a robust set is closed under c → s·c too
+    least_costly.prior_information = problem_.prior_information;  // P ⪰ 0: closed too
     const InputDesign design = Ladder(basis_, least_costly, options_).Run();
     for (SolverAttempt attempt : design.attempts) {
       attempt.variant = "least-costly power: " + attempt.variant;

@@ -34,7 +34,43 @@ void RequireHessian(const Eigen::MatrixXd& hessian, const FisherInformationBasis
           "must be positive semidefinite");
 }
 
+// The least s ≥ 0 with s·information + prior ⪰ required (λ_min is concave in s, so the set
+// of such s is an interval [s*, ∞)); infinity when none up to 1e300.
+double LeastSignalScale(const Eigen::MatrixXd& information, const Eigen::MatrixXd& prior,
+                        const Eigen::MatrixXd& required) {
+  const auto holds = [&](double s) { return MinEigenvalue(s * information + prior - required) >= 0.0; };
+  if (holds(0.0)) return 0.0;
+  double high = 1.0;
+  while (!holds(high)) {
+    if (high > 1e300) return std::numeric_limits<double>::infinity();
+    high *= 2.0;
+  }
+  double low = high / 2.0;
+  if (high == 1.0) low = 0.0;
+  while (high - low > 1e-12 * high) {
+    const double middle = 0.5 * (low + high);
+    (holds(middle) ? high : low) = middle;
+  }
+  return high;
+}
+
 }  // namespace
+
+void RequirePriorInformation(const Eigen::MatrixXd& prior, int parameters,
+                             const std::string& field) {
+  const auto n = static_cast<Eigen::Index>(parameters);
+  Require(prior.rows() == n && prior.cols() == n, field,
+          "must be " + std::to_string(n) + "×" + std::to_string(n) +
+              " (one row and column per free parameter, in the order of model.free; got " +
+              std::to_string(prior.rows()) + "×" + std::to_string(prior.cols()) + ")");
+  Require(prior.allFinite(), field, "must be finite");
+  Require((prior - prior.transpose()).norm() <= 1e-9 * (1.0 + prior.norm()), field,
+          "must be symmetric");
+  const double smallest = MinEigenvalue(prior);
+  Require(smallest >= -1e-9 * (1.0 + prior.norm()), field,
+          "must be positive semidefinite (an information matrix; its smallest eigenvalue is " +
+              FormatValue(smallest) + ")");
+}
 
 ApplicationRequirement ScenarioApplication(const ApplicationRequirement& nominal,
                                            const ScenarioRequirement& scenario) {
@@ -73,6 +109,14 @@ void ValidateDesignProblem(const FisherInformationBasis& basis, const InputDesig
             "must be in (0, 1) (got " + FormatValue(app.confidence) + ")");
     RequireHessian(app.hessian, basis, "design.application.hessian");
   }
+  if (problem.prior_information.size() > 0) {
+    RequirePriorInformation(problem.prior_information, static_cast<int>(basis.free.size()),
+                            "design.prior_information.fim");
+    // Each scenario is another model, with parameters of its own: the prior is about this one.
+    Require(problem.scenarios.empty(), "design.prior_information",
+            "cannot be combined with design.robust (the prior is information about the "
+            "nominal model's parameters, not the scenarios')");
+  }
   Require(problem.scenarios.empty() || problem.application, "design.robust",
           "needs design.application as a constraint (the scenarios extend its set)");
   for (std::size_t i = 0; i < problem.scenarios.size(); ++i) {
@@ -95,17 +139,24 @@ double ApplicationScale(const ApplicationRequirement& requirement, int parameter
 }
 
 ApplicationCheck CheckApplication(const FisherInformationBasis& basis, const std::vector<double>& c,
-                                  long samples, const ApplicationRequirement& requirement) {
-  return CheckApplicationInformation(FisherInformation(basis, c), c[0], samples, requirement);
+                                  long samples, const ApplicationRequirement& requirement,
+                                  const Eigen::MatrixXd& prior_information) {
+  return CheckApplicationInformation(FisherInformation(basis, c), c[0], samples, requirement,
+                                     prior_information);
 }
 
 ApplicationCheck CheckApplicationInformation(const Eigen::MatrixXd& fim, double power, long samples,
-                                             const ApplicationRequirement& requirement) {
+                                             const ApplicationRequirement& requirement,
+                                             const Eigen::MatrixXd& prior_information) {
   const int n = static_cast<int>(fim.rows());
   Require(requirement.hessian.rows() == n && requirement.hessian.cols() == n, "fim",
           "must match the application Hessian's size (" +
               std::to_string(requirement.hessian.rows()) + ")");
-  const Eigen::MatrixXd information = static_cast<double>(samples) * fim;
+  const bool has_prior = prior_information.size() > 0;
+  if (has_prior) RequirePriorInformation(prior_information, n, "prior_information");
+  const Eigen::MatrixXd signal_information = static_cast<double>(samples) * fim;
+  const Eigen::MatrixXd information =
+      has_prior ? Eigen::MatrixXd(signal_information + prior_information) : signal_information;
   const Eigen::MatrixXd required = ApplicationScale(requirement, n) * requirement.hessian;
   ApplicationCheck check;
   check.lmi_min_eigenvalue = MinEigenvalue(information - required);
@@ -126,7 +177,17 @@ ApplicationCheck CheckApplicationInformation(const Eigen::MatrixXd& fim, double 
   const double mu = largest > 0.0 ? 1.0 / largest : std::numeric_limits<double>::infinity();
   check.margin = mu - 1.0;
   check.power_needed = largest > 0.0 ? power / mu : 0.0;
+  if (has_prior) {
+    check.power_needed =
+        power * LeastSignalScale(signal_information, prior_information, required);
+  }
   return check;
+}
+
+Eigen::MatrixXd TotalInformationPerSample(const InputDesignProblem& problem,
+                                          const Eigen::MatrixXd& fim) {
+  if (problem.prior_information.size() == 0) return fim;
+  return fim + problem.prior_information / static_cast<double>(problem.samples);
 }
 
 void CheckDesignPoint(SdpSolution& solution) {
@@ -147,20 +208,22 @@ InputDesign DesignFromSolution(const FisherInformationBasis& basis,
   design.c = ExtractSpectrum(program, solution);
   design.power = design.c[0];
   design.fim = FisherInformation(basis, design.c);
-  const Eigen::LDLT<Eigen::MatrixXd> ldlt(design.fim);
+  const Eigen::MatrixXd total = TotalInformationPerSample(problem, design.fim);
+  const Eigen::LDLT<Eigen::MatrixXd> ldlt(total);
   design.covariance_bound =
-      ldlt.solve(Eigen::MatrixXd::Identity(design.fim.rows(), design.fim.cols())) /
+      ldlt.solve(Eigen::MatrixXd::Identity(total.rows(), total.cols())) /
       static_cast<double>(problem.samples);
   switch (problem.objective) {
     case DesignObjective::kMinPower: design.objective_value = design.power; break;
     case DesignObjective::kAOptimal: design.objective_value = design.covariance_bound.trace(); break;
     case DesignObjective::kDOptimal:
-      design.objective_value = std::log(std::max(design.fim.determinant(), 0.0));
+      design.objective_value = std::log(std::max(total.determinant(), 0.0));
       break;
-    case DesignObjective::kEOptimal: design.objective_value = MinEigenvalue(design.fim); break;
+    case DesignObjective::kEOptimal: design.objective_value = MinEigenvalue(total); break;
   }
   if (problem.application) {
-    design.application = CheckApplication(basis, design.c, problem.samples, *problem.application);
+    design.application = CheckApplication(basis, design.c, problem.samples, *problem.application,
+                                          problem.prior_information);
     for (const ScenarioRequirement& scenario : problem.scenarios) {
       design.scenario_checks.push_back(CheckApplication(
           scenario.basis, design.c, problem.samples,

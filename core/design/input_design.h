@@ -37,16 +37,25 @@ struct ApplicationCheck {
   double lmi_min_eigenvalue = 0.0;
 };
 
-/// Checks any spectrum (c) against the application requirement for N samples.
+/// Checks any spectrum (c) against the application requirement for N samples, on top of
+/// `prior_information` (total information already gathered, n×n; empty: none).
 ApplicationCheck CheckApplication(const FisherInformationBasis& basis, const std::vector<double>& c,
-                                  long samples, const ApplicationRequirement& requirement);
+                                  long samples, const ApplicationRequirement& requirement,
+                                  const Eigen::MatrixXd& prior_information = {});
 
 /// The same check for a per-sample information M of a signal of mean square `power` (e.g.
 /// RealizedFisherInformation of a played signal): power_needed = power / μ* is the power the
 /// same signal, scaled, needs. CheckApplication(basis, c, …) is this with M(c) and c_0.
 /// Throws InvalidArgument on "fim" unless M matches the Hessian's size.
+///
+/// With `prior_information` P (total, not per sample) the information checked is N M + P:
+/// margin is μ* − 1 of the pair (N M + P, κV''), and power_needed = s* · power with s* the
+/// least s ≥ 0 for which s N M + P ⪰ κV'' (the prior does not scale with the signal, so s*
+/// is found by bisection to a relative 1e-12; 0 when P alone meets the requirement, infinite
+/// when no s does).
 ApplicationCheck CheckApplicationInformation(const Eigen::MatrixXd& fim, double power, long samples,
-                                             const ApplicationRequirement& requirement);
+                                             const ApplicationRequirement& requirement,
+                                             const Eigen::MatrixXd& prior_information = {});
 
 struct InputDesignProblem {
   DesignObjective objective = DesignObjective::kAOptimal;
@@ -57,6 +66,12 @@ struct InputDesignProblem {
   /// Robust design: further models whose application sets the spectrum must satisfy too
   /// (each with the application's γ and confidence); needs `application`.
   std::vector<ScenarioRequirement> scenarios;
+  /// Information about the free parameters gathered before this experiment, in the FIM's
+  /// order (FisherInformationBasis::free): the total P = Σ_j N_j M_j of earlier experiments,
+  /// not per sample; symmetric PSD, n×n. Empty: none. The design then optimizes the total
+  /// P + N M(c): min-power the least c_0 with P + N M(c) ⪰ κV''; A, D, E the criterion of
+  /// (P + N M(c)) / N. A zero P is today's design, number for number.
+  Eigen::MatrixXd prior_information;
 };
 
 /// The requirement of a robust-design scenario: the nominal's γ and confidence, its V''.
@@ -101,9 +116,12 @@ struct InputDesign {
   std::string field = "design";
   std::vector<double> c;             ///< Φu(ω) = c_0 + 2 Σ c_k cos kω
   double power = 0.0;                ///< c_0
-  Eigen::MatrixXd fim;               ///< Per-sample M(c).
-  Eigen::MatrixXd covariance_bound;  ///< M(c)⁻¹ / N
-  double objective_value = 0.0;      ///< c_0, tr M⁻¹/N, log det M or λ_min M, from c.
+  Eigen::MatrixXd fim;               ///< Per-sample M(c) of the new experiment alone.
+  /// (N M(c) + P)⁻¹: M(c)⁻¹ / N without a prior P (problem.prior_information).
+  Eigen::MatrixXd covariance_bound;
+  /// c_0, or tr, log det or λ_min of the total per sample M_t = M(c) + P/N (tr M_t⁻¹/N for A),
+  /// from c. Without a prior M_t = M(c).
+  double objective_value = 0.0;
   std::optional<ApplicationCheck> application;
   /// CheckApplication of c on each of problem.scenarios, in order.
   std::vector<ApplicationCheck> scenario_checks;

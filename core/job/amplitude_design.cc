@@ -40,7 +40,7 @@ RealizedSignal Realize(const JobSpec& spec, const DiscreteOeModel& model, const 
 void Finish(const JobSpec& spec, const DiscreteOeModel& model, const std::vector<int>& free,
             const std::optional<ApplicationRequirement>& requirement, SignalDesign& out) {
   out.cost = CostOfSignal(out.signal, model, free, spec.noise_variance, out.designed.design.fim,
-                          requirement);
+                          requirement, PriorInformationOf(spec));
 }
 
 // The least-costly design, then the family's signal scaled to the least power whose realized
@@ -71,7 +71,14 @@ void DesignMinPower(const JobSpec& spec, const DiscreteOeModel& model, const std
   const Eigen::MatrixXd fim =
       RealizedFisherInformation(model, free, spec.noise_variance, signal.deviation, signal.lead_in);
   const ApplicationCheck check =
-      CheckApplicationInformation(fim, signal.sample_power, spec.samples, *requirement);
+      CheckApplicationInformation(fim, signal.sample_power, spec.samples, *requirement,
+                                  problem.prior_information);
+  if (check.power_needed == 0.0 && problem.prior_information.size() > 0) {
+    out.designed.error = JobError("design.prior_information",
+                                  "the prior information alone meets the application "
+                                  "requirement: no new experiment is needed");
+    return;
+  }
   if (!std::isfinite(check.power_needed) || check.power_needed <= 0.0) {
     out.designed.error = JobError(
         "design.signal.type",

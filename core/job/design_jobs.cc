@@ -65,6 +65,7 @@ InputDesignProblem DesignProblemOf(const JobSpec& spec, const Eigen::MatrixXd& h
   problem.samples = spec.samples;
   problem.power_bound = spec.design.power_bound;
   problem.spectrum_bound = spec.design.spectrum_bound;
+  problem.prior_information = PriorInformationOf(spec);
   if (spec.design.has_application && spec.design.constrain_application) {
     problem.application = Requirement(spec, hessian);
   }

@@ -2,6 +2,7 @@
 // file to one size a reader takes in).
 #include "core/job/design_section.h"
 
+#include "core/design/design_program.h"
 #include "core/invalid_argument.h"
 #include "core/job/min_power_section.h"
 #include "core/job/robust_section.h"
@@ -15,6 +16,46 @@ std::uint64_t ReadSeed(JsonObjectReader& reader, const std::string& key, std::ui
   Require(*seed >= 0, reader.PathOf(key), "must be a whole number >= 0");
   return static_cast<std::uint64_t>(*seed);
 }
+
+namespace {
+
+// A square matrix of finite numbers at `field` (a list of rows).
+Eigen::MatrixXd ReadSquareMatrix(const nlohmann::json& rows, const std::string& field) {
+  Require(rows.is_array() && !rows.empty(), field, "must be a square matrix (a list of rows)");
+  const auto n = static_cast<Eigen::Index>(rows.size());
+  Eigen::MatrixXd matrix(n, n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const std::string row_path = field + "[" + std::to_string(i) + "]";
+    Require(rows[i].is_array() && static_cast<Eigen::Index>(rows[i].size()) == n, row_path,
+            "must have " + std::to_string(n) + " entries (the matrix must be square)");
+    for (Eigen::Index j = 0; j < n; ++j)
+      matrix(i, j) = ReadFiniteNumber(rows[i][j], row_path + "[" + std::to_string(j) + "]");
+  }
+  return matrix;
+}
+
+// "design.prior_information": {"fim": n×n per sample, "samples": N_p}. Its size against the
+// model's free parameters is checked when the model is built (ValidateDesignProblem).
+void ReadPriorInformation(JsonObjectReader prior, JobSpec& spec) {
+  PriorInformationSpec out;
+  out.fim = ReadSquareMatrix(prior.Value("fim"), "design.prior_information.fim");
+  RequirePriorInformation(out.fim, static_cast<int>(out.fim.rows()), "design.prior_information.fim");
+  const std::int64_t samples = prior.Integer("samples");
+  Require(samples >= 1 && samples <= 1'000'000'000, "design.prior_information.samples",
+          "must be a whole number of samples from 1 to 10^9 (got " + std::to_string(samples) + ")");
+  out.samples = samples;
+  prior.Finish();
+  Require(!spec.design.robust, "design.prior_information",
+          "cannot be combined with design.robust (the prior is information about the nominal "
+          "model's parameters, not the scenarios')");
+  Require(!(spec.design.objective == DesignObjective::kMinPower && spec.design.signal.amplitude_bound),
+          "design.prior_information",
+          "a min-power design under design.signal.amplitude_bound is not supported with prior "
+          "information yet; use design.power_bound or no amplitude bound");
+  spec.design.prior_information = std::move(out);
+}
+
+}  // namespace
 
 void ReadDesignSection(JsonObjectReader design, JobSpec& spec) {
   DesignSpec& out = spec.design;
@@ -82,18 +123,7 @@ void ReadDesignSection(JsonObjectReader design, JobSpec& spec) {
                     : criterion == "frequency-error" ? DesignCriterion::kFrequencyError
                                                      : DesignCriterion::kRelativeFrequencyError;
     if (out.criterion == DesignCriterion::kHessian) {
-      const nlohmann::json& rows = application.Value("hessian");
-      Require(rows.is_array() && !rows.empty(), "design.application.hessian",
-              "must be a square matrix (a list of rows)");
-      const auto n = static_cast<Eigen::Index>(rows.size());
-      out.hessian.resize(n, n);
-      for (Eigen::Index i = 0; i < n; ++i) {
-        const std::string row_path = "design.application.hessian[" + std::to_string(i) + "]";
-        Require(rows[i].is_array() && static_cast<Eigen::Index>(rows[i].size()) == n, row_path,
-                "must have " + std::to_string(n) + " entries (the matrix must be square)");
-        for (Eigen::Index j = 0; j < n; ++j)
-          out.hessian(i, j) = ReadFiniteNumber(rows[i][j], row_path + "[" + std::to_string(j) + "]");
-      }
+      out.hessian = ReadSquareMatrix(application.Value("hessian"), "design.application.hessian");
     } else {
       Require(!application.Has("hessian"), "design.application.hessian",
               "is only used with criterion \"hessian\"");
@@ -104,7 +134,15 @@ void ReadDesignSection(JsonObjectReader design, JobSpec& spec) {
   design.Accept("application");
   if (design.Has("robust")) ReadRobustSection(design.Object("robust"), spec);
   design.Accept("robust");
+  if (design.Has("prior_information")) ReadPriorInformation(design.Object("prior_information"), spec);
+  design.Accept("prior_information");
   design.Finish();
+}
+
+Eigen::MatrixXd PriorInformationOf(const JobSpec& spec) {
+  if (!spec.design.prior_information) return {};
+  const PriorInformationSpec& prior = *spec.design.prior_information;
+  return static_cast<double>(prior.samples) * prior.fim;
 }
 
 void ReadExperimentSection(JsonObjectReader experiment, JobSpec& spec) {

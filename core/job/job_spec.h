@@ -56,6 +56,13 @@ struct InputSpec {
 /// computed from the model by a frequency-error criterion, or given in the spec.
 enum class DesignCriterion { kRelativeFrequencyError, kFrequencyError, kHessian };
 
+/// Information gathered before a design: the per-sample Fisher information `fim` over the
+/// free parameters (in model.free's order) of `samples` samples; the total is samples · fim.
+struct PriorInformationSpec {
+  Eigen::MatrixXd fim;
+  std::int64_t samples = 0;
+};
+
 struct DesignSpec {
   DesignObjective objective = DesignObjective::kAOptimal;
   int fir_length = 20;
@@ -77,6 +84,8 @@ struct DesignSpec {
   /// "design.signal.lead_in"; unset: DefaultLeadIn of the model (core/job/signal_section.h).
   std::optional<std::size_t> signal_lead_in;
   std::optional<RobustSpec> robust;  ///< "design.robust": scenarios of α (robust design).
+  /// "design.prior_information": what earlier experiments told about the free parameters.
+  std::optional<PriorInformationSpec> prior_information;
 };
 
 /// What an experiment computes: a table of Monte-Carlo rows, one per power bound, or the
@@ -139,6 +148,10 @@ struct JobSpec {
 /// Parses and validates a job. Throws InvalidArgument naming the field and the rule for
 /// any violation: unknown fields, wrong types, values out of range (see docs/job-spec.md "Fields").
 JobSpec ParseJobSpec(const nlohmann::json& document);
+
+/// Total prior information samples · fim of the spec's design (InputDesignProblem::
+/// prior_information), or an empty matrix without one.
+Eigen::MatrixXd PriorInformationOf(const JobSpec& spec);
 
 /// Parses only what `foid model` needs: plant, model_ora and sampling_time (other fields
 /// of a full job spec are accepted, so one file serves both commands).

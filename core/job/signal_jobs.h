@@ -23,10 +23,12 @@ struct SignalCost {
 };
 
 /// The cost of `signal` for the OE model (θ0, `free`, λ0) over its N samples, compared with
-/// the designed per-sample information `designed_fim`.
+/// the designed per-sample information `designed_fim`; the application is checked on the
+/// signal's information plus `prior_information` (total, empty: none).
 SignalCost CostOfSignal(const RealizedSignal& signal, const DiscreteOeModel& model,
                         const std::vector<int>& free, double noise_variance,
                         const Eigen::MatrixXd& designed_fim,
-                        const std::optional<ApplicationRequirement>& requirement);
+                        const std::optional<ApplicationRequirement>& requirement,
+                        const Eigen::MatrixXd& prior_information = {});
 
 }  // namespace foid
