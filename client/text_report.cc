@@ -1,6 +1,7 @@
 #include "client/text_report.h"
 
 #include "client/advice_report.h"
+#include "client/campaign_report.h"
 #include "client/counted_noun.h"
 #include "client/min_power_report.h"
 #include "client/parameter_names.h"
@@ -297,6 +298,7 @@ void PrintJobResult(const json& result, std::ostream& out) {
     else PrintMonteCarlo(model, body["monte_carlo"], out);
   }
   if (body.contains("advice")) PrintAdvice(body["advice"], out);
+  if (body.contains("rounds") && body.contains("totals")) PrintCampaign(body, out);
   if (body.contains("preprocess") && body["preprocess"]["method"] != "none")
     out << "  data preprocessed: " << body["preprocess"]["method"].get<std::string>() << "\n";
   for (const json& warning : body.value("warnings", json::array()))

@@ -47,11 +47,6 @@ DesignProgram BuildDesignProgram(const FisherInformationBasis& basis,
 /// Internal to DesignInput (defined in input_design.cc): the caller checks of the problem.
 void ValidateDesignProblem(const FisherInformationBasis& basis, const InputDesignProblem& problem);
 
-/// Throws InvalidArgument on `field` unless `prior` is parameters × parameters, finite,
-/// symmetric and positive semidefinite (to 1e-9 relative): an information matrix.
-void RequirePriorInformation(const Eigen::MatrixXd& prior, int parameters,
-                             const std::string& field);
-
 /// M(c) + P/N, the total information per sample of the design's N samples on top of
 /// problem.prior_information P (M(c) itself without a prior).
 Eigen::MatrixXd TotalInformationPerSample(const InputDesignProblem& problem,

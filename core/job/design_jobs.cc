@@ -141,7 +141,8 @@ SpecDesign DesignSpecInput(const JobSpec& spec, const PlantModel& model,
   return out;
 }
 
-JobResult RunDesignJob(const JobSpec& spec, const PlantModel& model, const std::vector<int>& free) {
+SignalDesign DesignSpecSignal(const JobSpec& spec, const PlantModel& model,
+                              const std::vector<int>& free) {
   const FisherInformationBasis basis =
       ComputeFisherInformationBasis(model.oe, free, spec.noise_variance, spec.design.fir_length);
   const Eigen::MatrixXd hessian = spec.design.has_application
@@ -150,9 +151,14 @@ JobResult RunDesignJob(const JobSpec& spec, const PlantModel& model, const std::
   SignalDesign out = DesignSignal(
       spec, model.oe, free, DesignProblemOf(spec, hessian), RequirementOf(spec, hessian),
       [&](const InputDesignProblem& problem) { return SolveSpecDesign(spec, basis, hessian, problem); });
+  if (spec.design.has_application) out.designed.report.application_hessian = hessian;
+  return out;
+}
+
+JobResult RunDesignJob(const JobSpec& spec, const PlantModel& model, const std::vector<int>& free) {
+  SignalDesign out = DesignSpecSignal(spec, model, free);
   DesignJobResult result;
   result.design = std::move(out.designed.report);
-  if (spec.design.has_application) result.design.application_hessian = hessian;
   if (!out.steps.empty()) result.design.amplitude_search = std::move(out.steps);
   if (!out.designed.error) result.design.signal = SignalResult(out.signal, out.cost);
   return FinishedJob(JobKind::kDesign, out.designed.error, std::move(result));

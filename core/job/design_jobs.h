@@ -17,6 +17,11 @@ namespace foid {
 SpecDesign DesignSpecInput(const JobSpec& spec, const PlantModel& model,
                            const std::vector<int>& free);
 
+/// The design job's design and the signal it ends in (DesignSignal by the spec's solver),
+/// with report.application_hessian set when the spec has an application requirement.
+SignalDesign DesignSpecSignal(const JobSpec& spec, const PlantModel& model,
+                              const std::vector<int>& free);
+
 /// The `design` job: one SDP input design for the model of the spec and the signal it ends in
 /// (DesignSignal: design.signal's family within its amplitude bound). Result keys: spectrum,
 /// fim, covariance_bound, objective, application, solver, signal, and amplitude_search with an

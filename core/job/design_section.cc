@@ -2,7 +2,7 @@
 // file to one size a reader takes in).
 #include "core/job/design_section.h"
 
-#include "core/design/design_program.h"
+#include "core/design/prior_information.h"
 #include "core/invalid_argument.h"
 #include "core/job/min_power_section.h"
 #include "core/job/robust_section.h"

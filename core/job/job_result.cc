@@ -15,6 +15,7 @@ JobKind KindOf(const KindResult& result) {
         if constexpr (std::is_same_v<T, DesignJobResult>) return JobKind::kDesign;
         if constexpr (std::is_same_v<T, ExperimentResult>) return JobKind::kExperiment;
         if constexpr (std::is_same_v<T, AdviseResult>) return JobKind::kAdvise;
+        if constexpr (std::is_same_v<T, CampaignResult>) return JobKind::kCampaign;
       },
       result);
 }
@@ -45,6 +46,7 @@ KindResult EmptyKindResult(JobKind kind) {
     case JobKind::kDesign: return DesignJobResult{};
     case JobKind::kExperiment: return ExperimentResult{};
     case JobKind::kAdvise: return AdviseResult{};
+    case JobKind::kCampaign: return CampaignResult{};
   }
   FOID_UNREACHABLE("a JobKind outside the enum");
 }

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/job/campaign_result.h"
 #include "core/job/job_error.h"
 #include "core/job/kind_results.h"
 #include "core/job/result_enums.h"
@@ -30,7 +31,8 @@ struct JobTiming {
 
 /// The kind's result; the alternative follows JobResult::kind.
 using KindResult =
-    std::variant<SimulateResult, IdentifyResult, DesignJobResult, ExperimentResult, AdviseResult>;
+    std::variant<SimulateResult, IdentifyResult, DesignJobResult, ExperimentResult, AdviseResult,
+                 CampaignResult>;
 
 struct JobResult {
   std::optional<std::string> job;  ///< null in-process

@@ -9,6 +9,7 @@
 #include "core/job/json_matrix.h"
 #include "core/job/result_parts.h"
 #include "core/job/advise_jobs.h"
+#include "core/job/campaign_jobs.h"
 #include "core/job/design_jobs.h"
 #include "core/job/identify_data.h"
 #include "core/job/identify_jobs.h"
@@ -160,6 +161,7 @@ JobResult RunPreparedJob(const JobSpec& spec) {
     case JobKind::kDesign: out = RunDesignJob(spec, model, free); break;
     case JobKind::kExperiment: out = RunExperimentJob(spec, model, free); break;
     case JobKind::kAdvise: out = RunAdviseJob(spec, model, free); break;
+    case JobKind::kCampaign: out = RunCampaignJob(spec); break;
   }
   AddJobModel(out, spec, model, free);
   return out;

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/invalid_argument.h"
+#include "core/job/campaign_section.h"
 #include "core/job/advise_section.h"
 #include "core/job/data_section.h"
 #include "core/job/design_section.h"
@@ -24,7 +25,7 @@ constexpr double kMaximumTimeLimitS = 604800.0;
 const std::vector<std::string> kTopLevelFields = {
     "kind", "plant", "model_ora", "plant_ora", "sampling_time", "noise_variance", "noise_seed",
     "model", "identification", "design", "experiment", "input", "simulation", "samples", "data",
-    "advise", "limits", "placement"};
+    "advise", "campaign", "limits", "placement"};
 const std::vector<std::string> kPlantFields = {"gain", "time_constant", "alpha", "num", "den"};
 const std::vector<std::string> kOraFields = {"band", "pairs", "method", "refined_b", "refined_d"};
 const std::vector<std::string> kModelFields = {"free", "structure"};
@@ -310,7 +311,7 @@ void RequirePartFitsExperiment(const JobSpec& spec) {
 // The enumerators whose names ToString gives; FromName and QuotedNames go through them, so
 // the names themselves are written only in the ToString functions.
 constexpr JobKind kJobKinds[] = {JobKind::kSimulate, JobKind::kIdentify, JobKind::kDesign,
-                                 JobKind::kExperiment, JobKind::kAdvise};
+                                 JobKind::kExperiment, JobKind::kAdvise, JobKind::kCampaign};
 constexpr DesignObjective kDesignObjectives[] = {
     DesignObjective::kMinPower, DesignObjective::kAOptimal, DesignObjective::kDOptimal,
     DesignObjective::kEOptimal};
@@ -343,14 +344,17 @@ JobKind ReadKind(JsonObjectReader& root) {
 // Top-level fields that only some kinds read. Any other kind rejects them by name, as it
 // rejects an unknown field: a value the runner would ignore must not look accepted.
 void RejectFieldsTheKindIgnores(const JsonObjectReader& root, JobKind kind) {
-  const bool simulates = kind == JobKind::kSimulate || kind == JobKind::kExperiment;
-  const bool identifies = kind == JobKind::kIdentify || kind == JobKind::kExperiment;
+  const bool simulates = kind == JobKind::kSimulate || kind == JobKind::kExperiment ||
+                         kind == JobKind::kCampaign;
+  const bool identifies = kind == JobKind::kIdentify || kind == JobKind::kExperiment ||
+                          kind == JobKind::kCampaign;
   Require(kind == JobKind::kSimulate || !root.Has("noise_seed"), "noise_seed",
           "is for simulate jobs (an experiment draws its noise seeds from experiment.seed)");
   Require(simulates || kind == JobKind::kAdvise || !root.Has("plant_ora"), "plant_ora",
           "is for simulate and experiment jobs (the plant they simulate) and advise jobs "
           "(the advisor's reference)");
   Require(kind == JobKind::kAdvise || !root.Has("advise"), "advise", "is for advise jobs");
+  Require(kind == JobKind::kCampaign || !root.Has("campaign"), "campaign", "is for campaign jobs");
   Require(identifies || !root.Has("identification"), "identification",
           "is for identify and experiment jobs (the settings of the estimation)");
   Require(kind != JobKind::kIdentify || !root.Has("noise_variance"), "noise_variance",
@@ -363,10 +367,13 @@ void ReadNoise(JsonObjectReader& root, JobSpec& spec) {
     spec.noise_variance = *variance;
   }
   spec.noise_seed = ReadSeed(root, "noise_seed", 1);
-  if (spec.kind == JobKind::kDesign || spec.kind == JobKind::kExperiment) {
+  if (spec.kind == JobKind::kDesign || spec.kind == JobKind::kExperiment ||
+      spec.kind == JobKind::kCampaign) {
     Require(spec.noise_variance > 0.0, "noise_variance",
             std::string("must be > 0 for ") +
-                (spec.kind == JobKind::kDesign ? "a design" : "an experiment") +
+                (spec.kind == JobKind::kDesign       ? "a design"
+                 : spec.kind == JobKind::kCampaign ? "a campaign"
+                                                   : "an experiment") +
                 " (it sets the Fisher information)");
   }
   Require(spec.kind != JobKind::kAdvise || spec.noise_variance > 0.0, "noise_variance",
@@ -377,14 +384,15 @@ void ReadNoise(JsonObjectReader& root, JobSpec& spec) {
 // latter; other kinds reject both.
 void ReadDesignAndExperiment(JsonObjectReader& root, JobSpec& spec) {
   const std::string kind = ToString(spec.kind);
-  if (spec.kind == JobKind::kDesign || spec.kind == JobKind::kExperiment) {
+  if (spec.kind == JobKind::kDesign || spec.kind == JobKind::kExperiment ||
+      spec.kind == JobKind::kCampaign) {
     Require(root.Has("design"), "design", "is required for " + kind + " jobs");
     ReadDesignSection(root.Object("design"), spec);
   } else if (spec.kind == JobKind::kAdvise && root.Has("design")) {
     ReadDesignSection(root.Object("design"), spec);  // optional: its design is the input
     spec.advise.has_design = true;
   } else {
-    Require(!root.Has("design"), "design", "is for design, experiment and advise jobs");
+    Require(!root.Has("design"), "design", "is for design, experiment, advise and campaign jobs");
   }
   root.Accept("design");
   if (spec.kind == JobKind::kExperiment) {
@@ -445,6 +453,24 @@ void ReadDesignLength(JsonObjectReader& root, JobSpec& spec) {
   RequireSampleCount(spec.samples);
 }
 
+// A campaign: its rounds (which set N) and the integrator; the inputs are its designs'.
+void ReadCampaignJob(JsonObjectReader& root, JobSpec& spec) {
+  Require(!root.Has("input") && !root.Has("data"), "input",
+          "a campaign plays its own designed signals: it takes no input or data");
+  Require(!root.Has("samples"), "samples",
+          "a campaign's experiments have campaign.samples_per_round samples each");
+  if (root.Has("simulation")) ReadSimulationOptions(root.Object("simulation"), spec);
+  root.Accept("simulation");
+  Require(root.Has("campaign"), "campaign", "is required for campaign jobs");
+  ReadCampaignSection(root.Object("campaign"), spec);
+  RequireCampaignDesign(spec);
+  Require(spec.design.objective == DesignObjective::kMinPower || spec.design.power_bound ||
+              spec.design.spectrum_bound || spec.design.signal.amplitude_bound,
+          "design.power_bound",
+          "an A-, D- or E-optimal campaign needs design.power_bound, design.spectrum_bound or "
+          "design.signal.amplitude_bound (the power of each round)");
+}
+
 // An identify job: the measured data; `samples`, if given, must match their length.
 void ReadIdentificationData(JsonObjectReader& root, JobSpec& spec) {
   Require(!root.Has("input"), "input", "is for simulate jobs; an identify job takes \"data\"");
@@ -464,6 +490,7 @@ const char* ToString(JobKind kind) {
     case JobKind::kDesign: return "design";
     case JobKind::kExperiment: return "experiment";
     case JobKind::kAdvise: return "advise";
+    case JobKind::kCampaign: return "campaign";
   }
   return "unknown";
 }
@@ -498,7 +525,9 @@ JobSpec ParseJobSpec(const nlohmann::json& document) {
     case JobKind::kDesign:
     case JobKind::kAdvise: ReadDesignLength(root, spec); break;
     case JobKind::kIdentify: ReadIdentificationData(root, spec); break;
+    case JobKind::kCampaign: ReadCampaignJob(root, spec); break;
   }
+  root.Accept("campaign");
   if (spec.kind == JobKind::kAdvise) {
     if (root.Has("advise")) ReadAdviseSection(root.Object("advise"), spec);
     if (root.Has("plant_ora")) RequireFinerReference(spec);
@@ -517,7 +546,8 @@ JobSpec ParseJobSpec(const nlohmann::json& document) {
   Require(spec.identification.warm_up_samples < spec.samples, "identification.warm_up_samples",
           "must leave samples to fit after the warm-up (got " +
               std::to_string(spec.identification.warm_up_samples) + " of " + std::to_string(spec.samples) + ")");
-  if (spec.kind == JobKind::kDesign || spec.kind == JobKind::kExperiment) {
+  if (spec.kind == JobKind::kDesign || spec.kind == JobKind::kExperiment ||
+      spec.kind == JobKind::kCampaign) {
     RequireSignalFitsExperiment(spec.design.signal, "design.signal", spec.samples,
                                 spec.design.fir_length);
     Require(spec.experiment.mode != ExperimentMode::kMinPower ||

@@ -26,7 +26,7 @@
 namespace foid {
 
 /// What a job computes. Persisted and sent over the wire by name, never by number.
-enum class JobKind { kSimulate, kIdentify, kDesign, kExperiment, kAdvise };
+enum class JobKind { kSimulate, kIdentify, kDesign, kExperiment, kAdvise, kCampaign };
 const char* ToString(JobKind kind);
 
 /// The kind named `name` (one of ToString's names), or nullopt.
@@ -109,6 +109,19 @@ struct AdviseSpec {
   bool has_design = false;   ///< The spec's design section gives Φu (its designed c).
 };
 
+/// When a campaign stops: at the first round whose estimate meets the application requirement,
+/// or after every round.
+enum class CampaignStop { kRequirement, kRounds };
+
+/// The `campaign` section (core/job/campaign_section.h): sequential design on the simulated plant.
+struct CampaignSpec {
+  int rounds = 5;
+  std::int64_t samples_per_round = 500;  ///< N of each round's experiment (JobSpec::samples).
+  CampaignStop stop = CampaignStop::kRequirement;
+  FractionalInertialParameters guess;    ///< "campaign.guess": the user's prior (k, T s, α).
+  std::uint64_t seed = 1;                ///< Of the measurement noise.
+};
+
 /// Which parameters of θ = [b…, f_1…] are identified ("model.free"): a named part, or the
 /// listed indices (JobSpec::free).
 enum class FreeSet { kAll, kNumerator, kDenominator, kIndices };
@@ -141,6 +154,7 @@ struct JobSpec {
   DesignSpec design;
   ExperimentSpec experiment;
   AdviseSpec advise;
+  CampaignSpec campaign;
   double time_limit_s = 0.0;  ///< "limits.time_s": the daemon stops the job after this; 0 = none.
   PlacementSpec placement;    ///< "placement": spread over daemons, or a part of a spread job.
 };

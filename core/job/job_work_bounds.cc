@@ -38,6 +38,20 @@ void RequireBoundedRobustDesign(const JobSpec& spec) {
   }
 }
 
+// Round r simulates and fits all r·N samples so far: R N samples in the last record and
+// N R(R+1)/2 simulated in all.
+void RequireBoundedCampaign(const JobSpec& spec) {
+  const std::int64_t rounds = spec.campaign.rounds;
+  const std::int64_t per_round = spec.campaign.samples_per_round;  // ≤ 10^6, rounds ≤ 50
+  Require(rounds * per_round <= kMaximumCampaignRecordSamples, "campaign.samples_per_round",
+          "rounds × samples_per_round must be at most 10^7 samples (the record every round "
+          "fits; got " + std::to_string(rounds) + " × " + std::to_string(per_round) + ")");
+  const std::int64_t simulated = per_round * rounds * (rounds + 1) / 2;
+  Require(simulated <= kMaximumSimulatedSamples, "campaign.rounds",
+          "samples_per_round × rounds (rounds + 1) / 2 must be at most 10^9 simulated samples "
+          "(got " + std::to_string(simulated) + ")");
+}
+
 }  // namespace
 
 int ModelStatesBound(const FractionalTransferFunction& plant, int pairs) {
@@ -68,9 +82,10 @@ void RequireBoundedWork(const JobSpec& spec) {
   RequireModelStates(spec.plant, spec.model_ora.pairs, "model_ora.pairs");
   if (spec.kind == JobKind::kAdvise) RequireBoundedAdvice(spec);
   if (spec.kind == JobKind::kSimulate || spec.kind == JobKind::kExperiment ||
-      spec.kind == JobKind::kAdvise)
+      spec.kind == JobKind::kAdvise || spec.kind == JobKind::kCampaign)
     RequireModelStates(spec.plant, spec.plant_ora.pairs, "plant_ora.pairs");
   RequireBoundedRobustDesign(spec);
+  if (spec.kind == JobKind::kCampaign) RequireBoundedCampaign(spec);
   if (spec.kind != JobKind::kExperiment) return;
   // A minimum-power search runs every run once per power level it evaluates.
   const bool search = spec.experiment.mode == ExperimentMode::kMinPower;

@@ -15,6 +15,8 @@ inline constexpr int kMaximumModelStates = 200;
 /// An experiment's rows carry their realized inputs while power bounds × samples is at most
 /// this (the longest simulation a spec may ask for), and none beyond.
 inline constexpr std::int64_t kMaximumExperimentSignalSamples = 10'000'000;
+/// The record a campaign fits in its last round: rounds × samples_per_round.
+inline constexpr std::int64_t kMaximumCampaignRecordSamples = 10'000'000;
 
 /// Upper bound of the states of the rational model ApproximateFractionalPlant builds for
 /// `plant` with `pairs` ORA pairs: one integrator per unit of the highest order, and for each
@@ -30,7 +32,8 @@ void RequireBoundedAdvice(const JobSpec& spec);
 /// "model_ora.pairs" / "plant_ora.pairs" (model states), "design.robust.scenarios" /
 /// "design.robust.alpha" (at most 16 scenarios) and "design.robust.alpha[i]" (each
 /// scenario's model states), "experiment.runs" (Monte-Carlo
-/// identifications), "samples" (samples simulated by an experiment).
+/// identifications), "samples" (samples simulated by an experiment), and for a campaign
+/// "campaign.samples_per_round" (its record) and "campaign.rounds" (samples simulated).
 void RequireBoundedWork(const JobSpec& spec);
 
 }  // namespace foid

@@ -25,7 +25,7 @@ template <> struct EnumValues<JobStatus> {
 };
 template <> struct EnumValues<JobKind> {
   static constexpr std::array values{JobKind::kSimulate, JobKind::kIdentify, JobKind::kDesign,
-                                     JobKind::kExperiment, JobKind::kAdvise};
+                                     JobKind::kExperiment, JobKind::kAdvise, JobKind::kCampaign};
 };
 template <> struct EnumValues<SdpStatus> {
   static constexpr std::array values{SdpStatus::kOptimal,        SdpStatus::kInaccurate,

@@ -1,0 +1,26 @@
+#pragma once
+
+#include "core/job/job_result.h"
+#include "core/job/job_spec.h"
+
+namespace foid {
+
+/// The `campaign` job: sequential design on the simulated plant. One record of samples grows
+/// round by round; round r (1 … campaign.rounds)
+///   1. builds the model (model_ora, ZOH) at the current estimate of k/(T s^α + 1) (round 1:
+///      campaign.guess) and designs at it as a design job would (design section, N =
+///      samples_per_round), with prior_information = the realized information of the record
+///      so far at that model (RealizedFisherInformation with noise_variance; none in round 1);
+///   2. appends the signal the design ends in (its deviation v, lead-in included) to the
+///      record and simulates the true plant (plant, plant_ora) on the whole record from rest,
+///      with campaign.seed's noise (the same seed every round, so earlier samples do not change);
+///   3. fits k, T, α directly to the record (from the current estimate), builds the model at
+///      the fit and fits the OE model's free parameters from it (identification settings);
+///   4. checks ε_SI ⊂ Θapp at the OE estimate: N_record M ⪰ κ V''app with the information of
+///      the estimate's own covariance (covariance⁻¹) and V''app at the estimate.
+/// It stops after the first round whose check holds (campaign.stop "requirement") or after
+/// every round. A round whose design fails ends the job failed with the design's error and the
+/// rounds before it. Deterministic: the same spec gives the same numbers.
+JobResult RunCampaignJob(const JobSpec& spec);
+
+}  // namespace foid
