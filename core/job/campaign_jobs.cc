@@ -9,6 +9,7 @@
 #include "core/identification/oe_identification.h"
 #include "core/job/design_jobs.h"
 #include "core/job/job_runner.h"
+#include "core/job/result_parts.h"
 #include "core/model/fractional_plant.h"
 #include "core/simulation/sampled_simulation.h"
 
@@ -108,7 +109,9 @@ JobResult RunCampaignJob(const JobSpec& spec) {
     const std::vector<int> fitted_free = ResolveFreeParameters(spec, fitted.oe);
     const OeEstimate oe = IdentifyOutputError(record, simulation.output, fitted.oe, fitted_free,
                                               spec.identification);
+    row.oe = OePolynomialsOf(oe.model);
     row.theta = oe.theta;
+    row.free = fitted_free;
     for (Eigen::Index i = 0; i < oe.covariance.rows(); ++i)
       row.theta_standard_deviation.push_back(std::sqrt(std::max(oe.covariance(i, i), 0.0)));
     const auto n = oe.covariance.rows();

@@ -27,8 +27,13 @@ struct CampaignRound {
   FractionalParameters estimate;
   FractionalParameters standard_deviation;
   IdentificationStatus fit_status = IdentificationStatus::kConverged;
-  /// The OE model's free parameters fitted to every sample so far, from the model at `estimate`.
+  /// The OE model fitted to every sample so far, from the model at `estimate`: its
+  /// polynomials, its θ, the indices of the free parameters (the model at the estimate may
+  /// have another structure than the plant's: α crossing an integer) and √diag of their
+  /// covariance.
+  OePolynomials oe;
   std::vector<double> theta;
+  std::vector<int> free;
   std::vector<double> theta_standard_deviation;
   /// The information of every sample so far about θ at the OE estimate: its covariance⁻¹.
   Eigen::MatrixXd information;
@@ -43,7 +48,9 @@ struct CampaignRound {
     a.Field("estimate", estimate);
     a.Field("standard_deviation", standard_deviation);
     a.Field("fit_status", fit_status);
+    a.Field("oe", oe);
     a.Field("theta", theta);
+    a.Field("free", free);
     a.Field("theta_standard_deviation", theta_standard_deviation);
     a.Field("information", information);
     a.Field("application", application);

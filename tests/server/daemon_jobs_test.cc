@@ -291,5 +291,30 @@ TEST(DaemonJobs, AMinPowerExperimentEqualsFoidRun) {
   EXPECT_TRUE(WithoutTimes(served) == in_process) << json::diff(in_process, WithoutTimes(served));
 }
 
+// A campaign is a job kind like the others: the scheduler runs it as one unit, the store
+// keeps it, and list and query find it by kind and by the plant it was run on.
+TEST(DaemonJobs, ACampaignEqualsFoidRunAndIsListedAndQueried) {
+  DaemonProcess daemon;
+  daemon.Start();
+  const std::string path = std::string(FOID_EXAMPLES) + "/campaign.json";
+  const json served = SubmitAndWait(daemon, path);
+  ASSERT_EQ(served["status"], "done") << served["error"].dump();
+  EXPECT_EQ(served["result"]["totals"]["stopped"], "requirement met");
+  const json in_process = WithoutTimes(RunInProcess(path));
+  EXPECT_TRUE(WithoutTimes(served) == in_process) << json::diff(in_process, WithoutTimes(served));
+  const auto listed = [&](std::vector<std::string> arguments) {
+    arguments.push_back("--json");
+    const ProgramRun run = RunClient(arguments, daemon.domain());
+    EXPECT_EQ(run.exit_code, 0) << run.out;
+    const json page = json::parse(run.out);
+    std::vector<std::string> found;
+    for (const json& row : page["jobs"]) found.push_back(row["job"].get<std::string>());
+    return found;
+  };
+  const std::vector<std::string> expected{served["job"].get<std::string>()};
+  EXPECT_EQ(listed({"list", "--kind", "campaign"}), expected);
+  EXPECT_EQ(listed({"query", "--where", "kind=campaign,alpha=0.8"}), expected);
+}
+
 }  // namespace
 }  // namespace foid::testing

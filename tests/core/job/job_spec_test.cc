@@ -279,7 +279,7 @@ TEST(ParseJobSpec, RejectsFieldsTheKindIgnores) {
 TEST(ParseJobSpec, KindAndObjectiveNamesRoundTrip) {
   for (const JobKind kind :
        {JobKind::kSimulate, JobKind::kIdentify, JobKind::kDesign, JobKind::kExperiment,
-        JobKind::kAdvise}) {
+        JobKind::kAdvise, JobKind::kCampaign}) {
     EXPECT_EQ(JobKindFromName(ToString(kind)), kind);
   }
   for (const DesignObjective objective :
@@ -289,7 +289,8 @@ TEST(ParseJobSpec, KindAndObjectiveNamesRoundTrip) {
   }
   EXPECT_EQ(JobKindFromName("Design"), std::nullopt);
   EXPECT_EQ(DesignObjectiveFromName("a"), std::nullopt);
-  EXPECT_EQ(JobKindNames(), R"("simulate", "identify", "design", "experiment" or "advise")");
+  EXPECT_EQ(JobKindNames(),
+            R"("simulate", "identify", "design", "experiment", "advise" or "campaign")");
   EXPECT_EQ(DesignObjectiveNames(), R"("min-power", "A", "D" or "E")");
 }
 
