@@ -5,6 +5,7 @@
 
 #include "core/design/fisher_information.h"
 #include "core/design/realized_information.h"
+#include "core/invalid_argument.h"
 #include "core/identification/fractional_order_fit.h"
 #include "core/identification/oe_identification.h"
 #include "core/job/design_jobs.h"
@@ -73,8 +74,14 @@ JobResult RunCampaignJob(const JobSpec& spec) {
   for (int round = 1; round <= spec.campaign.rounds; ++round) {
     const PlantModel model = ModelAt(spec, estimate);
     const std::vector<int> free = ResolveFreeParameters(spec, model.oe);
-    const JobSpec design_spec = RoundDesignSpec(spec, estimate, model, free, record, round);
-    SignalDesign designed = DesignSpecSignal(design_spec, model, free);
+    SignalDesign designed;
+    try {
+      designed = DesignSpecSignal(RoundDesignSpec(spec, estimate, model, free, record, round), model, free);
+    } catch (const InvalidArgument& refused) {
+      // The spec was valid; the model at this estimate is not one a design can use (seen:
+      // a fit at α within 10⁻⁵ of 1, whose ORA pair nearly cancels and leaves M(c) singular).
+      designed.designed.error = JobError{refused.field(), refused.rule()};
+    }
     if (designed.designed.error) {
       error = designed.designed.error;
       error->rule = "round " + std::to_string(round) + ": " + error->rule;
@@ -114,14 +121,19 @@ JobResult RunCampaignJob(const JobSpec& spec) {
     row.free = fitted_free;
     for (Eigen::Index i = 0; i < oe.covariance.rows(); ++i)
       row.theta_standard_deviation.push_back(std::sqrt(std::max(oe.covariance(i, i), 0.0)));
-    const auto n = oe.covariance.rows();
-    row.information = oe.covariance.ldlt().solve(Eigen::MatrixXd::Identity(n, n));
+    // The check the next round's design would start from: the record's information at the
+    // model of the estimate (with λ0, as the design counts it) against V''app there. Were it
+    // judged by other numbers (the OE fit's λ̂ and θ̂), a round could fail the check while the
+    // next design, seeing the same record as enough, asks for no new information at all.
+    const auto samples = static_cast<long>(record.size());
+    const Eigen::MatrixXd per_sample =
+        RealizedFisherInformation(fitted.oe, fitted_free, spec.noise_variance, record);
+    row.information = static_cast<double>(samples) * per_sample;
     const ApplicationRequirement requirement{
         spec.design.gamma, spec.design.confidence,
-        ApplicationHessian(oe.model, fitted_free, CampaignCriterion(spec))};
-    const auto samples = static_cast<long>(record.size());
-    const ApplicationCheck check = CheckApplicationInformation(
-        row.information / static_cast<double>(samples), MeanSquare(record), samples, requirement);
+        ApplicationHessian(fitted.oe, fitted_free, CampaignCriterion(spec))};
+    const ApplicationCheck check =
+        CheckApplicationInformation(per_sample, MeanSquare(record), samples, requirement);
     row.application = {check.satisfied, check.margin, check.power_needed};
     result.totals.energy += row.sample_power * static_cast<double>(row.samples);
     result.rounds.push_back(std::move(row));

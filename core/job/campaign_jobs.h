@@ -16,11 +16,14 @@ namespace foid {
 ///      with campaign.seed's noise (the same seed every round, so earlier samples do not change);
 ///   3. fits k, T, α directly to the record (from the current estimate), builds the model at
 ///      the fit and fits the OE model's free parameters from it (identification settings);
-///   4. checks ε_SI ⊂ Θapp at the OE estimate: N_record M ⪰ κ V''app with the information of
-///      the estimate's own covariance (covariance⁻¹) and V''app at the estimate.
+///   4. checks ε_SI ⊂ Θapp at the estimate: N_record M ⪰ κ V''app, M the realized information
+///      of the record at the model of the fit (λ0) and V''app there — the very prior and
+///      requirement the next round would design with, so a failed check always leaves the
+///      next design something to add.
 /// It stops after the first round whose check holds (campaign.stop "requirement") or after
-/// every round. A round whose design fails ends the job failed with the design's error and the
-/// rounds before it. Deterministic: the same spec gives the same numbers.
+/// every round. A round whose design fails (an infeasible bound, or a model at the estimate
+/// that no design can use) ends the job failed with the design's error, naming the round, and
+/// the rounds before it. Deterministic: the same spec gives the same numbers.
 JobResult RunCampaignJob(const JobSpec& spec);
 
 }  // namespace foid

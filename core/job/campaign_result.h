@@ -35,9 +35,10 @@ struct CampaignRound {
   std::vector<double> theta;
   std::vector<int> free;
   std::vector<double> theta_standard_deviation;
-  /// The information of every sample so far about θ at the OE estimate: its covariance⁻¹.
+  /// The information of every sample so far about the free θ of the model at `estimate`:
+  /// N_record · RealizedFisherInformation (noise_variance λ0), the next round's prior.
   Eigen::MatrixXd information;
-  /// ε_SI ⊂ Θapp at the OE estimate with that information (V''app at the estimate).
+  /// ε_SI ⊂ Θapp at the model of `estimate` with that information (V''app there).
   ApplicationCheck application;
   template <class Archive> void Serialize(Archive& a) {
     a.Field("round", round);
