@@ -178,7 +178,7 @@ void AddServiceCommands(CLI::App& app, foid::client::ServiceCommandOptions& o,
   }
   for (CLI::App* sub : {AddServiceCommand(app, commands, "list", "List jobs, newest first", ListCommand),
                         AddServiceCommand(app, commands, "query", "Find stored jobs and results", QueryCommand)}) {
-    sub->add_option("--kind", o.kind, "simulate, identify, design, experiment or advise");
+    sub->add_option("--kind", o.kind, "simulate, identify, design, experiment, advise or campaign");
     sub->add_option("--status", o.status, "queued, running, done, failed or cancelled");
     sub->add_option("--limit", o.limit, "jobs per page")->check(CLI::Range(1, 1000))->capture_default_str();
     sub->add_option("--offset", o.offset, "jobs to skip (paging)")->check(CLI::NonNegativeNumber);
@@ -200,7 +200,7 @@ void AddServiceCommands(CLI::App& app, foid::client::ServiceCommandOptions& o,
       ->check(CLI::Range(0.0, 36500.0));
   prune->add_option("--state", o.status, "done, failed or cancelled (queued and running jobs are never pruned)")
       ->check(CLI::IsMember({"done", "failed", "cancelled"}));
-  prune->add_option("--kind", o.kind, "simulate, identify, design, experiment or advise");
+  prune->add_option("--kind", o.kind, "simulate, identify, design, experiment, advise or campaign");
   prune->add_flag("--yes", o.yes, "remove them (without it: list what would be removed)");
   CLI::App* backup = AddServiceCommand(
       app, commands, "backup",
