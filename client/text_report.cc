@@ -1,6 +1,7 @@
 #include "client/text_report.h"
 
 #include "client/advice_report.h"
+#include "client/campaign_report.h"
 #include "client/counted_noun.h"
 #include "client/min_power_report.h"
 #include "client/parameter_names.h"
@@ -312,10 +313,12 @@ void PrintJobResult(const JobResult& job, std::ostream& out) {
         } else if constexpr (std::is_same_v<Kind, ExperimentResult>) {
           if (kind_result.monte_carlo.min_power) PrintMinPower(kind_result.monte_carlo, out);
           else PrintMonteCarlo(kind_result.model, kind_result.monte_carlo, out);
-        } else {
-          static_assert(std::is_same_v<Kind, AdviseResult>);
+        } else if constexpr (std::is_same_v<Kind, AdviseResult>) {
           // A failed advise holds the design it needed and no advice; its error says why.
           if (kind_result.advice) PrintAdvice(*kind_result.advice, out);
+        } else {
+          static_assert(std::is_same_v<Kind, CampaignResult>);
+          PrintCampaign(kind_result, out);
         }
       },
       *job.result);

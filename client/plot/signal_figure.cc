@@ -25,7 +25,9 @@ Figure SignalFigure(const PlotInput& input, const FigureOptions& options) {
                                                       input.signal_seed).u;
   const double offset = stored ? signal->offset : 0.0;
   const std::string type = stored ? ToString(signal->type) : "gaussian";
-  const std::optional<double> bound = stored ? signal->amplitude_bound : std::nullopt;
+  // A pointer into the signal, not a copy of the optional (GCC 12 warned, wrongly, that the
+  // copy may be used uninitialized).
+  const double* bound = stored && signal->amplitude_bound ? &*signal->amplitude_bound : nullptr;
   const std::string making =
       stored && signal->periodic
           ? "period " + std::to_string(signal->periodic->period) + ", lead-in " +
@@ -55,7 +57,7 @@ Figure SignalFigure(const PlotInput& input, const FigureOptions& options) {
   script.Line("set xrange [0:" + FormatNumber(static_cast<double>(u.size() - 1) * ts) + "]");
   // The bound is named in the panel's title, not a key: a multisine fills the panel's area.
   std::string bound_lines;
-  if (bound) {
+  if (bound != nullptr) {
     const double u_max = *bound;
     for (double level : {offset + u_max, offset - u_max})
       bound_lines += ", " + FormatNumber(level) + " with lines dt 2 lw 2 lc rgb 'black' notitle";

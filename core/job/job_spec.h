@@ -26,7 +26,7 @@
 namespace foid {
 
 /// What a job computes. Persisted and sent over the wire by name, never by number.
-enum class JobKind { kSimulate, kIdentify, kDesign, kExperiment, kAdvise };
+enum class JobKind { kSimulate, kIdentify, kDesign, kExperiment, kAdvise, kCampaign };
 const char* ToString(JobKind kind);
 
 /// The kind named `name` (one of ToString's names), or nullopt.
@@ -56,6 +56,13 @@ struct InputSpec {
 /// computed from the model by a frequency-error criterion, or given in the spec.
 enum class DesignCriterion { kRelativeFrequencyError, kFrequencyError, kHessian };
 
+/// Information gathered before a design: the per-sample Fisher information `fim` over the
+/// free parameters (in model.free's order) of `samples` samples; the total is samples · fim.
+struct PriorInformationSpec {
+  Eigen::MatrixXd fim;
+  std::int64_t samples = 0;
+};
+
 struct DesignSpec {
   DesignObjective objective = DesignObjective::kAOptimal;
   int fir_length = 20;
@@ -77,6 +84,8 @@ struct DesignSpec {
   /// "design.signal.lead_in"; unset: DefaultLeadIn of the model (core/job/signal_section.h).
   std::optional<std::size_t> signal_lead_in;
   std::optional<RobustSpec> robust;  ///< "design.robust": scenarios of α (robust design).
+  /// "design.prior_information": what earlier experiments told about the free parameters.
+  std::optional<PriorInformationSpec> prior_information;
 };
 
 /// What an experiment computes: a table of Monte-Carlo rows, one per power bound, or the
@@ -98,6 +107,19 @@ struct AdviseSpec {
   int max_pairs = 20;        ///< P: candidates have 1 … P pairs.
   double input_power = 1.0;  ///< Φu of a white input without a design, (input units)².
   bool has_design = false;   ///< The spec's design section gives Φu (its designed c).
+};
+
+/// When a campaign stops: at the first round whose estimate meets the application requirement,
+/// or after every round.
+enum class CampaignStop { kRequirement, kRounds };
+
+/// The `campaign` section (core/job/campaign_section.h): sequential design on the simulated plant.
+struct CampaignSpec {
+  int rounds = 5;
+  std::int64_t samples_per_round = 500;  ///< N of each round's experiment (JobSpec::samples).
+  CampaignStop stop = CampaignStop::kRequirement;
+  FractionalInertialParameters guess;    ///< "campaign.guess": the user's prior (k, T s, α).
+  std::uint64_t seed = 1;                ///< Of the measurement noise.
 };
 
 /// Which parameters of θ = [b…, f_1…] are identified ("model.free"): a named part, or the
@@ -132,6 +154,7 @@ struct JobSpec {
   DesignSpec design;
   ExperimentSpec experiment;
   AdviseSpec advise;
+  CampaignSpec campaign;
   double time_limit_s = 0.0;  ///< "limits.time_s": the daemon stops the job after this; 0 = none.
   PlacementSpec placement;    ///< "placement": spread over daemons, or a part of a spread job.
 };
@@ -139,6 +162,10 @@ struct JobSpec {
 /// Parses and validates a job. Throws InvalidArgument naming the field and the rule for
 /// any violation: unknown fields, wrong types, values out of range (see docs/job-spec.md "Fields").
 JobSpec ParseJobSpec(const nlohmann::json& document);
+
+/// Total prior information samples · fim of the spec's design (InputDesignProblem::
+/// prior_information), or an empty matrix without one.
+Eigen::MatrixXd PriorInformationOf(const JobSpec& spec);
 
 /// Parses only what `foid model` needs: plant, model_ora and sampling_time (other fields
 /// of a full job spec are accepted, so one file serves both commands).
