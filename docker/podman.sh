@@ -96,3 +96,62 @@ container_blockers() {
     echo "no cgroup file system is mounted at /sys/fs/cgroup"
   return 0
 }
+
+# The first bookworm URI of /etc/apt/sources.list or sources.list.d (one-line or deb822 form)
+# whose suite is "$1".
+apt_uri() {
+  local suite=$1
+  # shellcheck disable=SC2086  # the globs may match nothing
+  {
+    # A missing file is no error (a minimal bookworm has no sources.list.d/*.sources, and
+    # under pipefail cat's failure would end the script).
+    { cat /etc/apt/sources.list /etc/apt/sources.list.d/*.list 2>/dev/null || true; } |
+      awk -v suite="$suite" '$1 == "deb" {
+        for (i = 2; i < NF; i++) if ($i ~ /^[a-z+]+:\/\//) { if ($(i + 1) == suite) print $i; break }
+      }'
+    { cat /etc/apt/sources.list.d/*.sources 2>/dev/null || true; } |
+      awk -v suite="$suite" 'BEGIN { RS = "" } {
+        uris = ""; matched = 0; n = split($0, lines, "\n")
+        for (j = 1; j <= n; j++) {
+          if (lines[j] ~ /^URIs:/) { split(lines[j], words, /[ \t]+/); uris = words[2] }
+          if (lines[j] ~ /^Suites:/) {
+            m = split(lines[j], words, /[ \t]+/)
+            for (k = 2; k <= m; k++) if (words[k] == suite) matched = 1
+          }
+        }
+        if (matched && uris != "") print uris
+      }'
+  } | head -n 1
+}
+
+# Imports $base_image (localhost/debian:bookworm), made once by debootstrap from this machine's
+# Debian mirror and cached as a tarball in $cache, unless podman holds it already.
+make_base_image() {
+  if podman image exists "$base_image"; then
+    log "base image $base_image: cached"
+    return
+  fi
+  local tarball=$cache/debian-bookworm.tar
+  if [[ ! -s $tarball ]]; then
+    local mirror security rootfs=$cache/rootfs
+    mirror=$(apt_uri bookworm)
+    mirror=${mirror:-http://deb.debian.org/debian}
+    security=$(apt_uri bookworm-security)
+    log "debootstrap bookworm from $mirror (once; cached in $tarball)"
+    rm -rf "$rootfs"
+    debootstrap --variant=minbase bookworm "$rootfs" "$mirror" >"$cache/debootstrap.log" 2>&1 ||
+      { tail -n 20 "$cache/debootstrap.log"; fail "debootstrap failed ($cache/debootstrap.log)"; }
+    {
+      echo "deb $mirror bookworm main"
+      echo "deb $mirror bookworm-updates main"
+      [[ -z $security ]] || echo "deb $security bookworm-security main"
+    } >"$rootfs/etc/apt/sources.list"
+    rm -rf "$rootfs"/var/cache/apt/archives/*.deb "$rootfs"/var/cache/apt/*.bin \
+      "$rootfs"/var/lib/apt/lists/*
+    tar -C "$rootfs" -cf "$tarball.part" .
+    mv "$tarball.part" "$tarball"
+    rm -rf "$rootfs"
+  fi
+  log "importing $tarball as $base_image"
+  podman import --quiet "$tarball" "$base_image" >/dev/null
+}
