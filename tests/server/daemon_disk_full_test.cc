@@ -4,6 +4,7 @@
 // carries on by itself, with nothing lost. The recovery times are printed, not asserted.
 
 #include <filesystem>
+#include <random>
 #include <iostream>
 #include <string>
 #include <thread>
@@ -67,19 +68,48 @@ class DaemonDiskFull : public ::testing::Test {
   DaemonProcess daemon_;
 };
 
+// A simulate spec whose stored form cannot fit in what the store already holds: SQLite writes
+// a small job into free pages of the file and space its WAL already has, so a small submit
+// can still be stored on a disk with no byte left (seen: such a submit accepted). Its input,
+// `samples` pseudo-random values of 17 significant digits, compresses to about 7 bytes each.
+json SpecTooBigForTheSlack(int samples) {
+  json spec = ReadExample("simulate_alpha_0.9.json");
+  std::mt19937_64 generator(7);
+  std::uniform_real_distribution<double> value(-1.0, 1.0);
+  std::vector<double> u(static_cast<std::size_t>(samples));
+  for (double& sample : u) sample = value(generator);
+  spec["samples"] = samples;
+  spec["input"] = {{"samples", u}};
+  return spec;
+}
+
+constexpr int kBigSpecSamples = 120'000;
+
+long long FileBytes(const std::string& path) {
+  std::error_code error;
+  const auto bytes = std::filesystem::file_size(path, error);
+  return error ? 0 : static_cast<long long>(bytes);
+}
+
 TEST_F(DaemonDiskFull, SubmitsAreRefusedNamingTheCauseReadsGoOnAndSubmitsSucceedOnceFreed) {
   daemon_.Start();
   const std::string spec =
       WriteSpec(daemon_.folder(), "simulate.json", ReadExample("simulate_alpha_0.9.json"));
+  const std::string big_spec =
+      WriteSpec(daemon_.folder(), "big_simulate.json", SpecTooBigForTheSlack(kBigSpecSamples));
   const ProgramRun first = Submit(spec, "before-the-full-disk");
   ASSERT_EQ(first.exit_code, 0) << first.out;
   const std::string job = json::parse(first.out)["job"];
   ASSERT_TRUE(WaitForState(job, "done")) << daemon_.Log();
   const ProgramRun result = RunClient({"result", job, "--json"}, daemon_.domain());
   ASSERT_EQ(result.exit_code, 0);
-
   FillDisk();
-  const ProgramRun refused = Submit(spec, "during-the-full-disk");
+  // The premise: the big spec's frame (≈ 7 bytes a sample) exceeds the file and its WAL
+  // together, so no free page or WAL slack can take it.
+  const long long slack_bound =
+      FileBytes(daemon_.database()) + FileBytes(daemon_.database() + "-wal");
+  ASSERT_GT(7LL * kBigSpecSamples, slack_bound) << "make the big spec bigger";
+  const ProgramRun refused = Submit(big_spec, "during-the-full-disk");
   ASSERT_EQ(refused.exit_code, 3) << refused.out;  // docs/client.md: an I/O failure
   const std::string rule = json::parse(refused.out)["error"]["rule"];
   EXPECT_EQ(rule.rfind("the job database's disk is full (" + daemon_.database() + "): ", 0), 0u)
@@ -100,7 +130,7 @@ TEST_F(DaemonDiskFull, SubmitsAreRefusedNamingTheCauseReadsGoOnAndSubmitsSucceed
 
   FreeDisk();
   const Clock::time_point freed = Clock::now();
-  const ProgramRun accepted = Submit(spec, "during-the-full-disk");  // the client's retry
+  const ProgramRun accepted = Submit(big_spec, "during-the-full-disk");  // the client's retry
   const double submit_seconds = SecondsSince(freed);
   ASSERT_EQ(accepted.exit_code, 0) << accepted.out << daemon_.Log();
   EXPECT_FALSE(json::parse(accepted.out)["duplicate"].get<bool>());
@@ -111,7 +141,9 @@ TEST_F(DaemonDiskFull, SubmitsAreRefusedNamingTheCauseReadsGoOnAndSubmitsSucceed
                "included)\n";
   const ProgramRun later_result = RunClient({"result", later, "--json"}, daemon_.domain());
   ASSERT_EQ(later_result.exit_code, 0);
-  EXPECT_EQ(WithoutTimes(json::parse(later_result.out)), WithoutTimes(json::parse(result.out)));
+  const ProgramRun in_process = RunClient({"run", big_spec, "--json"}, daemon_.domain());
+  ASSERT_EQ(in_process.exit_code, 0);
+  EXPECT_EQ(WithoutTimes(json::parse(later_result.out)), WithoutTimes(json::parse(in_process.out)));
   EXPECT_EQ(daemon_.Stop(), 0);
 }
 

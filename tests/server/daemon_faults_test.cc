@@ -123,6 +123,10 @@ TEST(DaemonFaults, ACorruptStoredSpecFailsOnlyItsJob) {
       WriteSpec(daemon.folder(), "simulate.json", ReadExample("simulate_alpha_0.9.json"));
   const std::string first = Submit(daemon, path);
   const std::string second = Submit(daemon, path);
+  // Both done before the stop: a first job still running when foidd stops is interrupted, and
+  // what the restart then does with it is another test's (DaemonKill); here only its stored
+  // spec differs between the two runs.
+  ASSERT_TRUE(WaitForState(daemon, first, "done"));
   ASSERT_TRUE(WaitForState(daemon, second, "done"));
   ASSERT_EQ(daemon.Stop(), 0);
   store::SqliteDatabase::Open(daemon.database())
