@@ -92,7 +92,8 @@ constexpr SkippedBlock kSkippedBlocks[] = {
     {"ip netns add", "needs root (network namespaces) and foidd; RemoteHosts.* runs the same"},
     {"bash .ci/install_dependencies.sh && cmake", "installs packages as root and the Python package "
      "into dist-packages (docs/python.md); python_test_install installs it the same way into a "
-     "DESTDIR and imports it from there"},
+     "DESTDIR and imports it from there, and python/fresh_install_check.sh runs the line as "
+     "written in a fresh container"},
 };
 
 const SkippedBlock* FindSkipped(const std::string& block) {
