@@ -6,7 +6,7 @@ set(foid_fuzz_parser_sources
   core/invalid_argument.cc core/invariant.cc core/job/json_text.cc core/job/json_reader.cc core/job/job_spec.cc
   core/job/spec_enums.cc
   core/job/design_section.cc core/job/identify_section.cc core/job/job_work_bounds.cc
-  core/job/campaign_section.cc core/design/prior_information.cc
+  core/job/campaign_section.cc core/design/prior_information.cc core/design/sdp_backend_name.cc
   core/job/advise_section.cc
   core/job/min_power_section.cc
   core/job/placement_section.cc

@@ -114,10 +114,6 @@ void ValidateDesignProblem(const FisherInformationBasis& basis, const InputDesig
   }
 }
 
-const char* ToString(SdpBackend backend) {
-  return backend == SdpBackend::kCsdp ? "csdp" : "dsdp";
-}
-
 double ApplicationScale(const ApplicationRequirement& requirement, int parameters) {
   const boost::math::chi_squared distribution(parameters);
   return requirement.gamma * boost::math::quantile(distribution, requirement.confidence) / 2.0;
