@@ -2,7 +2,7 @@ file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cc
 # The admission, finished-jobs and security benches are plain programs of their own (below), not
 # Google Benchmarks.
 list(FILTER bench_sources EXCLUDE REGEX
-  "/(admission|finished_jobs|security|flood|crowd|store_size)_bench\\.cc$")
+  "/(admission|finished_jobs|security|flood|crowd|store_size|store_query)_bench\\.cc$")
 foreach(source IN LISTS bench_sources)
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
@@ -31,6 +31,9 @@ target_link_libraries(store_bench PRIVATE foid_store)
 # JobStore calls foidd makes (a plain main: the number is a size, not a time).
 add_executable(foid_store_size_bench store_size_bench.cc)
 target_link_libraries(foid_store_size_bench PRIVATE foid_server foid_store foid_job CLI11::CLI11)
+# foid_store_query_bench: `foid list` and `foid query` times on such a database.
+add_executable(foid_store_query_bench store_query_bench.cc)
+target_link_libraries(foid_store_query_bench PRIVATE foid_store CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 # Starting a foid-worker, as the pool does after every crash, time limit or cancellation.
 target_link_libraries(worker_bench PRIVATE foid_worker_pool)
