@@ -188,6 +188,9 @@ void SpreadCoordinator::Submit(const store::PartRecord& part) {
   for (const store::UnitRecord& unit : store_.units().OfJob(part.job_id))
     if (unit.index >= part.first_unit && unit.index < part.first_unit + part.unit_count)
       units.push_back(json::parse(unit.payload_json));
+  // Fewer when the parent finished since this round began (StoredJobs::Finish removes its
+  // units): the next round closes the part (Drive).
+  if (units.size() != static_cast<std::size_t>(part.unit_count)) return;
   json spec = json::parse(parent->spec_json);
   spec["placement"] = {{"part", {{"job", part.job_id},
                                  {"coordinator", self_id_},
@@ -262,6 +265,8 @@ void SpreadCoordinator::Record(const store::PartRecord& part, const json& result
                       outputs_sent.size() == static_cast<std::size_t>(part.unit_count);
   if (!shaped) return TakeBack(part, "its result from daemon " + part.daemon + " is malformed");
   const std::vector<store::UnitRecord> units = store_.units().OfJob(part.job_id);
+  // None when the parent finished since this round began, as in Submit.
+  if (units.size() < static_cast<std::size_t>(part.first_unit + part.unit_count)) return;
   // Each output must be of the unit it stands for (RunExperimentBound names its block).
   for (int i = 0; i < part.unit_count; ++i) {
     const json payload = json::parse(units.at(std::size_t(part.first_unit + i)).payload_json);

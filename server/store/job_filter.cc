@@ -24,13 +24,15 @@ std::string WhereClause(const JobFilter& filter) {
   RequireNotNan(filter.created_after, "created_after");
   RequireNotNan(filter.created_before, "created_before");
   std::string where;
-  const auto add = [&where](bool set, const char* condition) {
+  const auto add = [&where](bool set, const std::string& condition) {
     if (!set) return;
     where += where.empty() ? " WHERE " : " AND ";
     where += condition;
   };
   add(filter.kind.has_value(), "kind = :kind");
-  add(filter.state.has_value(), "state = :state");
+  // The state as a literal, not bound: the partial index jobs_not_done (schema.cc) serves a
+  // state other than done only when the query spells it out.
+  if (filter.state) add(true, "state = " + JobStateSql(*filter.state));
   add(filter.alpha_min.has_value(), "alpha >= :alpha_min");
   add(filter.alpha_max.has_value(), "alpha <= :alpha_max");
   add(filter.objective.has_value(), "objective = :objective");
@@ -66,7 +68,6 @@ std::string JobCountSql(const JobFilter& filter) {
 
 void BindJobFilter(Statement& statement, const JobFilter& filter, bool with_paging) {
   if (filter.kind) statement.Bind(":kind", *filter.kind);
-  if (filter.state) statement.Bind(":state", static_cast<int>(*filter.state));
   if (filter.alpha_min) statement.Bind(":alpha_min", *filter.alpha_min);
   if (filter.alpha_max) statement.Bind(":alpha_max", *filter.alpha_max);
   if (filter.objective) statement.Bind(":objective", *filter.objective);

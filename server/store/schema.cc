@@ -5,6 +5,7 @@
 
 #include "server/store/document_codec.h"
 #include "server/store/document_pieces.h"
+#include "server/store/job_state.h"
 #include "server/store/sqlite_statement.h"
 #include "server/store/store_error.h"
 #include "server/store/transaction.h"
@@ -190,9 +191,35 @@ DROP TABLE document_pieces;
 ALTER TABLE document_pieces_v6 RENAME TO document_pieces;
 )sql";
 
-constexpr std::array<std::string_view, 6> kMigrations = {kCreateStore,     kDocumentPieces,
-                                                         kJobParts,        kDaemonIdentity,
-                                                         kJobStateCounts,  kCompressedDocuments};
+// Version 6 → 7: a finished job is its row and its result. The rows of its units go (nothing
+// reads them once the result is written; StoredJobs::Finish removes them from now on), and the
+// jobs' indices are kept for the queries that need them, measured on 10^5 finished jobs
+// (foid_store_size_bench, foid_store_query_bench; bench/results.md "Storage"):
+// - jobs_by_state held every job, though the done ones, nearly all, are looked up by state only
+//   in a list, which finds them at once walking jobs_by_created newest first (its count walks
+//   every row, as the unfiltered `foid list` does). jobs_not_done holds the others: queued
+//   and running (the start-up, peer reconciliation) and failed and cancelled (`foid list
+//   --status failed`), few in a working history.
+// - jobs_by_objective and jobs_by_alpha are gone (44 bytes a job): such a query walks
+//   jobs_by_created the same way, which was faster where alpha matched (34 against 133 ms: the
+//   alpha index made it sort every match) and slower where nothing matches (64 ms at 10^5
+//   jobs, against 0.01).
+// The literal states must stay literals in the queries that use jobs_not_done (job_filter.cc,
+// stored_jobs.cc): SQLite uses a partial index only when the query's WHERE visibly implies
+// its own, here when it names one of these states.
+static_assert(static_cast<int>(JobState::kDone) == 2, "the index below leaves out this state");
+constexpr std::string_view kLeanFinishedJobs = R"sql(
+DELETE FROM job_units WHERE job_id IN (SELECT id FROM jobs WHERE state IN (2, 3, 4));
+DROP INDEX jobs_by_state;
+DROP INDEX jobs_by_objective;
+DROP INDEX jobs_by_alpha;
+CREATE INDEX jobs_not_done ON jobs (state, created_at, seq)
+  WHERE state = 0 OR state = 1 OR state = 3 OR state = 4;
+)sql";
+
+constexpr std::array<std::string_view, 7> kMigrations = {
+    kCreateStore,    kDocumentPieces,      kJobParts,        kDaemonIdentity,
+    kJobStateCounts, kCompressedDocuments, kLeanFinishedJobs};
 
 int ReadPragmaInt(SqliteDatabase& database, std::string_view pragma) {
   Statement statement(database, "PRAGMA " + std::string(pragma));

@@ -19,6 +19,10 @@ constexpr std::string_view kCancelledByRequest = R"({"field":"job","rule":"cance
 
 int State(JobState state) { return StoredValue(state); }
 
+// The running state as a literal: the queries that look jobs up by an unfinished state use the
+// partial index jobs_not_done (schema.cc), which SQLite takes only for a literal.
+std::string Running() { return JobStateSql(JobState::kRunning); }
+
 std::string RandomJobId() {
   std::random_device device;
   const std::uint64_t value = (std::uint64_t{device()} << 32) | std::uint64_t{device()};
@@ -173,8 +177,7 @@ int StoredJobs::RequeueInterrupted(std::vector<std::string>* refused) {
   // Some job's row refused the bulk update (a trigger, a corrupt page): one transaction per
   // job, so that every other job still goes back to the queue.
   std::vector<std::string> running;
-  Statement select(*database_, "SELECT id FROM jobs WHERE state = :running ORDER BY seq");
-  select.Bind(":running", State(JobState::kRunning));
+  Statement select(*database_, "SELECT id FROM jobs WHERE state = " + Running() + " ORDER BY seq");
   while (select.Step()) running.push_back(select.ColumnText(0));
   int requeued = 0;
   for (const std::string& job_id : running) {
@@ -203,19 +206,17 @@ int StoredJobs::RequeueAllInterrupted() {
   Statement units(*database_, "UPDATE job_units SET state = :queued WHERE state = :running AND " +
                                  NotOnAPeerSql());
   units.Bind(":queued", State(JobState::kQueued)).Bind(":running", State(JobState::kRunning)).Run();
-  Statement jobs(*database_, "UPDATE jobs SET state = :queued WHERE state = :running");
-  jobs.Bind(":queued", State(JobState::kQueued)).Bind(":running", State(JobState::kRunning)).Run();
+  Statement jobs(*database_, "UPDATE jobs SET state = :queued WHERE state = " + Running());
+  jobs.Bind(":queued", State(JobState::kQueued)).Run();
   const int requeued = database_->Changes();
   transaction.Commit();
   return requeued;
 }
 
 std::vector<std::string> StoredJobs::AwaitingFinish() {
-  Statement select(
-      *database_,
-      "SELECT id FROM jobs WHERE state IN (:queued, :running) AND units_done = units_total"
-      " ORDER BY seq");
-  select.Bind(":queued", State(JobState::kQueued)).Bind(":running", State(JobState::kRunning));
+  Statement select(*database_, "SELECT id FROM jobs WHERE (state = " +
+                                   JobStateSql(JobState::kQueued) + " OR state = " + Running() +
+                                   ") AND units_done = units_total ORDER BY seq");
   std::vector<std::string> ids;
   while (select.Step()) ids.push_back(select.ColumnText(0));
   return ids;
@@ -250,14 +251,12 @@ void StoredJobs::FinishInTransaction(const std::string& job_id, JobState final_s
       DELETE FROM document_pieces WHERE job_id = :job_id AND document <> :result)sql");
   drop_outputs.Bind(":job_id", job_id).Bind(":result", kJobResultDocument).Run();
   WriteDocument(*database_, job_id, kJobResultDocument, result_json);
-  Statement cancel_units(*database_, R"sql(
-      UPDATE job_units SET state = :cancelled
-      WHERE job_id = :job_id AND state IN (:queued, :running))sql");
-  cancel_units.Bind(":cancelled", State(JobState::kCancelled))
-      .Bind(":job_id", job_id)
-      .Bind(":queued", State(JobState::kQueued))
-      .Bind(":running", State(JobState::kRunning));
-  cancel_units.Run();
+  // Nor is any of its units read again (merge, status, progress and `foid result` read the job's
+  // row and its result; a late outcome of a worker finds the job final, StoredUnits): their rows
+  // go too, and a running unit's worker is stopped by the scheduler. 78 bytes of row and ~30 of
+  // index a small job (foid_store_size_bench, schema v7).
+  Statement remove_units(*database_, "DELETE FROM job_units WHERE job_id = :job_id");
+  remove_units.Bind(":job_id", job_id).Run();
 }
 
 bool StoredJobs::Finish(const std::string& job_id, JobState final_state,

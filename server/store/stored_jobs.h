@@ -13,8 +13,8 @@ namespace foid::store {
 
 /// The jobs of a JobStore (schema.cc, jobs): submit, look up, list, count, finish, cancel and
 /// prune them. A job's writes take its units, parts and documents with it in the same
-/// transaction (a submit stores its units and parts, a finish cancels its units and replaces
-/// their outputs by the result, a prune removes all of them).
+/// transaction (a submit stores its units and parts, a finish replaces its units and their
+/// outputs by the result, a prune removes all of them).
 ///
 /// A view of its JobStore's connection (JobStore::jobs()): cheap to copy, used from the
 /// connection's thread while the JobStore lives. Caller mistakes throw std::invalid_argument;
@@ -63,8 +63,10 @@ class StoredJobs {
 
   /// Terminal transition to `final_state` (done, failed or cancelled; anything else throws
   /// std::invalid_argument): sets result/error (empty = none), finished_at, progress 1 if done,
-  /// cancels the job's unfinished units and removes its units' outputs. Returns false and
-  /// changes nothing if the job was already terminal. Throws std::invalid_argument for an unknown job.
+  /// and removes the job's units with their outputs (a finished job is its row and its
+  /// result; StoredUnits::OfJob then returns none, and a late outcome of one of them is
+  /// ignored). Returns false and changes nothing if the job was already terminal. Throws
+  /// std::invalid_argument for an unknown job.
   bool Finish(const std::string& job_id, JobState final_state, const std::string& result_json,
               const std::string& error_json);
 

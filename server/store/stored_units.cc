@@ -72,9 +72,19 @@ std::optional<UnitRecord> StoredUnits::ClaimNext() {
 }
 
 void StoredUnits::RequireUnit(const std::string& job_id, int index) {
-  Statement select(*database_,
-                   "SELECT 1 FROM job_units WHERE job_id = :job_id AND unit_index = :unit_index");
-  select.Bind(":job_id", job_id).Bind(":unit_index", index);
+  // A finished job's units are removed with it (StoredJobs::Finish): one of them is still known
+  // by its job's row, and what a worker reports for it late is ignored like any unit's that is
+  // no longer running.
+  Statement select(*database_, R"sql(
+      SELECT 1 FROM job_units WHERE job_id = :job_id AND unit_index = :unit_index
+      UNION ALL
+      SELECT 1 FROM jobs WHERE id = :job_id AND state IN (:done, :failed, :cancelled)
+                           AND :unit_index BETWEEN 0 AND units_total - 1)sql");
+  select.Bind(":job_id", job_id)
+      .Bind(":unit_index", index)
+      .Bind(":done", State(JobState::kDone))
+      .Bind(":failed", State(JobState::kFailed))
+      .Bind(":cancelled", State(JobState::kCancelled));
   RequireJobArgument(select.Step(), "job_id",
                      "no unit " + std::to_string(index) + " of job \"" + job_id + "\"");
 }

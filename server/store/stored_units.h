@@ -10,8 +10,9 @@
 
 namespace foid::store {
 
-/// The units of a JobStore's jobs (schema.cc, job_units): the work queue. A unit's output is
-/// kept as a document (document_pieces) until its job is finished.
+/// The units of a JobStore's jobs (schema.cc, job_units): the work queue. A unit and its output
+/// (a document in document_pieces) are kept until its job is finished, then removed with it
+/// (StoredJobs::Finish).
 ///
 /// A view of its JobStore's connection (JobStore::units()): cheap to copy, used from the
 /// connection's thread while the JobStore lives. Caller mistakes throw std::invalid_argument;
@@ -29,15 +30,16 @@ class StoredUnits {
   /// Records a running unit's output. Returns true when it was the job's last unfinished unit
   /// (the caller then assembles the result and calls StoredJobs::Finish). A unit that is no
   /// longer running (its job was cancelled or finished meanwhile) is left as it is and false
-  /// returned. Throws std::invalid_argument for an unknown unit.
+  /// returned. Throws std::invalid_argument for an unknown unit (one of a finished job is known:
+  /// an index below its units_total).
   bool Complete(const std::string& job_id, int index, const std::string& result_json);
 
   /// A worker died running the unit: it goes back to queued (attempts kept). A unit that is not
   /// running is left alone. Throws std::invalid_argument for an unknown unit.
   void Requeue(const std::string& job_id, int index);
 
-  /// The job's units by index, with payloads and results (a finished job's units have none:
-  /// StoredJobs::Finish removes their outputs).
+  /// The units of a job that has not finished, by index, with payloads and results; none for a
+  /// finished job (StoredJobs::Finish removes them).
   std::vector<UnitRecord> OfJob(const std::string& job_id);
 
  private:

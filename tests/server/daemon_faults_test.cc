@@ -96,10 +96,13 @@ TEST(DaemonFaults, AJobWhoseRowCannotBeWrittenDoesNotStopTheStart) {
   {
     // As if foidd had died after the last unit of each and before its result: both must be
     // finished at the next start, and one of them cannot be (a trigger refuses its update).
-    // Finish removed the unit's output; the result's pieces stand in for it (its job and
-    // timing are replaced when the result is assembled again).
+    // Finish removed the unit (a simulation has one) and its output; a done unit row is made
+    // again, and the result's pieces stand in for its output (its job and timing are replaced
+    // when the result is assembled again).
     store::SqliteDatabase database = store::SqliteDatabase::Open(daemon.database());
     database.Execute("UPDATE jobs SET state = 1, finished_at = NULL; "
+                     "INSERT INTO job_units (job_id, unit_index, job_seq, state, payload) "
+                     "SELECT id, 0, seq, 2, '{}' FROM jobs; "
                      "UPDATE document_pieces SET document = 0 WHERE document = -1; "
                      "CREATE TRIGGER refuse BEFORE UPDATE ON jobs WHEN OLD.id = '" + stuck +
                      "' BEGIN SELECT RAISE(ABORT, 'refused by the test'); END;");
@@ -129,10 +132,13 @@ TEST(DaemonFaults, ACorruptStoredSpecFailsOnlyItsJob) {
   ASSERT_TRUE(WaitForState(daemon, first, "done"));
   ASSERT_TRUE(WaitForState(daemon, second, "done"));
   ASSERT_EQ(daemon.Stop(), 0);
+  // Back to queued, its unit row made again (a finished job keeps none); the task that joins
+  // the broken spec and the unit is not JSON, whatever the unit's payload.
   store::SqliteDatabase::Open(daemon.database())
       .Execute("UPDATE jobs SET state = 0, finished_at = NULL, units_done = 0, spec = "
                "'{\"kind\": \"simulate\", broken' WHERE id = '" + first + "'; "
-               "UPDATE job_units SET state = 0 WHERE job_id = '" + first + "';");
+               "INSERT INTO job_units (job_id, unit_index, job_seq, state, payload) "
+               "SELECT id, 0, seq, 0, '{}' FROM jobs WHERE id = '" + first + "';");
   daemon.Start();
   ASSERT_TRUE(WaitForState(daemon, first, "failed")) << daemon.Log();
   const json status = Status(daemon, first);

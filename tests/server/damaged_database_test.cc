@@ -55,6 +55,7 @@ struct StoredJob {
   std::string spec_json;
   int units_total = 0;
   int units_stored = 0;
+  bool finished = false;  // done, failed or cancelled: its units are removed with it
 };
 
 // Every job in submission order, with the number of its unit rows.
@@ -62,11 +63,11 @@ std::vector<StoredJob> StoredJobs(const std::string& database) {
   store::SqliteDatabase connection = store::SqliteDatabase::OpenReadOnly(database);
   store::Statement select(connection,
                           "SELECT request_id, spec, units_total, (SELECT count(*) FROM job_units "
-                          "WHERE job_id = jobs.id) FROM jobs ORDER BY seq");
+                          "WHERE job_id = jobs.id), state FROM jobs ORDER BY seq");
   std::vector<StoredJob> jobs;
   while (select.Step())
     jobs.push_back({select.ColumnText(0), store::StoredSpec(select, 1), select.ColumnInt(2),
-                    select.ColumnInt(3)});
+                    select.ColumnInt(3), store::IsTerminal(store::StoredState(select, 4))});
   return jobs;
 }
 
@@ -123,7 +124,7 @@ TEST(DamagedDatabase, ACopyWithItsWalCutAnywhereHoldsAPrefixOfTheAcknowledgedJob
     for (std::size_t index = 0; index < jobs.size(); ++index) {
       EXPECT_EQ(jobs[index].request_id, acknowledged[index]);
       EXPECT_EQ(json::parse(jobs[index].spec_json), spec_document);
-      EXPECT_EQ(jobs[index].units_stored, jobs[index].units_total);
+      EXPECT_EQ(jobs[index].units_stored, jobs[index].finished ? 0 : jobs[index].units_total);
     }
   }
   EXPECT_EQ(daemon.Stop(), 0);

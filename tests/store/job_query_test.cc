@@ -195,13 +195,18 @@ TEST_F(QueryPlanTest, ClaimReadsTheFirstEntryOfTheQueuedUnitIndex) {
 
 TEST_F(QueryPlanTest, ListsWalkAnIndexInOrder) {
   EXPECT_EQ(ListPlan({}), "SCAN jobs USING INDEX jobs_by_created\n");
-  EXPECT_EQ(ListPlan({.state = JobState::kDone}),
-            "SEARCH jobs USING INDEX jobs_by_state (state=?)\n");
+  // The jobs not done are few and have an index of their own (schema v7); the done ones,
+  // nearly all, are walked newest first like the unfiltered list.
+  for (const JobState state :
+       {JobState::kQueued, JobState::kRunning, JobState::kFailed, JobState::kCancelled}) {
+    EXPECT_EQ(ListPlan({.state = state}), "SEARCH jobs USING INDEX jobs_not_done (state=?)\n")
+        << ToString(state);
+  }
+  EXPECT_EQ(ListPlan({.state = JobState::kDone}), "SCAN jobs USING INDEX jobs_by_created\n");
   EXPECT_EQ(ListPlan({.kind = "design"}), "SEARCH jobs USING INDEX jobs_by_kind (kind=?)\n");
-  EXPECT_EQ(ListPlan({.objective = "A"}),
-            "SEARCH jobs USING INDEX jobs_by_objective (objective=?)\n");
-  EXPECT_NE(ListPlan({.alpha_min = 0.8, .alpha_max = 1.0}).find("jobs_by_alpha"),
-            std::string::npos);
+  EXPECT_EQ(ListPlan({.objective = "A"}), "SCAN jobs USING INDEX jobs_by_created\n");
+  EXPECT_EQ(ListPlan({.alpha_min = 0.8, .alpha_max = 1.0}),
+            "SCAN jobs USING INDEX jobs_by_created\n");
   EXPECT_NE(ListPlan({.created_after = 0.0}).find("jobs_by_created (created_at>?)"),
             std::string::npos);
   ListPlan(
@@ -209,7 +214,7 @@ TEST_F(QueryPlanTest, ListsWalkAnIndexInOrder) {
   // Leaving out parts checks each row it walks, on the same index.
   EXPECT_EQ(ListPlan({.include_parts = false}), "SCAN jobs USING INDEX jobs_by_created\n");
   EXPECT_EQ(Plan(JobCountSql({.state = JobState::kQueued})),
-            "SEARCH jobs USING COVERING INDEX jobs_by_state (state=?)\n");
+            "SEARCH jobs USING COVERING INDEX jobs_not_done (state=?)\n");
 }
 
 }  // namespace

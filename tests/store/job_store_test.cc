@@ -179,24 +179,27 @@ TEST_F(JobStoreTest, FinishIsTerminalOnce) {
   EXPECT_THROW(store_.jobs().Finish("no-such-job", JobState::kDone, "", ""), std::invalid_argument);
 }
 
-TEST_F(JobStoreTest, FinishCancelsTheUnfinishedUnits) {
+TEST_F(JobStoreTest, FinishRemovesTheUnits) {
   const std::string job_id = SubmitDesign("a", 3);
   store_.units().ClaimNext();
   store_.units().ClaimNext();
   store_.units().Complete(job_id, 0, R"({"r":0})");
   EXPECT_TRUE(
       store_.jobs().Finish(job_id, JobState::kFailed, "", R"({"field":"design","rule":"infeasible"})"));
-  const std::vector<UnitRecord> units = store_.units().OfJob(job_id);
-  EXPECT_EQ(units[0].state, JobState::kDone);
-  EXPECT_EQ(units[1].state, JobState::kCancelled);  // was running
-  EXPECT_EQ(units[2].state, JobState::kCancelled);  // was queued
+  // Done, running and queued alike: a finished job is its row and its result.
+  EXPECT_TRUE(store_.units().OfJob(job_id).empty());
   const JobRecord failed = *store_.jobs().Find(job_id);
   EXPECT_EQ(failed.state, JobState::kFailed);
   EXPECT_EQ(failed.error_json, R"({"field":"design","rule":"infeasible"})");
   EXPECT_NEAR(failed.progress, 1.0 / 3.0, 1e-15);  // progress stays where it was
-  // The worker still running unit 1 reports late: ignored.
+  // The worker still running unit 1 reports late, or dies: ignored. A unit the job never had
+  // is still a caller's mistake.
   EXPECT_FALSE(store_.units().Complete(job_id, 1, "{}"));
-  EXPECT_EQ(store_.units().OfJob(job_id)[1].state, JobState::kCancelled);
+  store_.units().Requeue(job_id, 1);
+  EXPECT_TRUE(store_.units().OfJob(job_id).empty());
+  EXPECT_EQ(store_.jobs().Find(job_id)->units_done, 1);
+  EXPECT_THROW(store_.units().Complete(job_id, 3, "{}"), std::invalid_argument);
+  EXPECT_THROW(store_.units().Requeue(job_id, -1), std::invalid_argument);
   EXPECT_EQ(store_.units().ClaimNext(), std::nullopt);
 }
 
@@ -222,8 +225,8 @@ TEST_F(JobStoreTest, CancelQueuedRunningTerminalAndUnknown) {
   EXPECT_EQ(cancelled.state, JobState::kCancelled);
   EXPECT_EQ(cancelled.error_json, R"({"field":"job","rule":"cancelled by request"})");
   EXPECT_TRUE(cancelled.finished_at.has_value());
-  EXPECT_EQ(store_.units().OfJob(running)[0].state, JobState::kCancelled);
-  EXPECT_EQ(store_.units().OfJob(fresh)[0].state, JobState::kCancelled);
+  EXPECT_TRUE(store_.units().OfJob(running).empty());
+  EXPECT_TRUE(store_.units().OfJob(fresh).empty());
   EXPECT_EQ(store_.jobs().Find(done)->error_json, "");
   // Cancelling twice is harmless and keeps the first outcome.
   const double finished_at = *cancelled.finished_at;

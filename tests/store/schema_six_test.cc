@@ -82,11 +82,11 @@ TEST(SchemaVersionSix, ServesTheOldPlainPiecesByteForByte) {
   EXPECT_EQ(store.documents().ResultBytes(kDone), static_cast<std::int64_t>(result.size()));
   const auto piece = static_cast<std::int64_t>(kStoredPieceBytes);
   EXPECT_EQ(store.documents().ReadResultRange(kDone, piece - 5, 10), result.substr(kStoredPieceBytes - 5, 10));
-  EXPECT_EQ(store.units().OfJob(kDone)[0].result_json, "");  // a finished job's output: dropped
+  EXPECT_TRUE(store.units().OfJob(kDone).empty());  // a finished job's units: dropped (v7)
   EXPECT_EQ(store.units().OfJob(kRunning)[0].result_json, R"({"unit":"kept"})");
 
   SqliteDatabase database = SqliteDatabase::Open(path);
-  EXPECT_EQ(SchemaVersion(database), 6);
+  EXPECT_EQ(SchemaVersion(database), CurrentSchemaVersion());
   EXPECT_EQ(PragmaInt(database, "auto_vacuum"), 2);  // INCREMENTAL, after one VACUUM
   Statement plain(database, "SELECT count(*) FROM document_pieces WHERE encoding = 0");
   ASSERT_TRUE(plain.Step());

@@ -68,7 +68,7 @@ TEST_F(StoredUnitsTest, ARequeuedUnitGoesBeforeLaterJobs) {
   // Requeueing a unit that is not running changes nothing.
   store_.jobs().Finish(b, JobState::kFailed, "", R"({"field":"x","rule":"y"})");
   store_.units().Requeue(b, 0);
-  EXPECT_EQ(store_.units().OfJob(b)[0].state, JobState::kCancelled);
+  EXPECT_TRUE(store_.units().OfJob(b).empty());  // removed with its finished job
   EXPECT_THROW(store_.units().Requeue(b, 1), std::invalid_argument);
 }
 
