@@ -268,8 +268,12 @@ void MigrateSchema(SqliteDatabase& database) {
   if (SchemaVersion(database) == 0 && !HasSchemaObjects(database)) {
     database.Execute("PRAGMA auto_vacuum = INCREMENTAL");
   }
+  const int before = SchemaVersion(database);
   ApplyMigrations(database, Migrations());
   RequireIncrementalVacuum(database);
+  // A step that removed rows (6 → 7: the finished jobs' units, 17 MB of 142 on 10^5 small jobs)
+  // leaves their pages free: handed back to the file system, as a prune does.
+  if (before < CurrentSchemaVersion()) database.Execute("PRAGMA incremental_vacuum");
 }
 
 void RequireIncrementalVacuum(SqliteDatabase& database) {

@@ -28,7 +28,8 @@ void RequireFoidDatabase(SqliteDatabase& database);
 
 /// Brings the database to CurrentSchemaVersion(). Throws StoreError
 /// "database schema version N is newer than this foidd (M)" for a database written by a newer
-/// foidd, and StoreError for a file that is not a foid job database.
+/// foidd, and StoreError for a file that is not a foid job database. A file it migrated gives
+/// its free pages back to the file system (PRAGMA incremental_vacuum).
 void MigrateSchema(SqliteDatabase& database);
 
 /// Puts the file in PRAGMA auto_vacuum = INCREMENTAL (the space that pruning frees can then be

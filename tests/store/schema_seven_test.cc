@@ -1,6 +1,7 @@
 // The 6 → 7 step on a file written by the version 6 schema: the unit rows of finished jobs go,
 // those of unfinished jobs stay and run on; every job, its result and the state counts are
 // served as before; the indices are the version 7 set, and the queries by state use the new one.
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -127,6 +128,28 @@ TEST(SchemaVersionSeven, DropsTheUnitsOfFinishedJobsAndServesEveryJobAsBefore) {
   Statement integrity(database, "PRAGMA integrity_check");
   ASSERT_TRUE(integrity.Step());
   EXPECT_EQ(integrity.ColumnText(0), "ok");
+}
+
+// The pages of the removed unit rows go back to the file system at the migration.
+TEST(SchemaVersionSeven, HandsThePagesOfTheRemovedUnitsBack) {
+  TempDirectory directory;
+  const std::string path = directory.File("v6.sqlite");
+  WriteVersionSixFile(path);
+  {
+    SqliteDatabase database = SqliteDatabase::Open(path);
+    database.Execute("PRAGMA auto_vacuum = INCREMENTAL; VACUUM");  // as a version 6 foidd left it
+    // 500 more units of the done job, 1 KB of payload each: about 125 pages.
+    database.Execute(R"sql(
+        WITH RECURSIVE k (i) AS (SELECT 1 UNION ALL SELECT i + 1 FROM k WHERE i < 500)
+        INSERT INTO job_units (job_id, unit_index, job_seq, state, payload)
+          SELECT '00000000000000aa', i, 1, 2, printf('%.1000c', 'x') FROM k)sql");
+  }  // the last connection closed: the WAL is checkpointed into the file
+  const std::uintmax_t bytes_before = std::filesystem::file_size(path);
+  JobStore::Open(path);
+  SqliteDatabase database = SqliteDatabase::Open(path);
+  EXPECT_EQ(Rows(database, "PRAGMA freelist_count"), 0);
+  EXPECT_EQ(Rows(database, "SELECT count(*) FROM job_units"), 3);  // the unfinished jobs' units
+  EXPECT_LT(std::filesystem::file_size(path) + 400 * 1024, bytes_before);
 }
 
 }  // namespace
