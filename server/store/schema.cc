@@ -201,9 +201,9 @@ ALTER TABLE document_pieces_v6 RENAME TO document_pieces;
 //   and running (the start-up, peer reconciliation) and failed and cancelled (`foid list
 //   --status failed`), few in a working history.
 // - jobs_by_objective and jobs_by_alpha are gone (44 bytes a job): such a query walks
-//   jobs_by_created the same way, which was faster where alpha matched (34 against 133 ms: the
-//   alpha index made it sort every match) and slower where nothing matches (64 ms at 10^5
-//   jobs, against 0.01).
+//   jobs_by_created the same way, which was faster where alpha matched (45 against 173 ms: the
+//   alpha index made it sort every match) and slower where nothing matches (about 0.1 s at
+//   10^5 jobs, against 0.01 ms).
 // The literal states must stay literals in the queries that use jobs_not_done (job_filter.cc,
 // stored_jobs.cc): SQLite uses a partial index only when the query's WHERE visibly implies
 // its own, here when it names one of these states.

@@ -253,8 +253,8 @@ void StoredJobs::FinishInTransaction(const std::string& job_id, JobState final_s
   WriteDocument(*database_, job_id, kJobResultDocument, result_json);
   // Nor is any of its units read again (merge, status, progress and `foid result` read the job's
   // row and its result; a late outcome of a worker finds the job final, StoredUnits): their rows
-  // go too, and a running unit's worker is stopped by the scheduler. 78 bytes of row and ~30 of
-  // index a small job (foid_store_size_bench, schema v7).
+  // go too, and a running unit's worker is stopped by the scheduler. 79 bytes of row and 29 of
+  // key a small job (foid_store_size_bench, dbstat).
   Statement remove_units(*database_, "DELETE FROM job_units WHERE job_id = :job_id");
   remove_units.Bind(":job_id", job_id).Run();
 }
