@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "core/identification/sample_vector.h"
 #include "core/invalid_argument.h"
 #include "core/identification/oe_identification.h"
 #include "core/model/continuous_model.h"
@@ -17,9 +18,9 @@ namespace {
 
 constexpr double kAlphaLow = 0.001;
 constexpr double kAlphaHigh = 1.999;
-constexpr double kInitialDamping = 1e-3;
-constexpr double kMaxDamping = 1e12;
-constexpr double kMinDamping = 1e-12;
+constexpr double kFitInitialDamping = 1e-3;
+constexpr double kFitMaxDamping = 1e12;
+constexpr double kFitMinDamping = 1e-12;
 // A step may shrink T by at most this factor, which keeps T > 0 without a hard floor.
 constexpr double kTimeConstantShrink = 10.0;
 
@@ -112,10 +113,6 @@ bool Step(const FractionalInertialParameters& from, const std::vector<Fractional
   return to.gain != 0.0 && std::isfinite(to.gain) && std::isfinite(to.time_constant_s);
 }
 
-Eigen::VectorXd ToEigen(const std::vector<double>& samples) {
-  return Eigen::Map<const Eigen::VectorXd>(samples.data(), static_cast<Eigen::Index>(samples.size()));
-}
-
 void ValidateFit(const std::vector<double>& input, const std::vector<double>& output,
                  const FractionalInertialParameters& initial,
                  const std::vector<FractionalParameter>& estimated,
@@ -190,7 +187,7 @@ FractionalFit FitFractionalInertialPlant(const std::vector<double>& input,
   FractionalFit fit;
   fit.estimated = estimated;
   fit.status = IdentificationStatus::kMaxIterations;
-  double damping = kInitialDamping;
+  double damping = kFitInitialDamping;
   int iteration = 0;
   Eigen::MatrixXd jacobian;
   while (iteration < options.max_iterations) {
@@ -218,7 +215,7 @@ FractionalFit FitFractionalInertialPlant(const std::vector<double>& input,
         if (trial.sum_squares < current.sum_squares) {
           const double relative = (current.sum_squares - trial.sum_squares) / current.sum_squares;
           current = std::move(trial);
-          damping = std::max(damping / 3.0, kMinDamping);
+          damping = std::max(damping / 3.0, kFitMinDamping);
           accepted = true;
           finished = relative < options.tolerance && small;
           break;
@@ -229,7 +226,7 @@ FractionalFit FitFractionalInertialPlant(const std::vector<double>& input,
         }
       }
       damping *= 4.0;
-      if (damping > kMaxDamping) {
+      if (damping > kFitMaxDamping) {
         fit.status = IdentificationStatus::kStalled;
         finished = true;
         break;

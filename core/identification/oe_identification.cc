@@ -6,18 +6,18 @@
 #include <limits>
 #include <string>
 
+#include "core/identification/sample_vector.h"
 #include "core/invalid_argument.h"
 #include "core/identification/oe_levenberg_marquardt.h"
 #include "core/identification/oe_predictor.h"
+#include "core/sample_limit.h"
 
 namespace foid {
 namespace {
 
-constexpr std::size_t kMaxSamples = 10'000'000;
-
 void ValidateSignal(const std::vector<double>& signal, const std::string& field) {
   Require(!signal.empty(), field, "must not be empty");
-  Require(signal.size() <= kMaxSamples, field,
+  Require(signal.size() <= kMaxSignalSamples, field,
           "must have at most 10^7 samples (got " + std::to_string(signal.size()) + ")");
   for (std::size_t t = 0; t < signal.size(); ++t) {
     // The field name is built only for the offending sample: records reach 10^7.
@@ -71,10 +71,6 @@ void ValidateArguments(const std::vector<double>& input, const std::vector<doubl
           "must be >= 1 (got " + std::to_string(options.max_iterations) + ")");
   Require(std::isfinite(options.tolerance) && options.tolerance > 0.0 && options.tolerance < 1.0,
           "options.tolerance", "must be in (0, 1) (got " + FormatValue(options.tolerance) + ")");
-}
-
-Eigen::VectorXd ToEigen(const std::vector<double>& samples) {
-  return Eigen::Map<const Eigen::VectorXd>(samples.data(), static_cast<Eigen::Index>(samples.size()));
 }
 
 // λ̂ (ΨᵀΨ)⁻¹ through the eigendecomposition of the information matrix scaled to unit

@@ -6,6 +6,7 @@
 #include <numeric>
 #include <string>
 
+#include "core/identification/sample_vector.h"
 #include "core/invalid_argument.h"
 #include "core/identification/oe_predictor.h"
 #include "core/model/polynomial.h"
@@ -24,10 +25,6 @@ constexpr double kUnitCircleRadius = 0.99;
 
 int FirstRow(const OeStructure& structure) {
   return std::max(structure.nf, structure.nk + structure.nb - 1);
-}
-
-Eigen::VectorXd ToEigen(const std::vector<double>& samples) {
-  return Eigen::Map<const Eigen::VectorXd>(samples.data(), static_cast<Eigen::Index>(samples.size()));
 }
 
 // The regressors φ(t) = [u(t−nk) … u(t−nk−nb+1), −y(t−1) … −y(t−nf)] for t = t0 … N−1, in

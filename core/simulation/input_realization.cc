@@ -9,12 +9,12 @@
 #include <Eigen/Dense>
 
 #include "core/invalid_argument.h"
+#include "core/sample_limit.h"
 #include "core/simulation/white_noise.h"
 
 namespace foid {
 namespace {
 
-constexpr std::size_t kMaxSamples = 10'000'000;
 // Φu may dip this far below zero (relative to c_0) and still count as non-negative: an
 // SDP solver returns c with Φu ≥ 0 only to its own tolerance.
 constexpr double kNegativeSpectrumTolerance = 1e-9;
@@ -188,14 +188,14 @@ std::vector<double> SpectralFactor(const std::vector<double>& c) {
 
 RealizedInput RealizeInput(const std::vector<double>& c, std::size_t samples,
                            std::uint64_t seed) {
-  Require(samples >= 1 && samples <= kMaxSamples, "samples",
+  Require(samples >= 1 && samples <= kMaxSignalSamples, "samples",
           "must be in 1..10^7 (got " + std::to_string(samples) + ")");
   return RealizeInputFromFactor(SpectralFactor(c), samples, seed);
 }
 
 RealizedInput RealizeInputFromFactor(const std::vector<double>& filter, std::size_t samples,
                                      std::uint64_t seed) {
-  Require(samples >= 1 && samples <= kMaxSamples, "samples",
+  Require(samples >= 1 && samples <= kMaxSignalSamples, "samples",
           "must be in 1..10^7 (got " + std::to_string(samples) + ")");
   Require(!filter.empty(), "spectrum.filter", "must hold at least h_0");
   RealizedInput input;

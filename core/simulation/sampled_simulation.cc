@@ -12,6 +12,7 @@
 
 #include "core/invalid_argument.h"
 #include "core/model/zero_order_hold.h"
+#include "core/sample_limit.h"
 #include "core/simulation/arkode_simulation.h"
 #include "core/simulation/sundials_support.h"
 #include "core/simulation/white_noise.h"
@@ -19,8 +20,6 @@
 
 namespace foid {
 namespace {
-
-constexpr std::size_t kMaxSamples = 10'000'000;
 
 void ValidateArguments(const StateSpace& plant, const std::vector<double>& input,
                        double sampling_period_s, double noise_variance,
@@ -36,7 +35,7 @@ void ValidateArguments(const StateSpace& plant, const std::vector<double>& input
   Require(noise_variance >= 0.0, "noise_variance",
           "must be >= 0 (got " + FormatValue(noise_variance) + ")");
   Require(!input.empty(), "input", "must have at least one sample");
-  Require(input.size() <= kMaxSamples, "input",
+  Require(input.size() <= kMaxSignalSamples, "input",
           "must have at most 10^7 samples (got " + std::to_string(input.size()) + ")");
   for (std::size_t k = 0; k < input.size(); ++k) {
     // The field name is built only on failure: a string per sample would cost more than

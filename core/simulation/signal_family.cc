@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/invalid_argument.h"
+#include "core/sample_limit.h"
 #include "core/simulation/binary_signal.h"
 #include "core/simulation/input_realization.h"
 #include "core/simulation/multisine.h"
@@ -12,8 +13,6 @@
 
 namespace foid {
 namespace {
-
-constexpr std::size_t kMaxSamples = 10'000'000;
 
 // L + N samples of the periodic signal: the period's last L samples, then N from its start.
 std::vector<double> RepeatPeriod(const std::vector<double>& period, std::size_t lead_in,
@@ -46,7 +45,7 @@ void FitToBound(RealizedSignal& signal, double bound) {
 
 RealizedSignal RealizeSignal(const std::vector<double>& c, std::size_t samples,
                              const SignalOptions& options) {
-  Require(samples >= 1 && samples <= kMaxSamples, "samples",
+  Require(samples >= 1 && samples <= kMaxSignalSamples, "samples",
           "must be in 1..10^7 (got " + std::to_string(samples) + ")");
   if (options.amplitude_bound) {
     RequireFinite(*options.amplitude_bound, "signal.amplitude_bound");
@@ -72,7 +71,7 @@ RealizedSignal RealizeSignal(const std::vector<double>& c, std::size_t samples,
             "must be at least 2m − 1 = " + std::to_string(2 * c.size() - 1) +
                 " samples for a spectrum of m = " + std::to_string(c.size()) +
                 " coefficients (got " + std::to_string(period) + ")");
-    Require(options.lead_in <= kMaxSamples - samples, "signal.lead_in",
+    Require(options.lead_in <= kMaxSignalSamples - samples, "signal.lead_in",
             "the lead-in and the N samples together must be at most 10^7 (got " +
                 std::to_string(options.lead_in) + " + " + std::to_string(samples) + ")");
     signal.period = period;

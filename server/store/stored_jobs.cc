@@ -17,8 +17,6 @@ namespace {
 
 constexpr std::string_view kCancelledByRequest = R"({"field":"job","rule":"cancelled by request"})";
 
-int State(JobState state) { return StoredValue(state); }
-
 // The running state as a literal: the queries that look jobs up by an unfinished state use the
 // partial index jobs_not_done (schema.cc), which SQLite takes only for a literal.
 std::string Running() { return JobStateSql(JobState::kRunning); }
@@ -66,7 +64,7 @@ SubmitOutcome StoredJobs::Submit(const NewJob& job) {
       .Bind(":request_id", job.request_id)
       .Bind(":client_id", job.client_id)
       .Bind(":kind", job.kind)
-      .Bind(":queued", State(JobState::kQueued))
+      .Bind(":queued", StoredValue(JobState::kQueued))
       .Bind(":created_at", UnixNow())
       .Bind(":alpha", job.alpha)
       .Bind(":objective", job.objective)
@@ -87,7 +85,7 @@ SubmitOutcome StoredJobs::Submit(const NewJob& job) {
   for (std::size_t index = 0; index < job.units.size(); ++index) {
     insert_unit.Reset();
     insert_unit.Bind(":unit_index", static_cast<std::int64_t>(index))
-        .Bind(":state", State(remote[index] ? JobState::kRunning : JobState::kQueued))
+        .Bind(":state", StoredValue(remote[index] ? JobState::kRunning : JobState::kQueued))
         .Bind(":payload", job.units[index]);
     insert_unit.Run();
   }
@@ -186,12 +184,12 @@ int StoredJobs::RequeueInterrupted(std::vector<std::string>* refused) {
       Statement units(*database_, "UPDATE job_units SET state = :queued"
                                   " WHERE job_id = :job_id AND state = :running AND " +
                                      NotOnAPeerSql());
-      units.Bind(":queued", State(JobState::kQueued))
-          .Bind(":running", State(JobState::kRunning))
+      units.Bind(":queued", StoredValue(JobState::kQueued))
+          .Bind(":running", StoredValue(JobState::kRunning))
           .Bind(":job_id", job_id)
           .Run();
       Statement job(*database_, "UPDATE jobs SET state = :queued WHERE id = :job_id");
-      job.Bind(":queued", State(JobState::kQueued)).Bind(":job_id", job_id).Run();
+      job.Bind(":queued", StoredValue(JobState::kQueued)).Bind(":job_id", job_id).Run();
       transaction.Commit();
       ++requeued;
     } catch (const StoreError& error) {
@@ -205,9 +203,9 @@ int StoredJobs::RequeueAllInterrupted() {
   Transaction transaction(*database_);
   Statement units(*database_, "UPDATE job_units SET state = :queued WHERE state = :running AND " +
                                  NotOnAPeerSql());
-  units.Bind(":queued", State(JobState::kQueued)).Bind(":running", State(JobState::kRunning)).Run();
+  units.Bind(":queued", StoredValue(JobState::kQueued)).Bind(":running", StoredValue(JobState::kRunning)).Run();
   Statement jobs(*database_, "UPDATE jobs SET state = :queued WHERE state = " + Running());
-  jobs.Bind(":queued", State(JobState::kQueued)).Run();
+  jobs.Bind(":queued", StoredValue(JobState::kQueued)).Run();
   const int requeued = database_->Changes();
   transaction.Commit();
   return requeued;
@@ -236,10 +234,10 @@ void StoredJobs::FinishInTransaction(const std::string& job_id, JobState final_s
       UPDATE jobs SET state = :state, error = :error, finished_at = :now,
                       progress = CASE WHEN :state = :done THEN 1.0 ELSE progress END
       WHERE id = :job_id)sql");
-  finish.Bind(":state", State(final_state))
+  finish.Bind(":state", StoredValue(final_state))
       .BindTextOrNull(":error", error_json)
       .Bind(":now", UnixNow())
-      .Bind(":done", State(JobState::kDone))
+      .Bind(":done", StoredValue(JobState::kDone))
       .Bind(":job_id", job_id);
   finish.Run();
   // The units' outputs were assembled into the result (or are moot for a failed or cancelled

@@ -10,8 +10,6 @@
 namespace foid::store {
 namespace {
 
-int State(JobState state) { return StoredValue(state); }
-
 // The state is written into the text, not bound: SQLite uses the job_units_queued partial
 // index (WHERE state = 0, schema.cc) only when the query's WHERE visibly implies it.
 const std::string& NextQueuedUnit() {
@@ -26,10 +24,10 @@ bool LeaveRunning(SqliteDatabase& database, const std::string& job_id, int index
   Statement update(database, R"sql(
       UPDATE job_units SET state = :state
       WHERE job_id = :job_id AND unit_index = :unit_index AND state = :running)sql");
-  update.Bind(":state", State(state))
+  update.Bind(":state", StoredValue(state))
       .Bind(":job_id", job_id)
       .Bind(":unit_index", index)
-      .Bind(":running", State(JobState::kRunning))
+      .Bind(":running", StoredValue(JobState::kRunning))
       .Run();
   return database.Changes() > 0;
 }
@@ -52,7 +50,7 @@ std::optional<UnitRecord> StoredUnits::ClaimNext() {
   Statement claim(*database_,
                   "UPDATE job_units SET state = :running, attempts = attempts + 1"
                   " WHERE job_id = :job_id AND unit_index = :unit_index");
-  claim.Bind(":running", State(JobState::kRunning))
+  claim.Bind(":running", StoredValue(JobState::kRunning))
       .Bind(":job_id", unit.job_id)
       .Bind(":unit_index", unit.index);
   claim.Run();
@@ -62,8 +60,8 @@ std::optional<UnitRecord> StoredUnits::ClaimNext() {
                       started_at = coalesce(started_at, :now),
                       attempts = attempts + (state = :queued)
       WHERE id = :job_id)sql");
-  start.Bind(":running", State(JobState::kRunning))
-      .Bind(":queued", State(JobState::kQueued))
+  start.Bind(":running", StoredValue(JobState::kRunning))
+      .Bind(":queued", StoredValue(JobState::kQueued))
       .Bind(":now", UnixNow())
       .Bind(":job_id", unit.job_id);
   start.Run();
@@ -82,9 +80,9 @@ void StoredUnits::RequireUnit(const std::string& job_id, int index) {
                            AND :unit_index BETWEEN 0 AND units_total - 1)sql");
   select.Bind(":job_id", job_id)
       .Bind(":unit_index", index)
-      .Bind(":done", State(JobState::kDone))
-      .Bind(":failed", State(JobState::kFailed))
-      .Bind(":cancelled", State(JobState::kCancelled));
+      .Bind(":done", StoredValue(JobState::kDone))
+      .Bind(":failed", StoredValue(JobState::kFailed))
+      .Bind(":cancelled", StoredValue(JobState::kCancelled));
   RequireJobArgument(select.Step(), "job_id",
                      "no unit " + std::to_string(index) + " of job \"" + job_id + "\"");
 }
