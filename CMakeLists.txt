@@ -32,9 +32,11 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 # A unity build (-DCMAKE_UNITY_BUILD=ON, the Docker image's) pastes several .cc files into one
 # translation unit, so a pimpl whose Impl holds a type of its own file's anonymous namespace
 # (proto/request_server.cc) becomes a class of an included file with an internal-linkage
-# member, which GCC reports as -Wsubobject-linkage; each file on its own is well-formed.
+# member, which GCC reports as -Wsubobject-linkage; each file on its own is well-formed. The
+# larger units also inline std::string's replace deeply enough for GCC 12's -Wrestrict false
+# positive in char_traits.h (GCC bug 105329), five times in a Release build.
 if(CMAKE_UNITY_BUILD AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wno-subobject-linkage>)
+  add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wno-subobject-linkage> $<$<COMPILE_LANGUAGE:CXX>:-Wno-restrict>)
 endif()
 # Most of the 124 executables (109 of them tests) are test programs linked against the same
 # static stages, and GNU ld spends most of a build's link time on their debug information:
