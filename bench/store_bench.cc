@@ -38,7 +38,7 @@ NewJob DesignJob(long serial) {
   NewJob job;
   job.request_id = "request-" + std::to_string(serial);
   job.client_id = "bench";
-  job.kind = "design";
+  job.kind = foid::JobKind::kDesign;
   job.spec_json = R"({"kind":"design","plant":{"alpha":0.9}})";
   job.alpha = 0.9;
   job.objective = std::string(1, 'A');  // not = "A": GCC 12's false -Wrestrict (PR 105329)
@@ -78,7 +78,7 @@ void BM_FindAndList(benchmark::State& state) {
   for (long serial = 0; serial < 1000; ++serial) last = store.jobs().Submit(DesignJob(serial)).job.id;
   for (auto _ : state) {
     benchmark::DoNotOptimize(store.jobs().Find(last));
-    benchmark::DoNotOptimize(store.jobs().Query({.kind = "design"}));
+    benchmark::DoNotOptimize(store.jobs().Query({.kind = foid::JobKind::kDesign}));
   }
 }
 BENCHMARK(BM_FindAndList)->Unit(benchmark::kMicrosecond);

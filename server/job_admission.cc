@@ -17,7 +17,7 @@ store::NewJob AdmitJob(const nlohmann::json& spec_document, const std::string& r
   store::NewJob job;
   job.request_id = request_id;
   job.client_id = client_id;
-  job.kind = ToString(spec.kind);
+  job.kind = spec.kind;
   job.spec_json = DumpJson(spec_document);
   job.alpha = spec.alpha;
   if (spec.kind == JobKind::kDesign || spec.kind == JobKind::kExperiment) {

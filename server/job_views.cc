@@ -36,7 +36,7 @@ json JobStatusJson(const store::JobRecord& job) {
     return text.empty() ? json(nullptr) : json(text);
   };
   fields.emplace("job", job.id);
-  fields.emplace("kind", job.kind);
+  fields.emplace("kind", ToString(job.kind));
   fields.emplace("state", store::ToString(job.state));
   fields.emplace("progress", job.progress);
   fields.emplace("message", job.message);
@@ -64,11 +64,9 @@ json JobResultJson(const store::JobRecord& job) {
   if (!job.result_json.empty()) return json::parse(job.result_json);
   // A terminal job without a stored document: cancelled, or failed before any unit ran.
   FOID_INVARIANT(store::IsTerminal(job.state));
-  const std::optional<JobKind> kind = JobKindFromName(job.kind);
-  FOID_INVARIANT(kind);  // admission stores only the kinds ParseJobSpec knows
   JobResult result;
   result.job = job.id;
-  result.kind = *kind;
+  result.kind = job.kind;
   result.status = job.state == store::JobState::kCancelled ? JobStatus::kCancelled
                   : job.state == store::JobState::kDone    ? JobStatus::kDone
                                                            : JobStatus::kFailed;

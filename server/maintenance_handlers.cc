@@ -26,7 +26,7 @@ RequestHandlers::Outcome RequestHandlers::Prune(const transport::RequestMessage&
   json jobs = json::array();
   for (const store::PrunedJob& job : pruned) {
     jobs.push_back({{"job", job.id},
-                    {"kind", job.kind},
+                    {"kind", ToString(job.kind)},
                     {"state", store::ToString(job.state)},
                     {"finished_at", FormatUtc(job.finished_at)}});
   }

@@ -74,8 +74,11 @@ int SupersedeCopiesHeldByPeers(store::StoredJobs jobs, const transport::DaemonDi
       if (!copy.is_object() || !copy["request_id"].is_string() || !copy["job"].is_string() ||
           !copy["state"].is_string())
         continue;
-      const std::string state = copy["state"].get<std::string>();
-      if (state != "queued" && state != "running" && state != "done") continue;
+      // A copy that failed or was cancelled there supersedes nothing: this job still runs here.
+      const std::optional<store::JobState> state =
+          store::JobStateFromString(copy["state"].get<std::string>());
+      if (!state || *state == store::JobState::kFailed || *state == store::JobState::kCancelled)
+        continue;
       const auto mine = unfinished.find(copy["request_id"].get<std::string>());
       if (mine == unfinished.end()) continue;
       const std::string rule = "superseded by job " + copy["job"].get<std::string>() +

@@ -1,6 +1,8 @@
 #include "server/request_decoder.h"
 
 #include "core/invalid_argument.h"
+#include "core/job/enum_names.h"
+#include "core/job/job_kind.h"
 #include "core/job/job_spec.h"
 #include "core/job/json_reader.h"
 #include "core/job/json_text.h"
@@ -25,11 +27,10 @@ std::optional<store::JobState> ReadState(JsonObjectReader& reader) {
   return state;
 }
 
-std::optional<std::string> ReadKind(JsonObjectReader& reader) {
-  std::optional<std::string> kind = reader.OptionalString("kind");
-  Require(!kind || JobKindFromName(*kind), "kind",
-          "must be " + JobKindNames() + " (got \"" + kind.value_or("") + "\")");
-  return kind;
+std::optional<JobKind> ReadKind(JsonObjectReader& reader) {
+  const std::optional<std::string> name = reader.OptionalString("kind");
+  if (!name) return std::nullopt;
+  return RequireEnumName<JobKind>(*name, "kind");
 }
 
 void ReadPaging(JsonObjectReader& reader, store::JobFilter& filter) {
@@ -162,7 +163,7 @@ PruneRequest ReadPruneBody(const json& body) {
                 *name + "\")");
     request.filter.state = state;
   }
-  request.filter.kind = ReadKind(reader).value_or("");
+  request.filter.kind = ReadKind(reader);
   if (reader.Has("dry_run")) {
     const json& value = reader.Value("dry_run");
     Require(value.is_boolean(), "dry_run", "must be true or false");

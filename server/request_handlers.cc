@@ -165,9 +165,11 @@ json ResolveDataFrom(store::JobStore& store, const json& submitted) {
   const std::string source_id = submitted["data_from"].get<std::string>();
   const std::optional<store::JobRecord> source = store.jobs().Find(source_id);
   Require(source.has_value(), "data_from", "no job has the id " + source_id);
-  Require(source->kind == "simulate" && source->state == store::JobState::kDone, "data_from",
+  const std::string source_kind = ToString(source->kind);
+  Require(source->kind == JobKind::kSimulate && source->state == store::JobState::kDone,
+          "data_from",
           "must name a simulate job that is done (" + source_id + " is " +
-              (source->kind.find_first_of("aeiou") == 0 ? "an " : "a ") + source->kind + " job, " +
+              (source_kind.find_first_of("aeiou") == 0 ? "an " : "a ") + source_kind + " job, " +
               store::ToString(source->state) + ")");
   const json simulation = json::parse(source->result_json)["result"]["simulation"];
   json spec = submitted;

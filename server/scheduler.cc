@@ -8,7 +8,6 @@
 #include "core/job/experiment_units.h"
 #include "core/job/job_result.h"
 #include "core/job/job_spec.h"
-#include "core/invariant.h"
 #include "core/job/json_archive.h"
 #include "core/job/json_text.h"
 #include "server/log/logger.h"
@@ -411,9 +410,7 @@ void Scheduler::Fail(const std::string& job_id, const JobError& error) {
   if (!job) return;
   JobResult result;
   result.job = job_id;
-  const std::optional<JobKind> kind = JobKindFromName(job->kind);
-  FOID_INVARIANT(kind);  // admission stores only the kinds ParseJobSpec knows
-  result.kind = *kind;
+  result.kind = job->kind;
   result.status = JobStatus::kFailed;
   result.error = error;
   store_.jobs().Finish(job_id, store::JobState::kFailed, ToJson(result).dump(), ToJson(error).dump());

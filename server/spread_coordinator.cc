@@ -208,7 +208,7 @@ void SpreadCoordinator::Submit(const store::PartRecord& part) {
     return;
   }
   store_.parts().SetPeerJob(part.job_id, part.index, Member(body, "job").get<std::string>());
-  part_status_[{part.job_id, part.index}] = "queued";
+  part_status_[{part.job_id, part.index}] = store::ToString(store::JobState::kQueued);
 }
 
 void SpreadCoordinator::Poll(const store::PartRecord& part) {
@@ -220,16 +220,21 @@ void SpreadCoordinator::Poll(const store::PartRecord& part) {
     TakeBack(part, "daemon " + part.daemon + " no longer holds job " + part.peer_job);
     return;
   }
-  const std::string state = Member(status, "state").get<std::string>();
-  if (state == "queued" || state == "running") {
+  const std::string state_name = Member(status, "state").get<std::string>();
+  const std::optional<store::JobState> state = store::JobStateFromString(state_name);
+  if (!state) {
+    TakeBack(part, "daemon " + part.daemon + " sent the unknown state \"" + state_name + "\"");
+    return;
+  }
+  if (!store::IsTerminal(*state)) {
     const json& progress_value = Member(status, "progress");
     const double progress = progress_value.is_number() ? progress_value.get<double>() : 0;
     part_status_[{part.job_id, part.index}] =
-        state + " " + std::to_string(static_cast<int>(progress * 100)) + " %";
+        state_name + " " + std::to_string(static_cast<int>(progress * 100)) + " %";
     return;
   }
-  if (state != "done") {
-    TakeBack(part, "its copy on daemon " + part.daemon + " ended " + state);
+  if (*state != store::JobState::kDone) {
+    TakeBack(part, "its copy on daemon " + part.daemon + " ended " + state_name);
     return;
   }
   // The result, page by page as the client fetches it (proto/result_paging.h).
@@ -273,7 +278,7 @@ void SpreadCoordinator::Record(const store::PartRecord& part, const json& result
   std::vector<std::string> outputs;
   for (const json& output : outputs_sent) outputs.push_back(DumpJson(output));
   const bool last = store_.parts().Complete(part.job_id, part.index, outputs);
-  part_status_[{part.job_id, part.index}] = "done";
+  part_status_[{part.job_id, part.index}] = store::ToString(store::JobState::kDone);
   if (last) scheduler_.FinishJob(part.job_id);
 }
 

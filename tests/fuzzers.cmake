@@ -4,6 +4,7 @@
 # graph): the short CI setting then builds in about a minute.
 set(foid_fuzz_parser_sources
   core/invalid_argument.cc core/invariant.cc core/job/json_text.cc core/job/json_reader.cc core/job/job_spec.cc
+  core/job/job_kind.cc
   core/job/spec_enums.cc
   core/job/design_section.cc core/job/identify_section.cc core/job/job_work_bounds.cc
   core/job/campaign_section.cc core/design/prior_information.cc core/design/sdp_backend_name.cc

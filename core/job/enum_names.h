@@ -3,23 +3,17 @@
 // Enums read from the spec by their documented names: one list of values per enum
 // (EnumValues), the names themselves only in its ToString.
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "core/invalid_argument.h"
+#include "core/job/enum_values.h"
 #include "core/job/nearest_name.h"
 
 namespace foid {
-
-/// Every value of an enum that is read and written as its ToString text:
-/// `static constexpr std::array values`, specialized beside the enum's other names
-/// (core/job/result_enums.h, core/job/spec_enums.h). The same declaration as
-/// core/job/json_archive.h's, which reads the result's enums through it; the spec's readers
-/// need neither that header's Eigen nor its archives.
-template <class Enum>
-struct EnumValues;
 
 /// The names of Enum's values, in EnumValues' order.
 template <class Enum>
@@ -27,6 +21,23 @@ std::vector<std::string> EnumNames() {
   std::vector<std::string> names;
   for (const Enum value : EnumValues<Enum>::values) names.emplace_back(ToString(value));
   return names;
+}
+
+/// "a", "a or b", "a, b or c": the forms a field may take, for an error message.
+inline std::string JoinedAlternatives(const std::vector<std::string>& forms) {
+  std::string listed;
+  for (std::size_t i = 0; i < forms.size(); ++i) {
+    listed += (i == 0 ? "" : i + 1 == forms.size() ? " or " : ", ") + forms[i];
+  }
+  return listed;
+}
+
+/// Enum's names quoted and joined for an error message: "\"a\", \"b\" or \"c\"".
+template <class Enum>
+std::string QuotedEnumNames() {
+  std::vector<std::string> quoted;
+  for (const std::string& name : EnumNames<Enum>()) quoted.push_back("\"" + name + "\"");
+  return JoinedAlternatives(quoted);
 }
 
 /// The value of Enum whose ToString is `name`, or nullopt.
@@ -50,10 +61,7 @@ Enum RequireEnumName(std::string_view name, const std::string& field,
   std::vector<std::string> forms;
   for (const std::string& candidate : names) forms.push_back("\"" + candidate + "\"");
   if (!other_form.empty()) forms.push_back(other_form);
-  std::string listed;
-  for (std::size_t i = 0; i < forms.size(); ++i) {
-    listed += (i == 0 ? "" : i + 1 == forms.size() ? " or " : ", ") + forms[i];
-  }
+  const std::string listed = JoinedAlternatives(forms);
   throw InvalidArgument(field, "must be " + listed + " (got \"" + std::string(name) + "\")" +
                                    DidYouMean(name, names));
 }

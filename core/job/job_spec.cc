@@ -7,9 +7,11 @@
 #include "core/job/advise_section.h"
 #include "core/job/data_section.h"
 #include "core/job/design_section.h"
+#include "core/job/enum_names.h"
 #include "core/job/identify_section.h"
 #include "core/job/job_work_bounds.h"
 #include "core/job/json_reader.h"
+#include "core/job/result_enums.h"
 #include "core/job/signal_section.h"
 #include "core/job/spec_enums.h"
 #include "core/simulation/input_realization.h"
@@ -304,37 +306,8 @@ void RequirePartFitsExperiment(const JobSpec& spec) {
   }
 }
 
-// The enumerators whose names ToString gives; FromName and QuotedNames go through them, so
-// the names themselves are written only in the ToString functions.
-constexpr JobKind kJobKinds[] = {JobKind::kSimulate, JobKind::kIdentify, JobKind::kDesign,
-                                 JobKind::kExperiment, JobKind::kAdvise, JobKind::kCampaign};
-constexpr DesignObjective kDesignObjectives[] = {
-    DesignObjective::kMinPower, DesignObjective::kAOptimal, DesignObjective::kDOptimal,
-    DesignObjective::kEOptimal};
-
-template <typename Enum, std::size_t N>
-std::optional<Enum> FromName(const Enum (&values)[N], std::string_view name) {
-  for (const Enum value : values) {
-    if (name == ToString(value)) return value;
-  }
-  return std::nullopt;
-}
-
-template <typename Enum, std::size_t N>
-std::string QuotedNames(const Enum (&values)[N]) {
-  std::string text;
-  for (std::size_t i = 0; i < N; ++i) {
-    text += i == 0 ? "" : i + 1 == N ? " or " : ", ";
-    text += std::string("\"") + ToString(values[i]) + "\"";
-  }
-  return text;
-}
-
 JobKind ReadKind(JsonObjectReader& root) {
-  const std::string name = root.String("kind");
-  const std::optional<JobKind> kind = JobKindFromName(name);
-  Require(kind.has_value(), "kind", "must be " + QuotedNames(kJobKinds) + " (got \"" + name + "\")");
-  return *kind;
+  return RequireEnumName<JobKind>(root.String("kind"), "kind");
 }
 
 // Top-level fields that only some kinds read. Any other kind rejects them by name, as it
@@ -479,26 +452,11 @@ void ReadIdentificationData(JsonObjectReader& root, JobSpec& spec) {
 
 }  // namespace
 
-const char* ToString(JobKind kind) {
-  switch (kind) {
-    case JobKind::kSimulate: return "simulate";
-    case JobKind::kIdentify: return "identify";
-    case JobKind::kDesign: return "design";
-    case JobKind::kExperiment: return "experiment";
-    case JobKind::kAdvise: return "advise";
-    case JobKind::kCampaign: return "campaign";
-  }
-  return "unknown";
-}
-
-std::optional<JobKind> JobKindFromName(std::string_view name) { return FromName(kJobKinds, name); }
-
 std::optional<DesignObjective> DesignObjectiveFromName(std::string_view name) {
-  return FromName(kDesignObjectives, name);
+  return EnumFromName<DesignObjective>(name);
 }
 
-std::string JobKindNames() { return QuotedNames(kJobKinds); }
-std::string DesignObjectiveNames() { return QuotedNames(kDesignObjectives); }
+std::string DesignObjectiveNames() { return QuotedEnumNames<DesignObjective>(); }
 
 JobSpec ParseJobSpec(const nlohmann::json& document) {
   JsonObjectReader root(document, "");

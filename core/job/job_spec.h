@@ -16,6 +16,7 @@
 #include "core/identification/fractional_order_fit.h"
 #include "core/identification/oe_identification.h"
 #include "core/identification/oe_initialization.h"
+#include "core/job/job_kind.h"
 #include "core/job/placement_section.h"
 #include "core/model/ora.h"
 #include "core/job/robust_spec.h"
@@ -25,19 +26,11 @@
 
 namespace foid {
 
-/// What a job computes. Persisted and sent over the wire by name, never by number.
-enum class JobKind { kSimulate, kIdentify, kDesign, kExperiment, kAdvise, kCampaign };
-const char* ToString(JobKind kind);
-
-/// The kind named `name` (one of ToString's names), or nullopt.
-std::optional<JobKind> JobKindFromName(std::string_view name);
-
 /// The objective named `name` (one of ToString(DesignObjective)'s names), or nullopt.
 std::optional<DesignObjective> DesignObjectiveFromName(std::string_view name);
 
-/// The names of every kind, or of every objective, quoted and joined for an error message:
-/// "\"simulate\", \"identify\", \"design\" or \"experiment\"".
-std::string JobKindNames();
+/// The names of every objective, quoted and joined for an error message:
+/// "\"min-power\", \"A\", \"D\" or \"E\"".
 std::string DesignObjectiveNames();
 
 /// The excitation of a `simulate` job: explicit samples, or a generated test signal.

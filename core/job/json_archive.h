@@ -27,15 +27,11 @@
 #include <nlohmann/json.hpp>
 
 #include "core/invalid_argument.h"
+#include "core/job/enum_values.h"
 #include "core/job/json_matrix.h"
 #include "core/job/json_reader.h"
 
 namespace foid {
-
-/// Every value of an enum that the archives read and write as its ToString text:
-/// `static constexpr std::array values`, specialized in core/job/result_enums.h.
-template <class Enum>
-struct EnumValues;
 
 /// Collects the JSON names a struct's Serialize lists (Inline fields flattened): how the
 /// reader tells whether an inlined optional part is present.

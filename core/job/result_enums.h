@@ -8,7 +8,7 @@
 #include "core/design/design_objective.h"
 #include "core/identification/fractional_order_fit.h"
 #include "core/identification/identification_options.h"
-#include "core/job/job_spec.h"
+#include "core/job/job_kind.h"
 #include "core/job/json_archive.h"
 #include "core/sdp/semidefinite_program.h"
 #include "core/simulation/signal_family_name.h"
@@ -22,10 +22,6 @@ const char* ToString(JobStatus status);
 
 template <> struct EnumValues<JobStatus> {
   static constexpr std::array values{JobStatus::kDone, JobStatus::kFailed, JobStatus::kCancelled};
-};
-template <> struct EnumValues<JobKind> {
-  static constexpr std::array values{JobKind::kSimulate, JobKind::kIdentify, JobKind::kDesign,
-                                     JobKind::kExperiment, JobKind::kAdvise, JobKind::kCampaign};
 };
 template <> struct EnumValues<SdpStatus> {
   static constexpr std::array values{SdpStatus::kOptimal,        SdpStatus::kInaccurate,

@@ -60,7 +60,7 @@ std::string ErrorText(const std::string& error_json) {
 
 json JobRow(const store::JobRecord& job) {
   return {{"job", job.id},
-          {"kind", job.kind},
+          {"kind", ToString(job.kind)},
           {"state", store::ToString(job.state)},
           {"progress", job.progress},
           {"message", job.message},

@@ -1,7 +1,10 @@
 #include "server/metrics/service_metrics.h"
 
 #include <array>
+#include <optional>
 #include <string_view>
+
+#include "server/store/job_state.h"
 
 namespace foid::server {
 namespace {
@@ -18,8 +21,10 @@ std::string OutcomeLabel(TaskOutcomeKind kind) {
   return "other";
 }
 
-bool IsTerminalState(std::string_view state) {
-  return state == "done" || state == "failed" || state == "cancelled";
+// An event's state as published (store::ToString(JobState)); anything else is no end.
+bool IsTerminalState(std::string_view text) {
+  const std::optional<store::JobState> state = store::JobStateFromString(text);
+  return state && store::IsTerminal(*state);
 }
 
 std::string RequestKey(const std::string& client_id, const std::string& request_id) {

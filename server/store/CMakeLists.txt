@@ -28,5 +28,5 @@ add_library(foid_store
   transaction.cc
 )
 target_include_directories(foid_store PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(foid_store PUBLIC SQLite::SQLite3 foid_core_errors
+target_link_libraries(foid_store PUBLIC SQLite::SQLite3 foid_core_errors foid_job_kind
                                 PRIVATE zstd::libzstd_shared)

@@ -1,17 +1,16 @@
 #include "server/store/job_filter.h"
 
 #include <cmath>
-#include <stdexcept>
 
+#include "core/invalid_argument.h"
 #include "server/store/job_records.h"
 
 namespace foid::store {
 namespace {
 
 void RequireNotNan(const std::optional<double>& value, const char* field) {
-  if (value.has_value() && std::isnan(*value)) {
-    throw std::invalid_argument(std::string("JobFilter.") + field + ": must be a number (got NaN)");
-  }
+  Require(!value.has_value() || !std::isnan(*value), std::string("JobFilter.") + field,
+          "must be a number (got NaN)");
 }
 
 // " WHERE a AND b ..." for the set fields, "" when none is set. Each condition names its own
@@ -48,14 +47,10 @@ std::string WhereClause(const JobFilter& filter) {
 }  // namespace
 
 std::string JobListSql(const JobFilter& filter, std::string_view columns) {
-  if (filter.limit < 0) {
-    throw std::invalid_argument("JobFilter.limit: must be >= 0 (got " +
-                                std::to_string(filter.limit) + ")");
-  }
-  if (filter.offset < 0) {
-    throw std::invalid_argument("JobFilter.offset: must be >= 0 (got " +
-                                std::to_string(filter.offset) + ")");
-  }
+  Require(filter.limit >= 0, "JobFilter.limit",
+          "must be >= 0 (got " + std::to_string(filter.limit) + ")");
+  Require(filter.offset >= 0, "JobFilter.offset",
+          "must be >= 0 (got " + std::to_string(filter.offset) + ")");
   return "SELECT " + std::string(columns) + " FROM jobs" + WhereClause(filter) +
          " ORDER BY created_at DESC, seq DESC LIMIT :limit OFFSET :offset";
 }
@@ -65,7 +60,7 @@ std::string JobCountSql(const JobFilter& filter) {
 }
 
 void BindJobFilter(Statement& statement, const JobFilter& filter, bool with_paging) {
-  if (filter.kind) statement.Bind(":kind", *filter.kind);
+  if (filter.kind) statement.Bind(":kind", ToString(*filter.kind));
   if (filter.state) statement.Bind(":state", static_cast<int>(*filter.state));
   if (filter.alpha_min) statement.Bind(":alpha_min", *filter.alpha_min);
   if (filter.alpha_max) statement.Bind(":alpha_max", *filter.alpha_max);

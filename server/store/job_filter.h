@@ -4,6 +4,7 @@
 #include <string>
 #include <string_view>
 
+#include "core/job/job_kind.h"
 #include "server/store/job_state.h"
 #include "server/store/sqlite_statement.h"
 
@@ -12,9 +13,9 @@ namespace foid::store {
 /// Which jobs StoredJobs::Query and Count return. Every field is optional; the set ones are
 /// AND-combined. Results are newest first: created_at descending, later submission first on
 /// equal times. (The empty braces let GCC 12 accept designated initializers such as
-/// JobFilter{.kind = "design", .limit = 50} under -Wextra.)
+/// JobFilter{.kind = JobKind::kDesign, .limit = 50} under -Wextra.)
 struct JobFilter {
-  std::optional<std::string> kind{};
+  std::optional<JobKind> kind{};
   std::optional<JobState> state{};
   std::optional<double> alpha_min{}, alpha_max{};  // inclusive; jobs without alpha never match
   std::optional<std::string> objective{};
@@ -33,7 +34,8 @@ struct JobFilter {
 };
 
 // The SQL behind Query and Count, exposed so that tests can EXPLAIN QUERY PLAN what runs.
-// Throws std::invalid_argument for a negative limit or offset or a NaN bound.
+// Throws InvalidArgument (core/invalid_argument.h) naming the JobFilter field for a negative
+// limit or offset or a NaN bound.
 
 /// SELECT `columns` FROM jobs WHERE <filter>
 ///   ORDER BY created_at DESC, seq DESC LIMIT :limit OFFSET :offset.

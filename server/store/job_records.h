@@ -5,6 +5,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/job/job_kind.h"
 #include "server/store/job_state.h"
 #include "server/store/part_state.h"
 
@@ -28,7 +29,7 @@ struct NewJob {
   // Client-chosen, non-empty; UNIQUE: resubmitting it returns the original job.
   std::string request_id{};
   std::string client_id{};
-  std::string kind{};             // simulate | identify | design | experiment
+  JobKind kind = JobKind::kSimulate;  // stored as its name (jobs.kind)
   std::string spec_json{};        // the job spec as submitted (canonical JSON text)
   std::optional<double> alpha{};  // fractional order, when the plant has one
   std::string objective{};        // "", "min-power", "A", "D", "E"
@@ -52,7 +53,8 @@ struct PartRecord {
 
 /// A job as stored.
 struct JobRecord {
-  std::string id, request_id, client_id, kind;
+  std::string id, request_id, client_id;
+  JobKind kind = JobKind::kSimulate;
   JobState state = JobState::kQueued;
   // result/error are empty until set. StoredJobs::Query leaves spec_json and result_json empty
   // unless JobFilter::include_documents is set.
@@ -85,15 +87,16 @@ struct UnitRecord {
 
 /// Which finished jobs StoredJobs::Prune removes: every condition given must hold.
 struct PruneFilter {
-  double finished_before = 0;      ///< unix seconds: finished strictly before this
+  double finished_before = 0;       ///< unix seconds: finished strictly before this
   std::optional<JobState> state{};  ///< done, failed or cancelled; unset: any of them
-  std::string kind{};              ///< "" any kind
-  int limit = 1000;                ///< at most this many in one call (one transaction)
+  std::optional<JobKind> kind{};    ///< unset: any kind
+  int limit = 1000;                 ///< at most this many in one call (one transaction)
 };
 
 /// A job StoredJobs::Prune removed (or, in a dry run, would remove).
 struct PrunedJob {
-  std::string id, kind;
+  std::string id;
+  JobKind kind = JobKind::kSimulate;
   JobState state = JobState::kDone;
   double finished_at = 0;
 };

@@ -1,9 +1,8 @@
 #include "server/store/job_rows.h"
 
 #include <cmath>
-#include <cstdio>
-#include <stdexcept>
 
+#include "core/invalid_argument.h"
 #include "server/store/document_codec.h"
 #include "server/store/store_error.h"
 
@@ -23,6 +22,13 @@ JobState StoredState(const Statement& row, int column) {
   const std::optional<JobState> state = JobStateFromStoredValue(value);
   if (!state) throw StoreError("stored state " + std::to_string(value) + " is not a JobState");
   return *state;
+}
+
+JobKind StoredKind(const Statement& row, int column) {
+  const std::string name = row.ColumnText(column);
+  const std::optional<JobKind> kind = JobKindFromName(name);
+  if (!kind) throw StoreError("jobs.kind: stored value \"" + name + "\" is not a JobKind");
+  return *kind;
 }
 
 std::string StoredSpec(const Statement& row, int column) {
@@ -46,7 +52,7 @@ JobRecord RecordFromRow(const Statement& row, bool with_documents) {
   job.id = row.ColumnText(0);
   job.request_id = row.ColumnText(1);
   job.client_id = row.ColumnText(2);
-  job.kind = row.ColumnText(3);
+  job.kind = StoredKind(row, 3);
   job.state = StoredState(row, 4);
   job.message = row.ColumnText(5);
   job.progress = row.ColumnDouble(6);
@@ -67,41 +73,28 @@ JobRecord RecordFromRow(const Statement& row, bool with_documents) {
   return job;
 }
 
-void RequireJobArgument(bool condition, const std::string& field, const std::string& rule) {
-  if (!condition) throw std::invalid_argument(field + ": " + rule);
-}
-
 namespace {
 
-std::string FormatNumber(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.10g", value);
-  return text;
-}
-
 void RequireFiniteIfSet(const std::optional<double>& value, const std::string& field) {
-  RequireJobArgument(!value || std::isfinite(*value), field,
-                     "must be a finite number (got " + (value ? FormatNumber(*value) : "") + ")");
+  if (value) RequireFinite(*value, field);
 }
 
 }  // namespace
 
 std::pair<std::optional<double>, std::optional<double>> CheckNewJob(const NewJob& job) {
-  RequireJobArgument(!job.request_id.empty(), "NewJob.request_id", "must not be empty");
-  RequireJobArgument(!job.units.empty(), "NewJob.units",
-                     "must hold at least one unit payload (got 0)");
+  Require(!job.request_id.empty(), "NewJob.request_id", "must not be empty");
+  Require(!job.units.empty(), "NewJob.units", "must hold at least one unit payload (got 0)");
   RequireFiniteIfSet(job.alpha, "NewJob.alpha");
   RequireFiniteIfSet(job.power_bound_min, "NewJob.power_bound_min");
   RequireFiniteIfSet(job.power_bound_max, "NewJob.power_bound_max");
-  RequireJobArgument(std::isfinite(job.time_limit_s) && job.time_limit_s >= 0,
-                     "NewJob.time_limit_s",
-                     "must be >= 0 (got " + FormatNumber(job.time_limit_s) + ")");
+  Require(std::isfinite(job.time_limit_s) && job.time_limit_s >= 0, "NewJob.time_limit_s",
+          "must be >= 0 (got " + FormatValue(job.time_limit_s) + ")");
   const std::optional<double> low = job.power_bound_min ? job.power_bound_min : job.power_bound_max;
   const std::optional<double> high =
       job.power_bound_max ? job.power_bound_max : job.power_bound_min;
-  RequireJobArgument(!low || *low <= *high, "NewJob.power_bound_min",
-                     "must not exceed power_bound_max (got " + (low ? FormatNumber(*low) : "") +
-                         " > " + (high ? FormatNumber(*high) : "") + ")");
+  Require(!low || *low <= *high, "NewJob.power_bound_min",
+          "must not exceed power_bound_max (got " + (low ? FormatValue(*low) : "") + " > " +
+              (high ? FormatValue(*high) : "") + ")");
   return {low, high};
 }
 

@@ -35,11 +35,12 @@ void BindSpec(Statement& statement, std::string_view name, std::string_view spec
 /// A `state` column's value; StoreError if it is no JobState.
 JobState StoredState(const Statement& row, int column);
 
-/// Checks `job` before it is stored (std::invalid_argument naming the field and rule) and
-/// returns its power range, a single bound widened to [δ, δ].
-std::pair<std::optional<double>, std::optional<double>> CheckNewJob(const NewJob& job);
+/// A jobs.kind column's value (a kind's name, ToString(JobKind)); StoreError naming the
+/// column if it names no JobKind.
+JobKind StoredKind(const Statement& row, int column);
 
-/// Throws std::invalid_argument("<field>: <rule>") unless `condition` holds.
-void RequireJobArgument(bool condition, const std::string& field, const std::string& rule);
+/// Checks `job` before it is stored (InvalidArgument naming the NewJob field and the rule)
+/// and returns its power range, a single bound widened to [δ, δ].
+std::pair<std::optional<double>, std::optional<double>> CheckNewJob(const NewJob& job);
 
 }  // namespace foid::store

@@ -25,7 +25,8 @@ namespace foid::store {
 /// (StoredJobs::RequeueInterrupted would otherwise take units that another daemon is running).
 ///
 /// Caller mistakes (an unknown job id where one is required, a unit list that is empty) throw
-/// std::invalid_argument; SQLite failures throw StoreError.
+/// InvalidArgument (core/invalid_argument.h: the field and the rule apart, as the daemon
+/// replies them); SQLite failures throw StoreError.
 class JobStore {
  public:
   /// Opens (creating if needed) and migrates the database at `path`.

@@ -1,5 +1,6 @@
 #include "server/store/part_rows.h"
 
+#include "core/invalid_argument.h"
 #include "server/store/job_rows.h"
 #include "server/store/store_error.h"
 
@@ -36,10 +37,10 @@ void InsertParts(SqliteDatabase& database, const std::string& job_id,
     const NewPart& part = parts[index];
     const bool fits = part.first_unit >= 0 && part.unit_count >= 1 &&
                       std::size_t(part.first_unit) + std::size_t(part.unit_count) <= remote.size();
-    RequireJobArgument(fits && !part.daemon.empty(), "NewJob.parts",
-                       "must be non-empty unit ranges within the job, each with a daemon");
+    Require(fits && !part.daemon.empty(), "NewJob.parts",
+            "must be non-empty unit ranges within the job, each with a daemon");
     for (int unit = part.first_unit; unit < part.first_unit + part.unit_count; ++unit) {
-      RequireJobArgument(!remote[std::size_t(unit)], "NewJob.parts", "must not overlap");
+      Require(!remote[std::size_t(unit)], "NewJob.parts", "must not overlap");
       remote[std::size_t(unit)] = true;
     }
     insert.Reset();

@@ -24,7 +24,7 @@ PartState StoredPartState(const Statement& row, int column);
 const std::string& NotOnAPeerSql();
 
 /// Inside a submit's transaction: `parts`' rows for the job, marking the units they cover in
-/// `remote` (one flag per unit). std::invalid_argument on NewJob.parts for a part outside the
+/// `remote` (one flag per unit). InvalidArgument on NewJob.parts for a part outside the
 /// job, an empty one, one without a daemon, or parts that overlap.
 void InsertParts(SqliteDatabase& database, const std::string& job_id,
                  const std::vector<NewPart>& parts, std::vector<bool>& remote);

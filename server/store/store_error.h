@@ -19,7 +19,7 @@ enum class StoreFault {
 /// operation and carries sqlite3_errmsg; for a full disk or a damaged file it begins with the
 /// cause and what to do, sqlite_failure.h), the database file belongs to a newer foidd, or
 /// another foidd holds it. Caller mistakes (an unknown job id, an empty unit list) throw
-/// std::invalid_argument instead.
+/// InvalidArgument (core/invalid_argument.h) instead.
 class StoreError : public std::runtime_error {
  public:
   /// `sqlite_code` is the extended SQLite result code when SQLite reported the failure, else 0.

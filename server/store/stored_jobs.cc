@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <random>
 
+#include "core/invalid_argument.h"
 #include "server/store/document_pieces.h"
 #include "server/store/job_rows.h"
 #include "server/store/part_rows.h"
@@ -61,7 +62,7 @@ SubmitOutcome StoredJobs::Submit(const NewJob& job) {
       .Bind(":seq", seq)
       .Bind(":request_id", job.request_id)
       .Bind(":client_id", job.client_id)
-      .Bind(":kind", job.kind)
+      .Bind(":kind", ToString(job.kind))
       .Bind(":queued", State(JobState::kQueued))
       .Bind(":created_at", UnixNow())
       .Bind(":alpha", job.alpha)
@@ -262,12 +263,11 @@ void StoredJobs::FinishInTransaction(const std::string& job_id, JobState final_s
 
 bool StoredJobs::Finish(const std::string& job_id, JobState final_state,
                         const std::string& result_json, const std::string& error_json) {
-  RequireJobArgument(
-      IsTerminal(final_state), "final_state",
-      std::string("must be done, failed or cancelled (got ") + ToString(final_state) + ")");
+  Require(IsTerminal(final_state), "final_state",
+          std::string("must be done, failed or cancelled (got ") + ToString(final_state) + ")");
   Transaction transaction(*database_);
   const std::optional<JobState> state = ReadState(job_id);
-  RequireJobArgument(state.has_value(), "job_id", "no job \"" + job_id + "\"");
+  Require(state.has_value(), "job_id", "no job \"" + job_id + "\"");
   if (IsTerminal(*state)) return false;
   FinishInTransaction(job_id, final_state, result_json, error_json);
   transaction.Commit();
@@ -303,7 +303,7 @@ void StoredJobs::SetMessage(const std::string& job_id, const std::string& messag
   Statement update(*database_, "UPDATE jobs SET message = :message WHERE id = :id");
   update.Bind(":message", message).Bind(":id", job_id);
   update.Run();
-  RequireJobArgument(database_->Changes() > 0, "job_id", "no job \"" + job_id + "\"");
+  Require(database_->Changes() > 0, "job_id", "no job \"" + job_id + "\"");
 }
 
 }  // namespace foid::store

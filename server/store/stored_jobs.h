@@ -17,7 +17,7 @@ namespace foid::store {
 /// their outputs by the result, a prune removes all of them).
 ///
 /// A view of its JobStore's connection (JobStore::jobs()): cheap to copy, used from the
-/// connection's thread while the JobStore lives. Caller mistakes throw std::invalid_argument;
+/// connection's thread while the JobStore lives. Caller mistakes throw InvalidArgument;
 /// SQLite failures throw StoreError.
 class StoredJobs {
  public:
@@ -62,9 +62,9 @@ class StoredJobs {
   std::vector<std::string> AwaitingFinish();
 
   /// Terminal transition to `final_state` (done, failed or cancelled; anything else throws
-  /// std::invalid_argument): sets result/error (empty = none), finished_at, progress 1 if done,
+  /// InvalidArgument): sets result/error (empty = none), finished_at, progress 1 if done,
   /// cancels the job's unfinished units and removes its units' outputs. Returns false and
-  /// changes nothing if the job was already terminal. Throws std::invalid_argument for an unknown job.
+  /// changes nothing if the job was already terminal. Throws InvalidArgument for an unknown job.
   bool Finish(const std::string& job_id, JobState final_state, const std::string& result_json,
               const std::string& error_json);
 
@@ -73,14 +73,14 @@ class StoredJobs {
   /// Returns the state after the call (unchanged if already terminal); nullopt if no such job.
   std::optional<JobState> Cancel(const std::string& job_id, const std::string& error_json = "");
 
-  /// Replaces the job's progress line. Throws std::invalid_argument for an unknown job.
+  /// Replaces the job's progress line. Throws InvalidArgument for an unknown job.
   void SetMessage(const std::string& job_id, const std::string& message);
 
   /// Removes up to filter.limit finished jobs (done, failed or cancelled) that match `filter`,
   /// oldest finished first, with their units, parts and documents, in one transaction, then
   /// gives the freed pages back to the file system (PRAGMA incremental_vacuum). A queued or
   /// running job is never removed. With `dry_run` nothing changes. Returns the jobs (to be)
-  /// removed. Throws std::invalid_argument for a non-terminal filter.state or a limit < 1.
+  /// removed. Throws InvalidArgument for a non-terminal filter.state or a limit < 1.
   std::vector<PrunedJob> Prune(const PruneFilter& filter, bool dry_run);
 
  private:

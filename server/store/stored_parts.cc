@@ -2,6 +2,7 @@
 
 #include <cstdint>
 
+#include "core/invalid_argument.h"
 #include "server/store/document_pieces.h"
 #include "server/store/job_rows.h"
 #include "server/store/part_rows.h"
@@ -98,8 +99,8 @@ bool StoredParts::Complete(const std::string& job_id, int index,
   if (!part.Step()) return false;
   const int first = part.ColumnInt(0), count = part.ColumnInt(1);
   part.Step();  // runs the statement to its end
-  RequireJobArgument(outputs.size() == static_cast<std::size_t>(count), "outputs",
-                     "must hold one output per unit of the part");
+  Require(outputs.size() == static_cast<std::size_t>(count), "outputs",
+          "must hold one output per unit of the part");
   Statement complete(*database_, R"sql(
       UPDATE job_units SET state = :done
       WHERE job_id = :job_id AND unit_index = :unit_index AND state = :running)sql");
@@ -129,8 +130,8 @@ bool StoredParts::Complete(const std::string& job_id, int index,
 }
 
 void StoredParts::Close(const std::string& job_id, int index, PartState state) {
-  RequireJobArgument(state == PartState::kDone || state == PartState::kCancelled, "state",
-                     std::string("must be done or cancelled (got ") + ToString(state) + ")");
+  Require(state == PartState::kDone || state == PartState::kCancelled, "state",
+          std::string("must be done or cancelled (got ") + ToString(state) + ")");
   Statement update(*database_, "UPDATE job_parts SET state = :state WHERE job_id = :job_id"
                                " AND part_index = :part_index AND state = :placed");
   update.Bind(":state", StoredValue(state))

@@ -14,7 +14,7 @@ namespace foid::store {
 /// A job's parts are stored by StoredJobs::Submit (NewJob::parts).
 ///
 /// A view of its JobStore's connection (JobStore::parts()): cheap to copy, used from the
-/// connection's thread while the JobStore lives. Caller mistakes throw std::invalid_argument;
+/// connection's thread while the JobStore lives. Caller mistakes throw InvalidArgument;
 /// SQLite failures throw StoreError.
 class StoredParts {
  public:
@@ -39,7 +39,7 @@ class StoredParts {
   bool Complete(const std::string& job_id, int index, const std::vector<std::string>& outputs);
   /// A placed part ends without taking back its units: done (its outputs were recorded with
   /// StoredUnits::Complete) or cancelled (with its parent); any other state throws
-  /// std::invalid_argument. A part no longer placed is left alone.
+  /// InvalidArgument. A part no longer placed is left alone.
   void Close(const std::string& job_id, int index, PartState state);
 
  private:

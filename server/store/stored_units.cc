@@ -1,5 +1,6 @@
 #include "server/store/stored_units.h"
 
+#include "core/invalid_argument.h"
 #include "server/store/document_pieces.h"
 #include "server/store/job_rows.h"
 #include "server/store/sqlite_statement.h"
@@ -75,8 +76,8 @@ void StoredUnits::RequireUnit(const std::string& job_id, int index) {
   Statement select(*database_,
                    "SELECT 1 FROM job_units WHERE job_id = :job_id AND unit_index = :unit_index");
   select.Bind(":job_id", job_id).Bind(":unit_index", index);
-  RequireJobArgument(select.Step(), "job_id",
-                     "no unit " + std::to_string(index) + " of job \"" + job_id + "\"");
+  Require(select.Step(), "job_id",
+          "no unit " + std::to_string(index) + " of job \"" + job_id + "\"");
 }
 
 bool StoredUnits::Complete(const std::string& job_id, int index, const std::string& result_json) {

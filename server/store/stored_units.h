@@ -14,7 +14,7 @@ namespace foid::store {
 /// kept as a document (document_pieces) until its job is finished.
 ///
 /// A view of its JobStore's connection (JobStore::units()): cheap to copy, used from the
-/// connection's thread while the JobStore lives. Caller mistakes throw std::invalid_argument;
+/// connection's thread while the JobStore lives. Caller mistakes throw InvalidArgument;
 /// SQLite failures throw StoreError.
 class StoredUnits {
  public:
@@ -29,11 +29,11 @@ class StoredUnits {
   /// Records a running unit's output. Returns true when it was the job's last unfinished unit
   /// (the caller then assembles the result and calls StoredJobs::Finish). A unit that is no
   /// longer running (its job was cancelled or finished meanwhile) is left as it is and false
-  /// returned. Throws std::invalid_argument for an unknown unit.
+  /// returned. Throws InvalidArgument for an unknown unit.
   bool Complete(const std::string& job_id, int index, const std::string& result_json);
 
   /// A worker died running the unit: it goes back to queued (attempts kept). A unit that is not
-  /// running is left alone. Throws std::invalid_argument for an unknown unit.
+  /// running is left alone. Throws InvalidArgument for an unknown unit.
   void Requeue(const std::string& job_id, int index);
 
   /// The job's units by index, with payloads and results (a finished job's units have none:

@@ -1,5 +1,7 @@
 #include "server/worker/frame.h"
 
+#include "core/invalid_argument.h"
+
 #include <poll.h>
 #include <pthread.h>
 #include <signal.h>
@@ -122,10 +124,9 @@ FrameWait ReadAll(int fd, char* out, std::size_t size, FrameDeadline deadline, i
 }
 
 void RequireMessageSize(std::size_t size) {
-  if (size > kMaxMessageBytes)
-    throw std::invalid_argument("frame: message of " + std::to_string(size) +
-                                " bytes exceeds the maximum of " +
-                                std::to_string(kMaxMessageBytes));
+  Require(size <= kMaxMessageBytes, "message",
+          "must be at most " + std::to_string(kMaxMessageBytes) + " bytes (got " +
+              std::to_string(size) + ")");
 }
 
 std::array<char, kHeaderBytes> Header(std::uint32_t word) {

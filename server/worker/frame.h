@@ -28,7 +28,10 @@ inline constexpr std::size_t kMaxMessageBytes = std::size_t{2} << 30;
 /// The header bit that says "another frame of this message follows".
 inline constexpr std::uint32_t kFrameContinues = std::uint32_t{1} << 31;
 
-/// A stream that breaks the frame format: an oversize length, or EOF inside a frame.
+/// A stream that breaks the frame format: an oversize length, or EOF inside a frame. Not an
+/// InvalidArgument: no caller passed a bad value; the process at the other end of the pipe
+/// broke the protocol (crashed mid-frame, or is not a foid worker), and the supervisor's
+/// answer is to kill and restart it (WorkerProcess::RunTask), not to refuse a request.
 class FrameProtocolError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
@@ -37,8 +40,8 @@ class FrameProtocolError : public std::runtime_error {
 /// Writes one message (as frames of at most kMaxFramePayloadBytes), blocking, through partial
 /// writes and EINTR. A peer that has closed its end is std::system_error with EPIPE, never
 /// SIGPIPE (the signal is held back for the calling thread during the write). Throws
-/// std::invalid_argument if the message is longer than kMaxMessageBytes, std::system_error
-/// for any other write error.
+/// InvalidArgument (field "message") if the message is longer than kMaxMessageBytes,
+/// std::system_error for any other write error.
 void WriteFrame(int fd, std::string_view payload);
 
 /// Reads one message (all its frames), blocking. std::nullopt on EOF before the first byte
@@ -69,7 +72,7 @@ FrameReadResult ReadFrameUntil(int fd, FrameDeadline deadline, int wake_fd = -1)
 
 /// WriteFrame that gives up at `deadline` or when `wake_fd` is readable, and reports a
 /// closed peer as kEndOfFile instead of throwing. `fd` may be blocking or not (a
-/// non-blocking fd lets a full pipe wait on the deadline too). Throws std::invalid_argument
+/// non-blocking fd lets a full pipe wait on the deadline too). Throws InvalidArgument
 /// for a message over kMaxMessageBytes and std::system_error for other write errors.
 FrameWait WriteFrameUntil(int fd, std::string_view payload, FrameDeadline deadline,
                           int wake_fd = -1);

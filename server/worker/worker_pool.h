@@ -49,8 +49,8 @@ struct TaskOutcome {
 /// on_outcome must not throw and must not call Shutdown or the destructor.
 class WorkerPool {
  public:
-  /// Starts the slot threads; each starts its worker at once. Throws std::invalid_argument
-  /// if workers < 1 or worker_executable is not an executable file.
+  /// Starts the slot threads; each starts its worker at once. Throws InvalidArgument if
+  /// workers < 1 or worker_executable is not an executable file.
   WorkerPool(WorkerPoolOptions options, std::function<void(TaskOutcome)> on_outcome);
   ~WorkerPool();  ///< Shutdown().
   WorkerPool(const WorkerPool&) = delete;
@@ -61,7 +61,7 @@ class WorkerPool {
   bool WaitForIdleSlot(std::chrono::milliseconds timeout);
 
   /// Hands `task` to an idle slot. Throws InvalidArgument if none is idle or the pool is
-  /// shut down, std::invalid_argument if the payload exceeds the message maximum.
+  /// shut down or the payload exceeds the message maximum.
   void Start(WorkerTask task);
 
   /// Kills the workers running (or about to run) units of `job_id`; those tasks end as

@@ -1,4 +1,5 @@
 #include "server/worker/worker_process.h"
+#include "core/invalid_argument.h"
 #include "core/invariant.h"
 
 #include <fcntl.h>
@@ -235,9 +236,9 @@ void WorkerProcess::Start() {
 }
 
 TaskRun WorkerProcess::RunTask(std::string_view task_json, FrameDeadline deadline) {
-  if (task_json.size() > kMaxMessageBytes)
-    throw std::invalid_argument("task of " + std::to_string(task_json.size()) +
-                                " bytes exceeds the message maximum");
+  Require(task_json.size() <= kMaxMessageBytes, "task_json",
+          "must be at most " + std::to_string(kMaxMessageBytes) + " bytes (got " +
+              std::to_string(task_json.size()) + ")");
   const auto start = Clock::now();
   TaskRun run;
   const auto end = [&](TaskEnd how, std::string detail) {

@@ -58,7 +58,8 @@ class WorkerProcess {
 
   /// Sends one task frame and waits for its result until `deadline`. On the deadline or a
   /// Kill() the worker gets SIGKILL and is reaped; if it dies, it is reaped and `detail`
-  /// says how. Throws std::invalid_argument only for a task over kMaxMessageBytes.
+  /// says how. Throws InvalidArgument (field "task_json") only for a task over
+  /// kMaxMessageBytes.
   TaskRun RunTask(std::string_view task_json, FrameDeadline deadline);
 
   /// Ends the running task as kKilled, from any thread. Without a running task the request

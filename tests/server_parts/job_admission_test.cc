@@ -19,7 +19,7 @@ json Example(const std::string& name) {
 TEST(JobAdmission, ExtractsWhatQueriesFilterOnAndSplitsExperiments) {
   const store::NewJob job =
       AdmitJob(Example("paper_experiment_alpha_0.9.json"), "request", "client", {25, 0});
-  EXPECT_EQ(job.kind, "experiment");
+  EXPECT_EQ(job.kind, JobKind::kExperiment);
   EXPECT_EQ(job.alpha, 0.9);
   EXPECT_EQ(job.objective, "A");
   EXPECT_EQ(job.power_bound_min, 1.0);

@@ -14,7 +14,7 @@ TEST(JobViews, AStatusShowsEveryFieldOfARunningPart) {
   store::JobRecord job;
   job.id = "j-1";
   job.request_id = "part:daemon-a:j-0:2";
-  job.kind = "experiment";
+  job.kind = JobKind::kExperiment;
   job.state = store::JobState::kRunning;
   job.message = "unit 3 of 4";
   job.progress = 0.5;
@@ -42,7 +42,7 @@ TEST(JobViews, AStatusOfAFreshJobHasNullsWhereNothingIsKnown) {
   store::JobRecord job;
   job.id = "j-2";
   job.request_id = "client-chosen";
-  job.kind = "design";
+  job.kind = JobKind::kDesign;
   job.created_at = 0;
   EXPECT_EQ(JobStatusJson(job), json::parse(R"({
     "job": "j-2", "kind": "design", "state": "queued", "progress": 0.0, "message": "",

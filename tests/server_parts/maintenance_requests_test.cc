@@ -28,7 +28,7 @@ TEST(PruneBody, DefaultsToADryRunOfAFullBatch) {
   EXPECT_TRUE(request.dry_run);
   EXPECT_EQ(request.filter.limit, 1000);
   EXPECT_FALSE(request.filter.state.has_value());
-  EXPECT_EQ(request.filter.kind, "");
+  EXPECT_FALSE(request.filter.kind.has_value());
 }
 
 TEST(PruneBody, ReadsEveryFilter) {
@@ -39,7 +39,7 @@ TEST(PruneBody, ReadsEveryFilter) {
                                                   {"limit", 10}});
   EXPECT_EQ(request.older_than_days, 0.5);
   EXPECT_EQ(request.filter.state, store::JobState::kFailed);
-  EXPECT_EQ(request.filter.kind, "design");
+  EXPECT_EQ(request.filter.kind, JobKind::kDesign);
   EXPECT_FALSE(request.dry_run);
   EXPECT_EQ(request.filter.limit, 10);
 }

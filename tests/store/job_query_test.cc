@@ -2,24 +2,26 @@
 #include <cmath>
 #include <iostream>
 #include <map>
-#include <stdexcept>
 
 #include <gtest/gtest.h>
 
 #include "server/store/job_filter.h"
 #include "server/store/job_store.h"
 #include "tests/store/store_test_support.h"
+#include "tests/support/refusal.h"
 
 namespace foid::store {
 namespace {
 
+using test_support::Refusal;
+using test_support::RefusalOf;
 using testing::DesignJob;
 using testing::QueryPlan;
 using testing::TempDirectory;
 
 struct Fixture {
   const char* name;
-  const char* kind;
+  JobKind kind;
   std::optional<double> alpha;
   const char* objective;
   std::optional<double> power_min, power_max;
@@ -27,12 +29,12 @@ struct Fixture {
 
 // Submitted in this order, so newest first is the reverse.
 const Fixture kJobs[] = {
-    {"j1", "design", 0.5, "A", 1000.0, 1000.0},
-    {"j2", "design", 0.9, "D", 10.0, 10.0},
-    {"j3", "experiment", 0.9, "A", 1.0, 170.0},
-    {"j4", "simulate", std::nullopt, "", std::nullopt, std::nullopt},
-    {"j5", "identify", 1.0, "", std::nullopt, std::nullopt},
-    {"j6", "design", 1.2, "E", 200.0, 200.0},
+    {"j1", JobKind::kDesign, 0.5, "A", 1000.0, 1000.0},
+    {"j2", JobKind::kDesign, 0.9, "D", 10.0, 10.0},
+    {"j3", JobKind::kExperiment, 0.9, "A", 1.0, 170.0},
+    {"j4", JobKind::kSimulate, std::nullopt, "", std::nullopt, std::nullopt},
+    {"j5", JobKind::kIdentify, 1.0, "", std::nullopt, std::nullopt},
+    {"j6", JobKind::kDesign, 1.2, "E", 200.0, 200.0},
 };
 
 class JobQueryTest : public ::testing::Test {
@@ -90,8 +92,8 @@ TEST_F(JobQueryTest, NewestFirstWithPaging) {
 }
 
 TEST_F(JobQueryTest, FiltersByKindStateAndObjective) {
-  EXPECT_EQ(Names({.kind = "design"}), (Names_{"j6", "j2", "j1"}));
-  EXPECT_EQ(Names({.kind = "nothing"}), Names_{});
+  EXPECT_EQ(Names({.kind = JobKind::kDesign}), (Names_{"j6", "j2", "j1"}));
+  EXPECT_EQ(Names({.kind = JobKind::kCampaign}), Names_{});  // a kind no job has
   EXPECT_EQ(Names({.state = JobState::kQueued}), (Names_{"j6", "j5", "j4"}));
   EXPECT_EQ(Names({.state = JobState::kRunning}), (Names_{"j2"}));
   EXPECT_EQ(Names({.state = JobState::kDone}), (Names_{"j1"}));
@@ -127,11 +129,11 @@ TEST_F(JobQueryTest, FiltersByCreationTimeExclusive) {
 }
 
 TEST_F(JobQueryTest, CombinesFiltersWithAnd) {
-  EXPECT_EQ(Names({.kind = "design", .alpha_min = 0.8}), (Names_{"j6", "j2"}));
-  EXPECT_EQ(Names({.kind = "design", .state = JobState::kQueued, .alpha_min = 0.8}),
+  EXPECT_EQ(Names({.kind = JobKind::kDesign, .alpha_min = 0.8}), (Names_{"j6", "j2"}));
+  EXPECT_EQ(Names({.kind = JobKind::kDesign, .state = JobState::kQueued, .alpha_min = 0.8}),
             (Names_{"j6"}));
   EXPECT_EQ(Names({.objective = "A", .power_bound_max = 500.0}), (Names_{"j3"}));
-  EXPECT_EQ(Names({.kind = "design", .alpha_min = 0.8, .power_bound_min = 100.0, .limit = 1}),
+  EXPECT_EQ(Names({.kind = JobKind::kDesign, .alpha_min = 0.8, .power_bound_min = 100.0, .limit = 1}),
             (Names_{"j6"}));
 }
 
@@ -153,12 +155,12 @@ TEST_F(JobQueryTest, DocumentsOnlyWhenAskedFor) {
 
 TEST_F(JobQueryTest, PartsOfSpreadExperimentsOnlyWhenAskedFor) {
   NewJob part = DesignJob("part:d1:0123456789abcdef:0");
-  part.kind = "experiment";
+  part.kind = JobKind::kExperiment;
   const JobRecord stored = store_.jobs().Submit(part).job;
   names_[stored.id] = "part";
   EXPECT_EQ(Names({}), (Names_{"part", "j6", "j5", "j4", "j3", "j2", "j1"}));
   EXPECT_EQ(Names({.include_parts = false}), (Names_{"j6", "j5", "j4", "j3", "j2", "j1"}));
-  EXPECT_EQ(Names({.kind = "experiment", .include_parts = false}), (Names_{"j3"}));
+  EXPECT_EQ(Names({.kind = JobKind::kExperiment, .include_parts = false}), (Names_{"j3"}));
   // A request id that merely contains the prefix, or spells it in capitals, is no part's.
   for (const char* id : {"xpart:1", "PART:d1:j:0"}) {
     const JobRecord other = store_.jobs().Submit(DesignJob(id)).job;
@@ -168,9 +170,12 @@ TEST_F(JobQueryTest, PartsOfSpreadExperimentsOnlyWhenAskedFor) {
 }
 
 TEST_F(JobQueryTest, RejectsBadPaging) {
-  EXPECT_THROW(store_.jobs().Query({.limit = -1}), std::invalid_argument);
-  EXPECT_THROW(store_.jobs().Query({.offset = -1}), std::invalid_argument);
-  EXPECT_THROW(store_.jobs().Count({.alpha_min = std::nan("")}), std::invalid_argument);
+  EXPECT_EQ(RefusalOf([&] { store_.jobs().Query({.limit = -1}); }),
+            (Refusal{"JobFilter.limit", "must be >= 0 (got -1)"}));
+  EXPECT_EQ(RefusalOf([&] { store_.jobs().Query({.offset = -1}); }),
+            (Refusal{"JobFilter.offset", "must be >= 0 (got -1)"}));
+  EXPECT_EQ(RefusalOf([&] { store_.jobs().Count({.alpha_min = std::nan("")}); }),
+            (Refusal{"JobFilter.alpha_min", "must be a number (got NaN)"}));
 }
 
 // The plans that the indices exist for. Printed for the record; the assertions pin the parts
@@ -197,7 +202,7 @@ TEST_F(QueryPlanTest, ListsWalkAnIndexInOrder) {
   EXPECT_EQ(ListPlan({}), "SCAN jobs USING INDEX jobs_by_created\n");
   EXPECT_EQ(ListPlan({.state = JobState::kDone}),
             "SEARCH jobs USING INDEX jobs_by_state (state=?)\n");
-  EXPECT_EQ(ListPlan({.kind = "design"}), "SEARCH jobs USING INDEX jobs_by_kind (kind=?)\n");
+  EXPECT_EQ(ListPlan({.kind = JobKind::kDesign}), "SEARCH jobs USING INDEX jobs_by_kind (kind=?)\n");
   EXPECT_EQ(ListPlan({.objective = "A"}),
             "SEARCH jobs USING INDEX jobs_by_objective (objective=?)\n");
   EXPECT_NE(ListPlan({.alpha_min = 0.8, .alpha_max = 1.0}).find("jobs_by_alpha"),
@@ -205,7 +210,7 @@ TEST_F(QueryPlanTest, ListsWalkAnIndexInOrder) {
   EXPECT_NE(ListPlan({.created_after = 0.0}).find("jobs_by_created (created_at>?)"),
             std::string::npos);
   ListPlan(
-      {.kind = "design", .state = JobState::kDone, .alpha_min = 0.8, .power_bound_min = 100.0});
+      {.kind = JobKind::kDesign, .state = JobState::kDone, .alpha_min = 0.8, .power_bound_min = 100.0});
   // Leaving out parts checks each row it walks, on the same index.
   EXPECT_EQ(ListPlan({.include_parts = false}), "SCAN jobs USING INDEX jobs_by_created\n");
   EXPECT_EQ(Plan(JobCountSql({.state = JobState::kQueued})),

@@ -3,16 +3,18 @@
 #include <signal.h>
 
 #include <cmath>
-#include <stdexcept>
 
 #include <gtest/gtest.h>
 
 #include "server/store/store_error.h"
 #include "tests/store/store_test_support.h"
+#include "tests/support/refusal.h"
 
 namespace foid::store {
 namespace {
 
+using test_support::Refusal;
+using test_support::RefusalOf;
 using testing::DesignJob;
 using testing::ForkedChild;
 using testing::TempDirectory;
@@ -65,7 +67,7 @@ TEST_F(JobStoreTest, SubmitThenFindRoundTrips) {
   EXPECT_EQ(found->id, submitted.id);
   EXPECT_EQ(found->request_id, "request-1");
   EXPECT_EQ(found->client_id, "client-7");
-  EXPECT_EQ(found->kind, "design");
+  EXPECT_EQ(found->kind, JobKind::kDesign);
   EXPECT_EQ(found->state, JobState::kQueued);
   EXPECT_EQ(found->spec_json, job.spec_json);
   EXPECT_EQ(found->result_json, "");
@@ -100,9 +102,22 @@ TEST_F(JobStoreTest, SubmitThenFindRoundTrips) {
   EXPECT_EQ(store_.jobs().Find("0123456789abcdef"), std::nullopt);
 }
 
+// A kind this foidd does not know (written by hand, or by a newer foidd) is refused when read,
+// naming the column, rather than handed on as some other kind.
+TEST_F(JobStoreTest, AStoredKindThatIsNoJobKindIsRefused) {
+  const std::string id = SubmitDesign("a");
+  SqliteDatabase::Open(path_).Execute("UPDATE jobs SET kind = 'Design' WHERE id = '" + id + "'");
+  try {
+    store_.jobs().Find(id);
+    FAIL() << "a job of kind \"Design\" was read";
+  } catch (const StoreError& error) {
+    EXPECT_STREQ(error.what(), "jobs.kind: stored value \"Design\" is not a JobKind");
+  }
+}
+
 TEST_F(JobStoreTest, JobsWithoutOptionalFieldsStoreNulls) {
   NewJob job = DesignJob("request-1");
-  job.kind = "simulate";
+  job.kind = JobKind::kSimulate;
   job.alpha.reset();
   job.objective = "";
   job.power_bound_min.reset();
@@ -140,19 +155,21 @@ TEST_F(JobStoreTest, DuplicateRequestIdReturnsTheOriginal) {
 }
 
 TEST_F(JobStoreTest, RejectsInvalidJobsAndWritesNothing) {
-  NewJob no_units = DesignJob("request-1", 0);
-  EXPECT_THROW(store_.jobs().Submit(no_units), std::invalid_argument);
-  EXPECT_THROW(store_.jobs().Submit(DesignJob("", 1)), std::invalid_argument);
+  const auto refusal = [&](const NewJob& job) { return RefusalOf([&] { store_.jobs().Submit(job); }); };
+  EXPECT_EQ(refusal(DesignJob("request-1", 0)),
+            (Refusal{"NewJob.units", "must hold at least one unit payload (got 0)"}));
+  EXPECT_EQ(refusal(DesignJob("", 1)), (Refusal{"NewJob.request_id", "must not be empty"}));
   NewJob reversed = DesignJob("request-2");
   reversed.power_bound_min = 10.0;
   reversed.power_bound_max = 1.0;
-  EXPECT_THROW(store_.jobs().Submit(reversed), std::invalid_argument);
+  EXPECT_EQ(refusal(reversed),
+            (Refusal{"NewJob.power_bound_min", "must not exceed power_bound_max (got 10 > 1)"}));
   NewJob not_a_number = DesignJob("request-3");
   not_a_number.alpha = std::nan("");
-  EXPECT_THROW(store_.jobs().Submit(not_a_number), std::invalid_argument);
+  EXPECT_EQ(refusal(not_a_number), (Refusal{"NewJob.alpha", "must be a finite number (got nan)"}));
   NewJob negative_limit = DesignJob("request-4");
   negative_limit.time_limit_s = -1;
-  EXPECT_THROW(store_.jobs().Submit(negative_limit), std::invalid_argument);
+  EXPECT_EQ(refusal(negative_limit), (Refusal{"NewJob.time_limit_s", "must be >= 0 (got -1)"}));
   EXPECT_EQ(store_.jobs().Count({}), 0);
 }
 
@@ -175,8 +192,10 @@ TEST_F(JobStoreTest, FinishIsTerminalOnce) {
   EXPECT_EQ(after.error_json, "");
   EXPECT_EQ(after.finished_at, done.finished_at);
 
-  EXPECT_THROW(store_.jobs().Finish(job_id, JobState::kRunning, "", ""), std::invalid_argument);
-  EXPECT_THROW(store_.jobs().Finish("no-such-job", JobState::kDone, "", ""), std::invalid_argument);
+  EXPECT_EQ(RefusalOf([&] { store_.jobs().Finish(job_id, JobState::kRunning, "", ""); }),
+            (Refusal{"final_state", "must be done, failed or cancelled (got running)"}));
+  EXPECT_EQ(RefusalOf([&] { store_.jobs().Finish("no-such-job", JobState::kDone, "", ""); }),
+            (Refusal{"job_id", "no job \"no-such-job\""}));
 }
 
 TEST_F(JobStoreTest, FinishCancelsTheUnfinishedUnits) {
@@ -326,7 +345,8 @@ TEST_F(JobStoreTest, SetMessageAndCounts) {
   SubmitDesign("e");
   store_.jobs().SetMessage(a, "solving design 1 of 3");
   EXPECT_EQ(store_.jobs().Find(a)->message, "solving design 1 of 3");
-  EXPECT_THROW(store_.jobs().SetMessage("no-such-job", "x"), std::invalid_argument);
+  EXPECT_EQ(RefusalOf([&] { store_.jobs().SetMessage("no-such-job", "x"); }),
+            (Refusal{"job_id", "no job \"no-such-job\""}));
   store_.units().ClaimNext();  // a
   store_.units().ClaimNext();  // b
   store_.jobs().Finish(b, JobState::kFailed, "", "{}");

@@ -7,10 +7,13 @@
 #include "server/store/job_store.h"
 #include "server/store/sqlite_statement.h"
 #include "tests/store/store_test_support.h"
+#include "tests/support/refusal.h"
 
 namespace foid::store {
 namespace {
 
+using test_support::Refusal;
+using test_support::RefusalOf;
 using testing::DesignJob;
 using testing::TempDirectory;
 
@@ -90,20 +93,20 @@ TEST_F(JobUpkeepTest, RemovesTheJobWithItsUnitsAndDocumentsAndNeverAnUnfinishedO
 TEST_F(JobUpkeepTest, FiltersByStateKindAndLimit) {
   EXPECT_EQ(Ids(store_.jobs().Prune({.finished_before = 1e12, .state = JobState::kFailed}, true)),
             std::vector<std::string>{failed_old_});
-  EXPECT_TRUE(store_.jobs().Prune({.finished_before = 1e12, .kind = "simulate"}, true).empty());
-  EXPECT_EQ(store_.jobs().Prune({.finished_before = 1e12, .kind = "design"}, true).size(), 4u);
+  EXPECT_TRUE(store_.jobs().Prune({.finished_before = 1e12, .kind = JobKind::kSimulate}, true).empty());
+  EXPECT_EQ(store_.jobs().Prune({.finished_before = 1e12, .kind = JobKind::kDesign}, true).size(), 4u);
   EXPECT_EQ(Ids(store_.jobs().Prune({.finished_before = 1e12, .limit = 2}, false)),
             (std::vector<std::string>{done_old_, failed_old_}));
   EXPECT_EQ(Rows("jobs"), 4);
 }
 
 TEST_F(JobUpkeepTest, RefusesAnUnfinishedStateNamingTheField) {
-  try {
-    store_.jobs().Prune({.finished_before = 1e12, .state = JobState::kRunning}, true);
-    FAIL() << "a running-state filter was accepted";
-  } catch (const std::invalid_argument& error) {
-    EXPECT_STREQ(error.what(), "state: must be done, failed or cancelled (got running)");
-  }
+  EXPECT_EQ(RefusalOf([&] {
+              store_.jobs().Prune({.finished_before = 1e12, .state = JobState::kRunning}, true);
+            }),
+            (Refusal{"state", "must be done, failed or cancelled (got running)"}));
+  EXPECT_EQ(RefusalOf([&] { store_.jobs().Prune({.finished_before = 1e12, .limit = 0}, true); }),
+            (Refusal{"limit", "must be at least 1"}));
 }
 
 // A large unit output is removed when its job finishes; its pages beyond a reserve of 2048
@@ -138,19 +141,13 @@ TEST_F(JobUpkeepTest, ABackupOpensAsTheSameStore) {
 }
 
 TEST_F(JobUpkeepTest, ABackupRefusesARelativeExistingOrHomelessFile) {
-  const auto rule = [&](const std::string& path) -> std::string {
-    try {
-      store_.Backup(path);
-    } catch (const std::invalid_argument& error) {
-      return error.what();
-    }
-    return "accepted";
-  };
-  EXPECT_EQ(rule("copy.sqlite"),
-            "file: must be an absolute path on the daemon's machine (got \"copy.sqlite\")");
-  EXPECT_EQ(rule(path_), "file: must not exist (got \"" + path_ + "\")");
+  const auto refusal = [&](const std::string& path) { return RefusalOf([&] { store_.Backup(path); }); };
+  EXPECT_EQ(refusal("copy.sqlite"),
+            (Refusal{"file", "must be an absolute path on the daemon's machine (got \"copy.sqlite\")"}));
+  EXPECT_EQ(refusal(path_), (Refusal{"file", "must not exist (got \"" + path_ + "\")"}));
   const std::string homeless = directory_.File("no-such-folder/copy.sqlite");
-  EXPECT_EQ(rule(homeless), "file: must be in an existing directory (got \"" + homeless + "\")");
+  EXPECT_EQ(refusal(homeless),
+            (Refusal{"file", "must be in an existing directory (got \"" + homeless + "\")"}));
 }
 
 }  // namespace

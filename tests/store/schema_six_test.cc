@@ -131,7 +131,7 @@ TEST(SchemaVersionSix, SpecsAreStoredCompressedAndOldOnesStillRead) {
   WriteVersionFiveFile(path, R"({"r":0})");
   JobStore store = JobStore::Open(path);
   EXPECT_EQ(store.jobs().Find(kDone)->spec_json, "{}");
-  NewJob job{.request_id = "r3", .kind = "simulate", .units = {"{}"}};
+  NewJob job{.request_id = "r3", .kind = JobKind::kSimulate, .units = {"{}"}};
   job.spec_json = R"({"input":{"power":1000.0,"seed":11,"type":"white"},"kind":"simulate",)"
                   R"("model_ora":{"band":[0.1,100.0],"pairs":1},"noise_seed":7,"samples":20})";
   const std::string id = store.jobs().Submit(job).job.id;

@@ -90,7 +90,7 @@ inline NewJob DesignJob(const std::string& request_id, int units = 1) {
   NewJob job;
   job.request_id = request_id;
   job.client_id = "client-1";
-  job.kind = "design";
+  job.kind = JobKind::kDesign;
   job.spec_json = R"({"kind":"design","request":")" + request_id + R"("})";
   job.alpha = 0.9;
   job.objective = "A";

@@ -3,10 +3,13 @@
 #include "server/store/job_store.h"
 #include "server/store/store_error.h"
 #include "tests/store/store_test_support.h"
+#include "tests/support/refusal.h"
 
 namespace foid::store {
 namespace {
 
+using test_support::Refusal;
+using test_support::RefusalOf;
 using testing::DesignJob;
 using testing::TempDirectory;
 
@@ -76,13 +79,15 @@ TEST_F(StoredPartsTest, ATakenBackPartRunsHereAndItsCopyBecomesStale) {
   store_.parts().TakeBack(job, 1);
   EXPECT_EQ(store_.parts().OfJob(job)[1].state, PartState::kDone);
   EXPECT_TRUE(store_.parts().Placed().empty());
-  EXPECT_THROW(store_.parts().Close(job, 1, PartState::kTakenBack), std::invalid_argument);
+  EXPECT_EQ(RefusalOf([&] { store_.parts().Close(job, 1, PartState::kTakenBack); }),
+            (Refusal{"state", "must be done or cancelled (got taken back)"}));
 }
 
 // A part's outputs arrive at once: one commit for all its units, the part closed with them.
 TEST_F(StoredPartsTest, CompletePartRecordsEveryOutputAndSaysWhenTheJobIsWhole) {
   const std::string job = SubmitSpread();
-  EXPECT_THROW(store_.parts().Complete(job, 0, {"{}"}), std::invalid_argument);  // one of two
+  EXPECT_EQ(RefusalOf([&] { store_.parts().Complete(job, 0, {"{}"}); }),  // one of two
+            (Refusal{"outputs", "must hold one output per unit of the part"}));
   EXPECT_EQ(store_.parts().OfJob(job)[0].state, PartState::kPlaced);  // rolled back
   EXPECT_FALSE(store_.parts().Complete(job, 0, {R"({"u":2})", R"({"u":3})"}));
   EXPECT_EQ(store_.units().OfJob(job)[3].result_json, R"({"u":3})");
@@ -100,12 +105,14 @@ TEST_F(StoredPartsTest, CompletePartRecordsEveryOutputAndSaysWhenTheJobIsWhole) 
 
 TEST_F(StoredPartsTest, PartsMustBeDisjointRangesWithinTheJob) {
   NewJob job = DesignJob("bad", 4);
+  const auto refusal = [&] { return RefusalOf([&] { store_.jobs().Submit(job); }); };
+  const Refusal outside{"NewJob.parts", "must be non-empty unit ranges within the job, each with a daemon"};
   job.parts = {{2, 3, "b"}};
-  EXPECT_THROW(store_.jobs().Submit(job), std::invalid_argument);
+  EXPECT_EQ(refusal(), outside);
   job.parts = {{1, 2, "b"}, {2, 1, "c"}};
-  EXPECT_THROW(store_.jobs().Submit(job), std::invalid_argument);
+  EXPECT_EQ(refusal(), (Refusal{"NewJob.parts", "must not overlap"}));
   job.parts = {{1, 1, ""}};
-  EXPECT_THROW(store_.jobs().Submit(job), std::invalid_argument);
+  EXPECT_EQ(refusal(), outside);
   EXPECT_FALSE(store_.jobs().FindByRequestId("bad").has_value());  // nothing written
 }
 

@@ -1,15 +1,17 @@
 #include "server/store/stored_units.h"
 
-#include <stdexcept>
 
 #include <gtest/gtest.h>
 
 #include "server/store/job_store.h"
 #include "tests/store/store_test_support.h"
+#include "tests/support/refusal.h"
 
 namespace foid::store {
 namespace {
 
+using test_support::Refusal;
+using test_support::RefusalOf;
 using testing::DesignJob;
 using testing::TempDirectory;
 
@@ -69,7 +71,8 @@ TEST_F(StoredUnitsTest, ARequeuedUnitGoesBeforeLaterJobs) {
   store_.jobs().Finish(b, JobState::kFailed, "", R"({"field":"x","rule":"y"})");
   store_.units().Requeue(b, 0);
   EXPECT_EQ(store_.units().OfJob(b)[0].state, JobState::kCancelled);
-  EXPECT_THROW(store_.units().Requeue(b, 1), std::invalid_argument);
+  EXPECT_EQ(RefusalOf([&] { store_.units().Requeue(b, 1); }),
+            (Refusal{"job_id", "no unit 1 of job \"" + b + "\""}));
 }
 
 TEST_F(StoredUnitsTest, CompletingTheLastUnitReturnsTrue) {
@@ -93,8 +96,10 @@ TEST_F(StoredUnitsTest, CompletingTheLastUnitReturnsTrue) {
   EXPECT_FALSE(store_.units().Complete(job_id, 1, R"({"r":"late"})"));
   EXPECT_EQ(store_.units().OfJob(job_id)[1].result_json, R"({"r":1})");
   EXPECT_EQ(store_.jobs().Find(job_id)->units_done, 3);
-  EXPECT_THROW(store_.units().Complete(job_id, 3, "{}"), std::invalid_argument);
-  EXPECT_THROW(store_.units().Complete("no-such-job", 0, "{}"), std::invalid_argument);
+  EXPECT_EQ(RefusalOf([&] { store_.units().Complete(job_id, 3, "{}"); }),
+            (Refusal{"job_id", "no unit 3 of job \"" + job_id + "\""}));
+  EXPECT_EQ(RefusalOf([&] { store_.units().Complete("no-such-job", 0, "{}"); }),
+            (Refusal{"job_id", "no unit 0 of job \"no-such-job\""}));
 }
 
 TEST_F(StoredUnitsTest, CompleteIgnoresAUnitThatWasNotClaimed) {

@@ -276,21 +276,13 @@ TEST(ParseJobSpec, RejectsFieldsTheKindIgnores) {
             10);
 }
 
-TEST(ParseJobSpec, KindAndObjectiveNamesRoundTrip) {
-  for (const JobKind kind :
-       {JobKind::kSimulate, JobKind::kIdentify, JobKind::kDesign, JobKind::kExperiment,
-        JobKind::kAdvise, JobKind::kCampaign}) {
-    EXPECT_EQ(JobKindFromName(ToString(kind)), kind);
-  }
+TEST(ParseJobSpec, ObjectiveNamesRoundTrip) {
   for (const DesignObjective objective :
        {DesignObjective::kMinPower, DesignObjective::kAOptimal, DesignObjective::kDOptimal,
         DesignObjective::kEOptimal}) {
     EXPECT_EQ(DesignObjectiveFromName(ToString(objective)), objective);
   }
-  EXPECT_EQ(JobKindFromName("Design"), std::nullopt);
   EXPECT_EQ(DesignObjectiveFromName("a"), std::nullopt);
-  EXPECT_EQ(JobKindNames(),
-            R"("simulate", "identify", "design", "experiment", "advise" or "campaign")");
   EXPECT_EQ(DesignObjectiveNames(), R"("min-power", "A", "D" or "E")");
 }
 
