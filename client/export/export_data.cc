@@ -61,7 +61,7 @@ ExportData ExportDataFromResult(const json& document) {
   Require(document.is_object(), "result", "must be a JSON object (the output of `foid run --json`)");
   const JobResult job = JobResultFromJson(document);
   ExportData data;
-  data.kind = ToString(job.kind);
+  data.kind = job.kind;
   Require(job.result.has_value(), "result.result",
           std::string("the job has no result (status ") + ToString(job.status) + ")");
   const KindResult& kind_result = *job.result;
@@ -107,7 +107,8 @@ ExportData ExportDataFromResult(const json& document) {
         data.estimates.push_back({row.power_bound, run++, theta});
     }
   } else {
-    throw InvalidArgument("result.kind", "must be simulate, identify, design or experiment, not " + data.kind);
+    throw InvalidArgument("result.kind", std::string("must be simulate, identify, design or experiment, not ") +
+                                             ToString(data.kind));
   }
   return data;
 }

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "client/identified_model.h"
+#include "core/job/job_kind.h"
 
 namespace foid::client {
 
@@ -42,7 +43,7 @@ struct ExportEstimate {
 /// What `foid export` writes, taken from a result document (`foid run --json`, or a job's
 /// result fetched from foidd). Every writer (csv, json, mat) reads only this.
 struct ExportData {
-  std::string kind;  ///< simulate, identify, design, experiment
+  JobKind kind = JobKind::kSimulate;  ///< simulate, identify, design or experiment
   double sampling_period_s = 0.0;
   ExportModel continuous;  ///< the ORA model of the plant (rational, continuous time)
   ExportModel discrete;    ///< its ZOH discretization = the OE model q^-nk B(q)/F(q)

@@ -157,7 +157,7 @@ void WriteIdentified(const ExportData& data, MatWriter& mat) {
 void WriteExportMat(const ExportData& data, const std::string& path) {
   MatWriter mat(path);
   mat.Write(Scalar("Ts", data.sampling_period_s));
-  mat.Write(Text("kind", data.kind));
+  mat.Write(Text("kind", ToString(data.kind)));
   mat.Write(ModelStruct("ora", data.continuous, nullptr));
   mat.Write(ModelStruct("oe", data.discrete, &data));
   mat.Write(Row("theta0", data.theta0));

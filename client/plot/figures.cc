@@ -83,7 +83,7 @@ Figure BuildFigure(FigureKind kind, const std::vector<PlotInput>& inputs, const 
                      ? "an experiment result (Monte-Carlo estimates)"
                      : kind == FigureKind::kEllipses ? "a design or experiment with two or more free parameters"
                                                      : "a design or experiment result") +
-                ", and this is " + (input.kind.empty() ? "a result without a design" : WithArticle(input.kind) + " result"));
+                ", and this is " + WithArticle(ToString(input.kind)) + " result");
   switch (kind) {
     case FigureKind::kSpectrum: return SpectrumFigure(inputs.front());
     case FigureKind::kSignal: return SignalFigure(inputs.front(), options);

@@ -64,7 +64,7 @@ PlotInput ReadPlotInput(const JobResult& job) {
   Require(setup.plant && setup.design, "result.setup",
           "lacks the plant and design setup plots need (run the job again with this foid version)");
   PlotInput input;
-  input.kind = ToString(job.kind);
+  input.kind = job.kind;
   input.theta0 = model.theta0;
   input.free = model.free;
   input.numerator_terms = static_cast<int>(model.oe.b.size());

@@ -32,7 +32,7 @@ struct DesignRow {
 /// What the figures read from a result: its rows, θ0, the free set, the application
 /// Hessian, the model the job reported (result.model) and the setup it ran with.
 struct PlotInput {
-  std::string kind;                          ///< design or experiment (or simulate, identify)
+  JobKind kind = JobKind::kDesign;           ///< design or experiment (or simulate, identify)
   std::vector<DesignRow> rows;
   std::vector<double> theta0;
   std::vector<int> free;

@@ -49,11 +49,11 @@ std::string SetupTable(const JobResult& job, const PlotInput& input) {
            (o.method == OraMethod::kRefinedOustaloup ? " (refined)" : "");
   };
   const result::Setup& setup = SetupOf(*job.result);
-  const bool designs = input.kind == "design" || input.kind == "experiment";
-  const bool simulates = input.kind != "identify";
+  const bool designs = input.kind == JobKind::kDesign || input.kind == JobKind::kExperiment;
+  const bool simulates = input.kind != JobKind::kIdentify;
   std::vector<std::pair<std::string, std::string>> lines{
       {"job", job.job.value_or("(in-process)")},
-      {"kind", input.kind},
+      {"kind", ToString(input.kind)},
       {"status", ToString(job.status)},
       {"plant", PlantLabel(input)},
       {"model ORA", ora(s.model_ora)}};
@@ -237,7 +237,7 @@ std::string EscapeHtml(const std::string& text) {
 }
 
 std::string HtmlReport(const JobResult& job, const PlotInput& input) {
-  const std::string title = "foid report: " + input.kind + ", " + PlantLabel(input);
+  const std::string title = std::string("foid report: ") + ToString(input.kind) + ", " + PlantLabel(input);
   std::string html = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" +
                      EscapeHtml(title) + "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n<h1>" +
                      EscapeHtml(title) + "</h1>\n";

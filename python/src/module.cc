@@ -23,7 +23,7 @@ does, and return its result.
 
 spec -- a dict in the JSON contract of ``foid run`` (docs/job-spec.md), or the path of a spec
     file. Arrays may be lists or numpy arrays. It holds:
-      kind            "simulate" | "identify" | "design" | "experiment" | "advise"
+      kind            "simulate" | "identify" | "design" | "experiment" | "advise" | "campaign"
       plant           {"gain": k, "time_constant": T, "alpha": a} for k/(T s^a + 1),
                       or {"num": [[coef, order], ...], "den": [[coef, order], ...]}
       model_ora       {"band": [w_b, w_h] rad/s, "pairs": N, "method": "oustaloup"|"refined"}
