@@ -12,7 +12,7 @@ target_include_directories(foid_report PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(foid_report PUBLIC foid_job foid_simulation PRIVATE Boost::headers)
 
 add_library(foid_client_lib csv_data.cc spec_file.cc text_report.cc signal_report.cc robust_report.cc min_power_report.cc advice_report.cc campaign_report.cc progress_bar.cc query_filter.cc
-  client_participant.cc daemon_merge.cc maintenance_commands.cc result_fetch.cc result_source.cc service_commands.cc
+  client_participant.cc command_error.cc daemon_merge.cc error_printer.cc final_state.cc maintenance_commands.cc result_fetch.cc result_source.cc service_commands.cc
   service_connection.cc service_report.cc
   export/export_data.cc export/csv_export.cc export/json_export.cc export/mat_export.cc
   export/matio_library.cc

@@ -2,6 +2,9 @@
 
 #include <cstdlib>
 
+#include "client/command_error.h"
+#include "client/exit_codes.h"
+
 namespace foid::client {
 namespace {
 
@@ -37,7 +40,11 @@ std::string ClientDdsConfig(const char* user_uri) {
 transport::Participant CreateClientParticipant(std::optional<std::uint32_t> domain_id,
                                                const std::string& security_folder) {
   const ScopedEnvironmentValue config(kUriVariable, ClientDdsConfig(std::getenv(kUriVariable)));
-  return transport::Participant(domain_id, security_folder);
+  try {
+    return transport::Participant(domain_id, security_folder);
+  } catch (const transport::SecurityConfigError& error) {
+    throw CommandError("--security", error.what(), kExitInvalidInput);
+  }
 }
 
 }  // namespace foid::client

@@ -30,7 +30,8 @@ inline constexpr const char* kClientConfigFragment =
 /// default domain (whose id the user's configuration decides), so the variable is set for that
 /// call and restored right after: the rest of the process (error messages, child processes)
 /// sees the user's value. Call it before this process starts any other thread that reads the
-/// environment; `foid` does, as its first DDS call.
+/// environment; `foid` does, as its first DDS call. An identity folder that cannot be used
+/// (transport::SecurityConfigError) is a CommandError on "--security" with exit code 2.
 transport::Participant CreateClientParticipant(std::optional<std::uint32_t> domain_id,
                                                const std::string& security_folder);
 

@@ -2,10 +2,8 @@
 // (submit, status, wait, result, list, query, cancel, health, prune, backup) talk to foidd over
 // Cyclone DDS; `export` reads a result file or fetches a job's result from foidd.
 // All translate the command line and print JSON (--json) or a readable report.
-//
-// Exit codes (client/exit_codes.h): 0 success, 1 the job ran but failed or was cancelled,
-// 2 invalid input (command line, spec, data), 3 internal error, 4 no such job, 5 no daemon
-// answered, 6 the job has not finished, 7 not permitted (a viewer's submit, cancel, prune or backup).
+// Every error ends in one printer (client/error_printer.h) with an exit code of
+// client/exit_codes.h.
 
 #include <dlfcn.h>
 
@@ -18,31 +16,31 @@
 
 #include "client/command_line_errors.h"
 #include "client/csv_data.h"
+#include "client/error_printer.h"
 #include "client/exit_codes.h"
 #include "client/export/export_command.h"
 #include "client/foid_version.h"
 #include "client/plot/plot_command.h"
 #include "client/realize/realize_command.h"
-#include "client/result_source.h"
 #include "client/security/security_cli.h"
 #include "client/service_commands.h"
 #include "client/spec_file.h"
 #include "client/text_report.h"
 #include "core/invalid_argument.h"
 #include "core/job/advise_jobs.h"
+#include "core/job/enum_names.h"
 #include "core/job/heap_retention.h"
+#include "core/job/job_kind.h"
 #include "core/job/job_runner.h"
 #include "core/job/job_spec.h"
-#include "core/job/json_text.h"
+#include "core/job/result_enums.h"
 
 namespace {
 
 using nlohmann::json;
 
-using foid::client::kExitInternalError;
 using foid::client::kExitInvalidInput;
 using foid::client::kExitJobFailed;
-using foid::client::kExitNoDaemon;
 
 struct Options {
   std::string spec_path;
@@ -51,16 +49,6 @@ struct Options {
   std::string data_in;
   std::string columns;
 };
-
-int ReportError(const Options& options, const std::string& field, const std::string& rule,
-                int code) {
-  if (options.json_output) {
-    std::cout << foid::DumpJson(foid::ErrorDocument(field, rule), 2) << "\n";
-  } else {
-    std::cerr << "foid: error: " << field << ": " << rule << "\n";
-  }
-  return code;
-}
 
 int RunModel(const Options& options) {
   const json report = foid::ModelReport(foid::ParseModelSpec(foid::client::LoadSpecFile(options.spec_path)));
@@ -133,6 +121,9 @@ constexpr const char* kGlobalFooter =
 constexpr const char* kColumnsHelp =
     "identify: the CSV's columns, e.g. u=input,y=output,t=time (names ignore case)";
 
+// "simulate, identify, …, advise or campaign": the kinds --kind takes, as JobKind names them.
+std::string KindNames() { return foid::JoinedAlternatives(foid::EnumNames<foid::JobKind>()); }
+
 using ServiceCommand = int (*)(const foid::client::ServiceCommandOptions&);
 using ServiceCommands = std::vector<std::pair<CLI::App*, ServiceCommand>>;
 
@@ -177,7 +168,7 @@ void AddServiceCommands(CLI::App& app, foid::client::ServiceCommandOptions& o,
   }
   for (CLI::App* sub : {AddServiceCommand(app, commands, "list", "List jobs, newest first", ListCommand),
                         AddServiceCommand(app, commands, "query", "Find stored jobs and results", QueryCommand)}) {
-    sub->add_option("--kind", o.kind, "simulate, identify, design, experiment, advise or campaign");
+    sub->add_option("--kind", o.kind, KindNames());
     sub->add_option("--status", o.status, "queued, running, done, failed or cancelled");
     sub->add_option("--limit", o.limit, "jobs per page")->check(CLI::Range(1, 1000))->capture_default_str();
     sub->add_option("--offset", o.offset, "jobs to skip (paging)")->check(CLI::NonNegativeNumber);
@@ -198,8 +189,8 @@ void AddServiceCommands(CLI::App& app, foid::client::ServiceCommandOptions& o,
       ->required()
       ->check(CLI::Range(0.0, 36500.0));
   prune->add_option("--state", o.status, "done, failed or cancelled (queued and running jobs are never pruned)")
-      ->check(CLI::IsMember({"done", "failed", "cancelled"}));
-  prune->add_option("--kind", o.kind, "simulate, identify, design, experiment, advise or campaign");
+      ->check(CLI::IsMember(foid::EnumNames<foid::JobStatus>()));
+  prune->add_option("--kind", o.kind, KindNames());
   prune->add_flag("--yes", o.yes, "remove them (without it: list what would be removed)");
   CLI::App* backup = AddServiceCommand(
       app, commands, "backup",
@@ -226,7 +217,8 @@ int PrintHelp(const CLI::App& app, const std::string& command, const Options& op
   for (const CLI::App* sub : app.get_subcommands({}))
     if (sub->get_name() == command) target = sub;
   if (target == nullptr)
-    return ReportError(options, "COMMAND", foid::client::NoSuchCommandRule(app, command), kExitInvalidInput);
+    return foid::client::PrintError(
+        options.json_output, {"COMMAND", foid::client::NoSuchCommandRule(app, command), kExitInvalidInput});
   const std::string name = target == &app ? app.get_name() : app.get_name() + " " + command;
   std::cout << app.get_formatter()->make_help(target, name, CLI::AppFormatMode::Normal);
   return 0;
@@ -280,13 +272,13 @@ int main(int argc, char** argv) {
   // with the nearest one, and under --json as {"error": {field, rule}} on stdout.
   options.json_output = foid::client::AsksForJson(argc, argv);
   if (const auto rule = foid::client::UnknownCommandRule(app, argc, argv))
-    return ReportError(options, "COMMAND", *rule, kExitInvalidInput);
+    return foid::client::PrintError(options.json_output, {"COMMAND", *rule, kExitInvalidInput});
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
     if (error.get_exit_code() == 0 || !options.json_output) return app.exit(error) == 0 ? 0 : kExitInvalidInput;
     const auto [field, rule] = foid::client::FieldAndRuleOf(error);
-    return ReportError(options, field, rule, kExitInvalidInput);
+    return foid::client::PrintError(options.json_output, {field, rule, kExitInvalidInput});
   }
   options.json_output = service.json_output = global.json_output;
   service.connection.timeout_s = global.timeout_s;
@@ -305,17 +297,8 @@ int main(int argc, char** argv) {
       if (*sub) return command(service);
     if (*model) return RunModel(options);
     return RunJobInProcess(options, advise->parsed());
-  } catch (const foid::client::ResultSourceError& error) {
-    return ReportError(options, error.field(), error.rule(), error.exit_code());
-  } catch (const foid::InvalidArgument& error) {
-    return ReportError(options, error.field(), error.rule(), kExitInvalidInput);
-  } catch (const foid::client::NoDaemonError& error) {
-    return ReportError(options, "foidd", error.what(), kExitNoDaemon);
-  } catch (const foid::transport::NotPermittedError& error) {
-    return ReportError(options, "permissions", error.what(), foid::client::kExitNotPermitted);
-  } catch (const foid::transport::SecurityConfigError& error) {
-    return ReportError(options, "--security", error.what(), kExitInvalidInput);
-  } catch (const std::exception& error) {
-    return ReportError(options, "(internal)", error.what(), kExitInternalError);
+  } catch (...) {
+    return foid::client::PrintError(options.json_output,
+                                    foid::client::CommandErrorOf(std::current_exception()));
   }
 }

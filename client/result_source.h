@@ -1,28 +1,19 @@
 #pragma once
 
-#include <stdexcept>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
+#include "client/command_error.h"
 #include "client/service_connection.h"
 
 namespace foid::client {
 
 /// The result could not be had: no such file or job, not JSON, not finished, failed, or
-/// foidd refused. Carries the error as "field: rule" and the exit code (client/exit_codes.h).
-class ResultSourceError : public std::runtime_error {
+/// foidd refused; the exit code says which (client/exit_codes.h).
+class ResultSourceError : public CommandError {
  public:
-  ResultSourceError(std::string field, std::string rule, int exit_code)
-      : std::runtime_error(field + ": " + rule), field_(std::move(field)), rule_(std::move(rule)),
-        exit_code_(exit_code) {}
-  const std::string& field() const { return field_; }
-  const std::string& rule() const { return rule_; }
-  int exit_code() const { return exit_code_; }
-
- private:
-  std::string field_, rule_;
-  int exit_code_;
+  using CommandError::CommandError;
 };
 
 /// Whether a job that ended failed still yields its document: export writes what a failed

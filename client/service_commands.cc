@@ -6,7 +6,9 @@
 #include <cstdio>
 #include <iostream>
 
+#include "client/error_printer.h"
 #include "client/exit_codes.h"
+#include "client/final_state.h"
 #include "client/progress_bar.h"
 #include "client/query_filter.h"
 #include "client/result_fetch.h"
@@ -25,10 +27,6 @@ using Clock = std::chrono::steady_clock;
 // How often `wait` asks for the status although no event came: events are the fast path, the
 // poll covers a daemon restart (its new event writer starts empty).
 constexpr std::chrono::seconds kStatusPollInterval(5);
-
-bool IsTerminal(const std::string& state) {
-  return state == "done" || state == "failed" || state == "cancelled";
-}
 
 // A word as a POSIX shell reads it back: quoted unless it is made of safe characters only.
 std::string ShellWord(const std::string& word) {
@@ -78,7 +76,7 @@ int WaitForJob(const ServiceCommandOptions& options, ServiceConnection& connecti
   std::string state;
   // Due at once (not time_point::min(): now() - min() overflows).
   auto last_status = Clock::now() - kStatusPollInterval;
-  while (!IsTerminal(state)) {
+  while (!IsFinalState(state)) {
     if (Clock::now() - last_status >= kStatusPollInterval) {
       const ServiceReply status = connection.Call("status", {{"job", job_id}});
       if (status.status != ReplyStatus::kOk) return ReportFailure(options, status);
@@ -89,9 +87,10 @@ int WaitForJob(const ServiceCommandOptions& options, ServiceConnection& connecti
     }
     if (Clock::now() >= give_up) {
       bar.Finish();
-      std::cerr << "foid: job " << job_id << " is still " << state << " after --max-wait "
-                << options.max_wait_s << " s\n";
-      return kExitNotFinished;
+      char seconds[32];
+      std::snprintf(seconds, sizeof seconds, "%g", options.max_wait_s);
+      const std::string rule = "job " + job_id + " is still " + state + " after " + seconds + " s";
+      return PrintError(options.json_output, {"--max-wait", rule, kExitNotFinished});
     }
     if (const auto event = listener.WaitForEvent(std::chrono::milliseconds(500))) {
       state = event->state;
@@ -105,16 +104,8 @@ int WaitForJob(const ServiceCommandOptions& options, ServiceConnection& connecti
 }  // namespace
 
 int ReportFailure(const ServiceCommandOptions& options, const ServiceReply& reply) {
-  if (options.json_output) {
-    std::cout << reply.body.dump(2) << "\n";
-  } else {
-    const json& error = reply.body.contains("error") ? reply.body["error"] : json();
-    std::cerr << "foid: error: "
-              << (error.is_object() ? error.value("field", "?") + ": " + error.value("rule", "?")
-                                    : std::string(ToString(reply.status)))
-              << "\n";
-  }
-  return ExitCodeOf(reply.status);
+  return PrintErrorDocument(options.json_output, reply.body, ToString(reply.status),
+                            ExitCodeOf(reply.status));
 }
 
 int SubmitCommand(const ServiceCommandOptions& options) {
@@ -186,15 +177,13 @@ int PrintPage(const ServiceCommandOptions& options, const ServiceReply& reply) {
 // A query page carries the results that fit in one reply; each row whose result did not
 // ("result_omitted", server/query_page.h) gets it through the paged `result` method, so the
 // page printed is whole.
-int FetchOmittedResults(ServiceConnection& connection, json& page) {
+int FetchOmittedResults(const ServiceCommandOptions& options, ServiceConnection& connection,
+                        json& page) {
   for (json& row : page["jobs"]) {
     if (!row.contains("result_omitted")) continue;
     const ServiceReply fetched = FetchResult(connection, row["job"].get<std::string>());
-    if (fetched.status != ReplyStatus::kOk && fetched.status != ReplyStatus::kJobFailed) {
-      std::cerr << "foid: the result of job " << row["job"].get<std::string>()
-                << " could not be fetched: " << fetched.body.dump() << "\n";
-      return ExitCodeOf(fetched.status);
-    }
+    if (fetched.status != ReplyStatus::kOk && fetched.status != ReplyStatus::kJobFailed)
+      return ReportFailure(options, fetched);
     row["result"] = fetched.body.contains("result") ? fetched.body["result"] : json(nullptr);
     row.erase("result_omitted");
   }
@@ -216,8 +205,8 @@ int QueryCommand(const ServiceCommandOptions& options) {
   ServiceConnection connection(options.connection);
   ServiceReply page = connection.Call("query", body);
   if (page.status == ReplyStatus::kOk && options.include_results) {
-    if (const int failed = FetchOmittedResults(connection, page.body); failed != kExitSuccess)
-      return failed;
+    const int fetched = FetchOmittedResults(options, connection, page.body);
+    if (fetched != kExitSuccess) return fetched;
   }
   return PrintPage(options, page);
 }

@@ -36,12 +36,13 @@ struct ServiceCommandOptions {
   std::string out_path;   ///< the file (json, mat) or directory (csv) to write
 };
 
-/// Prints a reply that is not a success (the JSON as it came with --json, else "field: rule"
-/// on stderr) and returns the exit code of its status.
+/// Prints a reply that is not a success through PrintErrorDocument (client/error_printer.h)
+/// and returns the exit code of its status.
 int ReportFailure(const ServiceCommandOptions& options, const ServiceReply& reply);
 
 /// Each returns the process exit code (client/exit_codes.h) and prints text, or JSON with
-/// --json; errors name the field and the rule. NoDaemonError propagates to main.
+/// --json; errors name the field and the rule. A CommandError (NoDaemonError, …) propagates to
+/// main.
 int SubmitCommand(const ServiceCommandOptions& options);
 int StatusCommand(const ServiceCommandOptions& options);
 int WaitCommand(const ServiceCommandOptions& options);

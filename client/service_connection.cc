@@ -208,7 +208,11 @@ ServiceReply ServiceConnection::Call(const std::string& method, const nlohmann::
 
 ServiceReply ServiceConnection::CallWithText(const std::string& method, const std::string& body,
                                              const std::string& request_id) {
-  client_.CheckPermitted(method);  // a viewer's submit: exit 7 at once, daemon or none
+  try {
+    client_.CheckPermitted(method);  // a viewer's submit: exit 7 at once, daemon or none
+  } catch (const transport::NotPermittedError& error) {
+    throw CommandError("permissions", error.what(), kExitNotPermitted);
+  }
   EnsureService();
   const std::string id = request_id.empty() ? transport::RandomUuid() : request_id;
   if (method == "submit") return CallOne(SubmitTarget(), method, body, id);

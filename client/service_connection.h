@@ -4,12 +4,14 @@
 #include <cstdint>
 #include <map>
 #include <optional>
-#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "client/command_error.h"
+#include "client/exit_codes.h"
 #include "proto/daemon_presence.h"
 #include "proto/participant.h"
 #include "proto/reply_status.h"
@@ -30,10 +32,10 @@ struct ConnectionOptions {
 };
 
 /// No daemon answered: none runs on the domain, or it is on another domain or network
-/// configuration (CYCLONEDDS_URI).
-class NoDaemonError : public std::runtime_error {
+/// configuration (CYCLONEDDS_URI). Field "foidd", exit code 5.
+class NoDaemonError : public CommandError {
  public:
-  using std::runtime_error::runtime_error;
+  explicit NoDaemonError(std::string rule) : CommandError("foidd", std::move(rule), kExitNoDaemon) {}
 };
 
 /// A decoded reply.
@@ -54,8 +56,8 @@ class ServiceConnection {
   explicit ServiceConnection(const ConnectionOptions& options);
 
   /// Calls `method` with a JSON body; throws NoDaemonError if no reply came within the
-  /// timeout, transport::NotPermittedError (before looking for the daemon) if this identity
-  /// may not send it. request_id empty: a fresh UUID.
+  /// timeout, a CommandError with the field "permissions" and exit code 7 (before looking for
+  /// the daemon) if this identity may not send it. request_id empty: a fresh UUID.
   ServiceReply Call(const std::string& method, const nlohmann::json& body,
                     const std::string& request_id = "");
   /// The same with a body that is already JSON text (a spec file sent as it is).

@@ -2,9 +2,8 @@
 
 #include <new>
 
-#include "core/invalid_argument.h"
-#include "proto/participant.h"
-#include "proto/request_client.h"
+#include "client/command_error.h"
+#include "client/exit_codes.h"
 #include "python/src/python_json.h"
 
 namespace foid::python {
@@ -20,6 +19,20 @@ namespace {
 }
 
 py::object ErrorClass(const char* kind) { return py::module_::import("foid.errors").attr(kind); }
+
+// The class of foid.errors for an exit code of `foid` (python/foid/errors.py gives each its
+// code): an error raised here is the one the CLI would have exited with.
+const char* ErrorClassOf(int exit_code) {
+  switch (exit_code) {
+    case client::kExitJobFailed: return "JobFailed";
+    case client::kExitInvalidInput: return "SpecError";
+    case client::kExitNotFound: return "NotFound";
+    case client::kExitNoDaemon: return "NoDaemon";
+    case client::kExitNotFinished: return "NotFinished";
+    case client::kExitNotPermitted: return "NotPermitted";
+    default: return "InternalError";
+  }
+}
 
 // {"error": {"field", "rule"}} of a reply or a failed result, with placeholders for a body that
 // lacks it (the daemon always sends one; whatever else answers might not).
@@ -47,37 +60,22 @@ void ThrowJobFailed(const json& result) {
 }
 
 void ThrowForReply(const client::ServiceReply& reply) {
+  if (reply.status == ReplyStatus::kJobFailed) ThrowJobFailed(reply.body);
   const auto [field, rule] = FieldAndRule(reply.body, std::string(ToString(reply.status)));
-  switch (reply.status) {
-    case ReplyStatus::kJobFailed: ThrowJobFailed(reply.body);
-    case ReplyStatus::kInvalidRequest: ThrowFoidError("SpecError", field, rule);
-    case ReplyStatus::kNotFound: ThrowFoidError("NotFound", field, rule);
-    case ReplyStatus::kUnavailable: ThrowFoidError("NotFinished", field, rule);
-    case ReplyStatus::kNotPermitted: ThrowFoidError("NotPermitted", field, rule);
-    case ReplyStatus::kOk:
-    case ReplyStatus::kInternalError: break;
-  }
-  ThrowFoidError("InternalError", field, rule);
+  ThrowFoidError(ErrorClassOf(client::ExitCodeOf(reply.status)), field, rule);
 }
 
 void RethrowAsPython(std::exception_ptr error) {
-  // The same fields the CLI names for each (client/main.cc).
   try {
     std::rethrow_exception(error);
   } catch (const py::error_already_set&) {
     throw;
   } catch (const std::bad_alloc&) {
     throw;  // pybind11 raises MemoryError
-  } catch (const InvalidArgument& invalid) {
-    ThrowFoidError("SpecError", invalid.field(), invalid.rule());
-  } catch (const client::NoDaemonError& no_daemon) {
-    ThrowFoidError("NoDaemon", "foidd", no_daemon.what());
-  } catch (const transport::NotPermittedError& forbidden) {
-    ThrowFoidError("NotPermitted", "permissions", forbidden.what());
-  } catch (const transport::SecurityConfigError& security) {
-    ThrowFoidError("SpecError", "security", security.what());
-  } catch (const std::exception& other) {
-    ThrowFoidError("InternalError", "(internal)", other.what());
+  } catch (...) {
+    // The field, rule and exit code the CLI reports (client/command_error.h).
+    const client::CommandError reported = client::CommandErrorOf(std::current_exception());
+    ThrowFoidError(ErrorClassOf(reported.exit_code()), reported.field(), reported.rule());
   }
 }
 

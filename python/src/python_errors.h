@@ -1,9 +1,9 @@
 #pragma once
 
-// foid's C++ errors as the exceptions of foid.errors, mapped as the CLI maps them to exit
-// codes (client/main.cc, client/exit_codes.h): an InvalidArgument is SpecError, no daemon is
-// NoDaemon, a role that forbids the call is NotPermitted, a failed job is JobFailed, and a
-// reply of foidd by its status.
+// foid's C++ errors as the exceptions of foid.errors, one class per exit code of the CLI
+// (client/exit_codes.h): a C++ exception by the field, rule and exit code the CLI reports for
+// it (client::CommandErrorOf), a reply of foidd by its status (client::ExitCodeOf), a failed
+// job as JobFailed with its result.
 
 #include <exception>
 #include <string>

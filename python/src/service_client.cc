@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 
+#include "client/final_state.h"
 #include "client/query_filter.h"
 #include "client/result_fetch.h"
 #include "core/invalid_argument.h"
@@ -23,10 +24,6 @@ namespace {
 // a daemon restart; between two waits for an event the GIL is taken back for Ctrl-C.
 constexpr std::chrono::seconds kStatusPollInterval(5);
 constexpr std::chrono::milliseconds kEventWait(500);
-
-bool IsTerminal(const std::string& state) {
-  return state == "done" || state == "failed" || state == "cancelled";
-}
 
 client::ConnectionOptions Options(std::optional<int> domain, std::optional<std::string> security,
                                   double timeout_s, std::optional<std::string> daemon) {
@@ -160,7 +157,7 @@ py::object ServiceClient::Wait(const std::string& job, const py::object& progres
       if (changed && !progress.is_none()) progress(fraction, state, message);
     };
     auto last_status = Clock::now() - kStatusPollInterval;  // due at once
-    while (!IsTerminal(state)) {
+    while (!client::IsFinalState(state)) {
       if (PyErr_CheckSignals() != 0) throw py::error_already_set();
       if (Clock::now() - last_status >= kStatusPollInterval) {
         const json status = OkBody(Call("status", {{"job", job}}));

@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include "client/command_error.h"
+#include "client/exit_codes.h"
 #include "proto/participant.h"
 #include "tests/proto/loopback_domain.h"
 #include "tests/support/temp_directory.h"
@@ -48,6 +50,25 @@ TEST(CreateClientParticipant, CycloneAppliesTheFragmentAndTheVariableIsRestored)
   std::ifstream file(trace);
   const std::string log((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
   EXPECT_NE(log.find("Domain/Internal/WriterLingerDuration/#text: 0 s"), std::string::npos) << log;
+}
+
+// A folder that holds no identity is the user's mistake, said as the CLI says it: the option
+// and exit code 2; the variable is the user's again all the same.
+TEST(CreateClientParticipant, AFolderWithoutAnIdentityIsInvalidInputOnSecurity) {
+  const std::uint32_t domain = transport::test_support::UseLoopbackDomain();
+  const test_support::TempDirectory directory("foid-client-participant");
+  const std::string user_uri = std::getenv("CYCLONEDDS_URI");
+  try {
+    CreateClientParticipant(domain, directory.path().string());
+    FAIL() << "a participant was made with an empty identity folder";
+  } catch (const CommandError& error) {
+    EXPECT_EQ(error.field(), "--security");
+    // The folder's missing file, or (where Cyclone's security plugins are not installed) where
+    // they were looked for: either way what the transport said, unchanged.
+    EXPECT_FALSE(error.rule().empty());
+    EXPECT_EQ(error.exit_code(), kExitInvalidInput);
+  }
+  EXPECT_EQ(std::string(std::getenv("CYCLONEDDS_URI")), user_uri);
 }
 
 }  // namespace

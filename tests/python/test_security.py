@@ -47,4 +47,4 @@ def test_a_folder_that_is_no_identity_is_a_spec_error(tmp_path):
     import foid
     with pytest.raises(foid.SpecError) as raised:
         foid.Client(domain=DOMAIN, security=str(tmp_path / "missing"))
-    assert raised.value.field == "security"
+    assert raised.value.field == "--security"

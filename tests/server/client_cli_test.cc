@@ -96,6 +96,13 @@ TEST(ClientCli, ExitCodesTellWhatHappened) {
   EXPECT_EQ(job.size(), 16u) << submitted.out;
   EXPECT_EQ(RunClient({"result", job}, daemon.domain()).exit_code, 6);
   EXPECT_EQ(RunClient({"wait", job, "--max-wait", "0.5"}, daemon.domain()).exit_code, 6);
+  // Its --json twin: the error document on stdout, naming the option that ran out.
+  const ProgramRun gave_up = RunClient({"wait", job, "--max-wait", "0.5", "--json"}, daemon.domain());
+  EXPECT_EQ(gave_up.exit_code, 6);
+  const json gave_up_error = json::parse(gave_up.out, nullptr, false);
+  EXPECT_EQ(gave_up_error["error"]["field"], "--max-wait") << gave_up.out;
+  EXPECT_EQ(gave_up_error["error"]["rule"].get<std::string>().rfind("job " + job + " is still ", 0), 0u)
+      << gave_up.out;
   EXPECT_EQ(RunClient({"cancel", job}, daemon.domain()).exit_code, 0);
   EXPECT_EQ(RunClient({"wait", job}, daemon.domain()).exit_code, 1);
 }
