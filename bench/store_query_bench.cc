@@ -29,6 +29,7 @@ namespace {
 using nlohmann::json;
 using foid::store::JobFilter;
 using foid::store::JobState;
+using foid::JobKind;
 
 struct NamedFilter {
   std::string name;  // the foid command line it stands for
@@ -46,8 +47,8 @@ std::vector<NamedFilter> Filters(double newest) {
       {"foid list --status running", with({.state = JobState::kRunning})},
       {"foid list --status done", with({.state = JobState::kDone})},
       {"foid list --status failed", with({.state = JobState::kFailed})},
-      {"foid list --kind simulate", with({.kind = "simulate"})},
-      {"foid list --kind design", with({.kind = "design"})},
+      {"foid list --kind simulate", with({.kind = JobKind::kSimulate})},
+      {"foid list --kind design", with({.kind = JobKind::kDesign})},
       {"foid query --where alpha>=0.85,alpha<=0.95", with({.alpha_min = 0.85, .alpha_max = 0.95})},
       {"foid query --where alpha>=1.5,alpha<=1.6", with({.alpha_min = 1.5, .alpha_max = 1.6})},
       {"foid query --objective D", with({.objective = "D"})},

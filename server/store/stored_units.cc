@@ -1,5 +1,6 @@
 #include "server/store/stored_units.h"
 
+#include "core/invalid_argument.h"
 #include "server/store/document_pieces.h"
 #include "server/store/job_rows.h"
 #include "server/store/sqlite_statement.h"
@@ -83,8 +84,8 @@ void StoredUnits::RequireUnit(const std::string& job_id, int index) {
       .Bind(":done", StoredValue(JobState::kDone))
       .Bind(":failed", StoredValue(JobState::kFailed))
       .Bind(":cancelled", StoredValue(JobState::kCancelled));
-  RequireJobArgument(select.Step(), "job_id",
-                     "no unit " + std::to_string(index) + " of job \"" + job_id + "\"");
+  Require(select.Step(), "job_id",
+          "no unit " + std::to_string(index) + " of job \"" + job_id + "\"");
 }
 
 bool StoredUnits::Complete(const std::string& job_id, int index, const std::string& result_json) {
