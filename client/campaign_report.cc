@@ -1,6 +1,7 @@
 #include "client/campaign_report.h"
 
 #include <cstdio>
+#include <optional>
 #include <string>
 
 #include "client/counted_noun.h"
@@ -43,6 +44,13 @@ void PrintCampaign(const CampaignResult& campaign, std::ostream& out) {
       << NumberText(totals.energy) << " (input units)^2·samples, mean power "
       << NumberText(totals.mean_power) << " (input units)^2, requirement "
       << (totals.satisfied ? "met" : "not met") << "\n";
+  if (const std::optional<result::CampaignNextRound>& next = campaign.next) {
+    out << "  next: round " << next->round << ", designed at (" << Short(next->design_point.gain) << ", "
+        << Short(next->design_point.time_constant) << " s, " << Short(next->design_point.alpha)
+        << "), design power " << Short(next->design_power) << " (input units)^2, "
+        << (next->signal.u ? next->signal.u->size() : 0)
+        << " samples to play (result.next.signal.u; `foid campaign` writes them as CSV)\n";
+  }
 }
 
 }  // namespace foid::client

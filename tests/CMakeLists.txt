@@ -38,6 +38,7 @@ target_compile_definitions(advise_jobs_test PRIVATE FOID_EXAMPLES="${PROJECT_SOU
 target_compile_definitions(job_result_test PRIVATE FOID_EXAMPLES="${PROJECT_SOURCE_DIR}/examples")
 target_compile_definitions(result_parts_test PRIVATE FOID_EXAMPLES="${PROJECT_SOURCE_DIR}/examples")
 target_compile_definitions(campaign_job_test PRIVATE FOID_EXAMPLES="${PROJECT_SOURCE_DIR}/examples")
+target_compile_definitions(campaign_rig_test PRIVATE FOID_EXAMPLES="${PROJECT_SOURCE_DIR}/examples")
 # Tests that draw their signals from the simulation stage (seeded noise, a realized input).
 foreach(test oe_identification_test oe_initialization_test fractional_order_fit_test oe_predictor_test input_design_test
              realized_information_test)

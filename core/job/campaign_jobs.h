@@ -24,6 +24,15 @@ namespace foid {
 /// every round. A round whose design fails (an infeasible bound, or a model at the estimate
 /// that no design can use) ends the job failed with the design's error, naming the round, and
 /// the rounds before it. Deterministic: the same spec gives the same numbers.
+///
+/// On a rig (campaign.on_rig: the spec has no plant) step 2 takes the round's samples from
+/// spec.data instead of simulating: u − design.signal.offset and y, as many as the round's
+/// signal has (lead-in included). The rounds the data cover are run as above, with the same
+/// designs, fits and checks; at the first round the data do not reach the job stops with
+/// totals.stopped "awaiting data" and `next` holding that round's design point, power and
+/// signal (what the rig plays next). Data ending inside a round, or going on after the
+/// campaign ended, fail the job naming "data.u". So one function serves both: a rig whose data
+/// are the simulated plant's gives the simulated campaign's numbers.
 JobResult RunCampaignJob(const JobSpec& spec);
 
 }  // namespace foid

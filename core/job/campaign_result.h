@@ -58,13 +58,30 @@ struct CampaignRound {
   }
 };
 
+/// A campaign on a rig (no simulated plant) whose data ends before its last round: the round the
+/// rig plays next, designed as the simulated campaign would design it.
+struct CampaignNextRound {
+  int round = 0;                       ///< The number of the round to play.
+  FractionalParameters design_point;   ///< The estimate it was designed at.
+  double design_power = 0.0;           ///< c_0 of its design, (input units)².
+  Signal signal;                       ///< What to play, u (offset included), lead-in first.
+  template <class Archive> void Serialize(Archive& a) {
+    a.Field("round", round);
+    a.Field("design_point", design_point);
+    a.Field("design_power", design_power);
+    a.Field("signal", signal);
+  }
+};
+
 struct CampaignTotals {
   int rounds = 0;                 ///< Rounds run.
   std::int64_t samples = 0;       ///< Samples played in all.
   double energy = 0.0;            ///< Σ rounds N · sample_power, (input units)² · samples.
   double mean_power = 0.0;        ///< energy / samples, (input units)².
   bool satisfied = false;         ///< The last round's application check.
-  std::string stopped;            ///< "requirement met" or "rounds exhausted".
+  /// "requirement met", "rounds exhausted", "failed", or on a rig "awaiting data" (next holds
+  /// the round to play).
+  std::string stopped;
   template <class Archive> void Serialize(Archive& a) {
     a.Field("rounds", rounds);
     a.Field("samples", samples);
@@ -82,11 +99,14 @@ struct CampaignResult {
   result::Setup setup;
   std::vector<result::CampaignRound> rounds;
   result::CampaignTotals totals;
+  /// Only on a rig, while the campaign goes on: the next round's signal.
+  std::optional<result::CampaignNextRound> next;
   template <class Archive> void Serialize(Archive& a) {
     a.Field("model", model);
     a.Field("setup", setup);
     a.Field("rounds", rounds);
     a.Field("totals", totals);
+    a.OmittableField("next", next);
   }
 };
 

@@ -50,6 +50,8 @@ void ReadCampaignSection(JsonObjectReader campaign, JobSpec& spec) {
           "every round) (got \"" + stop + "\")");
   out.stop = stop == "requirement" ? CampaignStop::kRequirement : CampaignStop::kRounds;
   out.guess = ReadGuess(campaign.Object("guess"));
+  Require(!out.on_rig || !campaign.Has("seed"), "campaign.seed",
+          "seeds the simulated plant's noise; a campaign on a rig (no plant) measures its noise");
   out.seed = ReadSeed(campaign, "seed", 1);
   campaign.Finish();
   spec.samples = out.samples_per_round;

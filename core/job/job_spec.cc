@@ -123,6 +123,19 @@ void ReadCommonModel(JsonObjectReader& root, JobSpec& spec) {
   ReadSamplingTime(root, spec);
 }
 
+// A campaign without a plant runs on a rig, which is the plant: the model's ORA and Ts only
+// (the model is built at each estimate); nothing is simulated.
+void ReadRigModel(JsonObjectReader& root, JobSpec& spec) {
+  Require(!root.Has("plant_ora"), "plant_ora",
+          "is the simulated plant's fidelity; a campaign on a rig (no plant) simulates nothing");
+  spec.model_ora = root.Has("model_ora") ? ReadOra(root.Object("model_ora"), "model_ora", {})
+                                         : OraOptions{};
+  root.Accept("model_ora");
+  spec.plant_ora = spec.model_ora;
+  ReadSamplingTime(root, spec);
+  spec.campaign.on_rig = true;
+}
+
 // An identify job with "model": {"structure": …} has no plant, hence no ORA: only Ts.
 void ReadStructureOnlyModel(JsonObjectReader& root, JobSpec& spec) {
   Require(spec.kind == JobKind::kIdentify, "model.structure",
@@ -450,15 +463,28 @@ void ReadDesignLength(JsonObjectReader& root, JobSpec& spec) {
 }
 
 // A campaign: its rounds (which set N) and the integrator; the inputs are its designs'.
+// On a rig (no plant): "data", the rig's measurements of the rounds so far, instead of the
+// integrator, and the guess as the plant the result's model is built at.
 void ReadCampaignJob(JsonObjectReader& root, JobSpec& spec) {
-  Require(!root.Has("input") && !root.Has("data"), "input",
-          "a campaign plays its own designed signals: it takes no input or data");
+  const bool on_rig = spec.campaign.on_rig;
+  Require(!root.Has("input"), "input", "a campaign plays its own designed signals: it takes no input");
+  Require(on_rig || !root.Has("data"), "data",
+          "is for a campaign on a rig (a spec without plant): this one simulates its plant");
   Require(!root.Has("samples"), "samples",
           "a campaign's experiments have campaign.samples_per_round samples each");
+  Require(!on_rig || !root.Has("simulation"), "simulation",
+          "is the simulated plant's integrator; a campaign on a rig (no plant) simulates nothing");
   if (root.Has("simulation")) ReadSimulationOptions(root.Object("simulation"), spec);
   root.Accept("simulation");
   Require(root.Has("campaign"), "campaign", "is required for campaign jobs");
   ReadCampaignSection(root.Object("campaign"), spec);
+  if (on_rig) {
+    if (root.Has("data")) ReadDataSection(root.Object("data"), spec);
+    const FractionalInertialParameters& guess = spec.campaign.guess;
+    spec.plant = FractionalInertialPlant(guess.gain, guess.time_constant_s, guess.alpha);
+    spec.alpha = guess.alpha;
+  }
+  root.Accept("data");
   RequireCampaignDesign(spec);
   Require(spec.design.objective == DesignObjective::kMinPower || spec.design.power_bound ||
               spec.design.spectrum_bound || spec.design.signal.amplitude_bound,
@@ -507,6 +533,7 @@ JobSpec ParseJobSpec(const nlohmann::json& document) {
   spec.kind = ReadKind(root);
   RejectFieldsTheKindIgnores(root, spec.kind);
   if (HasModelStructure(document)) ReadStructureOnlyModel(root, spec);
+  else if (spec.kind == JobKind::kCampaign && !root.Has("plant")) ReadRigModel(root, spec);
   else ReadCommonModel(root, spec);
   ReadNoise(root, spec);
   if (root.Has("model")) ReadFree(root.Object("model"), spec);

@@ -120,6 +120,9 @@ struct CampaignSpec {
   CampaignStop stop = CampaignStop::kRequirement;
   FractionalInertialParameters guess;    ///< "campaign.guess": the user's prior (k, T s, α).
   std::uint64_t seed = 1;                ///< Of the measurement noise.
+  /// No plant in the spec: the rig is the plant. JobSpec::data holds what the rig measured in
+  /// the rounds played so far (none before round 1), and the job designs the next round.
+  bool on_rig = false;
 };
 
 /// Which parameters of θ = [b…, f_1…] are identified ("model.free"): a named part, or the
