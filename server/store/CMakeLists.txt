@@ -20,6 +20,7 @@ add_library(foid_store
   sqlite_failure.cc
   sqlite_statement.cc
   statement_cache.cc
+  stored_campaigns.cc
   stored_daemon_id.cc
   stored_documents.cc
   stored_jobs.cc

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "server/store/sqlite_database.h"
+#include "server/store/stored_campaigns.h"
 #include "server/store/stored_daemon_id.h"
 #include "server/store/stored_documents.h"
 #include "server/store/stored_jobs.h"
@@ -16,7 +17,7 @@ namespace foid::store {
 ///
 /// One JobStore is one SQLite connection, which it owns; what the file keeps is read and
 /// written through its parts, each a view of that connection: jobs(), units(), documents(),
-/// parts() and daemon_id(). Use a JobStore and its parts from one thread at a time, and open
+/// parts(), daemon_id() and campaigns(). Use a JobStore and its parts from one thread at a time, and open
 /// one per thread; several may open the same file, in one process or several (writers queue
 /// for up to 5 s). Each mutating call of a part is one IMMEDIATE transaction and is on disk
 /// when it returns. A part stays valid while its JobStore lives, also after the JobStore was
@@ -44,6 +45,7 @@ class JobStore {
   StoredDocuments documents() { return StoredDocuments(*database_); }
   StoredParts parts() { return StoredParts(*database_); }
   StoredDaemonId daemon_id() { return StoredDaemonId(*database_); }
+  StoredCampaigns campaigns() { return StoredCampaigns(*database_); }
 
   /// A consistent copy of the whole database in the new file `destination` (database_backup.h:
   /// its checks, and the errors it throws).

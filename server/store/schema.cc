@@ -190,9 +190,22 @@ DROP TABLE document_pieces;
 ALTER TABLE document_pieces_v6 RENAME TO document_pieces;
 )sql";
 
-constexpr std::array<std::string_view, 6> kMigrations = {kCreateStore,     kDocumentPieces,
-                                                         kJobParts,        kDaemonIdentity,
-                                                         kJobStateCounts,  kCompressedDocuments};
+// Version 6 → 7: campaigns on a rig (stored_campaigns.h). A campaign is the list of its
+// campaign jobs, one per step; the jobs hold the specs and results, so a step row is three
+// short values. No foreign key to jobs: pruning a step's job must not fail or silently take the
+// row with it (the daemon then says the step is gone rather than continue from an earlier one).
+constexpr std::string_view kCampaignSteps = R"sql(
+CREATE TABLE campaign_steps (
+  campaign_id TEXT NOT NULL,                    -- the id of the campaign's step-0 job
+  step        INTEGER NOT NULL CHECK (step >= 0),  -- 0: start; k: after the data of round k
+  job_id      TEXT NOT NULL,                    -- the campaign job of this step
+  PRIMARY KEY (campaign_id, step)
+) WITHOUT ROWID;
+)sql";
+
+constexpr std::array<std::string_view, 7> kMigrations = {
+    kCreateStore,    kDocumentPieces,      kJobParts,     kDaemonIdentity,
+    kJobStateCounts, kCompressedDocuments, kCampaignSteps};
 
 int ReadPragmaInt(SqliteDatabase& database, std::string_view pragma) {
   Statement statement(database, "PRAGMA " + std::string(pragma));

@@ -36,14 +36,14 @@ TEST(Schema, FreshDatabaseIsAtTheCurrentVersion) {
   const std::string path = directory.File("jobs.sqlite");
   JobStore::Open(path);
   SqliteDatabase database = SqliteDatabase::Open(path);
-  EXPECT_EQ(CurrentSchemaVersion(), 6);
+  EXPECT_EQ(CurrentSchemaVersion(), 7);
   EXPECT_EQ(SchemaVersion(database), CurrentSchemaVersion());
   EXPECT_EQ(PragmaInt(database, "application_id"), kApplicationId);
   EXPECT_EQ(SchemaObjects(database),
             (std::vector<std::string>{"index job_parts_placed", "index job_units_queued",
                                       "index jobs_by_alpha", "index jobs_by_created",
                                       "index jobs_by_kind", "index jobs_by_objective",
-                                      "index jobs_by_state", "table daemon_identity",
+                                      "index jobs_by_state", "table campaign_steps", "table daemon_identity",
                                       "table document_pieces", "table job_parts",
                                       "table job_state_counts", "table job_units",
                                       "table jobs", "trigger jobs_count_delete",
@@ -55,27 +55,27 @@ TEST(Schema, MigratesVersionZeroToTheCurrentVersion) {
   SqliteDatabase database = SqliteDatabase::Open(directory.File("jobs.sqlite"));
   ASSERT_EQ(SchemaVersion(database), 0);
   MigrateSchema(database);
-  EXPECT_EQ(SchemaVersion(database), 6);
-  EXPECT_EQ(SchemaObjects(database).size(), 16u);
+  EXPECT_EQ(SchemaVersion(database), 7);
+  EXPECT_EQ(SchemaObjects(database).size(), 17u);
   // A second run finds nothing to do.
   MigrateSchema(database);
-  EXPECT_EQ(SchemaVersion(database), 6);
+  EXPECT_EQ(SchemaVersion(database), 7);
 }
 
 TEST(Schema, RefusesADatabaseFromANewerFoidd) {
   TempDirectory directory;
   const std::string path = directory.File("jobs.sqlite");
   JobStore::Open(path);
-  SqliteDatabase::Open(path).Execute("PRAGMA user_version = 7");
+  SqliteDatabase::Open(path).Execute("PRAGMA user_version = 8");
   try {
     JobStore::Open(path);
-    FAIL() << "opened a version 7 database";
+    FAIL() << "opened a version 8 database";
   } catch (const StoreError& error) {
-    EXPECT_STREQ(error.what(), "database schema version 7 is newer than this foidd (6)");
+    EXPECT_STREQ(error.what(), "database schema version 8 is newer than this foidd (7)");
   }
   // Refusing changed nothing.
   SqliteDatabase database = SqliteDatabase::Open(path);
-  EXPECT_EQ(SchemaVersion(database), 7);
+  EXPECT_EQ(SchemaVersion(database), 8);
 }
 
 TEST(Schema, RefusesAnotherProgramsDatabase) {
@@ -202,7 +202,7 @@ TEST(SchemaVersionTwo, MovesResultsIntoPiecesByteForByte) {
   EXPECT_EQ(store.units().OfJob("00000000000000bb")[0].result_json, "");
 
   SqliteDatabase database = SqliteDatabase::Open(path);
-  EXPECT_EQ(SchemaVersion(database), 6);  // and on to 3 (job_parts), 4 (daemon_identity), 5, 6
+  EXPECT_EQ(SchemaVersion(database), 7);  // and on to 3 (job_parts), 4 (daemon_identity), 5, 6, 7
   // 2 MiB + 1000 bytes and more: three pieces, the first two exactly one piece long.
   Statement pieces(database, R"sql(
       SELECT count(*), min(length(bytes)), max(length(bytes)) FROM document_pieces
