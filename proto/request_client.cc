@@ -116,7 +116,7 @@ void RequestClient::CheckPermitted(const std::string& method) const {
   if (IsControlMethod(method) && impl_->control.writer.get() == 0)
     throw NotPermittedError(method + " is not permitted: this identity's DDS Security "
                             "permissions do not allow publishing on " + kControlTopic +
-                            " (a viewer may only health, status, wait, result, list and query)");
+                            " (a viewer may only health, status, wait, result, list, query and campaign show)");
 }
 
 std::optional<ReplyMessage> RequestClient::Call(const std::string& method,

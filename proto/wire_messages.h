@@ -31,7 +31,8 @@ inline constexpr std::size_t kMaxAnnouncedPeers = 1024;
 // True for the methods carried on kControlTopic: those that change what the daemon holds
 // (under DDS Security only a submitter may publish there).
 inline bool IsControlMethod(std::string_view method) {
-  return method == "submit" || method == "cancel" || method == "prune" || method == "backup";
+  return method == "submit" || method == "cancel" || method == "prune" || method == "backup" ||
+         method == "campaign_start" || method == "campaign_add";
 }
 
 struct RequestMessage {

@@ -5,7 +5,7 @@ add_subdirectory(worker)
 add_subdirectory(metrics)
 add_subdirectory(http)
 
-add_library(foid_server admission_queue.cc daemon.cc daemon_id.cc disk_full_spell.cc fair_request_queue.cc
+add_library(foid_server admission_queue.cc campaign_handlers.cc daemon.cc daemon_id.cc disk_full_spell.cc fair_request_queue.cc
   job_admission.cc job_views.cc maintenance_handlers.cc recent_replies.cc retention_sweep.cc
   peer_reconcile.cc query_page.cc request_decoder.cc request_handlers.cc result_pages.cc scheduler.cc
   spread_coordinator.cc spread_plan.cc time_format.cc)

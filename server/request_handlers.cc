@@ -45,7 +45,10 @@ RequestHandlers::RequestHandlers(store::JobStore& store, Scheduler& scheduler,
                 {"query", &RequestHandlers::Query},   {"cancel", &RequestHandlers::Cancel},
                 {"health", &RequestHandlers::Health}, {"prune", &RequestHandlers::Prune},
                 {"backup", &RequestHandlers::Backup},
-                {"find_requests", &RequestHandlers::FindRequests}},
+                {"find_requests", &RequestHandlers::FindRequests},
+                {"campaign_start", &RequestHandlers::CampaignStart},
+                {"campaign_add", &RequestHandlers::CampaignAdd},
+                {"campaign_show", &RequestHandlers::CampaignShow}},
       submit_store_(&store_) {
   if (!send_later) return;
   admission_store_.emplace(store::JobStore::Open(identity_.database_path));
@@ -67,7 +70,8 @@ std::optional<transport::ReplyMessage> RequestHandlers::Handle(
     // Under DDS Security only the permissions of a submitter allow publishing on the control
     // topic; a viewer writing a submit on the request topic must not get around them.
     const std::string rule =
-        std::string("submit, cancel, prune and backup are accepted only on the ") +
+        std::string("submit, cancel, prune, backup, campaign_start and campaign_add are "
+                    "accepted only on the ") +
         transport::kControlTopic + " topic";
     return transport::ReplyMessage{request.request_id, request.client_id,
                                    ReplyStatus::kNotPermitted, "method: " + rule,
@@ -113,9 +117,8 @@ transport::ReplyMessage RequestHandlers::Answer(const transport::RequestMessage&
   try {
     const auto handler = handlers_.find(request.method);
     Require(handler != handlers_.end(), "method",
-            "must be submit, status, result, list, query, cancel, health, prune, backup or "
-            "find_requests "
-            "(got \"" +
+            "must be submit, status, result, list, query, cancel, health, prune, backup, "
+            "find_requests, campaign_start, campaign_add or campaign_show (got \"" +
                 request.method + "\")");
     if (request.method == "submit") {
       // A resend (the client repeats a submit every second until answered) is answered from

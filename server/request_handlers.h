@@ -28,7 +28,7 @@ struct DaemonIdentity {
 };
 
 /// The service's methods as data: a name → handler table (submit, status, result, list,
-/// query, cancel, health, find_requests). Handle never throws: every failure becomes a reply status with an
+/// query, cancel, health, find_requests, campaign_start, campaign_add, campaign_show). Handle never throws: every failure becomes a reply status with an
 /// error that names the field and the rule, so nothing thrown crosses DDS.
 ///
 /// Runs on the request front's thread with that thread's own store connection. Given
@@ -87,6 +87,13 @@ class RequestHandlers {
   /// {"request_ids": [...]} → {"jobs": [{"request_id", "job", "state"}]}: which of these
   /// requests this daemon holds (a restarting peer asks, server/peer_reconcile.h).
   Outcome FindRequests(const transport::RequestMessage& request, const nlohmann::json& body);
+  /// Campaigns on a rig (server/campaign_handlers.cc): campaign_start stores a campaign and its
+  /// step-0 job, which designs round 1; campaign_add {"campaign", "data"} stores the job of the
+  /// next step, the record so far with this round's data; campaign_show {"campaign"} lists the
+  /// steps and the latest done one, whose result is the campaign's table.
+  Outcome CampaignStart(const transport::RequestMessage& request, const nlohmann::json& body);
+  Outcome CampaignAdd(const transport::RequestMessage& request, const nlohmann::json& body);
+  Outcome CampaignShow(const transport::RequestMessage& request, const nlohmann::json& body);
 
   store::JobStore& store_;
   Scheduler& scheduler_;

@@ -36,8 +36,9 @@ Histogram& HistogramOf(std::map<std::string, Histogram>& histograms, const std::
 }  // namespace
 
 std::string ServiceMetrics::MethodLabel(const std::string& method) {
-  static constexpr std::array<std::string_view, 8> kMethods{
-      "submit", "status", "result", "list", "query", "cancel", "health", "find_requests"};
+  static constexpr std::array<std::string_view, 11> kMethods{
+      "submit", "status", "result", "list", "query", "cancel", "health", "find_requests",
+      "campaign_start", "campaign_add", "campaign_show"};
   for (std::string_view known : kMethods)
     if (method == known) return method;
   return "other";
