@@ -34,7 +34,7 @@ set_source_files_properties(export/matio_library.cc PROPERTIES
   COMPILE_DEFINITIONS "FOID_MATIO_SONAME=\"${FOID_MATIO_SONAME}\"")
 
 # `foid plot` and `foid report`: figures drawn by gnuplot (a child process) and the HTML page.
-add_library(foid_plot_lib plot/plot_command.cc realize/realize_command.cc)
+add_library(foid_plot_lib plot/plot_command.cc realize/realize_command.cc campaign_commands.cc)
 target_link_libraries(foid_plot_lib PUBLIC foid_report foid_client_lib foid_simulation CLI11::CLI11)
 
 configure_file(foid_version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/client/foid_version.h @ONLY)

@@ -1,5 +1,5 @@
 // foid — the command-line client. `model`, `run` and `advise` work in-process; the service commands
-// (submit, status, wait, result, list, query, cancel, health, prune, backup) talk to foidd over
+// (submit, status, wait, result, list, query, cancel, health, prune, backup, campaign) talk to foidd over
 // Cyclone DDS; `export` reads a result file or fetches a job's result from foidd.
 // All translate the command line and print JSON (--json) or a readable report.
 //
@@ -16,6 +16,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "client/campaign_commands.h"
 #include "client/command_line_errors.h"
 #include "client/csv_data.h"
 #include "client/exit_codes.h"
@@ -208,6 +209,29 @@ void AddServiceCommands(CLI::App& app, foid::client::ServiceCommandOptions& o,
   backup->add_option("FILE", o.backup_file, "absolute path on foidd's machine; must not exist")->required();
   for (CLI::App* sub : {prune, backup})
     sub->add_option("--daemon", o.connection.daemon, "the daemon to ask, when several are live");
+  CLI::App* campaign = app.add_subcommand(
+      "campaign", "A campaign on a rig through foidd: start, add each round's data, show the table");
+  campaign->require_subcommand(1);
+  campaign->footer(kGlobalFooter);
+  CLI::App* campaign_start = AddServiceCommand(
+      *campaign, commands, "start",
+      "Store a campaign spec without plant (the rig is the plant); write round 1's signal",
+      CampaignStartCommand);
+  campaign_start->add_option("SPEC", o.spec_path, "Campaign spec (JSON) without plant")->required();
+  CLI::App* campaign_add = AddServiceCommand(
+      *campaign, commands, "add",
+      "Add the rig's data of the round played; write the next round's signal, or say it ended",
+      CampaignAddCommand);
+  campaign_add->add_option("CAMPAIGN", o.job_id, "Campaign id (from campaign start)")->required();
+  campaign_add->add_option("DATA", o.data_path, "CSV with columns t (optional), u and y")->required();
+  campaign_add->add_option("--columns", o.columns, kColumnsHelp);
+  for (CLI::App* sub : {campaign_start, campaign_add}) {
+    sub->add_option("--out", o.out_path, "the signal CSV to write (default campaign-ID-round-R.csv)");
+    sub->add_option("--request-id", o.request_id, "resend an earlier request: the same id, the same step");
+    sub->add_option("--max-wait", o.max_wait_s, "give up waiting for the step after this many seconds");
+  }
+  AddServiceCommand(*campaign, commands, "show", "Print a campaign's table of rounds", CampaignShowCommand)
+      ->add_option("CAMPAIGN", o.job_id, "Campaign id")->required();
   CLI::App* export_command = AddServiceCommand(
       app, commands, "export",
       "Write a result's input, spectrum, estimates and models for MATLAB or Python", ExportCommand);

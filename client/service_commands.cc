@@ -69,6 +69,28 @@ int PrintResult(const ServiceCommandOptions& options, ServiceConnection& connect
 
 int WaitForJob(const ServiceCommandOptions& options, ServiceConnection& connection,
                const std::string& job_id) {
+  if (const int waited = WaitForJobEnd(options, connection, job_id); waited != kExitSuccess)
+    return waited;
+  return PrintResult(options, connection, job_id);
+}
+
+}  // namespace
+
+int ReportFailure(const ServiceCommandOptions& options, const ServiceReply& reply) {
+  if (options.json_output) {
+    std::cout << reply.body.dump(2) << "\n";
+  } else {
+    const json& error = reply.body.contains("error") ? reply.body["error"] : json();
+    std::cerr << "foid: error: "
+              << (error.is_object() ? error.value("field", "?") + ": " + error.value("rule", "?")
+                                    : std::string(ToString(reply.status)))
+              << "\n";
+  }
+  return ExitCodeOf(reply.status);
+}
+
+int WaitForJobEnd(const ServiceCommandOptions& options, ServiceConnection& connection,
+                  const std::string& job_id) {
   transport::JobEventListener listener(connection.participant(), job_id);
   ProgressBar bar(std::cerr, !options.json_output && StandardErrorIsTerminal());
   const auto give_up = options.max_wait_s > 0
@@ -99,22 +121,7 @@ int WaitForJob(const ServiceCommandOptions& options, ServiceConnection& connecti
     }
   }
   bar.Finish();
-  return PrintResult(options, connection, job_id);
-}
-
-}  // namespace
-
-int ReportFailure(const ServiceCommandOptions& options, const ServiceReply& reply) {
-  if (options.json_output) {
-    std::cout << reply.body.dump(2) << "\n";
-  } else {
-    const json& error = reply.body.contains("error") ? reply.body["error"] : json();
-    std::cerr << "foid: error: "
-              << (error.is_object() ? error.value("field", "?") + ": " + error.value("rule", "?")
-                                    : std::string(ToString(reply.status)))
-              << "\n";
-  }
-  return ExitCodeOf(reply.status);
+  return kExitSuccess;
 }
 
 int SubmitCommand(const ServiceCommandOptions& options) {

@@ -40,6 +40,12 @@ struct ServiceCommandOptions {
 /// on stderr) and returns the exit code of its status.
 int ReportFailure(const ServiceCommandOptions& options, const ServiceReply& reply);
 
+/// Follows a job until it ends (a progress bar on a terminal), without printing its result:
+/// kExitSuccess once it has ended (done, failed or cancelled), else the exit code of why not
+/// (--max-wait passed, a status call refused).
+int WaitForJobEnd(const ServiceCommandOptions& options, ServiceConnection& connection,
+                  const std::string& job_id);
+
 /// Each returns the process exit code (client/exit_codes.h) and prints text, or JSON with
 /// --json; errors name the field and the rule. NoDaemonError propagates to main.
 int SubmitCommand(const ServiceCommandOptions& options);

@@ -163,7 +163,10 @@ std::map<std::string, DaemonReply> ForMerge(const std::map<std::string, ServiceR
 ServiceReply ServiceConnection::CallAboutJob(const std::string& method, const std::string& body,
                                              const std::string& request_id) {
   const nlohmann::json parsed = nlohmann::json::parse(body, nullptr, /*allow_exceptions=*/false);
-  const std::string job = parsed.is_object() ? parsed.value("job", "") : "";
+  // A campaign's id is the id of its first job, which the daemon holding it answers for.
+  const std::string job = !parsed.is_object()           ? ""
+                          : parsed.contains("campaign") ? parsed.value("campaign", "")
+                                                        : parsed.value("job", "");
   if (const auto owner = owners_.find(job); owner != owners_.end()) {
     const std::vector<std::string> live = LiveIds();
     if (std::find(live.begin(), live.end(), owner->second) != live.end())
@@ -211,8 +214,9 @@ ServiceReply ServiceConnection::CallWithText(const std::string& method, const st
   client_.CheckPermitted(method);  // a viewer's submit: exit 7 at once, daemon or none
   EnsureService();
   const std::string id = request_id.empty() ? transport::RandomUuid() : request_id;
-  if (method == "submit") return CallOne(SubmitTarget(), method, body, id);
-  if (method == "status" || method == "result" || method == "cancel")
+  if (method == "submit" || method == "campaign_start") return CallOne(SubmitTarget(), method, body, id);
+  if (method == "status" || method == "result" || method == "cancel" || method == "campaign_add" ||
+      method == "campaign_show")
     return CallAboutJob(method, body, id);
   if (method == "list" || method == "query") return CallForPage(method, body, id);
   if (method == "prune" || method == "backup") return CallOne(MaintenanceTarget(), method, body, id);

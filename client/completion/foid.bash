@@ -20,6 +20,7 @@ _foid_command_options() {
     report) echo "--out" ;;
     realize) echo "--type --amplitude --offset --period --lead-in --seed --fill --bound --out" ;;
     security) echo "--role" ;;
+    campaign) echo "--out --columns --request-id --max-wait" ;;
   esac
 }
 
@@ -28,13 +29,13 @@ _foid() {
   cur="${COMP_WORDS[COMP_CWORD]}"
   prev=""
   ((COMP_CWORD > 0)) && prev="${COMP_WORDS[COMP_CWORD - 1]}"
-  local commands="model run advise submit status wait result cancel list query health prune backup export plot report realize security help"
+  local commands="model run advise submit status wait result cancel list query health prune backup export plot report realize campaign security help"
   local global="--json --domain --timeout --security --help --version"
 
   case "$prev" in
     --format) COMPREPLY=($(compgen -W "csv json mat" -- "$cur")); return 0 ;;
     --what) COMPREPLY=($(compgen -W "spectrum signal ellipses mape power bode step" -- "$cur")); return 0 ;;
-    --kind) COMPREPLY=($(compgen -W "simulate identify design experiment advise" -- "$cur")); return 0 ;;
+    --kind) COMPREPLY=($(compgen -W "simulate identify design experiment advise campaign" -- "$cur")); return 0 ;;
     --status) COMPREPLY=($(compgen -W "queued running done failed cancelled" -- "$cur")); return 0 ;;
     --state) COMPREPLY=($(compgen -W "done failed cancelled" -- "$cur")); return 0 ;;
     --objective) COMPREPLY=($(compgen -W "min-power A D E" -- "$cur")); return 0 ;;
@@ -70,6 +71,11 @@ _foid() {
   fi
   if [[ "$cur" == -* ]]; then
     COMPREPLY=($(compgen -W "$(_foid_command_options "$command") $global" -- "$cur"))
+  elif [[ "$command" == campaign && "$prev" == campaign ]]; then
+    # foid campaign start SPEC | add CAMPAIGN DATA.csv | show CAMPAIGN
+    COMPREPLY=($(compgen -W "start add show" -- "$cur"))
+  elif [[ "$command" == campaign ]]; then
+    COMPREPLY=($(compgen -f -- "$cur"))
   elif [[ "$command" == security ]]; then
     # foid security init|add-client|revoke DIR [NAME]: the action, then the project folder.
     if [[ "$prev" == security ]]; then

@@ -30,22 +30,6 @@ const DesignRow& ChosenRow(const PlotInput& input, const std::optional<double>& 
   return SolvedRowAt(input, bound);
 }
 
-void WriteCsv(const std::string& path, double sampling_period_s, const std::vector<double>& u) {
-  Require(!std::filesystem::is_directory(path), "--out", path + " is a directory; give a file name");
-  std::ofstream file(path);
-  Require(file.good(), "--out", "cannot write " + path);
-  file << "t_s,u\n";
-  char line[64];
-  for (std::size_t t = 0; t < u.size(); ++t) {
-    // t to 12 digits (k·Ts, not a measured value: 0.05, not 0.050000000000000003), u to 17
-    // (every double round-trips).
-    std::snprintf(line, sizeof line, "%.12g,%.17g\n", sampling_period_s * static_cast<double>(t), u[t]);
-    file << line;
-  }
-  file.close();
-  Require(!file.fail(), "--out", "writing " + path + " failed");
-}
-
 SignalOptions OptionsOf(const RealizeCli& cli) {
   SignalOptions options;
   const std::optional<SignalFamily> family = SignalFamilyFromName(cli.type);
@@ -121,7 +105,7 @@ int Realize(const RealizeCli& cli) {
   if (cli.fill && signal.peak < cli.amplitude) signal = ScaleSignal(signal, cli.amplitude / signal.peak);
   const SignalCost cost = CostAgainstDesign(input, result.value("setup", json::object()), row, signal);
   const double ts = input.setup.sampling_period_s;
-  WriteCsv(cli.out, ts, PlayedSignal(signal));
+  WriteSignalCsv(cli.out, ts, PlayedSignal(signal));
   if (cli.json_output) {
     result::Signal summary = SignalResult(signal, cost);
     summary.u.reset();  // the CSV holds the samples
@@ -133,6 +117,22 @@ int Realize(const RealizeCli& cli) {
 }
 
 }  // namespace
+
+void WriteSignalCsv(const std::string& path, double sampling_period_s, const std::vector<double>& u) {
+  Require(!std::filesystem::is_directory(path), "--out", path + " is a directory; give a file name");
+  std::ofstream file(path);
+  Require(file.good(), "--out", "cannot write " + path);
+  file << "t_s,u\n";
+  char line[64];
+  for (std::size_t t = 0; t < u.size(); ++t) {
+    // t to 12 digits (k·Ts, not a measured value: 0.05, not 0.050000000000000003), u to 17
+    // (every double round-trips).
+    std::snprintf(line, sizeof line, "%.12g,%.17g\n", sampling_period_s * static_cast<double>(t), u[t]);
+    file << line;
+  }
+  file.close();
+  Require(!file.fail(), "--out", "writing " + path + " failed");
+}
 
 void AddRealizeCommand(CLI::App& app, RealizeCli& cli) {
   cli.command = app.add_subcommand(

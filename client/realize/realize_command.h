@@ -2,6 +2,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -26,6 +27,11 @@ struct RealizeCli {
   ConnectionOptions connection;     ///< from the global --domain, --timeout, --security
   CLI::App* command = nullptr;
 };
+
+/// Writes the signal a rig plays: the header `t_s,u`, then one row per sample, t = k·Ts to 12
+/// significant digits and u to 17 (every double reads back as itself). Throws InvalidArgument
+/// naming "--out" when the file cannot be written.
+void WriteSignalCsv(const std::string& path, double sampling_period_s, const std::vector<double>& u);
 
 /// Registers `realize` on the app.
 void AddRealizeCommand(CLI::App& app, RealizeCli& cli);
