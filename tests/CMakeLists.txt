@@ -150,6 +150,8 @@ target_link_libraries(damaged_database_test PRIVATE foid_store)
 # The HTTP test reads the store's ISO times back (server/time_format.h).
 target_link_libraries(daemon_http_test PRIVATE foid_server)
 target_link_libraries(daemon_dashboard_test PRIVATE PNG::PNG)  # reads Chromium's screenshot
+# The campaign test simulates the rig's plant with core (as the simulated campaign does).
+target_link_libraries(daemon_campaign_test PRIVATE foid_job)
 # The security test writes a raw Request as a viewer (the generated C types of foid.idl).
 target_link_libraries(daemon_security_test PRIVATE foid_wire)
 

@@ -3,9 +3,11 @@
 // real foid and foidd over loopback DDS, as in daemon_jobs_test.
 
 #include <dds/dds.h>
+
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -104,6 +106,20 @@ TEST_F(DaemonSecurity, AViewerReadsEverythingButIsRefusedSubmitAndCancelWithExit
   // The job the viewer tried to cancel is untouched.
   const ProgramRun status = As("viewer", {"status", job, "--json"});
   EXPECT_EQ(json::parse(status.out, nullptr, false).value("state", ""), "done") << status.out;
+  // A campaign on a rig: start (and add) change what foidd holds, a submitter's only; show
+  // reads, a viewer's too.
+  const std::string rig = std::string(FOID_EXAMPLES) + "/campaign_rig.json";
+  EXPECT_EQ(As("viewer", {"campaign", "start", rig}).exit_code, kExitNotPermitted);
+  const std::string signal = (daemon_.folder() / "round-1.csv").string();
+  const ProgramRun started = As("submitter", {"campaign", "start", rig, "--out", signal, "--json"});
+  ASSERT_EQ(started.exit_code, 0) << started.out;
+  const std::string campaign = json::parse(started.out, nullptr, false).value("campaign", "");
+  const std::string data = (daemon_.folder() / "data-1.csv").string();
+  std::ofstream(data) << "t,u,y\n0,1,0.5\n0.05,1,0.6\n";
+  EXPECT_EQ(As("viewer", {"campaign", "add", campaign, data}).exit_code, kExitNotPermitted);
+  const ProgramRun shown = As("viewer", {"campaign", "show", campaign, "--json"});
+  EXPECT_EQ(shown.exit_code, 0) << shown.out;
+  EXPECT_EQ(json::parse(shown.out, nullptr, false)["steps"].size(), 1u) << shown.out;
 }
 
 TEST_F(DaemonSecurity, AClientWithoutCredentialsGetsNoAnswerAndReadsNoJob) {
