@@ -5,7 +5,8 @@
 //
 // Exit codes (client/exit_codes.h): 0 success, 1 the job ran but failed or was cancelled,
 // 2 invalid input (command line, spec, data), 3 internal error, 4 no such job, 5 no daemon
-// answered, 6 the job has not finished, 7 not permitted (a viewer's submit, cancel, prune or backup).
+// answered, 6 the job has not finished, 7 not permitted (a viewer's submit, cancel, prune, backup,
+// campaign start or campaign add).
 
 #include <dlfcn.h>
 

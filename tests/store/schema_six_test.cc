@@ -86,7 +86,7 @@ TEST(SchemaVersionSix, ServesTheOldPlainPiecesByteForByte) {
   EXPECT_EQ(store.units().OfJob(kRunning)[0].result_json, R"({"unit":"kept"})");
 
   SqliteDatabase database = SqliteDatabase::Open(path);
-  EXPECT_EQ(SchemaVersion(database), 6);
+  EXPECT_EQ(SchemaVersion(database), CurrentSchemaVersion());  // 6, and on to the steps after it
   EXPECT_EQ(PragmaInt(database, "auto_vacuum"), 2);  // INCREMENTAL, after one VACUUM
   Statement plain(database, "SELECT count(*) FROM document_pieces WHERE encoding = 0");
   ASSERT_TRUE(plain.Step());
