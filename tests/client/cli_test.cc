@@ -194,7 +194,7 @@ TEST(FoidCli, UnknownCommandsAndParseErrorsAreAnswered) {
   EXPECT_EQ(unknown.exit_code, 2);
   EXPECT_EQ(unknown.output,
             "foid: error: COMMAND: unknown command \"frobnicate\"; the commands are model, run, "
-            "advise, submit, status, wait, result, cancel, list, query, health, prune, backup, "
+            "advise, submit, status, wait, result, cancel, list, query, health, prune, backup, campaign, "
             "export, help, security, plot, report, realize (see `foid --help`)\n");
   EXPECT_EQ(RunFoid("help sumbit").output,
             "foid: error: COMMAND: no command is called sumbit; did you mean \"submit\"? (see `foid --help`)\n");
