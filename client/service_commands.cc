@@ -67,6 +67,20 @@ int PrintResult(const ServiceCommandOptions& options, ServiceConnection& connect
 
 int WaitForJob(const ServiceCommandOptions& options, ServiceConnection& connection,
                const std::string& job_id) {
+  if (const int waited = WaitForJobEnd(options, connection, job_id); waited != kExitSuccess)
+    return waited;
+  return PrintResult(options, connection, job_id);
+}
+
+}  // namespace
+
+int ReportFailure(const ServiceCommandOptions& options, const ServiceReply& reply) {
+  return PrintErrorDocument(options.json_output, reply.body, ToString(reply.status),
+                            ExitCodeOf(reply.status));
+}
+
+int WaitForJobEnd(const ServiceCommandOptions& options, ServiceConnection& connection,
+                  const std::string& job_id) {
   transport::JobEventListener listener(connection.participant(), job_id);
   ProgressBar bar(std::cerr, !options.json_output && StandardErrorIsTerminal());
   const auto give_up = options.max_wait_s > 0
@@ -98,14 +112,7 @@ int WaitForJob(const ServiceCommandOptions& options, ServiceConnection& connecti
     }
   }
   bar.Finish();
-  return PrintResult(options, connection, job_id);
-}
-
-}  // namespace
-
-int ReportFailure(const ServiceCommandOptions& options, const ServiceReply& reply) {
-  return PrintErrorDocument(options.json_output, reply.body, ToString(reply.status),
-                            ExitCodeOf(reply.status));
+  return kExitSuccess;
 }
 
 int SubmitCommand(const ServiceCommandOptions& options) {

@@ -38,6 +38,7 @@ target_compile_definitions(advise_jobs_test PRIVATE FOID_EXAMPLES="${PROJECT_SOU
 target_compile_definitions(job_result_test PRIVATE FOID_EXAMPLES="${PROJECT_SOURCE_DIR}/examples")
 target_compile_definitions(result_parts_test PRIVATE FOID_EXAMPLES="${PROJECT_SOURCE_DIR}/examples")
 target_compile_definitions(campaign_job_test PRIVATE FOID_EXAMPLES="${PROJECT_SOURCE_DIR}/examples")
+target_compile_definitions(campaign_rig_test PRIVATE FOID_EXAMPLES="${PROJECT_SOURCE_DIR}/examples")
 # Tests that draw their signals from the simulation stage (seeded noise, a realized input).
 foreach(test oe_identification_test oe_initialization_test fractional_order_fit_test oe_predictor_test input_design_test
              realized_information_test)
@@ -149,6 +150,8 @@ target_link_libraries(damaged_database_test PRIVATE foid_store)
 # The HTTP test reads the store's ISO times back (server/time_format.h).
 target_link_libraries(daemon_http_test PRIVATE foid_server)
 target_link_libraries(daemon_dashboard_test PRIVATE PNG::PNG)  # reads Chromium's screenshot
+# The campaign test simulates the rig's plant with core (as the simulated campaign does).
+target_link_libraries(daemon_campaign_test PRIVATE foid_job)
 # The security test writes a raw Request as a viewer (the generated C types of foid.idl).
 target_link_libraries(daemon_security_test PRIVATE foid_wire)
 

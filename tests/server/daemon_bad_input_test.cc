@@ -46,8 +46,8 @@ TEST_F(DaemonBadInput, MalformedJsonIsRejected) {
 
 TEST_F(DaemonBadInput, AnUnknownMethodIsRejected) {
   ExpectRejected(daemon_.Call("drop_tables", "{}"), kInvalidRequest, "method",
-                 "must be submit, status, result, list, query, cancel, health, prune, backup or "
-                 "find_requests (got \"drop_tables\")");
+                 "must be submit, status, result, list, query, cancel, health, prune, backup, "
+                 "find_requests, campaign_start, campaign_add or campaign_show (got \"drop_tables\")");
 }
 
 TEST_F(DaemonBadInput, ABodyOverSixteenMebibytesIsRejected) {

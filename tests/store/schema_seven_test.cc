@@ -118,7 +118,7 @@ TEST(SchemaVersionSeven, DropsTheUnitsOfFinishedJobsAndServesEveryJobAsBefore) {
   EXPECT_TRUE(store.jobs().AwaitingFinish().empty());
 
   SqliteDatabase database = SqliteDatabase::Open(path);
-  EXPECT_EQ(SchemaVersion(database), 7);
+  EXPECT_EQ(SchemaVersion(database), CurrentSchemaVersion());  // 7, and on to the steps after it
   EXPECT_EQ(Rows(database, "SELECT count(*) FROM job_units"), 1);
   EXPECT_EQ(Rows(database, "SELECT count(*) FROM sqlite_schema WHERE type = 'index' AND name IN"
                            " ('jobs_by_state', 'jobs_by_objective', 'jobs_by_alpha')"),

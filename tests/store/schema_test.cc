@@ -36,13 +36,14 @@ TEST(Schema, FreshDatabaseIsAtTheCurrentVersion) {
   const std::string path = directory.File("jobs.sqlite");
   JobStore::Open(path);
   SqliteDatabase database = SqliteDatabase::Open(path);
-  EXPECT_EQ(CurrentSchemaVersion(), 7);
+  EXPECT_EQ(CurrentSchemaVersion(), 8);
   EXPECT_EQ(SchemaVersion(database), CurrentSchemaVersion());
   EXPECT_EQ(PragmaInt(database, "application_id"), kApplicationId);
   EXPECT_EQ(SchemaObjects(database),
             (std::vector<std::string>{"index job_parts_placed", "index job_units_queued",
                                       "index jobs_by_created", "index jobs_by_kind",
-                                      "index jobs_not_done", "table daemon_identity",
+                                      "index jobs_not_done", "table campaign_steps",
+                                      "table daemon_identity",
                                       "table document_pieces", "table job_parts",
                                       "table job_state_counts", "table job_units",
                                       "table jobs", "trigger jobs_count_delete",
@@ -54,27 +55,27 @@ TEST(Schema, MigratesVersionZeroToTheCurrentVersion) {
   SqliteDatabase database = SqliteDatabase::Open(directory.File("jobs.sqlite"));
   ASSERT_EQ(SchemaVersion(database), 0);
   MigrateSchema(database);
-  EXPECT_EQ(SchemaVersion(database), 7);
-  EXPECT_EQ(SchemaObjects(database).size(), 14u);
+  EXPECT_EQ(SchemaVersion(database), 8);
+  EXPECT_EQ(SchemaObjects(database).size(), 15u);
   // A second run finds nothing to do.
   MigrateSchema(database);
-  EXPECT_EQ(SchemaVersion(database), 7);
+  EXPECT_EQ(SchemaVersion(database), 8);
 }
 
 TEST(Schema, RefusesADatabaseFromANewerFoidd) {
   TempDirectory directory;
   const std::string path = directory.File("jobs.sqlite");
   JobStore::Open(path);
-  SqliteDatabase::Open(path).Execute("PRAGMA user_version = 8");
+  SqliteDatabase::Open(path).Execute("PRAGMA user_version = 9");
   try {
     JobStore::Open(path);
-    FAIL() << "opened a version 8 database";
+    FAIL() << "opened a version 9 database";
   } catch (const StoreError& error) {
-    EXPECT_STREQ(error.what(), "database schema version 8 is newer than this foidd (7)");
+    EXPECT_STREQ(error.what(), "database schema version 9 is newer than this foidd (8)");
   }
   // Refusing changed nothing.
   SqliteDatabase database = SqliteDatabase::Open(path);
-  EXPECT_EQ(SchemaVersion(database), 8);
+  EXPECT_EQ(SchemaVersion(database), 9);
 }
 
 TEST(Schema, RefusesAnotherProgramsDatabase) {
@@ -198,7 +199,7 @@ TEST(SchemaVersionTwo, MovesResultsIntoPiecesByteForByte) {
   EXPECT_EQ(store.units().OfJob("00000000000000bb")[0].result_json, "");
 
   SqliteDatabase database = SqliteDatabase::Open(path);
-  EXPECT_EQ(SchemaVersion(database), 7);  // and on to 3 (job_parts), 4 (daemon_identity), 5-7
+  EXPECT_EQ(SchemaVersion(database), 8);  // and on to 3 (job_parts), 4 (daemon_identity), 5-8
   // 2 MiB + 1000 bytes and more: three pieces, the first two exactly one piece long.
   Statement pieces(database, R"sql(
       SELECT count(*), min(length(bytes)), max(length(bytes)) FROM document_pieces
