@@ -3,17 +3,19 @@
 // units end meanwhile keeps their results in memory, and once the ballast is removed foidd
 // carries on by itself, with nothing lost. The recovery times are printed, not asserted.
 
+#include <chrono>
 #include <filesystem>
-#include <random>
+#include <functional>
 #include <iostream>
+#include <random>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "tests/server/daemon_harness.h"
 #include "tests/support/small_disk.h"
+#include "tests/support/wait_until.h"
 
 namespace foid::testing {
 namespace {
@@ -45,15 +47,9 @@ class DaemonDiskFull : public ::testing::Test {
   json Status(const std::string& job) {
     return daemon_.Call("status", json{{"job", job}}.dump()).body;
   }
-  // Polls until `done` holds (a generous deadline against hangs, not a timing).
-  template <typename Condition>
-  bool WaitFor(Condition done, std::chrono::seconds deadline = std::chrono::seconds(120)) {
-    const auto give_up = Clock::now() + deadline;
-    while (Clock::now() < give_up) {
-      if (done()) return true;
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-    return false;
+  // Until `done` holds (a generous deadline against hangs, not a timing).
+  static bool WaitFor(const std::function<bool()>& done) {
+    return test_support::WaitUntil(Clock::now() + std::chrono::seconds(120), done);
   }
   bool WaitForState(const std::string& job, const std::string& state) {
     return WaitFor([&] { return Status(job)["state"] == state; });
