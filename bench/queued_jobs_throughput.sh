@@ -55,7 +55,7 @@ foid=$build_dir/client/foid
 
 export CYCLONEDDS_URI="file://$repo/tests/cyclonedds-loopback.xml"
 domain=$((1 + $$ % 230))
-scratch=$(mktemp -d /tmp/queued-jobs-XXXXXX)
+scratch=$(mktemp -d "${TMPDIR:-/tmp}/queued-jobs-XXXXXX")
 daemon_pid=  # foidd's pid
 waited_pid=  # the process to wait for: foidd, or GNU time around it
 cleanup() {

@@ -17,8 +17,12 @@ RUN FOID_INSTALL_TEST_TOOLS=0 bash /src/.ci/install_dependencies.sh \
 COPY . /src
 WORKDIR /src
 SHELL ["/bin/bash", "-o", "pipefail", "-c"]
-# The three programs the image installs and the libraries they link, nothing else.
-RUN cmake -S /src -B /build -G Ninja -DCMAKE_BUILD_TYPE=Release \
+# The three programs the image installs and the libraries they link, nothing else, as a unity
+# build: each library's sources compiled in a few batches, so that Eigen's and nlohmann/json's
+# headers are parsed and instantiated once a batch instead of once a file (parsing is 55-85 %
+# of a file's -O2 compile here); the compile was most of the image's build time (docs/service.md
+# "Docker").
+RUN cmake -S /src -B /build -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_UNITY_BUILD=ON \
       -DFOID_BUILD_TESTS=OFF -DFOID_BUILD_BENCHMARKS=OFF >/dev/null \
  && cmake --build /build -j "$(nproc)" --target foidd foid-worker foid
 # The runtime packages are those that own the libraries the binaries load, and libmatio, which

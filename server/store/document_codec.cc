@@ -15,7 +15,7 @@ namespace {
 constexpr int kCompressionLevel = 1;
 
 template <typename Pointer>
-Pointer Require(Pointer created) {
+Pointer RequireCreated(Pointer created) {
   if (created == nullptr) throw std::bad_alloc();
   return created;
 }
@@ -33,8 +33,8 @@ PieceCodec::~PieceCodec() = default;
 
 PieceEncoding PieceCodec::Encode(std::string_view text, std::string& bytes) {
   if (!compressor_) {
-    compressor_.reset(Require(ZSTD_createCCtx()));
-    compression_dictionary_.reset(Require(ZSTD_createCDict(
+    compressor_.reset(RequireCreated(ZSTD_createCCtx()));
+    compression_dictionary_.reset(RequireCreated(ZSTD_createCDict(
         kDocumentDictionary.data(), kDocumentDictionary.size(), kCompressionLevel)));
   }
   bytes.resize(ZSTD_compressBound(text.size()));
@@ -51,9 +51,9 @@ PieceEncoding PieceCodec::Encode(std::string_view text, std::string& bytes) {
 
 void PieceCodec::RequireDecompressor() {
   if (decompressor_) return;
-  decompressor_.reset(Require(ZSTD_createDCtx()));
+  decompressor_.reset(RequireCreated(ZSTD_createDCtx()));
   decompression_dictionary_.reset(
-      Require(ZSTD_createDDict(kDocumentDictionary.data(), kDocumentDictionary.size())));
+      RequireCreated(ZSTD_createDDict(kDocumentDictionary.data(), kDocumentDictionary.size())));
 }
 
 std::string PieceCodec::DecodeFrame(std::string_view bytes, std::size_t max_bytes) {
