@@ -1,21 +1,23 @@
 #include "core/job/json_archive.h"
 
+#include <cmath>
+
 #include "core/job/nearest_name.h"
 
 namespace foid::json_archive_detail {
 
 bool ReadBoolean(const nlohmann::json& value, const std::string& path) {
-  Require(value.is_boolean(), path, "must be true or false (got " + std::string(value.type_name()) + ")");
+  if (!value.is_boolean()) throw InvalidArgument(path, "must be true or false (got " + std::string(value.type_name()) + ")");
   return value.get<bool>();
 }
 
 std::string ReadText(const nlohmann::json& value, const std::string& path) {
-  Require(value.is_string(), path, "must be a string (got " + std::string(value.type_name()) + ")");
+  if (!value.is_string()) throw InvalidArgument(path, "must be a string (got " + std::string(value.type_name()) + ")");
   return value.get<std::string>();
 }
 
 void RequireArray(const nlohmann::json& value, const std::string& path) {
-  Require(value.is_array(), path, "must be an array (got " + std::string(value.type_name()) + ")");
+  if (!value.is_array()) throw InvalidArgument(path, "must be an array (got " + std::string(value.type_name()) + ")");
 }
 
 Eigen::MatrixXd ReadMatrix(const nlohmann::json& value, const std::string& path) {
@@ -29,8 +31,15 @@ Eigen::MatrixXd ReadMatrix(const nlohmann::json& value, const std::string& path)
     RequireArray(row, row_path);
     Require(static_cast<Eigen::Index>(row.size()) == columns, row_path,
             "must have " + std::to_string(columns) + " entries, as the first row has");
-    for (Eigen::Index j = 0; j < columns; ++j)
-      matrix(i, j) = ReadFiniteNumber(row[static_cast<std::size_t>(j)], row_path + "[" + std::to_string(j) + "]");
+    for (Eigen::Index j = 0; j < columns; ++j) {
+      // An entry's path is spelled out only for an error, as for a vector's elements.
+      const nlohmann::json& entry = row[static_cast<std::size_t>(j)];
+      if (entry.is_number()) {
+        matrix(i, j) = entry.get<double>();
+        if (std::isfinite(matrix(i, j))) continue;
+      }
+      ReadFiniteNumber(entry, row_path + "[" + std::to_string(j) + "]");  // throws
+    }
   }
   return matrix;
 }

@@ -13,9 +13,14 @@ std::string TypeName(const nlohmann::json& value) { return value.type_name(); }
 
 }  // namespace
 
+// The checks below build their message only when they fail: a spec or result holds
+// thousands of values, and a message per value (a dump, an edit distance against every known
+// field) was most of the time foidd's scheduler spent on a small job's result (callgrind,
+// bench/results.md "Workers").
 void RequireObject(const nlohmann::json& value, const std::string& path) {
-  Require(value.is_object(), path.empty() ? "(document)" : path,
-          "must be a JSON object (got " + TypeName(value) + ")");
+  if (!value.is_object())
+    throw InvalidArgument(path.empty() ? "(document)" : path,
+                          "must be a JSON object (got " + TypeName(value) + ")");
 }
 
 double ReadFiniteNumber(const nlohmann::json& value, const std::string& path) {
@@ -31,11 +36,10 @@ std::int64_t ReadWholeNumber(const nlohmann::json& value, const std::string& pat
                      (value.is_number_float() && std::isfinite(value.get<double>()) &&
                       std::floor(value.get<double>()) == value.get<double>() &&
                       std::abs(value.get<double>()) < 9.0e15);
-  Require(whole, path, "must be a whole number (got " + value.dump() + ")");
-  if (value.is_number_unsigned()) {
-    Require(value.get<std::uint64_t>() <= static_cast<std::uint64_t>(INT64_MAX), path,
-            "is too large");
-  }
+  if (!whole) throw InvalidArgument(path, "must be a whole number (got " + value.dump() + ")");
+  if (value.is_number_unsigned() &&
+      value.get<std::uint64_t>() > static_cast<std::uint64_t>(INT64_MAX))
+    throw InvalidArgument(path, "is too large");
   return value.is_number_integer() ? value.get<std::int64_t>()
                                    : static_cast<std::int64_t>(value.get<double>());
 }
@@ -58,7 +62,7 @@ void JsonObjectReader::Accept(const std::string& key) { consumed_.insert(key); }
 
 const nlohmann::json& JsonObjectReader::Value(const std::string& key) {
   consumed_.insert(key);
-  Require(Has(key), PathOf(key), "is required");
+  if (!Has(key)) throw InvalidArgument(PathOf(key), "is required");
   return object_.at(key);
 }
 
@@ -116,17 +120,18 @@ JsonObjectReader JsonObjectReader::Object(const std::string& key) {
 }
 
 void JsonObjectReader::Finish() const {
-  std::vector<std::string> read(consumed_.begin(), consumed_.end());
-  read.insert(read.end(), asked_.begin(), asked_.end());
   for (const auto& [key, value] : object_.items()) {
-    Require(consumed_.count(key) > 0, PathOf(key), "is not a known field here" + DidYouMean(key, read));
+    if (consumed_.count(key) > 0) continue;
+    std::vector<std::string> read(consumed_.begin(), consumed_.end());
+    read.insert(read.end(), asked_.begin(), asked_.end());
+    throw InvalidArgument(PathOf(key), "is not a known field here" + DidYouMean(key, read));
   }
 }
 
 void JsonObjectReader::RejectUnknownFields(const std::vector<std::string>& known) const {
   for (const auto& [key, value] : object_.items()) {
-    Require(std::find(known.begin(), known.end(), key) != known.end(), PathOf(key),
-            "is not a known field here" + DidYouMean(key, known));
+    if (std::find(known.begin(), known.end(), key) == known.end())
+      throw InvalidArgument(PathOf(key), "is not a known field here" + DidYouMean(key, known));
   }
 }
 
