@@ -240,9 +240,18 @@ void Scheduler::WritePass(const std::vector<std::pair<std::string, JobError>>& f
       ReportFailure(failure, "fail", "could not fail job " + job_id + ": " + failure.what());
     }
   }
+  // Idle workers get their next unit before the outcomes that freed them are recorded: a
+  // worker then computes while this thread assembles and commits results, instead of waiting
+  // for them (bench/results.md "Workers"). Units that the outcomes re-queue (a worker that
+  // died) are claimed by the second pass.
+  DispatchPass();
   RecordOutcomes();
   RequeueStranded();
   FinishAwaitingJobs();
+  DispatchPass();
+}
+
+void Scheduler::DispatchPass() {
   try {
     DispatchQueuedUnits();
     complaints_.erase("dispatch");
@@ -325,7 +334,7 @@ void Scheduler::Handle(const TaskOutcome& outcome) {
 
 void Scheduler::HandleWorkerResult(const TaskOutcome& outcome) {
   const std::string& job_id = outcome.task.job_id;
-  const json frame = json::parse(outcome.result_json, nullptr, /*allow_exceptions=*/false);
+  json frame = json::parse(outcome.result_json, nullptr, /*allow_exceptions=*/false);
   if (frame.is_discarded() || !frame.is_object()) {
     Fail(job_id, JobError("worker", "sent a malformed result frame"));
     return;
@@ -340,6 +349,10 @@ void Scheduler::HandleWorkerResult(const TaskOutcome& outcome) {
     Fail(job_id, error);
     return;
   }
+  if (FinishWithLastOutput(outcome, std::move(frame.at("output")))) return;
+  // (Not the last unit, or the store saw it otherwise: the frame is read again, which the
+  // last-unit path moved its output out of.)
+  frame = json::parse(outcome.result_json);
   store_.units().Complete(job_id, outcome.task.unit_index, frame.at("output").dump());
   // Asked of the store rather than taken from units().Complete's answer: if the result could not
   // be assembled or written last time, this outcome is being recorded again, and the unit is
@@ -350,6 +363,33 @@ void Scheduler::HandleWorkerResult(const TaskOutcome& outcome) {
   } else {
     Publish(job_id);
   }
+}
+
+bool Scheduler::FinishWithLastOutput(const TaskOutcome& outcome, json output) {
+  // Most jobs are one unit: its output becomes the result directly, and the unit's end and the
+  // job's result are one commit (StoredJobs::FinishWithLastUnit) instead of two, with no unit
+  // output written, read back and parsed again between them (bench/results.md "Workers").
+  const std::string& job_id = outcome.task.job_id;
+  const std::optional<store::JobRecord> status = store_.jobs().FindStatus(job_id);
+  if (!status || store::IsTerminal(status->state) || status->units_done + 1 != status->units_total)
+    return false;
+  const std::optional<store::JobRecord> job = store_.jobs().Find(job_id);
+  if (!job) return false;
+  const std::optional<AssembledResult> assembled = AssembleOrFail(*job, [&] {
+    std::vector<json> outputs;
+    for (const store::UnitRecord& unit : store_.units().OfJob(job_id)) {
+      outputs.push_back(unit.index == outcome.task.unit_index ? std::move(output)
+                                                              : json::parse(unit.result_json));
+    }
+    return outputs;
+  });
+  if (!assembled) return true;  // failed, saying why
+  if (!store_.jobs().FinishWithLastUnit(job_id, outcome.task.unit_index, assembled->state,
+                                        assembled->result_text, assembled->error_text))
+    return false;
+  first_dispatch_.erase(job_id);
+  Publish(job_id);
+  return true;
 }
 
 void Scheduler::HandleCrash(const TaskOutcome& outcome) {
@@ -369,37 +409,48 @@ void Scheduler::HandleCrash(const TaskOutcome& outcome) {
   Publish(job_id);
 }
 
+Scheduler::AssembledResult Scheduler::AssembleResult(const store::JobRecord& job,
+                                                     const std::vector<json>& outputs) {
+  const double finished_at = UnixNow();
+  const double started_at = job.started_at.value_or(finished_at);
+  AssembledResult assembled;
+  const JobSpec spec = ParseJobSpec(json::parse(job.spec_json));
+  if (spec.placement.part) {
+    assembled.result_text = MergePartUnits(spec, outputs).dump();  // its coordinator merges it
+    return assembled;
+  }
+  JobResult merged = MergeJobUnits(spec, outputs);
+  merged.job = job.id;
+  merged.timing = JobTiming{finished_at - started_at, started_at - job.created_at, job.units_total};
+  if (!merged.Done()) assembled.state = store::JobState::kFailed;
+  assembled.result_text = ToJson(merged).dump();
+  if (merged.error) assembled.error_text = ToJson(*merged.error).dump();
+  return assembled;
+}
+
+std::optional<Scheduler::AssembledResult> Scheduler::AssembleOrFail(
+    const store::JobRecord& job, const std::function<std::vector<json>()>& read_outputs) {
+  try {
+    return AssembleResult(job, read_outputs());
+  } catch (const InvalidArgument& error) {
+    Fail(job.id, JobError(error.field(), error.rule()));
+  } catch (const std::exception& error) {
+    Fail(job.id, JobError("daemon", std::string("could not assemble the result: ") + error.what()));
+  }
+  return std::nullopt;
+}
+
 void Scheduler::FinishFromUnits(const std::string& job_id) {
   const std::optional<store::JobRecord> job = store_.jobs().Find(job_id);
   if (!job || store::IsTerminal(job->state) || job->units_done < job->units_total) return;
-  const double finished_at = UnixNow();
-  const double started_at = job->started_at.value_or(finished_at);
-  store::JobState state = store::JobState::kDone;
-  std::string result_text, error_text;
-  try {
+  const std::optional<AssembledResult> assembled = AssembleOrFail(*job, [&] {
     std::vector<json> outputs;
     for (const store::UnitRecord& unit : store_.units().OfJob(job_id))
       outputs.push_back(json::parse(unit.result_json));
-    const JobSpec spec = ParseJobSpec(json::parse(job->spec_json));
-    if (spec.placement.part) {
-      result_text = MergePartUnits(spec, outputs).dump();  // its coordinator merges it
-    } else {
-      JobResult merged = MergeJobUnits(spec, outputs);
-      merged.job = job_id;
-      merged.timing = JobTiming{finished_at - started_at, started_at - job->created_at, job->units_total};
-      if (!merged.Done()) state = store::JobState::kFailed;
-      result_text = ToJson(merged).dump();
-      if (merged.error) error_text = ToJson(*merged.error).dump();
-    }
-  } catch (const InvalidArgument& error) {
-    Fail(job_id, JobError(error.field(), error.rule()));
-    return;
-  } catch (const std::exception& error) {
-    Fail(job_id,
-         JobError("daemon", std::string("could not assemble the result: ") + error.what()));
-    return;
-  }
-  store_.jobs().Finish(job_id, state, result_text, error_text);
+    return outputs;
+  });
+  if (!assembled) return;
+  store_.jobs().Finish(job_id, assembled->state, assembled->result_text, assembled->error_text);
   first_dispatch_.erase(job_id);
   Publish(job_id);
 }

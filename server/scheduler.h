@@ -6,6 +6,7 @@
 #include <functional>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <string>
 #include <thread>
@@ -85,12 +86,28 @@ class Scheduler {
   // Complain, or for a full disk the start of a DiskFullSpell (logged once for the spell).
   void ReportFailure(const std::exception& error, const std::string& what,
                      const std::string& message);
+  void DispatchPass();  // DispatchQueuedUnits, a store failure reported
   void DispatchQueuedUnits();
   void Dispatch(const store::UnitRecord& unit);
   void Handle(const TaskOutcome& outcome);
   void HandleWorkerResult(const TaskOutcome& outcome);
   void HandleCrash(const TaskOutcome& outcome);
+  // The outcome's job finished with `output` (its last unfinished unit's) in one commit; false
+  // if the store saw it otherwise (not the last unit, or no longer running), and nothing done.
+  bool FinishWithLastOutput(const TaskOutcome& outcome, nlohmann::json output);
   void FinishFromUnits(const std::string& job_id);
+  // The job's result from the outputs `read_outputs` returns, or nullopt with the job failed,
+  // saying why (a spec or output that makes no result, or unreadable outputs).
+  struct AssembledResult {
+    store::JobState state = store::JobState::kDone;
+    std::string result_text, error_text;
+  };
+  // Throws InvalidArgument for a spec or output that makes no result (anything else thrown is
+  // a fault of the outputs' text).
+  static AssembledResult AssembleResult(const store::JobRecord& job,
+                                        const std::vector<nlohmann::json>& outputs);
+  std::optional<AssembledResult> AssembleOrFail(
+      const store::JobRecord& job, const std::function<std::vector<nlohmann::json>()>& read_outputs);
   void Fail(const std::string& job_id, const JobError& error);
   void Publish(const std::string& job_id);
   std::chrono::steady_clock::time_point DeadlineOf(const store::JobRecord& job);

@@ -284,6 +284,29 @@ void StoredJobs::ReleaseFreePages() {
   if (excess > 0) database_->Execute("PRAGMA incremental_vacuum(" + std::to_string(excess) + ")");
 }
 
+bool StoredJobs::FinishWithLastUnit(const std::string& job_id, int unit_index,
+                                    JobState final_state, const std::string& result_json,
+                                    const std::string& error_json) {
+  Require(IsTerminal(final_state), "final_state",
+          std::string("must be done, failed or cancelled (got ") + ToString(final_state) + ")");
+  Transaction transaction(*database_);
+  Statement last(*database_, "SELECT 1 FROM jobs j JOIN job_units u ON u.job_id = j.id"
+                             " WHERE j.id = :job_id AND u.unit_index = :unit_index"
+                             " AND u.state = " + Running() +
+                             " AND j.units_done + 1 = j.units_total"
+                             " AND (j.state = " + JobStateSql(JobState::kQueued) +
+                             " OR j.state = " + Running() + ")");
+  last.Bind(":job_id", job_id).Bind(":unit_index", unit_index);
+  if (!last.Step()) return false;
+  last.Step();  // runs the statement to its end
+  Statement count(*database_, "UPDATE jobs SET units_done = units_total WHERE id = :job_id");
+  count.Bind(":job_id", job_id).Run();
+  FinishInTransaction(job_id, final_state, result_json, error_json);
+  transaction.Commit();
+  ReleaseFreePages();
+  return true;
+}
+
 std::optional<JobState> StoredJobs::Cancel(const std::string& job_id,
                                            const std::string& error_json) {
   Transaction transaction(*database_);

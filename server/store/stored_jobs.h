@@ -70,6 +70,16 @@ class StoredJobs {
   bool Finish(const std::string& job_id, JobState final_state, const std::string& result_json,
               const std::string& error_json);
 
+  /// The job's last unfinished unit, `unit_index`, has ended and `result_json` was assembled
+  /// with its output: the unit done and the job finished as Finish does, in one transaction.
+  /// One commit where StoredUnits::Complete then Finish took two, and the unit's output is
+  /// never stored as a unit document that Finish would remove again. Returns false and
+  /// changes nothing unless the unit is running, every other unit of the job is done, and the
+  /// job is queued or running (the caller then records the outcome by StoredUnits::Complete,
+  /// which knows the other cases). Throws InvalidArgument for a state that is not terminal.
+  bool FinishWithLastUnit(const std::string& job_id, int unit_index, JobState final_state,
+                          const std::string& result_json, const std::string& error_json);
+
   /// Queued or running → cancelled, with error {"field":"job","rule":"cancelled by request"}
   /// or, given, `error_json` (a superseded copy names the job that replaces it).
   /// Returns the state after the call (unchanged if already terminal); nullopt if no such job.

@@ -67,11 +67,13 @@ TEST(DaemonFaults, UnitsThatEndWhileTheStoreIsLockedAreRecordedOnceItIsFree) {
   const std::string job = Submit(daemon, path);
   ASSERT_TRUE(WaitForState(daemon, job, "running"));
   {
-    // A write lock held for longer than foidd's 5 s busy timeout: the units that end
-    // meanwhile cannot be recorded, and nothing new can be claimed.
+    // A write lock held for longer than twice foidd's 5 s busy timeout (a pass of its
+    // scheduler first claims units for idle workers, then records outcomes, and each waits
+    // that long): the units that end meanwhile cannot be recorded, and nothing new can be
+    // claimed.
     store::SqliteDatabase database = store::SqliteDatabase::Open(daemon.database());
     store::Transaction lock(database);
-    std::this_thread::sleep_for(std::chrono::seconds(7));  // the fault itself, not a wait for one
+    std::this_thread::sleep_for(std::chrono::seconds(11));  // the fault itself, not a wait for one
   }
   const ProgramRun waited =
       RunClient({"wait", job, "--json", "--max-wait", "120"}, daemon.domain());

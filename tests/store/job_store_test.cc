@@ -224,6 +224,55 @@ TEST_F(JobStoreTest, FinishRemovesTheUnits) {
   EXPECT_EQ(store_.units().ClaimNext(), std::nullopt);
 }
 
+TEST_F(JobStoreTest, TheLastUnitsEndFinishesItsJobInOneStep) {
+  const std::string single = SubmitDesign("single", 1);
+  const std::string triple = SubmitDesign("triple", 3);
+  for (int claim = 0; claim < 4; ++claim) store_.units().ClaimNext();
+  ASSERT_TRUE(store_.jobs().FinishWithLastUnit(single, 0, JobState::kDone, R"({"r":"single"})", ""));
+  const JobRecord done = *store_.jobs().Find(single);
+  EXPECT_EQ(done.state, JobState::kDone);
+  EXPECT_EQ(done.result_json, R"({"r":"single"})");
+  EXPECT_EQ(done.units_done, 1);
+  EXPECT_EQ(done.progress, 1.0);
+  ASSERT_TRUE(done.finished_at.has_value());
+  EXPECT_TRUE(store_.units().OfJob(single).empty());
+  // Written once: a second report of the same unit changes nothing.
+  EXPECT_FALSE(store_.jobs().FinishWithLastUnit(single, 0, JobState::kFailed, "", "{}"));
+  EXPECT_EQ(store_.jobs().Find(single)->result_json, done.result_json);
+
+  // Of three units, only the end of the last unfinished one finishes the job; before that
+  // nothing is written (the caller records the unit by Complete).
+  EXPECT_FALSE(store_.jobs().FinishWithLastUnit(triple, 1, JobState::kDone, "{}", ""));
+  store_.units().Complete(triple, 0, R"({"r":0})");
+  EXPECT_FALSE(store_.jobs().FinishWithLastUnit(triple, 1, JobState::kDone, "{}", ""));
+  EXPECT_EQ(store_.jobs().Find(triple)->units_done, 1);
+  store_.units().Complete(triple, 2, R"({"r":2})");
+  EXPECT_FALSE(store_.jobs().FinishWithLastUnit(triple, 2, JobState::kDone, "{}", ""))
+      << "unit 2 is done already, unit 1 still runs";
+  ASSERT_TRUE(store_.jobs().FinishWithLastUnit(triple, 1, JobState::kFailed, R"({"r":"failed"})",
+                                               R"({"field":"f","rule":"r"})"));
+  const JobRecord failed = *store_.jobs().Find(triple);
+  EXPECT_EQ(failed.state, JobState::kFailed);
+  EXPECT_EQ(failed.units_done, 3);
+  EXPECT_EQ(failed.error_json, R"({"field":"f","rule":"r"})");
+  EXPECT_TRUE(store_.units().OfJob(triple).empty()) << "the outputs of units 0 and 2 go with them";
+
+  // A job that ended otherwise (cancelled while its last unit ran) keeps its end.
+  const std::string cancelled = SubmitDesign("cancelled", 1);
+  store_.units().ClaimNext();
+  store_.jobs().Cancel(cancelled);
+  EXPECT_FALSE(store_.jobs().FinishWithLastUnit(cancelled, 0, JobState::kDone, "{}", ""));
+  EXPECT_EQ(StateOf(cancelled), JobState::kCancelled);
+  // A unit not yet claimed, an unknown unit or job: nothing to finish.
+  const std::string queued = SubmitDesign("queued", 1);
+  EXPECT_FALSE(store_.jobs().FinishWithLastUnit(queued, 0, JobState::kDone, "{}", ""));
+  EXPECT_EQ(StateOf(queued), JobState::kQueued);
+  EXPECT_FALSE(store_.jobs().FinishWithLastUnit(queued, 7, JobState::kDone, "{}", ""));
+  EXPECT_FALSE(store_.jobs().FinishWithLastUnit("no-such-job", 0, JobState::kDone, "{}", ""));
+  EXPECT_EQ(RefusalOf([&] { store_.jobs().FinishWithLastUnit(queued, 0, JobState::kRunning, "", ""); }),
+            (Refusal{"final_state", "must be done, failed or cancelled (got running)"}));
+}
+
 TEST_F(JobStoreTest, CancelQueuedRunningTerminalAndUnknown) {
   const std::string queued = SubmitDesign("queued", 2);
   const std::string running = SubmitDesign("running", 1);
