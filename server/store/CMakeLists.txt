@@ -27,6 +27,7 @@ add_library(foid_store
   stored_parts.cc
   stored_units.cc
   transaction.cc
+  unsynced_commits.cc
 )
 target_include_directories(foid_store PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(foid_store PUBLIC SQLite::SQLite3 foid_core_errors foid_job_kind

@@ -20,7 +20,8 @@ namespace foid::store {
 /// parts(), daemon_id() and campaigns(). Use a JobStore and its parts from one thread at a time, and open
 /// one per thread; several may open the same file, in one process or several (writers queue
 /// for up to 5 s). Each mutating call of a part is one IMMEDIATE transaction and is on disk
-/// when it returns. A part stays valid while its JobStore lives, also after the JobStore was
+/// when it returns, but for StoredUnits::ClaimNext, whose claim a power cut may take back
+/// (unsynced_commits.h: the next start re-queues a running unit anyway). A part stays valid while its JobStore lives, also after the JobStore was
 /// moved (the connection stays where it is). A forked child must not use its parent's
 /// JobStore. Only one foidd may run on a file: hold a DatabaseLock before opening
 /// (StoredJobs::RequeueInterrupted would otherwise take units that another daemon is running).

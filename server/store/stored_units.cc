@@ -7,6 +7,7 @@
 #include "server/store/store_error.h"
 #include "server/store/transaction.h"
 #include "server/store/unix_time.h"
+#include "server/store/unsynced_commits.h"
 
 namespace foid::store {
 namespace {
@@ -38,6 +39,10 @@ bool LeaveRunning(SqliteDatabase& database, const std::string& job_id, int index
 std::string_view NextQueuedUnitSql() { return NextQueuedUnit(); }
 
 std::optional<UnitRecord> StoredUnits::ClaimNext() {
+  // No fsync for a claim: one lost to a power cut is re-queued at the next start like every
+  // running unit, and a small job's commits are its claim and its result (bench/results.md
+  // "Workers": an fsync cost 0.3-4 ms there, with 2-5 ms of CPU a job).
+  const UnsyncedCommits unsynced(*database_);
   Transaction transaction(*database_);
   Statement next(*database_, NextQueuedUnit());
   if (!next.Step()) return std::nullopt;

@@ -24,7 +24,9 @@ class StoredUnits {
   /// Takes the next unit to run: the lowest-index queued unit of the earliest-submitted job that
   /// has one (FIFO by submission, then unit index). The unit becomes running with attempts + 1;
   /// its job becomes running, and on that queued → running step gets attempts + 1 and, the first
-  /// time, started_at. nullopt when nothing is queued.
+  /// time, started_at. nullopt when nothing is queued. Committed without an fsync
+  /// (unsynced_commits.h): after a power cut the unit may be queued again, as it would be by
+  /// the start's StoredJobs::RequeueInterrupted anyway.
   std::optional<UnitRecord> ClaimNext();
 
   /// Records a running unit's output. Returns true when it was the job's last unfinished unit
