@@ -2,7 +2,11 @@
 # How fast foidd's pipeline runs many small jobs on 1 and on 2 workers when no client shares
 # the cores.
 #
-#   bench/queued_jobs_throughput.sh [BUILD_DIR] [--jobs N] [--rounds R] [--spec FILE] [--json]
+#   bench/queued_jobs_throughput.sh [BUILD_DIR] [--jobs N] [--rounds R] [--spec FILE]
+#                                    [--baseline DIR] [--json]
+#
+# --baseline DIR: a directory holding another build's foidd and foid-worker (copies of an
+# earlier commit's, say); each round then drains with it too, beside this build's, alternating.
 #
 # Submitting K jobs from `foid submit` processes costs a client process per job (≈ 25 ms of CPU
 # each, bench/results.md), on the same two cores the workers need, so a throughput measured
@@ -15,9 +19,12 @@
 #   3. drain: copies of that file are opened by a foidd with 1 and with 2 real workers, in
 #      turn (R rounds, alternating, so both see the same machine); no client runs while the
 #      queue drains (the bench polls the file with sqlite3 every 0.2 s, a read-only
-#      connection). Throughput = jobs / (last finished_at − first started_at), both written
-#      by foidd into the jobs rows; CPU = what foidd and its workers used (GNU time's user +
-#      system of foidd, which waits for its workers).
+#      connection). Throughput = (jobs − 1) / (last finished_at − first finished_at), both
+#      written by foidd into the jobs rows. (Not from the first started_at: the jobs the fill's
+#      workers took keep the started_at of the fill, so a span from it counted the time since
+#      the fill, which grew from round to round; that made every rate before 2026-12-25 too
+#      low.) CPU = what foidd and its workers used (GNU time's user + system of foidd, which
+#      waits for its workers), foidd's start and stop included.
 # The ratio of the two throughputs is the service's own 2-worker speed-up for this job mix;
 # the machine's ceiling is printed beside it (two `foid run` processes of one job each, at once,
 # against one: what a second core gives a second process right now).
@@ -29,6 +36,7 @@ set -euo pipefail
 build_dir=build
 jobs=200
 rounds=3
+baseline=
 json=false
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 spec=$repo/examples/design_alpha_1.0.json
@@ -37,6 +45,7 @@ while (($# > 0)); do
     --jobs) jobs=$2; shift 2 ;;
     --rounds) rounds=$2; shift 2 ;;
     --spec) spec=$2; shift 2 ;;
+    --baseline) baseline=$2; shift 2 ;;
     --json) json=true; shift ;;
     -*) echo "queued_jobs_throughput.sh: unknown option $1" >&2; exit 2 ;;
     *) build_dir=$1; shift ;;
@@ -47,6 +56,10 @@ for tool in sqlite3 /usr/bin/time; do
 done
 if [[ ! -f $build_dir/CMakeCache.txt ]]; then
   echo "queued_jobs_throughput.sh: $build_dir is not a configured build directory" >&2
+  exit 2
+fi
+if [[ -n $baseline && ! -x $baseline/foidd ]]; then
+  echo "queued_jobs_throughput.sh: --baseline $baseline holds no foidd" >&2
   exit 2
 fi
 nice -n 10 cmake --build "$build_dir" --target foidd foid-worker foid --parallel 2 > /dev/null
@@ -98,13 +111,14 @@ if ((queued != jobs)); then
   exit 1
 fi
 
-# 3. drain: one copy of the file on $1 workers; writes "jobs_per_s cpu_ms_per_job" to
-# $scratch/rate-$1 (run in this shell, not a subshell, so that cleanup sees the daemon).
+# 3. drain: one copy of the file on $1 workers by the foidd $2; writes "jobs_per_s
+# cpu_ms_per_job" to $scratch/rate-$1 (run in this shell, not a subshell, so that cleanup sees
+# the daemon).
 drain() {
-  local workers=$1 db=$scratch/drain-$1.sqlite
+  local workers=$1 daemon=$2 db=$scratch/drain-$1.sqlite
   cp "$scratch/filled.sqlite" "$db"
   /usr/bin/time -f '%U %S' -o "$scratch/time-$workers" \
-    "$foidd" --db "$db" --domain "$domain" --workers "$workers" --peer-discovery 0 \
+    "$daemon" --db "$db" --domain "$domain" --workers "$workers" --peer-discovery 0 \
     2> "$scratch/drain-$workers.log" &
   waited_pid=$!
   # GNU time's child is foidd: the SIGTERM goes to it, and time reports it with its workers.
@@ -124,10 +138,10 @@ drain() {
     exit 1
   fi
   local span
-  span=$(sqlite3 "$db" "SELECT max(finished_at) - min(started_at) FROM jobs")
+  span=$(sqlite3 "$db" "SELECT max(finished_at) - min(finished_at) FROM jobs")
   read -r user system < "$scratch/time-$workers"
   awk -v n="$jobs" -v span="$span" -v user="$user" -v sys="$system" \
-    'BEGIN { printf "%.2f %.2f\n", n / span, 1000 * (user + sys) / n }' > "$scratch/rate-$workers"
+    'BEGIN { printf "%.2f %.2f\n", (n - 1) / span, 1000 * (user + sys) / n }' > "$scratch/rate-$workers"
 }
 
 # The machine's ceiling: one `foid run` against two at once (CPU-bound, no service).
@@ -145,10 +159,15 @@ ceiling() {
 load_before=$(cut -d' ' -f1-3 /proc/loadavg)
 results=()
 for ((round = 1; round <= rounds; round++)); do
-  drain 1; read -r rate1 cpu1 < "$scratch/rate-1"
-  drain 2; read -r rate2 cpu2 < "$scratch/rate-2"
+  for build in ${baseline:+baseline} this; do
+    daemon=$foidd
+    [[ $build == baseline ]] && daemon=$baseline/foidd
+    drain 1 "$daemon"; read -r rate1 cpu1 < "$scratch/rate-1"
+    drain 2 "$daemon"; read -r rate2 cpu2 < "$scratch/rate-2"
+    results+=("$round $build $rate1 $cpu1 $rate2 $cpu2")
+  done
   machine=$(ceiling)
-  results+=("$round $rate1 $cpu1 $rate2 $cpu2 $machine")
+  results+=("$round machine $machine")
 done
 load_after=$(cut -d' ' -f1-3 /proc/loadavg)
 
@@ -157,18 +176,26 @@ if $json; then
     "$jobs" "$(basename "$spec")" "$load_before" "$load_after"
   separator=
   for row in "${results[@]}"; do
-    read -r round rate1 cpu1 rate2 cpu2 machine <<< "$row"
-    printf '%s{"one_worker_jobs_per_s": %s, "one_worker_cpu_ms_per_job": %s, "two_workers_jobs_per_s": %s, "two_workers_cpu_ms_per_job": %s, "two_processes_speedup": %s}' \
-      "$separator" "$rate1" "$cpu1" "$rate2" "$cpu2" "$machine"
+    read -r round build rate1 cpu1 rate2 cpu2 <<< "$row"
+    if [[ $build == machine ]]; then
+      printf '%s{"round": %d, "two_processes_speedup": %s}' "$separator" "$round" "$rate1"
+    else
+      printf '%s{"round": %d, "build": "%s", "one_worker_jobs_per_s": %s, "one_worker_cpu_ms_per_job": %s, "two_workers_jobs_per_s": %s, "two_workers_cpu_ms_per_job": %s}' \
+        "$separator" "$round" "$build" "$rate1" "$cpu1" "$rate2" "$cpu2"
+    fi
     separator=', '
   done
   printf ']}\n'
 else
   echo "queued jobs: $jobs × $(basename "$spec"), no client while they run; load average $load_before before, $load_after after"
-  printf '%-6s %-14s %-16s %-14s %-16s %-10s %-18s\n' round "1 worker jobs/s" "CPU ms a job" "2 workers jobs/s" "CPU ms a job" "2 / 1" "2 foid run / 1"
+  printf '%-6s %-9s %-16s %-13s %-17s %-13s %-7s\n' round build "1 worker jobs/s" "CPU ms a job" "2 workers jobs/s" "CPU ms a job" "2 / 1"
   for row in "${results[@]}"; do
-    read -r round rate1 cpu1 rate2 cpu2 machine <<< "$row"
-    printf '%-6s %-14s %-16s %-14s %-16s %-10s %-18s\n' "$round" "$rate1" "$cpu1" "$rate2" "$cpu2" \
-      "$(awk -v a="$rate1" -v b="$rate2" 'BEGIN { printf "%.2f×", b / a }')" "${machine}×"
+    read -r round build rate1 cpu1 rate2 cpu2 <<< "$row"
+    if [[ $build == machine ]]; then
+      printf '%-6s 2 `foid run` processes at once against one: %s×\n' "$round" "$rate1"
+    else
+      printf '%-6s %-9s %-16s %-13s %-17s %-13s %-7s\n' "$round" "$build" "$rate1" "$cpu1" "$rate2" "$cpu2" \
+        "$(awk -v a="$rate1" -v b="$rate2" 'BEGIN { printf "%.2f×", b / a }')"
+    fi
   done
 fi
