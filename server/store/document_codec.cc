@@ -31,16 +31,25 @@ PieceCodec::PieceCodec() = default;
 
 PieceCodec::~PieceCodec() = default;
 
+const ZSTD_CDict_s* PieceCodec::CompressionDictionary() {
+  // A throw leaves the static unmade, and the next call tries again.
+  static const std::unique_ptr<ZSTD_CDict_s, Free> dictionary(RequireCreated(ZSTD_createCDict(
+      kDocumentDictionary.data(), kDocumentDictionary.size(), kCompressionLevel)));
+  return dictionary.get();
+}
+
+const ZSTD_DDict_s* PieceCodec::DecompressionDictionary() {
+  static const std::unique_ptr<ZSTD_DDict_s, Free> dictionary(
+      RequireCreated(ZSTD_createDDict(kDocumentDictionary.data(), kDocumentDictionary.size())));
+  return dictionary.get();
+}
+
 PieceEncoding PieceCodec::Encode(std::string_view text, std::string& bytes) {
-  if (!compressor_) {
-    compressor_.reset(RequireCreated(ZSTD_createCCtx()));
-    compression_dictionary_.reset(RequireCreated(ZSTD_createCDict(
-        kDocumentDictionary.data(), kDocumentDictionary.size(), kCompressionLevel)));
-  }
+  if (!compressor_) compressor_.reset(RequireCreated(ZSTD_createCCtx()));
   bytes.resize(ZSTD_compressBound(text.size()));
   const std::size_t size =
       ZSTD_compress_usingCDict(compressor_.get(), bytes.data(), bytes.size(), text.data(),
-                               text.size(), compression_dictionary_.get());
+                               text.size(), CompressionDictionary());
   if (ZSTD_isError(size) || size >= text.size()) {
     bytes.assign(text);
     return PieceEncoding::kText;
@@ -50,10 +59,7 @@ PieceEncoding PieceCodec::Encode(std::string_view text, std::string& bytes) {
 }
 
 void PieceCodec::RequireDecompressor() {
-  if (decompressor_) return;
-  decompressor_.reset(RequireCreated(ZSTD_createDCtx()));
-  decompression_dictionary_.reset(
-      RequireCreated(ZSTD_createDDict(kDocumentDictionary.data(), kDocumentDictionary.size())));
+  if (!decompressor_) decompressor_.reset(RequireCreated(ZSTD_createDCtx()));
 }
 
 std::string PieceCodec::DecodeFrame(std::string_view bytes, std::size_t max_bytes) {
@@ -83,7 +89,7 @@ void PieceCodec::AppendDecoded(PieceEncoding encoding, std::string_view bytes,
   text.resize(start + text_bytes);
   const std::size_t size =
       ZSTD_decompress_usingDDict(decompressor_.get(), text.data() + start, text_bytes,
-                                 bytes.data(), bytes.size(), decompression_dictionary_.get());
+                                 bytes.data(), bytes.size(), DecompressionDictionary());
   if (ZSTD_isError(size) || size != text_bytes) {
     text.resize(start);
     throw StoreError(std::string("stored piece does not decompress to its ") +

@@ -28,7 +28,7 @@ extern const std::string_view kDocumentDictionary;
 
 /// Compresses and decompresses pieces of stored documents (document_pieces.h) and stored specs.
 /// Its zstd contexts are made on first use and reused across the pieces of a document; one
-/// codec per thread.
+/// codec per thread (the dictionaries are shared by all).
 class PieceCodec {
  public:
   PieceCodec();
@@ -57,11 +57,14 @@ class PieceCodec {
   };
 
   void RequireDecompressor();
+  // The dictionaries, made once for the process: read-only once made, and zstd lets threads
+  // share them. (Made per codec, the compression dictionary alone cost 0.23 M instructions a
+  // stored result, 4 % of what foidd's scheduler spends on a small job.)
+  static const ZSTD_CDict_s* CompressionDictionary();
+  static const ZSTD_DDict_s* DecompressionDictionary();
 
   std::unique_ptr<ZSTD_CCtx_s, Free> compressor_;
   std::unique_ptr<ZSTD_DCtx_s, Free> decompressor_;
-  std::unique_ptr<ZSTD_CDict_s, Free> compression_dictionary_;
-  std::unique_ptr<ZSTD_DDict_s, Free> decompression_dictionary_;
 };
 
 }  // namespace foid::store
