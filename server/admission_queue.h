@@ -13,15 +13,17 @@
 
 namespace foid::server {
 
-/// How much an AdmissionQueue holds at most, besides the submit in admission.
+/// How much an AdmissionQueue holds at most, besides the request in admission.
 struct AdmissionLimits {
-  std::size_t submits = 256;
+  std::size_t submits = 256;  ///< requests: submits, campaign starts and adds together
   std::size_t body_bytes = 4 * transport::kMaxBodyBytes;  ///< four of the largest bodies
 };
 
 /// Admits submits on a thread of its own, so that parsing, validating and committing the
 /// largest spec foidd accepts (16 MiB, or 4000 unit rows) never holds up the requests behind
-/// it on the request front's thread (bench/admission_bench.cc measures it).
+/// it on the request front's thread (bench/admission_bench.cc measures it). campaign_start and
+/// campaign_add come here too (RequestHandlers::AdmittedMethod) and are called submits below:
+/// an add parses the campaign's stored record and result and commits a spec as large.
 ///
 /// `admit` computes a submit's reply (on the queue's thread; it must not throw), `send` sends
 /// it (RequestServer::SendReply is thread-safe). One request id is admitted once: a resend

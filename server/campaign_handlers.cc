@@ -3,7 +3,9 @@
 // (store/stored_campaigns.h), one per step: step 0 is `campaign start`'s spec as sent; step k
 // is that spec with "data" holding what the rig measured in rounds 1 … k. Each job runs on a
 // worker like any other (core's RunCampaignJob: the same rounds as the simulated campaign), so
-// the request thread only validates, copies the data and writes two rows.
+// foidd only validates, copies the data and writes two rows: start and add on the admission
+// thread, as submit (an add parses the last step's spec and result, each up to 16 MiB, and
+// commits a spec as large), show on the request front, since it reads status rows only.
 
 #include <string>
 #include <vector>
@@ -78,21 +80,23 @@ int RoundOfStep(const std::vector<std::string>& steps, const std::string& job_id
 
 }  // namespace
 
+RequestHandlers::Outcome RequestHandlers::CampaignStarted(const store::JobRecord& earlier,
+                                                          store::JobStore& store) {
+  // The reply was lost, or foidd stopped between the job and its step row.
+  Require(earlier.kind == JobKind::kCampaign, "request_id",
+          "was used by a " + std::string(ToString(earlier.kind)) + " job, not a campaign");
+  store.campaigns().AddStep(earlier.id, 0, earlier.id);
+  return {ReplyStatus::kOk, StepReply(earlier.id, earlier, 1, true)};
+}
+
 RequestHandlers::Outcome RequestHandlers::CampaignStart(const transport::RequestMessage& request,
                                                         const json& body) {
-  // A resend after the job was stored (the reply was lost, or foidd stopped before the step
-  // row): the same job, and its step row written if it was not.
-  if (std::optional<store::JobRecord> earlier =
-          store_.jobs().FindByRequestId(request.request_id, /*with_documents=*/false)) {
-    Require(earlier->kind == JobKind::kCampaign, "request_id",
-            "was used by a " + std::string(ToString(earlier->kind)) + " job, not a campaign");
-    store_.campaigns().AddStep(earlier->id, 0, earlier->id);
-    return {ReplyStatus::kOk, StepReply(earlier->id, *earlier, 1, true)};
-  }
+  // A resend of a stored start never comes here: Answer gave it CampaignStarted's reply.
+  store::JobStore& store = *admitting_store_;
   RequireRigCampaignStart(body);
   const store::NewJob job = AdmitJob(body, request.request_id, request.client_id, policy_);
-  const store::SubmitOutcome submitted = store_.jobs().Submit(job);
-  store_.campaigns().AddStep(submitted.job.id, 0, submitted.job.id);
+  const store::SubmitOutcome submitted = store.jobs().Submit(job);
+  store.campaigns().AddStep(submitted.job.id, 0, submitted.job.id);
   publish_event_({submitted.job.id, "queued", 0.0, ""});
   scheduler_.Notify();
   return {ReplyStatus::kOk, StepReply(submitted.job.id, submitted.job, 1, false)};
@@ -100,23 +104,25 @@ RequestHandlers::Outcome RequestHandlers::CampaignStart(const transport::Request
 
 RequestHandlers::Outcome RequestHandlers::CampaignAdd(const transport::RequestMessage& request,
                                                       const json& body) {
+  store::JobStore& store = *admitting_store_;
   RequireObject(body, "body");
   JsonObjectReader reader(body, "");
   const std::string campaign = ReadCampaignId(reader);
   reader.Accept("data");
   reader.Finish();
-  std::vector<std::string> steps = store_.campaigns().Steps(campaign);
+  std::vector<std::string> steps = store.campaigns().Steps(campaign);
   if (steps.empty())
     return {ReplyStatus::kNotFound, ErrorDocument("campaign", "no campaign has the id " + campaign)};
+  // A resend of a stored add: answered before a stored document is read.
   if (std::optional<store::JobRecord> earlier =
-          store_.jobs().FindByRequestId(request.request_id, /*with_documents=*/false)) {
+          store.jobs().FindByRequestId(request.request_id, /*with_documents=*/false)) {
     const int round = RoundOfStep(steps, earlier->id);
     Require(round > 0, "request_id", "was used by job " + earlier->id + ", not by this campaign");
     return {ReplyStatus::kOk, StepReply(campaign, *earlier, round, true)};
   }
   const int step = static_cast<int>(steps.size());  // the step this add makes
   const std::string& last_id = steps.back();
-  const std::optional<store::JobRecord> last = store_.jobs().Find(last_id);
+  const std::optional<store::JobRecord> last = store.jobs().Find(last_id);
   Require(last.has_value(), "campaign",
           "its step " + std::to_string(step - 1) + " (job " + last_id +
               ") was pruned: the campaign cannot go on");
@@ -166,11 +172,11 @@ RequestHandlers::Outcome RequestHandlers::CampaignAdd(const transport::RequestMe
           "the campaign's record after round " + std::to_string(next.round) + " would make a spec of " +
               std::to_string(text.size()) + " bytes, over the 16 MiB a job spec may have");
   const store::NewJob job = AdmitJob(spec, request.request_id, request.client_id, policy_);
-  const store::SubmitOutcome submitted = store_.jobs().Submit(job);
-  if (!store_.campaigns().AddStep(campaign, step, submitted.job.id)) {
-    // Requests are answered one at a time on this thread and one foidd holds the file (the
+  const store::SubmitOutcome submitted = store.jobs().Submit(job);
+  if (!store.campaigns().AddStep(campaign, step, submitted.job.id)) {
+    // Adds are admitted one at a time on one thread and one foidd holds the file (the
     // database lock), so the step is free; checked all the same, as the row is what counts.
-    store_.jobs().Cancel(submitted.job.id);
+    store.jobs().Cancel(submitted.job.id);
     throw InvalidArgument("campaign", "round " + std::to_string(next.round) +
                                           "'s data were added by another request");
   }
@@ -181,6 +187,10 @@ RequestHandlers::Outcome RequestHandlers::CampaignAdd(const transport::RequestMe
 
 RequestHandlers::Outcome RequestHandlers::CampaignShow(const transport::RequestMessage&,
                                                        const json& body) {
+  // On the request front: it reads the step rows and each step's status row (FindStatus, no
+  // spec or result), at most campaign.rounds + 1 ≤ 51 indexed lookups whatever the record's
+  // size. The table itself is the latest done step's result, which `foid campaign show`
+  // fetches with `result`, in pages, as any result.
   RequireObject(body, "body");
   JsonObjectReader reader(body, "");
   const std::string campaign = ReadCampaignId(reader);

@@ -285,7 +285,7 @@ void Daemon::Serve(const std::function<void()>& each_turn) {
 
 void Daemon::ServeOne(transport::RequestMessage request) {
   parts_->metrics.RequestTaken(request);
-  // nullopt: a submit, answered by the admission queue's thread.
+  // nullopt: a submit, campaign_start or campaign_add, answered by the admission queue's thread.
   const std::optional<transport::ReplyMessage> reply = parts_->handlers.Handle(std::move(request));
   if (!reply) return;
   try {

@@ -49,13 +49,13 @@ RequestHandlers::RequestHandlers(store::JobStore& store, Scheduler& scheduler,
                 {"campaign_start", &RequestHandlers::CampaignStart},
                 {"campaign_add", &RequestHandlers::CampaignAdd},
                 {"campaign_show", &RequestHandlers::CampaignShow}},
-      submit_store_(&store_) {
+      admitting_store_(&store_) {
   if (!send_later) return;
   admission_store_.emplace(store::JobStore::Open(identity_.database_path));
-  submit_store_ = &*admission_store_;
+  admitting_store_ = &*admission_store_;
   admission_ = std::make_unique<AdmissionQueue>(
       [this](const transport::RequestMessage& request) {
-        transport::ReplyMessage reply = Answer(request, *submit_store_);
+        transport::ReplyMessage reply = Answer(request, *admitting_store_);
         recent_errors_.Remember(reply);
         return reply;
       },
@@ -63,6 +63,10 @@ RequestHandlers::RequestHandlers(store::JobStore& store, Scheduler& scheduler,
 }
 
 RequestHandlers::~RequestHandlers() = default;
+
+bool RequestHandlers::AdmittedMethod(const std::string& method) {
+  return method == "submit" || method == "campaign_start" || method == "campaign_add";
+}
 
 std::optional<transport::ReplyMessage> RequestHandlers::Handle(
     transport::RequestMessage request) {
@@ -80,15 +84,18 @@ std::optional<transport::ReplyMessage> RequestHandlers::Handle(
   if (std::optional<transport::ReplyMessage> earlier =
           recent_errors_.Find(request.request_id, request.client_id))
     return earlier;
-  if (admission_ && request.method == "submit" && !request.request_id.empty()) {
+  if (admission_ && AdmittedMethod(request.method) && !request.request_id.empty()) {
     try {
-      // A resend of an admitted submit: answered here, in one indexed lookup.
-      if (store_.jobs().FindByRequestId(request.request_id, /*with_documents=*/false))
+      // A resend of an admitted submit or campaign_start: answered here, in one indexed
+      // lookup and without its body. A campaign_add's reply names the campaign of its body:
+      // the admission thread answers its resend, before reading any stored document.
+      if (request.method != "campaign_add" &&
+          store_.jobs().FindByRequestId(request.request_id, /*with_documents=*/false))
         return Answer(request, store_);
     } catch (const std::exception&) {
       // The admission thread answers it, with the store's own error if it persists.
     }
-    // Unanswered unless queued: a duplicate gets its original's reply, and a submit that
+    // Unanswered unless queued: a duplicate gets its original's reply, and a request that
     // found the queue full comes back with its client's resend.
     admission_->Enqueue(std::move(request));
     return std::nullopt;
@@ -120,15 +127,9 @@ transport::ReplyMessage RequestHandlers::Answer(const transport::RequestMessage&
             "must be submit, status, result, list, query, cancel, health, prune, backup, "
             "find_requests, campaign_start, campaign_add or campaign_show (got \"" +
                 request.method + "\")");
-    if (request.method == "submit") {
-      // A resend (the client repeats a submit every second until answered) is answered from
-      // the store before its body is read: its outcome is fixed, and reading a large spec
-      // again would only hold up the requests behind it.
-      const std::optional<store::JobRecord> original =
-          store.jobs().FindByRequestId(request.request_id, /*with_documents=*/false);
-      if (original) outcome = {ReplyStatus::kOk, SubmitReply(*original, true)};
-    }
-    if (outcome.body.is_null()) {
+    if (std::optional<Outcome> resent = AnswerFromStore(request, store)) {
+      outcome = std::move(*resent);
+    } else {
       const json body = DecodeRequestBody(request);
       outcome = (this->*handler->second)(request, body);
     }
@@ -155,6 +156,19 @@ transport::ReplyMessage RequestHandlers::Answer(const transport::RequestMessage&
     reply.body = DumpJson(ErrorDocument("daemon", "the reply could not be encoded"));
   }
   return reply;
+}
+
+std::optional<RequestHandlers::Outcome> RequestHandlers::AnswerFromStore(
+    const transport::RequestMessage& request, store::JobStore& store) {
+  // A resend (the client repeats a request every second until answered) is answered from the
+  // store before its body is read: its outcome is fixed, and reading a large spec again would
+  // only hold up the requests behind it.
+  if (request.method != "submit" && request.method != "campaign_start") return std::nullopt;
+  const std::optional<store::JobRecord> original =
+      store.jobs().FindByRequestId(request.request_id, /*with_documents=*/false);
+  if (!original) return std::nullopt;
+  if (request.method == "campaign_start") return CampaignStarted(*original, store);
+  return Outcome{ReplyStatus::kOk, SubmitReply(*original, true)};
 }
 
 namespace {
@@ -187,7 +201,7 @@ RequestHandlers::Outcome RequestHandlers::Submit(const transport::RequestMessage
                                                  const json& body) {
   // Only a spec that names its data is rebuilt; any other is admitted as parsed, not copied.
   const bool names_data = body.is_object() && body.contains("data_from");
-  store::JobStore& store = *submit_store_;
+  store::JobStore& store = *admitting_store_;
   store::NewJob job =
       names_data ? AdmitJob(ResolveDataFrom(store, body), request.request_id, request.client_id,
                             policy_)

@@ -28,12 +28,14 @@ struct DaemonIdentity {
 };
 
 /// The service's methods as data: a name → handler table (submit, status, result, list,
-/// query, cancel, health, find_requests, campaign_start, campaign_add, campaign_show). Handle never throws: every failure becomes a reply status with an
-/// error that names the field and the rule, so nothing thrown crosses DDS.
+/// query, cancel, health, prune, backup, find_requests, campaign_start, campaign_add,
+/// campaign_show). Handle never throws: every failure becomes a reply status with an error
+/// that names the field and the rule, so nothing thrown crosses DDS.
 ///
 /// Runs on the request front's thread with that thread's own store connection. Given
-/// `send_later`, submits are admitted on an AdmissionQueue of their own (with a store
-/// connection of its own) and their replies sent through it; without, in Handle.
+/// `send_later`, the methods that parse and commit a spec of up to 16 MiB (submit,
+/// campaign_start, campaign_add: AdmittedMethod) run on an AdmissionQueue of their own (with a
+/// store connection of its own) and their replies are sent through it; without, in Handle.
 class RequestHandlers {
  public:
   using SendReply = std::function<void(const transport::ReplyMessage&)>;
@@ -53,11 +55,16 @@ class RequestHandlers {
   using PeerView = std::function<std::vector<std::string>()>;
   void SetPeerView(PeerView view) { peer_view_ = std::move(view); }
 
-  /// The reply, or nullopt when it will come through `send_later` (a submit queued for
-  /// admission, or a resend of one in admission). A submit whose request id the store knows
-  /// is answered at once, before its body is read; a resend of a request refused lately
-  /// gets the same reply at once (RecentReplies).
+  /// The reply, or nullopt when it will come through `send_later` (a request queued for
+  /// admission, or a resend of one in admission). A submit or campaign_start whose request id
+  /// the store knows is answered at once, before its body is read; a resend of a request
+  /// refused lately gets the same reply at once (RecentReplies).
   std::optional<transport::ReplyMessage> Handle(transport::RequestMessage request);
+
+  /// Whether `method` runs on the admission thread (given `send_later`): submit,
+  /// campaign_start and campaign_add each parse a body and stored documents of up to 16 MiB
+  /// and commit a job. campaign_show reads status rows only and stays on the request front.
+  static bool AdmittedMethod(const std::string& method);
 
  private:
   struct Outcome {
@@ -65,9 +72,13 @@ class RequestHandlers {
     nlohmann::json body;
   };
   // `store` is the calling thread's connection (the request front's, or the admission
-  // queue's: Submit uses submit_store_, which is that one).
+  // queue's: the admitted methods use admitting_store_, which is that one).
   transport::ReplyMessage Answer(const transport::RequestMessage& request,
                                  store::JobStore& store);
+  // The reply to a resend of `original`'s request, found in `store` by its request id before
+  // the body is read (its outcome is fixed); nullopt for a method whose reply needs the body.
+  std::optional<Outcome> AnswerFromStore(const transport::RequestMessage& request,
+                                         store::JobStore& store);
 
   using Handler = Outcome (RequestHandlers::*)(const transport::RequestMessage&,
                                                const nlohmann::json&);
@@ -90,10 +101,14 @@ class RequestHandlers {
   /// Campaigns on a rig (server/campaign_handlers.cc): campaign_start stores a campaign and its
   /// step-0 job, which designs round 1; campaign_add {"campaign", "data"} stores the job of the
   /// next step, the record so far with this round's data; campaign_show {"campaign"} lists the
-  /// steps and the latest done one, whose result is the campaign's table.
+  /// steps and the latest done one, whose result is the campaign's table. Start and add run
+  /// on the admission thread (admitting_store_), show on the request front (store_).
   Outcome CampaignStart(const transport::RequestMessage& request, const nlohmann::json& body);
   Outcome CampaignAdd(const transport::RequestMessage& request, const nlohmann::json& body);
   Outcome CampaignShow(const transport::RequestMessage& request, const nlohmann::json& body);
+  /// A resend of the campaign_start that stored `earlier`: the same campaign, its step row
+  /// written if foidd stopped before it was.
+  Outcome CampaignStarted(const store::JobRecord& earlier, store::JobStore& store);
 
   store::JobStore& store_;
   Scheduler& scheduler_;
@@ -106,7 +121,7 @@ class RequestHandlers {
   RecentReplies recent_errors_;
   RecentReplies recent_upkeep_{16};  // prune's and backup's replies: a resend gets the first
   std::optional<store::JobStore> admission_store_;  // the admission thread's connection
-  store::JobStore* submit_store_;                    // admission_store_ if set, else &store_
+  store::JobStore* admitting_store_;                 // admission_store_ if set, else &store_
   std::unique_ptr<AdmissionQueue> admission_;        // last: its thread uses the members above
 };
 

@@ -142,6 +142,10 @@ foreach(source IN LISTS server_parts_tests)
 endforeach()
 target_compile_definitions(job_admission_test PRIVATE FOID_EXAMPLES="${PROJECT_SOURCE_DIR}/examples")
 target_compile_definitions(robust_jobs_test PRIVATE FOID_EXAMPLES="${PROJECT_SOURCE_DIR}/examples")
+# The handlers' test runs a rig campaign's step-0 job through the real scheduler and worker.
+target_compile_definitions(request_handlers_admission_test PRIVATE
+  FOID_EXAMPLES="${PROJECT_SOURCE_DIR}/examples" FOID_WORKER="$<TARGET_FILE:foid-worker>")
+add_dependencies(request_handlers_admission_test foid-worker)
 # The fault tests lock and edit the daemon's SQLite file directly.
 target_link_libraries(daemon_faults_test PRIVATE foid_store)
 target_link_libraries(daemon_identity_test PRIVATE foid_store)
