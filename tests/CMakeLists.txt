@@ -119,7 +119,7 @@ target_link_libraries(foid_request_flooder PRIVATE foid_transport foid_wire foid
                                                    CLI11::CLI11 nlohmann_json::nlohmann_json)
 add_library(foid_daemon_harness STATIC server/daemon_harness.cc server/flood_probe.cc server/crowd_probe.cc
                                        server/http_exchange.cc server/prometheus_text_parser.cc
-                                       support/netns_hosts.cc)
+                                       server/rig_csv.cc support/netns_hosts.cc)
 target_link_libraries(foid_daemon_harness PUBLIC foid_transport nlohmann_json::nlohmann_json)
 target_compile_definitions(foid_daemon_harness PUBLIC
   FOIDD="$<TARGET_FILE:foidd>"

@@ -6,9 +6,6 @@
 // refused by field.
 
 #include <cmath>
-#include <cstdio>
-#include <fstream>
-#include <sstream>
 
 #include <gtest/gtest.h>
 
@@ -16,6 +13,7 @@
 #include "core/job/job_spec.h"
 #include "core/simulation/sampled_simulation.h"
 #include "tests/server/daemon_harness.h"
+#include "tests/server/rig_csv.h"
 
 namespace foid::testing {
 namespace {
@@ -33,43 +31,21 @@ json RunJson(std::vector<std::string> arguments, std::uint32_t domain, int expec
   return out;
 }
 
-// The u column of a signal CSV (`t_s,u`).
-std::vector<double> ReadSignal(const std::string& path) {
-  std::ifstream file(path);
-  std::string line;
-  std::getline(file, line);
-  EXPECT_EQ(line, "t_s,u");
-  std::vector<double> u;
-  while (std::getline(file, line)) u.push_back(std::stod(line.substr(line.find(',') + 1)));
-  return u;
-}
-
-void WriteData(const std::string& path, const std::vector<double>& u, const std::vector<double>& y,
-               double sampling_time) {
-  std::ofstream file(path);
-  file << "t,u,y\n";
-  char row[96];
-  for (std::size_t k = 0; k < u.size(); ++k) {
-    std::snprintf(row, sizeof row, "%.12g,%.17g,%.17g\n", sampling_time * static_cast<double>(k),
-                  u[k], y[k]);
-    file << row;
-  }
-}
-
 // The true plant of examples/campaign.json behind the rig, and what it has been played.
 class SimulatedRig {
  public:
   // Plays the signal in `signal_csv` after everything played before and writes the rig's
   // measurement of this round (its t, u, y) to `data_csv`.
   void Play(const std::string& signal_csv, const std::string& data_csv) {
-    const std::vector<double> signal = ReadSignal(signal_csv);
+    const std::vector<double> signal = ReadSignalCsv(signal_csv);
     record_.insert(record_.end(), signal.begin(), signal.end());
     const std::vector<double> y =
         SimulateSampled(plant_.continuous.state_space, record_, spec_.sampling_period_s,
                         spec_.noise_variance, spec_.campaign.seed, spec_.simulation)
             .output;
-    WriteData(data_csv, signal, std::vector<double>(y.end() - static_cast<long>(signal.size()), y.end()),
-              spec_.sampling_period_s);
+    WriteRigDataCsv(data_csv, signal,
+                    std::vector<double>(y.end() - static_cast<long>(signal.size()), y.end()),
+                    spec_.sampling_period_s);
   }
 
  private:
@@ -177,7 +153,7 @@ TEST(DaemonCampaign, BadInputsAreRefusedByField) {
   EXPECT_EQ(ErrorField(RunJson({"campaign", "start", simulated}, daemon.domain(), 2)), "plant");
 
   const std::string data = (folder / "short.csv").string();
-  WriteData(data, std::vector<double>(10, 0.5), std::vector<double>(10, 0.1), 0.05);
+  WriteRigDataCsv(data, std::vector<double>(10, 0.5), std::vector<double>(10, 0.1), 0.05);
   EXPECT_EQ(ErrorField(RunJson({"campaign", "add", "0123456789abcdef", data}, daemon.domain(), 4)),
             "campaign");
   EXPECT_EQ(ErrorField(RunJson({"campaign", "show", "0123456789abcdef"}, daemon.domain(), 4)),
@@ -188,9 +164,9 @@ TEST(DaemonCampaign, BadInputsAreRefusedByField) {
   const std::string campaign = started["campaign"].get<std::string>();
   EXPECT_EQ(ErrorField(RunJson({"campaign", "add", campaign, data}, daemon.domain(), 2)), "data.u");
   // The right length at the wrong sampling time (0.1 s against the spec's 0.05 s).
-  const std::size_t samples = ReadSignal(signal).size();
+  const std::size_t samples = ReadSignalCsv(signal).size();
   const std::string slow = (folder / "slow.csv").string();
-  WriteData(slow, std::vector<double>(samples, 0.5), std::vector<double>(samples, 0.1), 0.1);
+  WriteRigDataCsv(slow, std::vector<double>(samples, 0.5), std::vector<double>(samples, 0.1), 0.1);
   EXPECT_EQ(ErrorField(RunJson({"campaign", "add", campaign, slow}, daemon.domain(), 2)), "data.t");
   // Nothing refused was stored: the campaign is still at its first step.
   EXPECT_EQ(RunJson({"campaign", "show", campaign}, daemon.domain())["steps"].size(), 1u);
