@@ -104,6 +104,9 @@ json Body(const ReplyMessage& reply) { return json::parse(reply.body); }
 
 class RequestHandlersAdmission : public ::testing::Test {
  protected:
+  // A failed assertion may leave the admission thread held; ~RequestHandlers joins it.
+  ~RequestHandlersAdmission() override { mailbox_.Release(); }
+
   test_support::TempDirectory folder_{"foid-handlers"};
   std::string database_ = folder_.File("foid.sqlite");
   store::JobStore store_ = store::JobStore::Open(database_);
