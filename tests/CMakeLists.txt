@@ -119,7 +119,7 @@ target_link_libraries(foid_request_flooder PRIVATE foid_transport foid_wire foid
                                                    CLI11::CLI11 nlohmann_json::nlohmann_json)
 add_library(foid_daemon_harness STATIC server/daemon_harness.cc server/flood_probe.cc server/crowd_probe.cc
                                        server/http_exchange.cc server/prometheus_text_parser.cc
-                                       support/netns_hosts.cc)
+                                       server/rig_csv.cc support/netns_hosts.cc)
 target_link_libraries(foid_daemon_harness PUBLIC foid_transport nlohmann_json::nlohmann_json)
 target_compile_definitions(foid_daemon_harness PUBLIC
   FOIDD="$<TARGET_FILE:foidd>"
@@ -142,6 +142,10 @@ foreach(source IN LISTS server_parts_tests)
 endforeach()
 target_compile_definitions(job_admission_test PRIVATE FOID_EXAMPLES="${PROJECT_SOURCE_DIR}/examples")
 target_compile_definitions(robust_jobs_test PRIVATE FOID_EXAMPLES="${PROJECT_SOURCE_DIR}/examples")
+# The handlers' test runs a rig campaign's step-0 job through the real scheduler and worker.
+target_compile_definitions(request_handlers_admission_test PRIVATE
+  FOID_EXAMPLES="${PROJECT_SOURCE_DIR}/examples" FOID_WORKER="$<TARGET_FILE:foid-worker>")
+add_dependencies(request_handlers_admission_test foid-worker)
 # The fault tests lock and edit the daemon's SQLite file directly.
 target_link_libraries(daemon_faults_test PRIVATE foid_store)
 target_link_libraries(daemon_identity_test PRIVATE foid_store)
