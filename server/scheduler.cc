@@ -349,11 +349,9 @@ void Scheduler::HandleWorkerResult(const TaskOutcome& outcome) {
     Fail(job_id, error);
     return;
   }
-  if (FinishWithLastOutput(outcome, std::move(frame.at("output")))) return;
-  // (Not the last unit, or the store saw it otherwise: the frame is read again, which the
-  // last-unit path moved its output out of.)
-  frame = json::parse(outcome.result_json);
-  store_.units().Complete(job_id, outcome.task.unit_index, frame.at("output").dump());
+  json& output = frame.at("output");
+  if (FinishWithLastOutput(outcome, output)) return;
+  store_.units().Complete(job_id, outcome.task.unit_index, output.dump());
   // Asked of the store rather than taken from units().Complete's answer: if the result could not
   // be assembled or written last time, this outcome is being recorded again, and the unit is
   // done already.
@@ -365,7 +363,7 @@ void Scheduler::HandleWorkerResult(const TaskOutcome& outcome) {
   }
 }
 
-bool Scheduler::FinishWithLastOutput(const TaskOutcome& outcome, json output) {
+bool Scheduler::FinishWithLastOutput(const TaskOutcome& outcome, json& output) {
   // Most jobs are one unit: its output becomes the result directly, and the unit's end and the
   // job's result are one commit (StoredJobs::FinishWithLastUnit) instead of two, with no unit
   // output written, read back and parsed again between them (bench/results.md "Workers").
@@ -385,8 +383,12 @@ bool Scheduler::FinishWithLastOutput(const TaskOutcome& outcome, json output) {
   });
   if (!assembled) return true;  // failed, saying why
   if (!store_.jobs().FinishWithLastUnit(job_id, outcome.task.unit_index, assembled->state,
-                                        assembled->result_text, assembled->error_text))
+                                        assembled->result_text, assembled->error_text)) {
+    // The store saw it otherwise (another connection recorded a part meanwhile): the output,
+    // moved into the result, is read again for the caller's StoredUnits::Complete.
+    output = json::parse(outcome.result_json).at("output");
     return false;
+  }
   first_dispatch_.erase(job_id);
   Publish(job_id);
   return true;

@@ -93,8 +93,9 @@ class Scheduler {
   void HandleWorkerResult(const TaskOutcome& outcome);
   void HandleCrash(const TaskOutcome& outcome);
   // The outcome's job finished with `output` (its last unfinished unit's) in one commit; false
-  // if the store saw it otherwise (not the last unit, or no longer running), and nothing done.
-  bool FinishWithLastOutput(const TaskOutcome& outcome, nlohmann::json output);
+  // if the store saw it otherwise (not the last unit, or no longer running), nothing written
+  // and `output` as it was. True also when the job failed instead (its result unassembled).
+  bool FinishWithLastOutput(const TaskOutcome& outcome, nlohmann::json& output);
   void FinishFromUnits(const std::string& job_id);
   // The job's result from the outputs `read_outputs` returns, or nullopt with the job failed,
   // saying why (a spec or output that makes no result, or unreadable outputs).
