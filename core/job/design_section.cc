@@ -30,7 +30,7 @@ Eigen::MatrixXd ReadSquareMatrix(const nlohmann::json& rows, const std::string& 
     Require(rows[i].is_array() && static_cast<Eigen::Index>(rows[i].size()) == n, row_path,
             "must have " + std::to_string(n) + " entries (the matrix must be square)");
     for (Eigen::Index j = 0; j < n; ++j)
-      matrix(i, j) = ReadFiniteNumber(rows[i][j], row_path + "[" + std::to_string(j) + "]");
+      matrix(i, j) = ReadFiniteElement(rows[i], static_cast<std::size_t>(j), row_path);
   }
   return matrix;
 }

@@ -1,7 +1,5 @@
 #include "core/job/json_archive.h"
 
-#include <cmath>
-
 #include "core/job/nearest_name.h"
 
 namespace foid::json_archive_detail {
@@ -31,15 +29,8 @@ Eigen::MatrixXd ReadMatrix(const nlohmann::json& value, const std::string& path)
     RequireArray(row, row_path);
     Require(static_cast<Eigen::Index>(row.size()) == columns, row_path,
             "must have " + std::to_string(columns) + " entries, as the first row has");
-    for (Eigen::Index j = 0; j < columns; ++j) {
-      // An entry's path is spelled out only for an error, as for a vector's elements.
-      const nlohmann::json& entry = row[static_cast<std::size_t>(j)];
-      if (entry.is_number()) {
-        matrix(i, j) = entry.get<double>();
-        if (std::isfinite(matrix(i, j))) continue;
-      }
-      ReadFiniteNumber(entry, row_path + "[" + std::to_string(j) + "]");  // throws
-    }
+    for (Eigen::Index j = 0; j < columns; ++j)
+      matrix(i, j) = ReadFiniteElement(row, static_cast<std::size_t>(j), row_path);
   }
   return matrix;
 }

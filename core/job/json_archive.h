@@ -204,15 +204,12 @@ void ReadJsonValue(const nlohmann::json& json, const std::string& path, T& value
     RequireArray(json, path);
     value.clear();
     value.resize(json.size());
-    // Arrays hold up to 10^7 samples: an element's path is spelled out only for an error.
     for (std::size_t i = 0; i < json.size(); ++i) {
       if constexpr (std::is_same_v<typename T::value_type, double>) {
-        if (json[i].is_number_float() || json[i].is_number_integer()) {
-          value[i] = json[i].get<double>();
-          if (std::isfinite(value[i])) continue;
-        }
+        value[i] = ReadFiniteElement(json, i, path);
+      } else {
+        ReadJsonValue(json[i], path + "[" + std::to_string(i) + "]", value[i]);
       }
-      ReadJsonValue(json[i], path + "[" + std::to_string(i) + "]", value[i]);
     }
   } else {
     JsonReadArchive archive(json, path);

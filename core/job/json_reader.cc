@@ -31,6 +31,15 @@ double ReadFiniteNumber(const nlohmann::json& value, const std::string& path) {
   return number;
 }
 
+double ReadFiniteElement(const nlohmann::json& array, std::size_t index, const std::string& path) {
+  const nlohmann::json& element = array[index];
+  if (element.is_number()) {
+    const double number = element.get<double>();
+    if (std::isfinite(number)) return number;
+  }
+  return ReadFiniteNumber(element, path + "[" + std::to_string(index) + "]");  // throws
+}
+
 std::int64_t ReadWholeNumber(const nlohmann::json& value, const std::string& path) {
   const bool whole = value.is_number_integer() ||
                      (value.is_number_float() && std::isfinite(value.get<double>()) &&
@@ -100,18 +109,11 @@ std::optional<std::string> JsonObjectReader::OptionalString(const std::string& k
 
 std::vector<double> JsonObjectReader::NumberArray(const std::string& key) {
   const nlohmann::json& value = Value(key);
-  Require(value.is_array(), PathOf(key), "must be an array of numbers (got " + TypeName(value) + ")");
+  const std::string path = PathOf(key);
+  Require(value.is_array(), path, "must be an array of numbers (got " + TypeName(value) + ")");
   std::vector<double> numbers;
   numbers.reserve(value.size());
-  for (std::size_t i = 0; i < value.size(); ++i) {
-    // The element's path is spelled out only for an error: arrays hold up to 10^7 samples.
-    const double number = value[i].is_number() ? value[i].get<double>() : 0.0;
-    if (value[i].is_number() && std::isfinite(number)) {
-      numbers.push_back(number);
-    } else {
-      ReadFiniteNumber(value[i], PathOf(key) + "[" + std::to_string(i) + "]");  // throws
-    }
-  }
+  for (std::size_t i = 0; i < value.size(); ++i) numbers.push_back(ReadFiniteElement(value, i, path));
   return numbers;
 }
 

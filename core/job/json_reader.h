@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <set>
@@ -56,6 +57,11 @@ void RequireObject(const nlohmann::json& value, const std::string& path);
 
 /// Reads a finite number at `path` (JSON has no NaN, but "1e999" parses to inf).
 double ReadFiniteNumber(const nlohmann::json& value, const std::string& path);
+
+/// ReadFiniteNumber of `array[index]`, the element's path ("<path>[index]") spelled out only
+/// for an error: arrays hold up to 10^7 samples, and a string built per element was a
+/// measurable share of reading one.
+double ReadFiniteElement(const nlohmann::json& array, std::size_t index, const std::string& path);
 
 /// Reads a whole number at `path` (an integer, or a float with no fraction below 9e15).
 std::int64_t ReadWholeNumber(const nlohmann::json& value, const std::string& path);
