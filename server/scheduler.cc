@@ -242,13 +242,14 @@ void Scheduler::WritePass(const std::vector<std::pair<std::string, JobError>>& f
   }
   // Idle workers get their next unit before the outcomes that freed them are recorded: a
   // worker then computes while this thread assembles and commits results, instead of waiting
-  // for them (bench/results.md "Workers"). Units that the outcomes re-queue (a worker that
-  // died) are claimed by the second pass.
+  // for them (bench/results.md "Workers"). Units that recording re-queues (a worker that
+  // died, a claim the store refused) are claimed by a second pass, only then.
   DispatchPass();
+  const bool may_requeue = !unrecorded_.empty() || !stranded_.empty();
   RecordOutcomes();
   RequeueStranded();
   FinishAwaitingJobs();
-  DispatchPass();
+  if (may_requeue) DispatchPass();
 }
 
 void Scheduler::DispatchPass() {
